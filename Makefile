@@ -1,0 +1,241 @@
+# libwindshear -- plain make, no configure step.
+#
+#   make            libwindshear.a, libwindshear.so, tools
+#   make demo       fly the demo (needs only a C compiler and make)
+#   make test       install test dependencies if missing, run every test
+#   make asan       the C tests again under AddressSanitizer + UBSan
+#   make valgrind   the C tests under valgrind memcheck
+#   make fuzz       bounded libFuzzer run of the grid loader (needs clang)
+#   make bench      benchmarks (figures go in doc/performance.md)
+#   make install PREFIX=/usr/local
+#   make config     print the detected features and flags
+#
+# Options: WITH_CVODE=auto|1|0  WITH_NETCDF=auto|1|0  (1 fails loudly when
+# the dependency is missing; auto degrades silently).
+
+CC           ?= cc
+CFLAGS       ?= -O2 -g
+PREFIX       ?= /usr/local
+LIBDIR       ?= $(PREFIX)/lib
+INCLUDEDIR   ?= $(PREFIX)/include
+BINDIR       ?= $(PREFIX)/bin
+PKGCONFIGDIR ?= $(LIBDIR)/pkgconfig
+PKG_CONFIG   ?= pkg-config
+WITH_CVODE   ?= auto
+WITH_NETCDF  ?= auto
+BUILD        ?= build
+PYTHON       ?= python3
+
+WS_WARN   = -Wall -Wextra -Wpedantic -Wshadow -Wstrict-prototypes \
+            -Wmissing-prototypes -Wwrite-strings
+WS_CFLAGS = -std=c99 $(WS_WARN) -Iinclude -Isrc -fPIC -fvisibility=hidden
+
+VERSION := $(shell sed -n 's/^\#define WS_VERSION_STRING "\(.*\)"/\1/p' include/windshear.h)
+MAJOR   := $(firstword $(subst ., ,$(VERSION)))
+
+# ---- optional features ----------------------------------------------------
+# NetCDF-C ships netcdf.pc.
+ifeq ($(WITH_NETCDF),auto)
+  WITH_NETCDF := $(shell $(PKG_CONFIG) --exists netcdf 2>/dev/null && echo 1 || echo 0)
+endif
+ifeq ($(WITH_NETCDF),1)
+  ifneq ($(shell $(PKG_CONFIG) --exists netcdf 2>/dev/null && echo ok),ok)
+    $(error WITH_NETCDF=1 but pkg-config cannot find netcdf (apt-get install libnetcdf-dev))
+  endif
+  NETCDF_CFLAGS := $(shell $(PKG_CONFIG) --cflags netcdf)
+  NETCDF_LIBS   := $(shell $(PKG_CONFIG) --libs netcdf)
+endif
+
+# SUNDIALS: Debian's 6.4 ships no .pc file for CVODE, so try pkg-config and
+# then probe for the header and libraries by compiling and linking.
+CVODE_LIBS ?= -lsundials_cvode -lsundials_nvecserial
+ifeq ($(WITH_CVODE),auto)
+  WITH_CVODE := $(shell $(PKG_CONFIG) --exists sundials-cvode 2>/dev/null && echo 1 || \
+      (printf '\#include <cvode/cvode.h>\nint main(void){return CVodeCreate(CV_BDF,0)!=0;}\n' | \
+       $(CC) -x c - -o /dev/null $(CVODE_LIBS) >/dev/null 2>&1 && echo 1 || echo 0))
+endif
+ifeq ($(WITH_CVODE),1)
+  ifneq ($(shell printf '\#include <cvode/cvode.h>\nint main(void){return 0;}\n' | \
+       $(CC) -x c - -o /dev/null $(CVODE_LIBS) >/dev/null 2>&1 && echo ok),ok)
+    $(error WITH_CVODE=1 but cvode/cvode.h or $(CVODE_LIBS) not found (apt-get install libsundials-dev))
+  endif
+endif
+
+FEATURE_CFLAGS :=
+FEATURE_LIBS   :=
+OPT_SRCS       := src/ws_cvode.c src/ws_netcdf.c
+LIB_SRCS       := $(filter-out $(OPT_SRCS),$(sort $(wildcard src/*.c)))
+ifeq ($(WITH_CVODE),1)
+  LIB_SRCS       += src/ws_cvode.c
+  FEATURE_CFLAGS += -DWS_HAVE_CVODE=1
+  FEATURE_LIBS   += $(CVODE_LIBS)
+endif
+ifeq ($(WITH_NETCDF),1)
+  LIB_SRCS       += $(wildcard src/ws_netcdf.c)
+  FEATURE_CFLAGS += -DWS_HAVE_NETCDF=1 $(NETCDF_CFLAGS)
+  FEATURE_LIBS   += $(NETCDF_LIBS)
+endif
+
+LIB_OBJS  := $(patsubst src/%.c,$(BUILD)/obj/%.o,$(LIB_SRCS))
+STATIC    := $(BUILD)/libwindshear.a
+SHARED    := $(BUILD)/libwindshear.so.$(VERSION)
+SONAME    := libwindshear.so.$(MAJOR)
+LIBS      := $(FEATURE_LIBS) -lm
+
+TOOL_SRCS := $(wildcard tools/*.c)
+TOOLS     := $(patsubst tools/%.c,$(BUILD)/bin/%,$(TOOL_SRCS))
+EX_SRCS   := $(wildcard examples/*.c)
+EXAMPLES  := $(patsubst examples/%.c,$(BUILD)/examples/%,$(EX_SRCS))
+TEST_SRCS := $(sort $(wildcard tests/test_*.c))
+TESTS     := $(patsubst tests/%.c,$(BUILD)/tests/%,$(TEST_SRCS))
+BENCH_SRCS:= $(wildcard bench/*.c)
+BENCHES   := $(patsubst bench/%.c,$(BUILD)/bench/%,$(BENCH_SRCS))
+
+.PHONY: all lib tools examples demo test test-c test-python deps asan \
+        valgrind fuzz bench install uninstall config clean check-symbols
+
+all: lib tools
+
+lib: $(STATIC) $(SHARED)
+
+$(BUILD)/obj/%.o: src/%.c
+	@mkdir -p $(dir $@)
+	$(CC) $(CFLAGS) $(WS_CFLAGS) $(FEATURE_CFLAGS) -MMD -MP -c $< -o $@
+
+$(STATIC): $(LIB_OBJS)
+	@mkdir -p $(dir $@)
+	rm -f $@
+	ar rcs $@ $^
+
+$(SHARED): $(LIB_OBJS)
+	$(CC) $(CFLAGS) -shared -Wl,-soname,$(SONAME) -o $@ $^ $(LDFLAGS) $(LIBS)
+	ln -sf libwindshear.so.$(VERSION) $(BUILD)/$(SONAME)
+	ln -sf libwindshear.so.$(VERSION) $(BUILD)/libwindshear.so
+
+# Programs link the static library so they run from the tree.
+$(BUILD)/bin/%: tools/%.c $(STATIC)
+	@mkdir -p $(dir $@)
+	$(CC) $(CFLAGS) $(WS_CFLAGS) $< -o $@ $(STATIC) $(LDFLAGS) $(LIBS)
+
+$(BUILD)/examples/%: examples/%.c $(STATIC)
+	@mkdir -p $(dir $@)
+	$(CC) $(CFLAGS) $(WS_CFLAGS) $< -o $@ $(STATIC) $(LDFLAGS) $(LIBS)
+
+$(BUILD)/bench/%: bench/%.c $(STATIC)
+	@mkdir -p $(dir $@)
+	$(CC) $(CFLAGS) $(WS_CFLAGS) $< -o $@ $(STATIC) $(LDFLAGS) $(LIBS) -lpthread
+
+tools: $(TOOLS)
+examples: $(EXAMPLES)
+
+# ---- demo: built-in aircraft, bundled data, RK4; a C compiler is enough ----
+demo: $(BUILD)/examples/demo
+	./$(BUILD)/examples/demo
+
+# ---- tests ------------------------------------------------------------------
+SUDO := $(shell [ "$$(id -u)" = 0 ] && echo "" || (command -v sudo >/dev/null 2>&1 && echo sudo || echo NONE))
+APT_PKGS := libcmocka-dev libsundials-dev libnetcdf-dev netcdf-bin pkg-config
+
+deps:
+	@missing=""; \
+	[ -f /usr/include/cmocka.h ] || missing="$$missing libcmocka-dev"; \
+	[ -f /usr/include/cvode/cvode.h ] || missing="$$missing libsundials-dev"; \
+	[ -f /usr/include/netcdf.h ] || missing="$$missing libnetcdf-dev"; \
+	command -v ncgen >/dev/null 2>&1 || missing="$$missing netcdf-bin"; \
+	command -v pkg-config >/dev/null 2>&1 || missing="$$missing pkg-config"; \
+	if [ -n "$$missing" ]; then \
+	  if [ "$(SUDO)" = "NONE" ]; then \
+	    echo "make test needs:$$missing"; \
+	    echo "run: sudo apt-get install -y$$missing"; exit 1; \
+	  fi; \
+	  echo "installing:$$missing"; \
+	  $(SUDO) apt-get update -qq && \
+	  DEBIAN_FRONTEND=noninteractive $(SUDO) apt-get install -y -qq $$missing; \
+	fi
+	@$(PYTHON) -c 'import numpy, pytest' 2>/dev/null || \
+	  { echo "installing numpy and pytest for the Python tests"; \
+	    $(PYTHON) -m pip install -q numpy pytest matplotlib 2>/dev/null || \
+	    $(PYTHON) -m pip install -q --break-system-packages numpy pytest matplotlib; }
+
+# The dependencies are installed first, then make runs again so that the
+# feature probes see them.
+test: deps
+	@$(MAKE) --no-print-directory test-c test-python
+
+$(BUILD)/tests/%: tests/%.c tests/test_util.h $(STATIC)
+	@mkdir -p $(dir $@)
+	$(CC) $(CFLAGS) $(WS_CFLAGS) $(FEATURE_CFLAGS) $< -o $@ $(STATIC) \
+	    $(LDFLAGS) -lcmocka $(LIBS)
+
+test-c: $(TESTS) $(TOOLS) $(SHARED)
+	@fail=0; for t in $(TESTS); do \
+	  echo "== $$t"; $(TEST_WRAP) ./$$t || fail=1; \
+	done; \
+	if [ $$fail -ne 0 ]; then echo "C TESTS FAILED"; exit 1; fi; \
+	echo "all C test programs passed"
+
+test-python: $(SHARED)
+	@if [ -d tests/python ]; then \
+	  WS_LIBRARY=$(abspath $(SHARED)) $(PYTHON) -m pytest -q tests/python; \
+	fi
+
+asan:
+	@$(MAKE) --no-print-directory BUILD=build-asan \
+	  CFLAGS="-O1 -g -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer" \
+	  LDFLAGS="-fsanitize=address,undefined" test-c
+
+valgrind:
+	@$(MAKE) --no-print-directory BUILD=build-vg CFLAGS="-O1 -g" \
+	  TEST_WRAP="valgrind -q --error-exitcode=99 --leak-check=full" test-c
+
+# ---- fuzzing (clang / libFuzzer) ---------------------------------------------
+FUZZ_SECONDS ?= 60
+fuzz:
+	@if [ -f tests/fuzz/Makefile.inc ]; then \
+	  $(MAKE) --no-print-directory -f Makefile -f tests/fuzz/Makefile.inc fuzz-run \
+	    FUZZ_SECONDS=$(FUZZ_SECONDS); \
+	else echo "no fuzz targets yet"; fi
+
+# ---- benchmarks ---------------------------------------------------------------
+bench: $(BENCHES)
+	@for b in $(BENCHES); do ./$$b || exit 1; done
+
+# ---- symbols: the library must not print, exit or abort -----------------------
+check-symbols: $(STATIC)
+	@bad=$$(nm -u $(LIB_OBJS) | grep -E ' (printf|puts|putchar|fprintf|fputs|perror|exit|_exit|abort|setlocale|signal)$$' || true); \
+	if [ -n "$$bad" ]; then echo "forbidden calls in library objects:"; echo "$$bad"; exit 1; fi; \
+	echo "check-symbols: no printing, exiting or aborting in the library"
+
+# ---- install ------------------------------------------------------------------
+$(BUILD)/windshear.pc: windshear.pc.in include/windshear.h
+	@mkdir -p $(dir $@)
+	sed -e 's|@PREFIX@|$(PREFIX)|' -e 's|@LIBDIR@|$(LIBDIR)|' \
+	    -e 's|@INCLUDEDIR@|$(INCLUDEDIR)|' -e 's|@VERSION@|$(VERSION)|' \
+	    -e 's|@LIBS_PRIVATE@|$(LIBS)|' $< > $@
+
+install: lib tools $(BUILD)/windshear.pc
+	install -d $(DESTDIR)$(INCLUDEDIR) $(DESTDIR)$(LIBDIR) $(DESTDIR)$(PKGCONFIGDIR) $(DESTDIR)$(BINDIR)
+	install -m 644 include/windshear.h $(DESTDIR)$(INCLUDEDIR)/
+	install -m 644 $(STATIC) $(DESTDIR)$(LIBDIR)/
+	install -m 755 $(SHARED) $(DESTDIR)$(LIBDIR)/
+	ln -sf libwindshear.so.$(VERSION) $(DESTDIR)$(LIBDIR)/$(SONAME)
+	ln -sf libwindshear.so.$(VERSION) $(DESTDIR)$(LIBDIR)/libwindshear.so
+	install -m 644 $(BUILD)/windshear.pc $(DESTDIR)$(PKGCONFIGDIR)/
+	$(if $(TOOLS),install -m 755 $(TOOLS) $(DESTDIR)$(BINDIR)/)
+
+uninstall:
+	rm -f $(DESTDIR)$(INCLUDEDIR)/windshear.h $(DESTDIR)$(LIBDIR)/libwindshear.* \
+	      $(DESTDIR)$(PKGCONFIGDIR)/windshear.pc
+
+config:
+	@echo "version      $(VERSION) (soname $(SONAME))"
+	@echo "CC           $(CC)"
+	@echo "CFLAGS       $(CFLAGS) $(WS_CFLAGS) $(FEATURE_CFLAGS)"
+	@echo "WITH_CVODE   $(WITH_CVODE)"
+	@echo "WITH_NETCDF  $(WITH_NETCDF)"
+	@echo "LIBS         $(LIBS)"
+
+clean:
+	rm -rf build build-asan build-vg build-fuzz
+
+-include $(LIB_OBJS:.o=.d)

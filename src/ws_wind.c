@@ -1,0 +1,179 @@
+/*
+ * ws_wind.c -- the one wind interface the equations see (Eq. 2.6 needs the
+ * wind, its spatial gradient and its partial time derivative), and the
+ * simplest kinds: constant, host callback, superposition.  Gridded and
+ * analytic kinds live in their own files and build on ws__wind_new.
+ */
+#include "ws_internal.h"
+
+#include <stdlib.h>
+#include <string.h>
+
+ws_status ws__wind_new(const char *kind, ws__wind_sample_fn sample,
+                       ws__wind_destroy_fn destroy, void *impl, ws_wind **out,
+                       ws_error *err)
+{
+    ws_wind *w;
+    if (!out) {
+        if (destroy)
+            destroy(impl);
+        return ws__error(err, WS_E_NULL, "output pointer is NULL");
+    }
+    *out = NULL;
+    w = malloc(sizeof *w);
+    if (!w) {
+        if (destroy)
+            destroy(impl);
+        return ws__error(err, WS_E_NOMEM, "out of memory for wind '%s'",
+                         kind);
+    }
+    w->kind = kind;
+    w->sample = sample;
+    w->destroy = destroy;
+    w->impl = impl;
+    *out = w;
+    return WS_OK;
+}
+
+void ws_wind_free(ws_wind *wind)
+{
+    if (!wind)
+        return;
+    if (wind->destroy)
+        wind->destroy(wind->impl);
+    free(wind);
+}
+
+const char *ws_wind_kind(const ws_wind *wind)
+{
+    return wind ? wind->kind : "none";
+}
+
+ws_status ws_wind_sample_at(const ws_wind *wind, double t_s,
+                            const double pos_ned_m[3], ws_wind_sample *out)
+{
+    ws_wind_sample s;
+    ws_status rc;
+    if (!wind || !pos_ned_m || !out)
+        return WS_E_NULL;
+    if (!isfinite(t_s) || !ws__all_finite(pos_ned_m, 3))
+        return WS_E_NONFINITE;
+    rc = wind->sample(wind->impl, t_s, pos_ned_m, &s);
+    if (rc != WS_OK)
+        return rc;
+    *out = s;
+    return WS_OK;
+}
+
+/* ---- constant ------------------------------------------------------- */
+static ws_status constant_sample(const void *impl, double t_s,
+                                 const double pos[3], ws_wind_sample *out)
+{
+    (void)t_s;
+    (void)pos;
+    memset(out, 0, sizeof *out);
+    memcpy(out->wind_ned_mps, impl, 3 * sizeof(double));
+    return WS_OK;
+}
+
+ws_status ws_wind_create_constant(const double wind_ned_mps[3], ws_wind **out,
+                                  ws_error *err)
+{
+    double *w;
+    if (!wind_ned_mps || !out)
+        return ws__error(err, WS_E_NULL, "NULL argument");
+    if (!ws__all_finite(wind_ned_mps, 3))
+        return ws__error(err, WS_E_NONFINITE, "wind is not finite");
+    w = malloc(3 * sizeof *w);
+    if (!w)
+        return ws__error(err, WS_E_NOMEM, "out of memory");
+    memcpy(w, wind_ned_mps, 3 * sizeof *w);
+    return ws__wind_new("constant", constant_sample, free, w, out, err);
+}
+
+/* ---- host callback -------------------------------------------------- */
+typedef struct callback_wind {
+    ws_wind_fn fn;
+    void *user;
+} callback_wind;
+
+static ws_status callback_sample(const void *impl, double t_s,
+                                 const double pos[3], ws_wind_sample *out)
+{
+    const callback_wind *c = impl;
+    ws_wind_sample s;
+    memset(&s, 0, sizeof s);
+    if (c->fn(c->user, t_s, pos, &s) != 0)
+        return WS_E_CALLBACK;
+    if (!ws__all_finite(s.wind_ned_mps, 3) ||
+        !ws__all_finite(s.grad_ned_ps, 9) ||
+        !ws__all_finite(s.dwdt_ned_mps2, 3))
+        return WS_E_NONFINITE;
+    *out = s;
+    return WS_OK;
+}
+
+ws_status ws_wind_create_callback(ws_wind_fn fn, void *user_data,
+                                  ws_wind **out, ws_error *err)
+{
+    callback_wind *c;
+    if (!fn || !out)
+        return ws__error(err, WS_E_NULL, "NULL callback or output");
+    c = malloc(sizeof *c);
+    if (!c)
+        return ws__error(err, WS_E_NOMEM, "out of memory");
+    c->fn = fn;
+    c->user = user_data;
+    return ws__wind_new("callback", callback_sample, free, c, out, err);
+}
+
+/* ---- superposition -------------------------------------------------- */
+typedef struct sum_wind {
+    int32_t n;
+    const ws_wind *parts[1]; /* n entries (struct hack via over-allocation) */
+} sum_wind;
+
+static ws_status sum_sample(const void *impl, double t_s, const double pos[3],
+                            ws_wind_sample *out)
+{
+    const sum_wind *s = impl;
+    ws_wind_sample acc, part;
+    int32_t k;
+    int i;
+    memset(&acc, 0, sizeof acc);
+    for (k = 0; k < s->n; k++) {
+        ws_status rc = s->parts[k]->sample(s->parts[k]->impl, t_s, pos, &part);
+        if (rc != WS_OK)
+            return rc;
+        for (i = 0; i < 3; i++) {
+            acc.wind_ned_mps[i] += part.wind_ned_mps[i];
+            acc.dwdt_ned_mps2[i] += part.dwdt_ned_mps2[i];
+        }
+        for (i = 0; i < 9; i++)
+            acc.grad_ned_ps[i] += part.grad_ned_ps[i];
+    }
+    *out = acc;
+    return WS_OK;
+}
+
+ws_status ws_wind_create_sum(const ws_wind *const *parts, int32_t n,
+                             ws_wind **out, ws_error *err)
+{
+    sum_wind *s;
+    int32_t k;
+    if (!parts || !out)
+        return ws__error(err, WS_E_NULL, "NULL argument");
+    if (n < 1 || n > 1024)
+        return ws__error(err, WS_E_RANGE, "part count %d not in 1..1024",
+                         (int)n);
+    for (k = 0; k < n; k++)
+        if (!parts[k])
+            return ws__error(err, WS_E_NULL, "part %d is NULL", (int)k);
+    s = malloc(sizeof *s + (size_t)n * sizeof s->parts[0]);
+    if (!s)
+        return ws__error(err, WS_E_NOMEM, "out of memory");
+    s->n = n;
+    for (k = 0; k < n; k++)
+        s->parts[k] = parts[k];
+    return ws__wind_new("sum", sum_sample, free, s, out, err);
+}

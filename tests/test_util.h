@@ -1,0 +1,37 @@
+/*
+ * test_util.h -- shared helpers for the cmocka tests.
+ * cmocka 1.1's assert_float_equal works in float; physics needs doubles.
+ */
+#ifndef WS_TEST_UTIL_H
+#define WS_TEST_UTIL_H
+
+#include <math.h>
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <string.h>
+#include <cmocka.h>
+
+#include "windshear.h"
+
+/* |actual - expected| <= abs_tol + rel_tol * |expected| */
+#define ws_assert_near(actual, expected, abs_tol, rel_tol)                   \
+    do {                                                                     \
+        double a_ = (actual), e_ = (expected);                               \
+        double tol_ = (abs_tol) + (rel_tol) * fabs(e_);                      \
+        if (!(fabs(a_ - e_) <= tol_))                                        \
+            fail_msg("%s = %.17g, expected %.17g (tol %.3g)", #actual, a_,   \
+                     e_, tol_);                                              \
+    } while (0)
+
+#define ws_assert_ok(expr)                                                   \
+    do {                                                                     \
+        ws_status rc_ = (expr);                                              \
+        if (rc_ != WS_OK)                                                    \
+            fail_msg("%s returned %d (%s)", #expr, (int)rc_,                 \
+                     ws_strerror(rc_));                                      \
+    } while (0)
+
+#endif
