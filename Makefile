@@ -48,14 +48,15 @@ endif
 
 # SUNDIALS: Debian's 6.4 ships no .pc file for CVODE, so try pkg-config and
 # then probe for the header and libraries by compiling and linking.
+HASH := \#
 CVODE_LIBS ?= -lsundials_cvode -lsundials_nvecserial
 ifeq ($(WITH_CVODE),auto)
   WITH_CVODE := $(shell $(PKG_CONFIG) --exists sundials-cvode 2>/dev/null && echo 1 || \
-      (printf '\#include <cvode/cvode.h>\nint main(void){return CVodeCreate(CV_BDF,0)!=0;}\n' | \
+      (printf '$(HASH)include <cvode/cvode.h>\nint main(void){return CVodeCreate(CV_BDF,0)!=0;}\n' | \
        $(CC) -x c - -o /dev/null $(CVODE_LIBS) >/dev/null 2>&1 && echo 1 || echo 0))
 endif
 ifeq ($(WITH_CVODE),1)
-  ifneq ($(shell printf '\#include <cvode/cvode.h>\nint main(void){return 0;}\n' | \
+  ifneq ($(shell printf '$(HASH)include <cvode/cvode.h>\nint main(void){return 0;}\n' | \
        $(CC) -x c - -o /dev/null $(CVODE_LIBS) >/dev/null 2>&1 && echo ok),ok)
     $(error WITH_CVODE=1 but cvode/cvode.h or $(CVODE_LIBS) not found (apt-get install libsundials-dev))
   endif

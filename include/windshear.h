@@ -180,8 +180,90 @@ WS_API const char *ws_wind_kind(const ws_wind *wind);
 WS_API void ws_wind_free(ws_wind *wind);        /* NULL is a no-op */
 
 /* ==== BEGIN GRID SECTION (gridded winds: ws_grid) ======================
- * Declarations for gridded fields are added here (see doc/file-format.md).
- * ==== END GRID SECTION ================================================ */
+ * A ws_grid holds nt snapshots of u, v, w (and optionally reflectivity) on
+ * a regular nx x ny x nz lattice.  Grid data are METEOROLOGICAL: site frame
+ * east-north-up, x east, y north, z up, w positive UP, m/s; reflectivity in
+ * dBZ.  The site frame shares its origin with F_E: a grid node at site
+ * (x, y, z) is at F_E (X_E, Y_E, Z_E) = (y, x, -z), and the wind becomes
+ * (W_XE, W_YE, W_ZE) = (v, u, -w) at the wind-field boundary.
+ * Array layout everywhere: x fastest, then y, then z:
+ *   index = ix + nx * (iy + ny * iz).
+ * A grid is immutable once a wind is made from it; the wind borrows it.
+ * The file format is specified in doc/file-format.md.
+ * ---------------------------------------------------------------------- */
+typedef struct ws_grid ws_grid;
+
+enum ws_grid_storage { WS_STORE_F32 = 0, WS_STORE_Q16 = 1 };
+enum ws_grid_var { WS_VAR_U = 0, WS_VAR_V = 1, WS_VAR_W = 2, WS_VAR_DBZ = 3 };
+
+typedef struct ws_grid_desc {
+    uint32_t struct_size;       /* set by ws_grid_desc_init             */
+    int32_t nx, ny, nz, nt;     /* nodes per axis (>= 2 each), snapshots */
+    double origin_m[3];         /* site ENU position of node (0, 0, 0)   */
+    double spacing_m[3];        /* dx, dy, dz > 0                        */
+    int32_t has_reflectivity;   /* 1 if WS_VAR_DBZ is stored             */
+    int32_t storage;            /* enum ws_grid_storage (for saving)     */
+    char name[64];              /* label, NUL-terminated                 */
+} ws_grid_desc;
+
+WS_API void ws_grid_desc_init(ws_grid_desc *d);
+/* A zero-filled grid; times_s[nt] strictly increasing (s, any epoch). */
+WS_API ws_status ws_grid_create(const ws_grid_desc *d, const double *times_s,
+                                ws_grid **out, ws_error *err);
+/* Copy one variable of snapshot it in (values: nx*ny*nz floats). */
+WS_API ws_status ws_grid_set_var(ws_grid *g, int32_t var, int32_t it,
+                                 const float *values);
+WS_API ws_status ws_grid_get_var(const ws_grid *g, int32_t var, int32_t it,
+                                 float *out_values);
+WS_API ws_status ws_grid_get_desc(const ws_grid *g, ws_grid_desc *out);
+WS_API ws_status ws_grid_get_time(const ws_grid *g, int32_t it,
+                                  double *out_time_s);
+/* Load from a file or a memory buffer; one precise error per defect. */
+WS_API ws_status ws_grid_load(const char *path, ws_grid **out, ws_error *err);
+WS_API ws_status ws_grid_load_buffer(const void *data, size_t size,
+                                     ws_grid **out, ws_error *err);
+WS_API ws_status ws_grid_save(const ws_grid *g, const char *path,
+                              ws_error *err);
+WS_API void ws_grid_free(ws_grid *g);           /* NULL is a no-op */
+
+enum ws_interp_kind {
+    WS_INTERP_TRILINEAR = 0, /* Eq. 4.1-4.3: C0 winds, gradients constant
+                                per cell (exact derivative of the interpolant) */
+    WS_INTERP_TRICUBIC = 1   /* C1 winds, continuous gradients           */
+};
+enum ws_outside_policy {
+    WS_OUTSIDE_ERROR = 0,    /* WS_E_OUTSIDE outside the box             */
+    WS_OUTSIDE_CLAMP = 1,    /* the nearest point of the box             */
+    WS_OUTSIDE_AMBIENT = 2   /* blend to ambient_ned_mps over blend_m    */
+};
+
+typedef struct ws_grid_wind_opts {
+    uint32_t struct_size;       /* set by ws_grid_wind_opts_init        */
+    int32_t interp;             /* enum ws_interp_kind                   */
+    int32_t outside;            /* enum ws_outside_policy (horizontal and
+                                   above the top; below z = 0 is always
+                                   WS_E_BELOW_GROUND)                   */
+    int32_t time_clamp;         /* 1: hold the first/last snapshot outside
+                                   the time span; 0: WS_E_RANGE          */
+    double ambient_ned_mps[3];  /* F_E wind far outside the box          */
+    double blend_m;             /* blend distance outside the box (> 0)  */
+    double time_offset_s;       /* grid time = t + time_offset_s (T_i of
+                                   Eq. 4.4)                              */
+} ws_grid_wind_opts;
+
+WS_API void ws_grid_wind_opts_init(ws_grid_wind_opts *o);
+/* A wind field over g (borrowed: g must outlive the wind). */
+WS_API ws_status ws_wind_create_grid(const ws_grid *g,
+                                     const ws_grid_wind_opts *opts,
+                                     ws_wind **out, ws_error *err);
+
+/* NetCDF interop (WS_E_UNSUPPORTED without WITH_NETCDF).  Import reads
+ * CF-style u, v, w on (time?, z, y, x) with 1-D coordinate variables. */
+WS_API ws_status ws_grid_import_netcdf(const char *path, ws_grid **out,
+                                       ws_error *err);
+WS_API ws_status ws_grid_export_netcdf(const ws_grid *g, const char *path,
+                                       ws_error *err);
+/* ==== END GRID SECTION ================================================ */
 
 /* ==== BEGIN ANALYTIC SECTION (analytic microburst models) ==============
  * Declarations for analytic fields are added here.
