@@ -265,9 +265,9 @@ WS_API ws_status ws_grid_export_netcdf(const ws_grid *g, const char *path,
                                        ws_error *err);
 /* ==== END GRID SECTION ================================================ */
 
-/* ==== BEGIN ANALYTIC SECTION (analytic microburst models) ==============
- * Declarations for analytic fields are added here.
- * ==== END ANALYTIC SECTION ============================================ */
+/* ==== BEGIN ANALYTIC SECTION (analytic microbursts, JAWS-like synthesis,
+ *      along-path diagnostics) ========================================= */
+/* ==== END ANALYTIC SECTION ============================================ */
 
 /* ------------------------------------------------------------------------
  * Atmosphere.  1976 US Standard Atmosphere, troposphere (0..11 km
@@ -546,8 +546,18 @@ WS_API ws_status ws_shear_terms_at(const ws_wind *wind,
  * body components are L_BE times its earth components. */
 WS_API void ws_dcm_body_from_ned(const double euler_rad[3], double out[9]);
 
-/* ==== BEGIN SCENARIO SECTION (trim, control laws, scenarios) ===========
- * ==== END SCENARIO SECTION ============================================ */
+/* ==== BEGIN TURBULENCE SECTION (Dryden / von Karman, spatial field) ====
+ * ==== END TURBULENCE SECTION ========================================== */
+
+/* ==== BEGIN AIRCRAFT-DATA SECTION (aircraft files, trim, modes) ========
+ * ==== END AIRCRAFT-DATA SECTION ======================================= */
+
+/* ==== BEGIN SCENARIO SECTION (control laws, go-around, takeoff,
+ *      approach/takeoff scenarios, CAT II window) ====================== */
+/* ==== END SCENARIO SECTION ============================================ */
+
+/* ==== BEGIN STUDY SECTION (Chapter V studies, parallel sweeps) ========
+ * ==== END STUDY SECTION =============================================== */
 
 #ifdef __cplusplus
 }
