@@ -64,4 +64,33 @@ WS_HIDDEN void ws__mat3t_vec(const double m[9], const double v[3],
 WS_HIDDEN void ws__cross(const double a[3], const double b[3],
                          double out[3]);
 
+
+/* ---- gridded winds (ws_grid.c, ws_grid_io.c, ws_grid_interp.c) ------ */
+/* In memory every snapshot is float32 (Q16 files are dequantised on load).
+ * u, v, w are interleaved per node so that one interpolation touches few
+ * cache lines: uvw[((size_t)it * nnode + node) * 3 + c], c = 0 u, 1 v, 2 w
+ * (site ENU, w up, m/s), node = ix + nx * (iy + ny * iz).  dbz is
+ * [it * nnode + node] or NULL when the grid has no reflectivity. */
+struct ws_grid {
+    ws_grid_desc desc;
+    size_t nnode;  /* nx * ny * nz */
+    double *times; /* nt snapshot times, s, strictly increasing */
+    float *uvw;    /* nt * nnode * 3 */
+    float *dbz;    /* nt * nnode, or NULL */
+};
+
+/* Validate a descriptor (struct_size, dims >= 2, nt >= 1, finite origin,
+ * spacing > 0, name NUL-terminated, enums) and compute nnode with overflow
+ * checks.  Used by ws_grid_create and the loader. */
+WS_HIDDEN ws_status ws__grid_check_desc(const ws_grid_desc *d, size_t *nnode,
+                                        ws_error *err);
+/* Allocate a zero-filled grid for a checked descriptor and times (times
+ * are validated: finite, strictly increasing). */
+WS_HIDDEN ws_status ws__grid_alloc(const ws_grid_desc *d,
+                                   const double *times_s, ws_grid **out,
+                                   ws_error *err);
+/* CRC-32 (IEEE 802.3, reflected, polynomial 0xEDB88320, init and final
+ * xor 0xFFFFFFFF) of n bytes: the grid file checksum. */
+WS_HIDDEN uint32_t ws__crc32(const void *data, size_t n);
+
 #endif /* WS_INTERNAL_H */

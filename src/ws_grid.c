@@ -1,0 +1,223 @@
+/*
+ * ws_grid.c -- storage of gridded winds: descriptor validation, creation,
+ * per-variable copy in and out.  The file format lives in ws_grid_io.c, the
+ * wind made from a grid (interpolation, policies) in ws_grid_interp.c.
+ *
+ * Grid data are meteorological (site east-north-up, w positive up, m/s);
+ * the conversion to F_E (north-east-down) happens only in ws_grid_interp.c.
+ */
+#include "ws_internal.h"
+
+#include <stdlib.h>
+#include <string.h>
+
+void ws_grid_desc_init(ws_grid_desc *d)
+{
+    if (!d)
+        return;
+    memset(d, 0, sizeof *d);
+    d->struct_size = (uint32_t)sizeof *d;
+    d->storage = WS_STORE_F32;
+}
+
+ws_status ws__grid_check_desc(const ws_grid_desc *d, size_t *nnode,
+                              ws_error *err)
+{
+    const int32_t n[3] = {d->nx, d->ny, d->nz};
+    const char axis[3] = {'x', 'y', 'z'};
+    uint64_t nodes = 1, nvar, total;
+    int k;
+
+    if (d->struct_size != sizeof *d)
+        return ws__error(err, WS_E_VERSION,
+                         "ws_grid_desc.struct_size is %u, this library "
+                         "expects %u (call ws_grid_desc_init)",
+                         (unsigned)d->struct_size, (unsigned)sizeof *d);
+    for (k = 0; k < 3; k++) {
+        if (n[k] < 2)
+            return ws__error(err, WS_E_RANGE,
+                             "n%c = %ld: a grid needs at least 2 nodes per "
+                             "axis",
+                             axis[k], (long)n[k]);
+        nodes *= (uint64_t)n[k]; /* < 2^93 cannot happen: checked below */
+        if (nodes > ((uint64_t)1 << 40))
+            return ws__error(err, WS_E_RANGE,
+                             "grid node count overflows (more than 2^40 "
+                             "nodes)");
+    }
+    if (d->nt < 1)
+        return ws__error(err, WS_E_RANGE, "nt = %ld: need at least one "
+                         "snapshot", (long)d->nt);
+    if (d->has_reflectivity != 0 && d->has_reflectivity != 1)
+        return ws__error(err, WS_E_OPTION, "has_reflectivity = %ld, not 0 "
+                         "or 1", (long)d->has_reflectivity);
+    if (d->storage != WS_STORE_F32 && d->storage != WS_STORE_Q16)
+        return ws__error(err, WS_E_OPTION, "storage = %ld is not a "
+                         "ws_grid_storage", (long)d->storage);
+    if (!ws__all_finite(d->origin_m, 3))
+        return ws__error(err, WS_E_NONFINITE, "grid origin is not finite");
+    if (!ws__all_finite(d->spacing_m, 3))
+        return ws__error(err, WS_E_NONFINITE, "grid spacing is not finite");
+    for (k = 0; k < 3; k++)
+        if (!(d->spacing_m[k] > 0.0))
+            return ws__error(err, WS_E_RANGE,
+                             "spacing d%c = %g m must be > 0", axis[k],
+                             d->spacing_m[k]);
+    /* The far corner must be finite too, or box tests overflow. */
+    for (k = 0; k < 3; k++)
+        if (!isfinite(d->origin_m[k] + d->spacing_m[k] * (n[k] - 1)))
+            return ws__error(err, WS_E_RANGE, "grid extent along %c is not "
+                             "finite", axis[k]);
+    if (!memchr(d->name, '\0', sizeof d->name))
+        return ws__error(err, WS_E_INVALID, "grid name is not "
+                         "NUL-terminated within %u bytes",
+                         (unsigned)sizeof d->name);
+    /* Every array must be addressable with size_t: nodes * nt * 4 floats. */
+    nvar = (uint64_t)(3 + d->has_reflectivity);
+    total = nodes * (uint64_t)d->nt; /* <= 2^40 * 2^31 < 2^71: check */
+    if ((uint64_t)d->nt > (((uint64_t)1 << 62) / nodes) ||
+        total > (uint64_t)(SIZE_MAX / (sizeof(float) * nvar)))
+        return ws__error(err, WS_E_RANGE,
+                         "grid size overflows: %lu nodes x %ld snapshots",
+                         (unsigned long)nodes, (long)d->nt);
+    *nnode = (size_t)nodes;
+    return WS_OK;
+}
+
+void ws_grid_free(ws_grid *g)
+{
+    if (!g)
+        return;
+    free(g->times);
+    free(g->uvw);
+    free(g->dbz);
+    free(g);
+}
+
+ws_status ws__grid_alloc(const ws_grid_desc *d, const double *times_s,
+                         ws_grid **out, ws_error *err)
+{
+    ws_grid *g;
+    size_t nnode = 0, nt;
+    int32_t it;
+    ws_status rc = ws__grid_check_desc(d, &nnode, err);
+    if (rc != WS_OK)
+        return rc;
+    nt = (size_t)d->nt;
+    for (it = 0; it < d->nt; it++) {
+        if (!isfinite(times_s[it]))
+            return ws__error(err, WS_E_NONFINITE,
+                             "snapshot time %ld is not finite", (long)it);
+        if (it > 0 && !(times_s[it] > times_s[it - 1]))
+            return ws__error(err, WS_E_RANGE,
+                             "snapshot times not strictly increasing: "
+                             "t[%ld] = %.17g s after t[%ld] = %.17g s",
+                             (long)it, times_s[it], (long)(it - 1),
+                             times_s[it - 1]);
+    }
+    g = calloc(1, sizeof *g);
+    if (!g)
+        return ws__error(err, WS_E_NOMEM, "out of memory for grid");
+    g->desc = *d;
+    g->nnode = nnode;
+    g->times = malloc(nt * sizeof *g->times);
+    g->uvw = calloc(nt * nnode * 3, sizeof *g->uvw);
+    if (d->has_reflectivity)
+        g->dbz = calloc(nt * nnode, sizeof *g->dbz);
+    if (!g->times || !g->uvw || (d->has_reflectivity && !g->dbz)) {
+        ws_grid_free(g);
+        return ws__error(err, WS_E_NOMEM,
+                         "out of memory for a %lu-node x %lu-snapshot grid",
+                         (unsigned long)nnode, (unsigned long)nt);
+    }
+    memcpy(g->times, times_s, nt * sizeof *g->times);
+    *out = g;
+    return WS_OK;
+}
+
+ws_status ws_grid_create(const ws_grid_desc *d, const double *times_s,
+                         ws_grid **out, ws_error *err)
+{
+    if (!out)
+        return ws__error(err, WS_E_NULL, "output pointer is NULL");
+    *out = NULL;
+    if (!d || !times_s)
+        return ws__error(err, WS_E_NULL, "descriptor or times is NULL");
+    return ws__grid_alloc(d, times_s, out, err);
+}
+
+/* Common argument checks for get_var/set_var. */
+static ws_status check_var(const ws_grid *g, int32_t var, int32_t it)
+{
+    if (var < WS_VAR_U || var > WS_VAR_DBZ)
+        return WS_E_OPTION;
+    if (var == WS_VAR_DBZ && !g->dbz)
+        return WS_E_INVALID; /* grid has no reflectivity */
+    if (it < 0 || it >= g->desc.nt)
+        return WS_E_RANGE;
+    return WS_OK;
+}
+
+ws_status ws_grid_set_var(ws_grid *g, int32_t var, int32_t it,
+                          const float *values)
+{
+    size_t i, n;
+    ws_status rc;
+    if (!g || !values)
+        return WS_E_NULL;
+    rc = check_var(g, var, it);
+    if (rc != WS_OK)
+        return rc;
+    n = g->nnode;
+    /* Validate everything first: on error nothing changes. */
+    for (i = 0; i < n; i++)
+        if (!isfinite(values[i]))
+            return WS_E_NONFINITE;
+    if (var == WS_VAR_DBZ) {
+        memcpy(g->dbz + (size_t)it * n, values, n * sizeof *values);
+    } else {
+        float *dst = g->uvw + (size_t)it * n * 3 + (size_t)var;
+        for (i = 0; i < n; i++)
+            dst[3 * i] = values[i];
+    }
+    return WS_OK;
+}
+
+ws_status ws_grid_get_var(const ws_grid *g, int32_t var, int32_t it,
+                          float *out_values)
+{
+    size_t i, n;
+    ws_status rc;
+    if (!g || !out_values)
+        return WS_E_NULL;
+    rc = check_var(g, var, it);
+    if (rc != WS_OK)
+        return rc;
+    n = g->nnode;
+    if (var == WS_VAR_DBZ) {
+        memcpy(out_values, g->dbz + (size_t)it * n, n * sizeof *out_values);
+    } else {
+        const float *src = g->uvw + (size_t)it * n * 3 + (size_t)var;
+        for (i = 0; i < n; i++)
+            out_values[i] = src[3 * i];
+    }
+    return WS_OK;
+}
+
+ws_status ws_grid_get_desc(const ws_grid *g, ws_grid_desc *out)
+{
+    if (!g || !out)
+        return WS_E_NULL;
+    *out = g->desc;
+    return WS_OK;
+}
+
+ws_status ws_grid_get_time(const ws_grid *g, int32_t it, double *out_time_s)
+{
+    if (!g || !out_time_s)
+        return WS_E_NULL;
+    if (it < 0 || it >= g->desc.nt)
+        return WS_E_RANGE;
+    *out_time_s = g->times[it];
+    return WS_OK;
+}
