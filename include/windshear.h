@@ -185,74 +185,135 @@ WS_API void ws_wind_free(ws_wind *wind);        /* NULL is a no-op */
  * east-north-up, x east, y north, z up, w positive UP, m/s; reflectivity in
  * dBZ.  The site frame shares its origin with F_E: a grid node at site
  * (x, y, z) is at F_E (X_E, Y_E, Z_E) = (y, x, -z), and the wind becomes
- * (W_XE, W_YE, W_ZE) = (v, u, -w) at the wind-field boundary.
+ * (W_XE, W_YE, W_ZE) = (v, u, -w) at the wind-field boundary.  The ground
+ * is the site plane z = 0 (h = -Z_E = 0).
  * Array layout everywhere: x fastest, then y, then z:
  *   index = ix + nx * (iy + ny * iz).
- * A grid is immutable once a wind is made from it; the wind borrows it.
- * The file format is specified in doc/file-format.md.
+ * Node (ix, iy, iz) is at site (origin_m[0] + ix dx, origin_m[1] + iy dy,
+ * origin_m[2] + iz dz).  In memory values are float32.
+ * A grid must not be modified (set_var) while a wind made from it exists;
+ * the wind borrows it.  The file format is specified in doc/file-format.md.
+ * Interpolation and boundary policies: doc/theory-grid.md.
  * ---------------------------------------------------------------------- */
 typedef struct ws_grid ws_grid;
 
+/* How ws_grid_save writes the values (in memory they are always float32):
+ *   F32  IEEE binary32, bit-exact round trip.
+ *   Q16  value = offset + scale * q, q uint16 0..65535, offset and scale
+ *        (float64) per variable per snapshot, chosen by the writer so that
+ *        q = 0 is the minimum and q = 65535 the maximum; round-trip error
+ *        <= scale/2 + 2^-24 max|value| (doc/file-format.md). */
 enum ws_grid_storage { WS_STORE_F32 = 0, WS_STORE_Q16 = 1 };
+/* Variables: u east, v north, w UP (m/s, site ENU); DBZ reflectivity (dBZ). */
 enum ws_grid_var { WS_VAR_U = 0, WS_VAR_V = 1, WS_VAR_W = 2, WS_VAR_DBZ = 3 };
 
 typedef struct ws_grid_desc {
-    uint32_t struct_size;       /* set by ws_grid_desc_init             */
-    int32_t nx, ny, nz, nt;     /* nodes per axis (>= 2 each), snapshots */
-    double origin_m[3];         /* site ENU position of node (0, 0, 0)   */
-    double spacing_m[3];        /* dx, dy, dz > 0                        */
-    int32_t has_reflectivity;   /* 1 if WS_VAR_DBZ is stored             */
-    int32_t storage;            /* enum ws_grid_storage (for saving)     */
-    char name[64];              /* label, NUL-terminated                 */
+    uint32_t struct_size;       /* set by ws_grid_desc_init; must equal
+                                   sizeof(ws_grid_desc) (else WS_E_VERSION) */
+    int32_t nx, ny, nz;         /* nodes along site x (east), y (north),
+                                   z (up); each >= 2                     */
+    int32_t nt;                 /* snapshots, >= 1 (1 = steady field)    */
+    double origin_m[3];         /* site ENU position (x east, y north,
+                                   z up) of node (0, 0, 0), m; finite    */
+    double spacing_m[3];        /* dx, dy, dz between nodes, m, > 0      */
+    int32_t has_reflectivity;   /* 1 if WS_VAR_DBZ is stored, else 0     */
+    int32_t storage;            /* enum ws_grid_storage used by
+                                   ws_grid_save / ws_grid_save_buffer;
+                                   a loaded grid reports the file's      */
+    char name[64];              /* free label, NUL-terminated (stored in
+                                   the file)                             */
 } ws_grid_desc;
 
+/* Zero everything, set struct_size, storage = WS_STORE_F32.  The caller
+ * must then set nx, ny, nz, nt, spacing_m (and origin_m, name, ...). */
 WS_API void ws_grid_desc_init(ws_grid_desc *d);
-/* A zero-filled grid; times_s[nt] strictly increasing (s, any epoch). */
+/* A zero-filled grid.  times_s[nt]: snapshot times, strictly increasing,
+ * finite (s, any epoch; the wind maps sim time t to t + time_offset_s).
+ * Errors: WS_E_NULL, WS_E_VERSION (struct_size), WS_E_RANGE (a dimension
+ * < 2, nt < 1, spacing <= 0, times not increasing, size overflow),
+ * WS_E_NONFINITE, WS_E_OPTION (storage, has_reflectivity), WS_E_INVALID
+ * (name not terminated), WS_E_NOMEM. */
 WS_API ws_status ws_grid_create(const ws_grid_desc *d, const double *times_s,
                                 ws_grid **out, ws_error *err);
-/* Copy one variable of snapshot it in (values: nx*ny*nz floats). */
+/* Copy one variable of snapshot it (0..nt-1) in or out; values has
+ * nx*ny*nz floats in the layout above (site ENU, w up).  set_var rejects
+ * non-finite values (WS_E_NONFINITE, nothing changed).  Errors: WS_E_NULL,
+ * WS_E_OPTION (unknown var), WS_E_INVALID (DBZ on a grid without it),
+ * WS_E_RANGE (it). */
 WS_API ws_status ws_grid_set_var(ws_grid *g, int32_t var, int32_t it,
                                  const float *values);
 WS_API ws_status ws_grid_get_var(const ws_grid *g, int32_t var, int32_t it,
                                  float *out_values);
+/* Full copy of the descriptor (out need not be initialised). */
 WS_API ws_status ws_grid_get_desc(const ws_grid *g, ws_grid_desc *out);
+/* Time of snapshot it, s (WS_E_RANGE if it is not in 0..nt-1). */
 WS_API ws_status ws_grid_get_time(const ws_grid *g, int32_t it,
                                   double *out_time_s);
-/* Load from a file or a memory buffer; one precise error per defect. */
+/* Choose how ws_grid_save writes (WS_E_OPTION for an unknown storage);
+ * the in-memory values are not changed. */
+WS_API ws_status ws_grid_set_storage(ws_grid *g, int32_t storage);
+/* Load from a file or a memory buffer (the buffer is not kept).  One
+ * precise error per defect, with a message in err (doc/file-format.md,
+ * "Loader errors"): WS_E_FORMAT (short file, bad magic, length disagreeing
+ * with the header or the dimensions, unknown flags/storage, name not
+ * terminated), WS_E_VERSION, WS_E_CHECKSUM, WS_E_RANGE (a dimension < 2,
+ * size overflow, spacing <= 0, times not strictly increasing, bad Q16
+ * scale), WS_E_NONFINITE (header, times, scale/offset or values),
+ * WS_E_IO, WS_E_NOMEM. */
 WS_API ws_status ws_grid_load(const char *path, ws_grid **out, ws_error *err);
 WS_API ws_status ws_grid_load_buffer(const void *data, size_t size,
                                      ws_grid **out, ws_error *err);
+/* Write g in the format of doc/file-format.md with the descriptor's
+ * storage.  ws_grid_save_buffer encodes into buf[cap]: *out_size is always
+ * set to the file size; buf == NULL only queries it; cap too small is
+ * WS_E_RANGE. */
 WS_API ws_status ws_grid_save(const ws_grid *g, const char *path,
                               ws_error *err);
+WS_API ws_status ws_grid_save_buffer(const ws_grid *g, void *buf, size_t cap,
+                                     size_t *out_size, ws_error *err);
 WS_API void ws_grid_free(ws_grid *g);           /* NULL is a no-op */
 
 enum ws_interp_kind {
     WS_INTERP_TRILINEAR = 0, /* Eq. 4.1-4.3: C0 winds, gradients constant
                                 per cell (exact derivative of the interpolant) */
-    WS_INTERP_TRICUBIC = 1   /* C1 winds, continuous gradients           */
+    WS_INTERP_TRICUBIC = 1   /* Catmull-Rom per axis (interpolates the
+                                nodes, reproduces quadratics): C1 winds,
+                                continuous gradients; ~64-node stencil   */
 };
 enum ws_outside_policy {
     WS_OUTSIDE_ERROR = 0,    /* WS_E_OUTSIDE outside the box             */
-    WS_OUTSIDE_CLAMP = 1,    /* the nearest point of the box             */
-    WS_OUTSIDE_AMBIENT = 2   /* blend to ambient_ned_mps over blend_m    */
+    WS_OUTSIDE_CLAMP = 1,    /* the wind at the nearest point of the box;
+                                gradient along clamped axes is 0         */
+    WS_OUTSIDE_AMBIENT = 2   /* blend from the clamped wind (at the box
+                                faces) to ambient_ned_mps at distance
+                                blend_m with a C1 smoothstep of the
+                                distance to the box; gradients are the
+                                exact derivative of the blend            */
 };
 
 typedef struct ws_grid_wind_opts {
-    uint32_t struct_size;       /* set by ws_grid_wind_opts_init        */
-    int32_t interp;             /* enum ws_interp_kind                   */
-    int32_t outside;            /* enum ws_outside_policy (horizontal and
-                                   above the top; below z = 0 is always
-                                   WS_E_BELOW_GROUND)                   */
+    uint32_t struct_size;       /* set by ws_grid_wind_opts_init; must equal
+                                   sizeof (else WS_E_VERSION)            */
+    int32_t interp;             /* enum ws_interp_kind (default TRILINEAR) */
+    int32_t outside;            /* enum ws_outside_policy (horizontal, above
+                                   the top, and between the ground and a
+                                   box bottom above it; below z = 0 is
+                                   always WS_E_BELOW_GROUND). Default ERROR */
     int32_t time_clamp;         /* 1: hold the first/last snapshot outside
-                                   the time span; 0: WS_E_RANGE          */
-    double ambient_ned_mps[3];  /* F_E wind far outside the box          */
-    double blend_m;             /* blend distance outside the box (> 0)  */
+                                   the time span (dW/dt = 0); 0 (default):
+                                   WS_E_RANGE.  Ignored when nt = 1.     */
+    double ambient_ned_mps[3];  /* F_E wind far outside the box, m/s
+                                   (W_ZE down); default 0                */
+    double blend_m;             /* blend distance outside the box, m, > 0
+                                   (default 1000)                        */
     double time_offset_s;       /* grid time = t + time_offset_s (T_i of
-                                   Eq. 4.4)                              */
+                                   Eq. 4.4), s; default 0                */
 } ws_grid_wind_opts;
 
 WS_API void ws_grid_wind_opts_init(ws_grid_wind_opts *o);
-/* A wind field over g (borrowed: g must outlive the wind). */
+/* A wind field over g (borrowed: g must outlive the wind and not change).
+ * opts may be NULL (defaults).  Sampling errors: WS_E_OUTSIDE,
+ * WS_E_BELOW_GROUND, WS_E_RANGE (time outside the span, no time_clamp). */
 WS_API ws_status ws_wind_create_grid(const ws_grid *g,
                                      const ws_grid_wind_opts *opts,
                                      ws_wind **out, ws_error *err);
