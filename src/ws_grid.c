@@ -63,9 +63,12 @@ ws_status ws__grid_check_desc(const ws_grid_desc *d, size_t *nnode,
             return ws__error(err, WS_E_RANGE,
                              "spacing d%c = %g m must be > 0", axis[k],
                              d->spacing_m[k]);
-    /* The far corner must be finite too, or box tests overflow. */
+    /* The extent, the far corner and 1/spacing must be finite too, or
+     * box tests and node indices overflow. */
     for (k = 0; k < 3; k++)
-        if (!isfinite(d->origin_m[k] + d->spacing_m[k] * (n[k] - 1)))
+        if (!isfinite(d->spacing_m[k] * (n[k] - 1)) ||
+            !isfinite(d->origin_m[k] + d->spacing_m[k] * (n[k] - 1)) ||
+            !isfinite(1.0 / d->spacing_m[k]))
             return ws__error(err, WS_E_RANGE, "grid extent along %c is not "
                              "finite", axis[k]);
     if (!memchr(d->name, '\0', sizeof d->name))

@@ -57,12 +57,24 @@ typedef struct axis_st {
     double wv[4], wd[4];
 } axis_st;
 
+/* The fractional node index f of a point inside the box is in [0, n-1]
+ * up to rounding; clamp it (NaN -> 0) so the integer cast is always
+ * defined, whatever the grid's numbers. */
+static double clamp_index(double f, int32_t n)
+{
+    if (!(f >= 0.0))
+        return 0.0;
+    return f > (double)(n - 1) ? (double)(n - 1) : f;
+}
+
 /* Linear along one axis (Eq. 4.1 factorises into one per axis). */
 static void axis_linear(axis_st *a, double f, int32_t n, size_t stride,
                         double inv_h)
 {
-    int32_t i = (int32_t)floor(f);
+    int32_t i;
     double t;
+    f = clamp_index(f, n);
+    i = (int32_t)floor(f);
     if (i < 0)
         i = 0;
     if (i > n - 2)
@@ -87,8 +99,10 @@ static void axis_linear(axis_st *a, double f, int32_t n, size_t stride,
 static void axis_cubic(axis_st *a, double f, int32_t n, size_t stride,
                        double inv_h)
 {
-    int32_t i = (int32_t)floor(f), first, k, j;
+    int32_t i, first, k, j;
     double t, t2, t3, bv[4], bd[4], v[4] = {0, 0, 0, 0}, d[4] = {0, 0, 0, 0};
+    f = clamp_index(f, n);
+    i = (int32_t)floor(f);
     if (i < 0)
         i = 0;
     if (i > n - 2)

@@ -161,6 +161,11 @@ static void q16_params(const float *v, size_t stride, size_t n,
     }
     *offset = lo;
     *scale = (hi - lo) / WSG_QMAX;
+    /* Rounding may put offset + 65535 scale a hair above the maximum (and
+     * beyond FLT_MAX when the maximum is FLT_MAX); step the scale down so
+     * that every decoded value stays inside [min, max]. */
+    while (*scale > 0.0 && lo + WSG_QMAX * *scale > hi)
+        *scale = nextafter(*scale, 0.0);
 }
 
 ws_status ws_grid_save_buffer(const ws_grid *g, void *buf, size_t cap,

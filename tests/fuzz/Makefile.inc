@@ -1,0 +1,36 @@
+# tests/fuzz/Makefile.inc -- bounded libFuzzer run of the grid loader.
+# Included by `make fuzz` (make -f Makefile -f tests/fuzz/Makefile.inc).
+#
+#   make fuzz FUZZ_SECONDS=60
+#
+# Builds build-fuzz/fuzz_grid_load with clang (libFuzzer + ASan + UBSan) from
+# the library sources, copies the seed corpus tests/fuzz/corpus (written by
+# tests/fuzz/make_corpus.py) into build-fuzz/corpus, which the fuzzer grows,
+# and fuzzes for FUZZ_SECONDS.  Crashing inputs land in build-fuzz/ as
+# crash-* / leak-* / timeout-*; add them to tests/fuzz/corpus (and to its
+# MANIFEST with the expected status) once fixed.
+
+FUZZ_CC      ?= clang
+FUZZ_BUILD   ?= build-fuzz
+FUZZ_MAX_LEN ?= 4096
+FUZZ_CFLAGS  ?= -g -O1 -fsanitize=fuzzer,address,undefined \
+                -fno-sanitize-recover=all -fno-omit-frame-pointer
+FUZZ_SRCS    := $(filter-out $(OPT_SRCS),$(sort $(wildcard src/*.c)))
+
+.PHONY: fuzz-build fuzz-run
+
+$(FUZZ_BUILD)/fuzz_grid_load: tests/fuzz/fuzz_grid_load.c $(FUZZ_SRCS) \
+                              $(wildcard src/*.h) include/windshear.h
+	@mkdir -p $(FUZZ_BUILD)
+	$(FUZZ_CC) $(FUZZ_CFLAGS) -std=c99 -Iinclude -Isrc \
+	    tests/fuzz/fuzz_grid_load.c $(FUZZ_SRCS) -o $@ -lm
+
+fuzz-build: $(FUZZ_BUILD)/fuzz_grid_load
+
+fuzz-run: $(FUZZ_BUILD)/fuzz_grid_load
+	@mkdir -p $(FUZZ_BUILD)/corpus
+	cp tests/fuzz/corpus/*.wsg $(FUZZ_BUILD)/corpus/
+	./$(FUZZ_BUILD)/fuzz_grid_load -max_total_time=$(FUZZ_SECONDS) \
+	    -max_len=$(FUZZ_MAX_LEN) -timeout=10 -rss_limit_mb=2048 \
+	    -artifact_prefix=$(FUZZ_BUILD)/ -print_final_stats=1 \
+	    $(FUZZ_BUILD)/corpus
