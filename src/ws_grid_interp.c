@@ -22,6 +22,9 @@
 
 #include <stdlib.h>
 #include <string.h>
+#if defined(__SSE2__) && !defined(WS_NO_SIMD)
+#include <emmintrin.h>
+#endif
 
 void ws_grid_wind_opts_init(ws_grid_wind_opts *o)
 {
@@ -42,11 +45,13 @@ typedef struct grid_wind {
     int32_t n[3];        /* nodes per axis */
     size_t stride[3];    /* node strides: 1, nx, nx*ny */
     size_t snap;         /* floats per snapshot: 3 * nnode */
+    size_t corner[8];    /* float offsets of a cell's 8 corners */
     double lo[3], hi[3]; /* site-frame box, m */
     double inv_h[3];     /* 1 / spacing, 1/m */
     double amb_enu[3];   /* ambient wind in site ENU, m/s */
     double blend_m, inv_blend;
     double time_offset_s;
+    double inv_dt[1];    /* nt - 1 entries (at least 1): 1 / (t_k+1 - t_k) */
 } grid_wind;
 
 /* One axis of an interpolation stencil: up to 4 nodes with value weights
@@ -65,28 +70,6 @@ static double clamp_index(double f, int32_t n)
     if (!(f >= 0.0))
         return 0.0;
     return f > (double)(n - 1) ? (double)(n - 1) : f;
-}
-
-/* Linear along one axis (Eq. 4.1 factorises into one per axis). */
-static void axis_linear(axis_st *a, double f, int32_t n, size_t stride,
-                        double inv_h)
-{
-    int32_t i;
-    double t;
-    f = clamp_index(f, n);
-    i = (int32_t)floor(f);
-    if (i < 0)
-        i = 0;
-    if (i > n - 2)
-        i = n - 2;
-    t = f - (double)i;
-    a->m = 2;
-    a->off[0] = (size_t)i * stride;
-    a->off[1] = (size_t)(i + 1) * stride;
-    a->wv[0] = 1.0 - t;
-    a->wv[1] = t;
-    a->wd[0] = -inv_h;
-    a->wd[1] = inv_h;
 }
 
 /* Catmull-Rom along one axis: nodes i-1..i+2, with the missing end node
@@ -119,8 +102,11 @@ static void axis_cubic(axis_st *a, double f, int32_t n, size_t stride,
     bd[1] = 0.5 * (9.0 * t2 - 10.0 * t);
     bd[2] = 0.5 * (-9.0 * t2 + 8.0 * t + 1.0);
     bd[3] = 0.5 * (3.0 * t2 - 2.0 * t);
-    first = i - 1 < 0 ? 0 : i - 1;
-    a->m = (i + 2 > n - 1 ? n - 1 : i + 2) - first + 1;
+    /* A window of min(n, 4) real nodes starting at `first` holds every
+     * node the stencil touches after folding (some weights may be 0), so
+     * the common case has a constant 4-node stencil. */
+    a->m = n < 4 ? n : 4;
+    first = i - 1 < 0 ? 0 : (i - 1 > n - 4 ? (n < 4 ? 0 : n - 4) : i - 1);
     for (k = 0; k < 4; k++) {
         int32_t node = i - 1 + k;
         if (node >= 0 && node < n) {
@@ -150,59 +136,241 @@ static void axis_cubic(axis_st *a, double f, int32_t n, size_t stride,
     }
 }
 
-/* Value and ENU gradient (G[c*3+a] = d u_c / d x_a) of one snapshot. */
-static void eval_snapshot(const float *snap, const axis_st st[3],
-                          double val[3], double grad[9])
+/* Separable evaluation of the time-blended field.  Every operation is
+ * linear in the node values, so the two snapshots are blended per node
+ * first (Eq. 4.4: f = f_A + s (f_B - f_A)) and the time derivative
+ * (Eq. 4.5: (f_B - f_A) / dt_2) is interpolated like a value.  Then the
+ * stencil is applied axis by axis: along x (value, d/dx, d/dt), along y
+ * (adds d/dy), along z (adds d/dz).
+ * out: [0..2] value u v w, [3..11] G[c*3+a] = d u_c / d x_a (ENU),
+ * [12..14] d/dt.  The MX, MY, MZ arguments are compile-time constants in
+ * the fast paths below, so the loops unroll. */
+#if defined(__GNUC__)
+#define WS_INLINE inline __attribute__((always_inline))
+#else
+#define WS_INLINE inline
+#endif
+
+static WS_INLINE void eval_sep(const axis_st *sx, const axis_st *sy,
+                            const axis_st *sz, const int MX, const int MY,
+                            const int MZ, const float *A, const float *B,
+                            double s, double idt, double out[15])
 {
-    double acc[12] = {0};
+    double r[15] = {0};
     int ix, iy, iz, c;
-    for (iz = 0; iz < st[2].m; iz++) {
-        for (iy = 0; iy < st[1].m; iy++) {
-            const double wyz = st[1].wv[iy] * st[2].wv[iz];
-            const double dyz = st[1].wd[iy] * st[2].wv[iz];
-            const double ydz = st[1].wv[iy] * st[2].wd[iz];
-            const float *row = snap + 3 * (st[1].off[iy] + st[2].off[iz]);
-            for (ix = 0; ix < st[0].m; ix++) {
-                const float *p = row + 3 * st[0].off[ix];
-                const double w = st[0].wv[ix] * wyz;
-                const double gx = st[0].wd[ix] * wyz;
-                const double gy = st[0].wv[ix] * dyz;
-                const double gz = st[0].wv[ix] * ydz;
+    for (iz = 0; iz < MZ; iz++) {
+        double yv[3] = {0, 0, 0}, ygx[3] = {0, 0, 0}, ygy[3] = {0, 0, 0},
+               yt[3] = {0, 0, 0};
+        for (iy = 0; iy < MY; iy++) {
+            const size_t row = 3 * (sy->off[iy] + sz->off[iz]);
+            double xv[3] = {0, 0, 0}, xg[3] = {0, 0, 0}, xt[3] = {0, 0, 0};
+            for (ix = 0; ix < MX; ix++) {
+                const float *pa = A + row + 3 * sx->off[ix];
+                const float *pb = B + row + 3 * sx->off[ix];
                 for (c = 0; c < 3; c++) {
-                    const double f = (double)p[c];
-                    acc[c] += w * f;
-                    acc[3 + 3 * c + 0] += gx * f;
-                    acc[3 + 3 * c + 1] += gy * f;
-                    acc[3 + 3 * c + 2] += gz * f;
+                    const double fa = pa[c], d = (double)pb[c] - fa;
+                    const double f = fa + s * d;
+                    xv[c] += sx->wv[ix] * f;
+                    xg[c] += sx->wd[ix] * f;
+                    xt[c] += sx->wv[ix] * d;
                 }
             }
+            for (c = 0; c < 3; c++) {
+                yv[c] += sy->wv[iy] * xv[c];
+                ygx[c] += sy->wv[iy] * xg[c];
+                ygy[c] += sy->wd[iy] * xv[c];
+                yt[c] += sy->wv[iy] * xt[c];
+            }
+        }
+        for (c = 0; c < 3; c++) {
+            r[c] += sz->wv[iz] * yv[c];
+            r[3 + 3 * c + 0] += sz->wv[iz] * ygx[c];
+            r[3 + 3 * c + 1] += sz->wv[iz] * ygy[c];
+            r[3 + 3 * c + 2] += sz->wd[iz] * yv[c];
+            r[12 + c] += sz->wv[iz] * yt[c];
         }
     }
-    memcpy(val, acc, 3 * sizeof *val);
-    memcpy(grad, acc + 3, 9 * sizeof *grad);
+    for (c = 0; c < 3; c++)
+        r[12 + c] *= idt;
+    memcpy(out, r, sizeof r);
 }
 
-/* Wind, ENU gradient and dW/dt inside the box (p_enu already in it). */
-static ws_status eval_inside(const grid_wind *gw, double tg,
-                             const double p[3], double val[3],
-                             double grad[9], double dwdt[3])
+static void eval_cubic4(const axis_st st[3], const float *A, const float *B,
+                        double s, double idt, double out[15])
+{
+    eval_sep(&st[0], &st[1], &st[2], 4, 4, 4, A, B, s, idt, out);
+}
+
+static void eval_any(const axis_st st[3], const float *A, const float *B,
+                     double s, double idt, double out[15])
+{
+    eval_sep(&st[0], &st[1], &st[2], st[0].m, st[1].m, st[2].m, A, B, s,
+             idt, out);
+}
+
+/* Trilinear (Eq. 4.1) with its exact derivatives, written out for one
+ * component: four lerps along x, two along y, one along z.  The d/dx term
+ * is the x-difference interpolated over the x-faces with area weights,
+ * i.e. Eq. 4.2-4.3; likewise d/dy and d/dz.  a and b point at the
+ * component in the cell's (0,0,0) corner node of the two snapshots;
+ * corner k = bx + 2 by + 4 bz is at a + co[k].
+ * r = {value, d/dx, d/dy, d/dz, d/dt} (site axes). */
+static WS_INLINE void tri_one(const size_t co[8], const float *a,
+                              const float *b, const double t[3],
+                              const double ih[3], double s, double idt,
+                              double r[5])
+{
+    double f0, f1, f2, f3, f4, f5, f6, f7, d0, d1, d2, d3, d4, d5, d6, d7;
+    double ex0, ex1, ex2, ex3, c00, c10, c01, c11, h0, h1, c0, c1, g0, g1;
+    double d00, d10, d01, d11, e0, e1;
+    /* Eq. 4.4 at the corner nodes; d = f_B - f_A for Eq. 4.5 */
+#define WS_NODE_(k)                                                          \
+    do {                                                                     \
+        const double fa_ = a[co[k]];                                         \
+        d##k = (double)b[co[k]] - fa_;                                       \
+        f##k = fa_ + s * d##k;                                               \
+    } while (0)
+    WS_NODE_(0);
+    WS_NODE_(1);
+    WS_NODE_(2);
+    WS_NODE_(3);
+    WS_NODE_(4);
+    WS_NODE_(5);
+    WS_NODE_(6);
+    WS_NODE_(7);
+#undef WS_NODE_
+    ex0 = f1 - f0;
+    ex1 = f3 - f2;
+    ex2 = f5 - f4;
+    ex3 = f7 - f6;
+    c00 = f0 + t[0] * ex0;
+    c10 = f2 + t[0] * ex1;
+    c01 = f4 + t[0] * ex2;
+    c11 = f6 + t[0] * ex3;
+    g0 = ex0 + t[1] * (ex1 - ex0);
+    g1 = ex2 + t[1] * (ex3 - ex2);
+    h0 = c10 - c00;
+    h1 = c11 - c01;
+    c0 = c00 + t[1] * h0;
+    c1 = c01 + t[1] * h1;
+    r[0] = c0 + t[2] * (c1 - c0);
+    r[1] = (g0 + t[2] * (g1 - g0)) * ih[0];
+    r[2] = (h0 + t[2] * (h1 - h0)) * ih[1];
+    r[3] = (c1 - c0) * ih[2];
+    /* Eq. 4.5 interpolated trilinearly */
+    d00 = d0 + t[0] * (d1 - d0);
+    d10 = d2 + t[0] * (d3 - d2);
+    d01 = d4 + t[0] * (d5 - d4);
+    d11 = d6 + t[0] * (d7 - d6);
+    e0 = d00 + t[1] * (d10 - d00);
+    e1 = d01 + t[1] * (d11 - d01);
+    r[4] = (e0 + t[2] * (e1 - e0)) * idt;
+}
+
+/* Same output layout as eval_sep. */
+static void eval_trilinear(const size_t co[8], const float *A, const float *B,
+                           const double t[3], const double ih[3], double s,
+                           double idt, double out[15])
+{
+    int c;
+    for (c = 0; c < 3; c++) {
+        double r[5];
+        tri_one(co, A + c, B + c, t, ih, s, idt, r);
+        out[c] = r[0];
+        out[3 + 3 * c + 0] = r[1];
+        out[3 + 3 * c + 1] = r[2];
+        out[3 + 3 * c + 2] = r[3];
+        out[12 + c] = r[4];
+    }
+}
+
+#if !(defined(__SSE2__) && !defined(WS_NO_SIMD))
+/* One site component straight into F_E: component c goes to NED row
+ * `row` with sign `sg` (u -> row 1, v -> row 0, w -> row 2 with -1), and
+ * the site axes x, y, z are NED columns 1, 0, 2 (z with -1). */
+static WS_INLINE void tri_ned(const size_t co[8], const float *a,
+                              const float *b, const double t[3],
+                              const double ih[3], double s, double idt,
+                              int row, double sg, ws_wind_sample *out)
+{
+    double r[5];
+    tri_one(co, a, b, t, ih, s, idt, r);
+    out->wind_ned_mps[row] = sg * r[0];
+    out->grad_ned_ps[3 * row + 0] = sg * r[2];
+    out->grad_ned_ps[3 * row + 1] = sg * r[1];
+    out->grad_ned_ps[3 * row + 2] = -sg * r[3];
+    out->dwdt_ned_mps2[row] = sg * r[4];
+}
+#endif
+
+#if defined(__SSE2__) && !defined(WS_NO_SIMD)
+/* The same arithmetic as tri_one, two lanes at a time: lane pair (u, v)
+ * and (w, 0), on SSE2 (baseline on x86-64).  Bit-for-bit the scalar
+ * operations per lane (no FMA contraction is introduced by intrinsics). */
+#define WS_GRID_SIMD 1
+static WS_INLINE __m128d ld_uv(const float *p)
+{
+    /* 8 bytes (u, v) through the may_alias __m64 type */
+    return _mm_cvtps_pd(_mm_loadl_pi(_mm_setzero_ps(), (const __m64 *)p));
+}
+static WS_INLINE __m128d ld_w(const float *p)
+{
+    return _mm_cvtps_pd(_mm_load_ss(p));
+}
+#define WS_LERP_(x, y, t) _mm_add_pd((x), _mm_mul_pd((t), _mm_sub_pd((y), (x))))
+
+static WS_INLINE void tri_two(const size_t co[8], const float *a,
+                              const float *b, int w_lane, __m128d s,
+                              const __m128d t[3], const __m128d ih[3],
+                              __m128d idt, __m128d r[5])
+{
+    __m128d f[8], d[8], ex0, ex1, ex2, ex3, c00, c10, c01, c11, h0, h1, c0,
+        c1, g0, g1, e0, e1;
+    int k;
+    for (k = 0; k < 8; k++) {
+        const __m128d fa = w_lane ? ld_w(a + co[k]) : ld_uv(a + co[k]);
+        const __m128d fb = w_lane ? ld_w(b + co[k]) : ld_uv(b + co[k]);
+        d[k] = _mm_sub_pd(fb, fa);
+        f[k] = _mm_add_pd(fa, _mm_mul_pd(s, d[k]));
+    }
+    ex0 = _mm_sub_pd(f[1], f[0]);
+    ex1 = _mm_sub_pd(f[3], f[2]);
+    ex2 = _mm_sub_pd(f[5], f[4]);
+    ex3 = _mm_sub_pd(f[7], f[6]);
+    c00 = _mm_add_pd(f[0], _mm_mul_pd(t[0], ex0));
+    c10 = _mm_add_pd(f[2], _mm_mul_pd(t[0], ex1));
+    c01 = _mm_add_pd(f[4], _mm_mul_pd(t[0], ex2));
+    c11 = _mm_add_pd(f[6], _mm_mul_pd(t[0], ex3));
+    g0 = WS_LERP_(ex0, ex1, t[1]);
+    g1 = WS_LERP_(ex2, ex3, t[1]);
+    h0 = _mm_sub_pd(c10, c00);
+    h1 = _mm_sub_pd(c11, c01);
+    c0 = _mm_add_pd(c00, _mm_mul_pd(t[1], h0));
+    c1 = _mm_add_pd(c01, _mm_mul_pd(t[1], h1));
+    r[0] = WS_LERP_(c0, c1, t[2]);
+    r[1] = _mm_mul_pd(WS_LERP_(g0, g1, t[2]), ih[0]);
+    r[2] = _mm_mul_pd(WS_LERP_(h0, h1, t[2]), ih[1]);
+    r[3] = _mm_mul_pd(_mm_sub_pd(c1, c0), ih[2]);
+    e0 = WS_LERP_(WS_LERP_(d[0], d[1], t[0]), WS_LERP_(d[2], d[3], t[0]),
+                  t[1]);
+    e1 = WS_LERP_(WS_LERP_(d[4], d[5], t[0]), WS_LERP_(d[6], d[7], t[0]),
+                  t[1]);
+    r[4] = _mm_mul_pd(WS_LERP_(e0, e1, t[2]), idt);
+}
+#undef WS_LERP_
+#endif
+
+/* Snapshot bracket of grid time tg (Eq. 4.4): A = snapshot ia, B = ib,
+ * weight s of B, idt = 1 / (t_ib - t_ia) (0 for a held snapshot). */
+static ws_status time_bracket(const grid_wind *gw, double tg,
+                              const float **A, const float **B, double *s,
+                              double *idt)
 {
     const ws_grid *g = gw->g;
     const int32_t nt = g->desc.nt;
-    axis_st st[3];
-    int k;
     int32_t ia, ib;
-    double s = 0.0, inv_dt = 0.0;
-
-    for (k = 0; k < 3; k++) {
-        double f = (p[k] - gw->lo[k]) * gw->inv_h[k];
-        if (gw->interp == WS_INTERP_TRICUBIC)
-            axis_cubic(&st[k], f, gw->n[k], gw->stride[k], gw->inv_h[k]);
-        else
-            axis_linear(&st[k], f, gw->n[k], gw->stride[k], gw->inv_h[k]);
-    }
-
-    /* Time bracket (Eq. 4.4): t_ia <= tg <= t_ib. */
+    *s = 0.0;
+    *idt = 0.0;
     if (nt == 1) {
         ia = ib = 0; /* one snapshot: a steady field */
     } else if (tg < g->times[0] || tg > g->times[nt - 1]) {
@@ -220,23 +388,117 @@ static ws_status eval_inside(const grid_wind *gw, double tg,
         }
         ia = lo;
         ib = hi;
-        inv_dt = 1.0 / (g->times[ib] - g->times[ia]);
-        s = (tg - g->times[ia]) * inv_dt;
+        *idt = gw->inv_dt[ia]; /* 1 / dt_2, precomputed */
+        *s = (tg - g->times[ia]) * *idt;
     }
+    *A = g->uvw + (size_t)ia * gw->snap;
+    *B = g->uvw + (size_t)ib * gw->snap;
+    return WS_OK;
+}
 
-    eval_snapshot(g->uvw + (size_t)ia * gw->snap, st, val, grad);
-    if (ib == ia) {
-        dwdt[0] = dwdt[1] = dwdt[2] = 0.0;
+/* Wind, ENU gradient and dW/dt inside the box (p already in it). */
+static ws_status eval_inside(const grid_wind *gw, double tg,
+                             const double p[3], double val[3],
+                             double grad[9], double dwdt[3])
+{
+    axis_st st[3];
+    int k;
+    double s, inv_dt, r[15];
+    const float *A, *B;
+    ws_status rc = time_bracket(gw, tg, &A, &B, &s, &inv_dt);
+    if (rc != WS_OK)
+        return rc;
+    if (gw->interp == WS_INTERP_TRICUBIC) {
+        for (k = 0; k < 3; k++)
+            axis_cubic(&st[k], (p[k] - gw->lo[k]) * gw->inv_h[k], gw->n[k],
+                       gw->stride[k], gw->inv_h[k]);
+        if (st[0].m == 4 && st[1].m == 4 && st[2].m == 4)
+            eval_cubic4(st, A, B, s, inv_dt, r);
+        else
+            eval_any(st, A, B, s, inv_dt, r);
     } else {
-        double vb[3], gb[9];
-        eval_snapshot(g->uvw + (size_t)ib * gw->snap, st, vb, gb);
+        double t[3];
+        size_t base = 0;
         for (k = 0; k < 3; k++) {
-            dwdt[k] = (vb[k] - val[k]) * inv_dt; /* Eq. 4.5 */
-            val[k] += s * (vb[k] - val[k]);      /* Eq. 4.4 */
+            /* f >= 0 after clamp_index, so the cast is floor */
+            double f = clamp_index((p[k] - gw->lo[k]) * gw->inv_h[k],
+                                   gw->n[k]);
+            int32_t i = (int32_t)f;
+            if (i > gw->n[k] - 2)
+                i = gw->n[k] - 2;
+            t[k] = f - (double)i;
+            base += (size_t)i * gw->stride[k];
         }
-        for (k = 0; k < 9; k++)
-            grad[k] += s * (gb[k] - grad[k]);
+        eval_trilinear(gw->corner, A + 3 * base, B + 3 * base, t, gw->inv_h,
+                       s, inv_dt, r);
     }
+    memcpy(val, r, 3 * sizeof *val);
+    memcpy(grad, r + 3, 9 * sizeof *grad);
+    memcpy(dwdt, r + 12, 3 * sizeof *dwdt);
+    return WS_OK;
+}
+
+/* The common case, kept short: trilinear, strictly inside the box. */
+static ws_status trilinear_inside(const grid_wind *gw, double tg,
+                                  const double p[3], ws_wind_sample *out)
+{
+    double s, idt, t[3];
+    const float *A, *B;
+    size_t base = 0;
+    int k;
+    ws_status rc = time_bracket(gw, tg, &A, &B, &s, &idt);
+    if (rc != WS_OK)
+        return rc;
+    for (k = 0; k < 3; k++) {
+        double f = (p[k] - gw->lo[k]) * gw->inv_h[k];
+        int32_t i = (int32_t)f; /* f >= 0: the cast is floor */
+        if (i > gw->n[k] - 2)
+            i = gw->n[k] - 2;
+        t[k] = f - (double)i;
+        base += (size_t)i * gw->stride[k];
+    }
+    A += 3 * base;
+    B += 3 * base;
+#ifdef WS_GRID_SIMD
+    {
+        const __m128d vt[3] = {_mm_set1_pd(t[0]), _mm_set1_pd(t[1]),
+                               _mm_set1_pd(t[2])};
+        const __m128d vih[3] = {_mm_set1_pd(gw->inv_h[0]),
+                                _mm_set1_pd(gw->inv_h[1]),
+                                _mm_set1_pd(gw->inv_h[2])};
+        const __m128d vs = _mm_set1_pd(s), vidt = _mm_set1_pd(idt);
+        __m128d uv[5], w0[5];
+        double q[2];
+        tri_two(gw->corner, A, B, 0, vs, vt, vih, vidt, uv);
+        tri_two(gw->corner, A + 2, B + 2, 1, vs, vt, vih, vidt, w0);
+        /* lanes: uv = (u, v) -> NED rows 1, 0; w -> row 2 with sign -1;
+         * site x, y, z -> NED columns 1, 0, 2 (z with -1) */
+        _mm_storeu_pd(q, uv[0]);
+        out->wind_ned_mps[0] = q[1];
+        out->wind_ned_mps[1] = q[0];
+        out->wind_ned_mps[2] = -_mm_cvtsd_f64(w0[0]);
+        _mm_storeu_pd(q, uv[1]); /* d/dx */
+        out->grad_ned_ps[1] = q[1];
+        out->grad_ned_ps[4] = q[0];
+        out->grad_ned_ps[7] = -_mm_cvtsd_f64(w0[1]);
+        _mm_storeu_pd(q, uv[2]); /* d/dy */
+        out->grad_ned_ps[0] = q[1];
+        out->grad_ned_ps[3] = q[0];
+        out->grad_ned_ps[6] = -_mm_cvtsd_f64(w0[2]);
+        _mm_storeu_pd(q, uv[3]); /* d/dz */
+        out->grad_ned_ps[2] = -q[1];
+        out->grad_ned_ps[5] = -q[0];
+        out->grad_ned_ps[8] = _mm_cvtsd_f64(w0[3]);
+        _mm_storeu_pd(q, uv[4]); /* d/dt */
+        out->dwdt_ned_mps2[0] = q[1];
+        out->dwdt_ned_mps2[1] = q[0];
+        out->dwdt_ned_mps2[2] = -_mm_cvtsd_f64(w0[4]);
+    }
+#else
+    tri_ned(gw->corner, A + 0, B + 0, t, gw->inv_h, s, idt, 1, 1.0, out);
+    tri_ned(gw->corner, A + 1, B + 1, t, gw->inv_h, s, idt, 0, 1.0, out);
+    tri_ned(gw->corner, A + 2, B + 2, t, gw->inv_h, s, idt, 2, -1.0, out);
+#endif
     return WS_OK;
 }
 
@@ -246,14 +508,16 @@ static ws_status grid_sample(const void *impl, double t_s,
     const grid_wind *gw = impl;
     /* site ENU position: x east = Y_E, y north = X_E, z up = -Z_E */
     const double p[3] = {pos_ned[1], pos_ned[0], -pos_ned[2]};
-    static const int perm[3] = {1, 0, 2};
-    static const double sgn[3] = {1.0, 1.0, -1.0};
     double pc[3], val[3], grad[9], dwdt[3], d2 = 0.0;
     int outside[3], k, i, j, any = 0;
     ws_status rc;
 
     if (p[2] < 0.0)
         return WS_E_BELOW_GROUND;
+    if (gw->interp == WS_INTERP_TRILINEAR && p[0] >= gw->lo[0] &&
+        p[0] <= gw->hi[0] && p[1] >= gw->lo[1] && p[1] <= gw->hi[1] &&
+        p[2] >= gw->lo[2] && p[2] <= gw->hi[2])
+        return trilinear_inside(gw, t_s + gw->time_offset_s, p, out);
     for (k = 0; k < 3; k++) {
         pc[k] = p[k] < gw->lo[k] ? gw->lo[k]
                                  : (p[k] > gw->hi[k] ? gw->hi[k] : p[k]);
@@ -302,14 +566,24 @@ static ws_status grid_sample(const void *impl, double t_s,
         }
     }
 
-    /* ENU -> NED (doc/theory-grid.md). */
-    for (i = 0; i < 3; i++) {
-        out->wind_ned_mps[i] = sgn[i] * val[perm[i]];
-        out->dwdt_ned_mps2[i] = sgn[i] * dwdt[perm[i]];
-        for (j = 0; j < 3; j++)
-            out->grad_ned_ps[3 * i + j] =
-                sgn[i] * sgn[j] * grad[3 * perm[i] + perm[j]];
-    }
+    /* ENU -> NED (doc/theory-grid.md): W_NED = (v, u, -w), X_NED =
+     * (y, x, -z), so G_NED[i][j] = s_i s_j G_ENU[p(i)][p(j)] with
+     * p = (1, 0, 2), s = (+, +, -).  grad[c*3+a] = d u_c / d x_a. */
+    out->wind_ned_mps[0] = val[1];
+    out->wind_ned_mps[1] = val[0];
+    out->wind_ned_mps[2] = -val[2];
+    out->dwdt_ned_mps2[0] = dwdt[1];
+    out->dwdt_ned_mps2[1] = dwdt[0];
+    out->dwdt_ned_mps2[2] = -dwdt[2];
+    out->grad_ned_ps[0] = grad[4];  /* dv/dy */
+    out->grad_ned_ps[1] = grad[3];  /* dv/dx */
+    out->grad_ned_ps[2] = -grad[5]; /* -dv/dz */
+    out->grad_ned_ps[3] = grad[1];  /* du/dy */
+    out->grad_ned_ps[4] = grad[0];  /* du/dx */
+    out->grad_ned_ps[5] = -grad[2]; /* -du/dz */
+    out->grad_ned_ps[6] = -grad[7]; /* -dw/dy */
+    out->grad_ned_ps[7] = -grad[6]; /* -dw/dx */
+    out->grad_ned_ps[8] = grad[8];  /* dw/dz */
     return WS_OK;
 }
 
@@ -353,7 +627,8 @@ ws_status ws_wind_create_grid(const ws_grid *g, const ws_grid_wind_opts *opts,
         return ws__error(err, WS_E_RANGE, "blend_m = %g m must be > 0",
                          o.blend_m);
 
-    gw = malloc(sizeof *gw);
+    gw = malloc(sizeof *gw + (size_t)(g->desc.nt > 1 ? g->desc.nt - 2 : 0) *
+                                 sizeof gw->inv_dt[0]);
     if (!gw)
         return ws__error(err, WS_E_NOMEM, "out of memory");
     gw->g = g;
@@ -367,6 +642,10 @@ ws_status ws_wind_create_grid(const ws_grid *g, const ws_grid_wind_opts *opts,
     gw->stride[1] = (size_t)g->desc.nx;
     gw->stride[2] = (size_t)g->desc.nx * (size_t)g->desc.ny;
     gw->snap = 3 * g->nnode;
+    for (k = 0; k < 8; k++)
+        gw->corner[k] = 3 * ((k & 1 ? gw->stride[0] : 0) +
+                             (k & 2 ? gw->stride[1] : 0) +
+                             (k & 4 ? gw->stride[2] : 0));
     for (k = 0; k < 3; k++) {
         gw->lo[k] = g->desc.origin_m[k];
         gw->hi[k] = g->desc.origin_m[k] +
@@ -380,5 +659,8 @@ ws_status ws_wind_create_grid(const ws_grid *g, const ws_grid_wind_opts *opts,
     gw->blend_m = o.blend_m;
     gw->inv_blend = 1.0 / o.blend_m;
     gw->time_offset_s = o.time_offset_s;
+    gw->inv_dt[0] = 0.0;
+    for (k = 0; k + 1 < g->desc.nt; k++)
+        gw->inv_dt[k] = 1.0 / (g->times[k + 1] - g->times[k]);
     return ws__wind_new("grid", grid_sample, free, gw, out, err);
 }
