@@ -1,0 +1,90 @@
+/*
+ * ws_aero.c -- the built-in stability-derivative force model (the
+ * appendix's form, Eq. 2.11) and thrust (Eq. 4.10-4.11 give its level).
+ * The model and its axes are documented above ws_aero_coeffs in
+ * windshear.h; the axis conversions are derived in doc/theory.md.
+ */
+#include "ws_internal.h"
+
+#include <string.h>
+
+int ws_force_builtin(void *user_data, const ws_force_in *in,
+                     ws_force_out *out)
+{
+    const ws_aircraft *ac = in->aircraft;
+    const ws_aero_coeffs *k = &ac->aero;
+    const ws_air_data *a = in->air;
+    const ws_controls *u = in->controls;
+    double V = a->airspeed_mps, al = a->alpha_rad, be = a->beta_rad;
+    double qS = a->qbar_Pa * ac->wing_area_m2;
+    double cs = ac->chord_m / (2.0 * V), bs = ac->span_m / (2.0 * V);
+    double pr = a->omega_rel_body_radps[0], qr = a->omega_rel_body_radps[1];
+    double rr = a->omega_rel_body_radps[2];
+    double ca = cos(al), sa = sin(al), ex, CL, CD, CY, Cl, Cm, Cn;
+    double L, D, Y, T, dL_dad;
+    (void)user_data;
+
+    memset(out, 0, sizeof *out);
+    ex = al - k->alpha_star_rad;
+    if (ex < 0.0)
+        ex = 0.0;
+    /* Rate terms use the rates relative to the air mass (Eq. 2.17);
+     * alpha-dot and beta-dot terms are returned as sensitivities (they
+     * are zero in `a` here) so the library can solve for the rates. */
+    CL = k->CL0 + k->CLa * al + k->CLa2 * ex * ex + cs * k->CLq * qr
+         + k->CLde * u->elevator_rad + k->CLit * u->stabilizer_rad;
+    CD = k->CD0 + k->CDa * al + k->CDa2 * al * al
+         + k->CDde * fabs(u->elevator_rad);
+    CY = k->CYb * be + bs * (k->CYp * pr + k->CYr * rr) + k->CYda * u->aileron_rad
+         + k->CYdr * u->rudder_rad;
+    Cl = k->Clb * be + bs * (k->Clp * pr + k->Clr * rr) + k->Clda * u->aileron_rad
+         + k->Cldr * u->rudder_rad;
+    Cm = k->Cm0 + k->Cma * al + cs * k->Cmq * qr + k->Cmde * u->elevator_rad
+         + k->Cmit * u->stabilizer_rad;
+    Cn = k->Cnb * be + bs * (k->Cnp * pr + k->Cnr * rr) + k->Cnda * u->aileron_rad
+         + k->Cndr * u->rudder_rad;
+
+    L = qS * CL;
+    D = qS * CD;
+    Y = qS * CY;
+    /* Stability axes -> body axes: rotate by alpha about y.  D acts along
+     * -x_S, L along -z_S, C along +y (the same in both). */
+    out->force_body_N[0] = -D * ca + L * sa;
+    out->force_body_N[1] = Y;
+    out->force_body_N[2] = -D * sa - L * ca;
+    out->moment_body_Nm[1] = qS * ac->chord_m * Cm;
+    if (k->moment_axes == WS_AXES_STABILITY) {
+        out->moment_body_Nm[0] = qS * ac->span_m * (Cl * ca - Cn * sa);
+        out->moment_body_Nm[2] = qS * ac->span_m * (Cl * sa + Cn * ca);
+    } else {
+        out->moment_body_Nm[0] = qS * ac->span_m * Cl;
+        out->moment_body_Nm[2] = qS * ac->span_m * Cn;
+    }
+
+    /* d/d(alpha-dot): lift and pitching moment */
+    dL_dad = qS * cs * k->CLadot;
+    out->dforce_dalphadot[0] = dL_dad * sa;
+    out->dforce_dalphadot[2] = -dL_dad * ca;
+    out->dmoment_dalphadot[1] = qS * ac->chord_m * cs * k->Cmadot;
+    /* d/d(beta-dot): side force, rolling and yawing moments */
+    out->dforce_dbetadot[1] = qS * bs * k->CYbdot;
+    {
+        double dl = qS * ac->span_m * bs * k->Clbdot;
+        double dn = qS * ac->span_m * bs * k->Cnbdot;
+        if (k->moment_axes == WS_AXES_STABILITY) {
+            out->dmoment_dbetadot[0] = dl * ca - dn * sa;
+            out->dmoment_dbetadot[2] = dl * sa + dn * ca;
+        } else {
+            out->dmoment_dbetadot[0] = dl;
+            out->dmoment_dbetadot[2] = dn;
+        }
+    }
+
+    /* Thrust: in the body x-z plane, thrust_incidence above x, its line
+     * at body z = thrust_z_m (below the cg is +, nose-up moment). */
+    T = in->state->thrust_N;
+    out->force_body_N[0] += T * cos(ac->thrust_incidence_rad);
+    out->force_body_N[2] -= T * sin(ac->thrust_incidence_rad);
+    out->moment_body_Nm[1] += T * cos(ac->thrust_incidence_rad) * ac->thrust_z_m;
+    return 0;
+}

@@ -1,0 +1,342 @@
+/*
+ * ws_eom.c -- the right-hand side of the 6-DOF equations in a wind that
+ * varies in space and time (Chang 1985, Ch. II), with the modelling options
+ * of Table 5.3.  The derivation of every step is in doc/theory.md; the
+ * equation numbers below are the dissertation's.
+ *
+ * Frames: F_E north-east-down (inertial), F_B body x fwd / y right / z down.
+ * State: air-relative body velocity V = (u, v, w) (Eq. 2.1), inertial body
+ * rates omega = (p, q, r), Euler angles (phi, theta, psi), F_E position,
+ * thrust F_T and its rate.
+ *
+ * The force equation used here is the dissertation's Eq. 2.2/2.14 written
+ * with d(L_BE)/dt = -[omega x] L_BE (reference/equations.md):
+ *
+ *     F_B/m + L_BE g_E = Vdot + omega x V + L_BE Wdot_E              (a)
+ *
+ * which is Eq. 2.14 term by term once W_B-dot = L_BE Wdot_E - omega x W_B
+ * (Eq. 2.5) is substituted.  Wdot_E is the total derivative of the earth
+ * wind following the aircraft (Eq. 2.6): dW/dt + (grad W) Xdot_E.
+ */
+#include "ws_sim.h"
+
+#include <string.h>
+
+void ws__state_pack(const ws_state *x, double y[WS_NSTATE])
+{
+    memcpy(y + 0, x->vel_air_body_mps, 3 * sizeof(double));
+    memcpy(y + 3, x->omega_body_radps, 3 * sizeof(double));
+    memcpy(y + 6, x->euler_rad, 3 * sizeof(double));
+    memcpy(y + 9, x->pos_ned_m, 3 * sizeof(double));
+    y[12] = x->thrust_N;
+    y[13] = x->thrust_rate_Nps;
+}
+
+void ws__state_unpack(const double y[WS_NSTATE], double t, ws_state *x)
+{
+    x->time_s = t;
+    memcpy(x->vel_air_body_mps, y + 0, 3 * sizeof(double));
+    memcpy(x->omega_body_radps, y + 3, 3 * sizeof(double));
+    memcpy(x->euler_rad, y + 6, 3 * sizeof(double));
+    memcpy(x->pos_ned_m, y + 9, 3 * sizeof(double));
+    x->thrust_N = y[12];
+    x->thrust_rate_Nps = y[13];
+}
+
+ws_status ws__wind_effective(const ws_wind *wind, const ws_sim_config *cfg,
+                             double t, const double pos[3],
+                             ws_wind_sample *out, ws_error *err)
+{
+    ws_wind_sample s;
+    ws_status rc;
+    int i;
+
+    if (!wind) {
+        memset(out, 0, sizeof *out);
+        return WS_OK;
+    }
+    rc = ws_wind_sample_at(wind, t, pos, &s);
+    if (rc != WS_OK)
+        return ws__error(err, rc,
+                         "wind field at t=%.3f s, X_E=(%.1f, %.1f, %.1f) m: %s",
+                         t, pos[0], pos[1], pos[2], ws_strerror(rc));
+    if (cfg && !cfg->lateral_gradients) {
+        /* Case D: no variation across the track.  n is the horizontal unit
+         * normal to the track; G <- G (I - n n^T) removes dW/dn and keeps
+         * the along-track and vertical derivatives. */
+        double n[3], gn[3];
+        n[0] = -sin(cfg->lateral_track_rad);
+        n[1] = cos(cfg->lateral_track_rad);
+        n[2] = 0.0;
+        for (i = 0; i < 3; i++)
+            gn[i] = s.grad_ned_ps[i * 3 + 0] * n[0]
+                    + s.grad_ned_ps[i * 3 + 1] * n[1];
+        for (i = 0; i < 3; i++) {
+            s.grad_ned_ps[i * 3 + 0] -= gn[i] * n[0];
+            s.grad_ned_ps[i * 3 + 1] -= gn[i] * n[1];
+        }
+    }
+    if (cfg && cfg->gradient_scale != 1.0) {
+        /* Fig. 5.22's "twice the gradients": every wind-gradient term of
+         * the equations, i.e. the 9 spatial terms and the 3 time terms. */
+        for (i = 0; i < 9; i++)
+            s.grad_ned_ps[i] *= cfg->gradient_scale;
+        for (i = 0; i < 3; i++)
+            s.dwdt_ned_mps2[i] *= cfg->gradient_scale;
+    }
+    *out = s;
+    return WS_OK;
+}
+
+/* omega_W = (1/2) curl W in F_E (Eq. 2.16) from G[i][j] = dW_i/dX_j. */
+static void half_curl(const double G[9], double out[3])
+{
+    out[0] = 0.5 * (G[2 * 3 + 1] - G[1 * 3 + 2]);
+    out[1] = 0.5 * (G[0 * 3 + 2] - G[2 * 3 + 0]);
+    out[2] = 0.5 * (G[1 * 3 + 0] - G[0 * 3 + 1]);
+}
+
+/* Eq. 2.13 (and 5.3, with the corrected u^2 + w^2) as linear functionals
+ * of an acceleration a = (ax, ay, az):
+ *   alpha_dot = (u az - w ax) / (u^2 + w^2)
+ *   beta_dot  = (ay (u^2 + w^2) - v (u ax + w az)) / (V^2 sqrt(u^2 + w^2)) */
+static void rates_from_accel(const double V[3], const double a[3],
+                             double *adot, double *bdot)
+{
+    double uw2 = V[0] * V[0] + V[2] * V[2];
+    double V2 = uw2 + V[1] * V[1];
+    *adot = (V[0] * a[2] - V[2] * a[0]) / uw2;
+    *bdot = (a[1] * uw2 - V[1] * (V[0] * a[0] + V[2] * a[2]))
+            / (V2 * sqrt(uw2));
+}
+
+static double air_density(const ws_sim_config *cfg, double height_m,
+                          ws_status *rc)
+{
+    double rho = 0.0;
+    if (cfg->density_mode == WS_DENSITY_CONSTANT)
+        return cfg->density_kgpm3;
+    *rc = ws_atmosphere_isa(cfg->field_elevation_m + height_m, &rho, NULL,
+                            NULL, NULL);
+    return rho;
+}
+
+ws_status ws__eom_eval(const ws__eom *e, double t, const ws_state *x,
+                       const ws_controls *u, ws_state *xdot,
+                       ws_air_data *air_out, ws_error *err)
+{
+    const ws_sim_config *cfg = e->cfg;
+    const ws_aircraft *ac = e->ac;
+    const double *V = x->vel_air_body_mps;
+    const double *om = x->omega_body_radps;
+    double L[9], WB[3], VE[3], VEb[3], WdotE[3], LWdot[3], wdotB[3];
+    double omW[3], omWB[3], gB[3], gE[3], tmp[3], a0[3], aA[3], aB[3];
+    double adot, bdot, uw2, Vt;
+    ws_air_data ad;
+    ws_force_in fin;
+    ws_force_out fo;
+    ws_status rc = WS_OK;
+    double m = ac->mass_kg;
+    int i;
+
+    memset(&ad, 0, sizeof ad);
+    ws_dcm_body_from_ned(x->euler_rad, L);
+
+    rc = ws__wind_effective(e->wind, cfg, t, x->pos_ned_m, &ad.wind, err);
+    if (rc != WS_OK)
+        return rc;
+
+    /* Eq. 2.3: W_B = L_BE W_E.  Eq. 2.9: Xdot_E = L_BE^T V + W_E. */
+    ws__mat3_vec(L, ad.wind.wind_ned_mps, WB);
+    ws__mat3t_vec(L, V, VE);
+    for (i = 0; i < 3; i++)
+        VE[i] += ad.wind.wind_ned_mps[i];
+
+    /* Eq. 2.6: total derivative of W_E following the aircraft. */
+    ws__mat3_vec(ad.wind.grad_ned_ps, VE, tmp);
+    for (i = 0; i < 3; i++)
+        WdotE[i] = ad.wind.dwdt_ned_mps2[i] + tmp[i];
+    ws__mat3_vec(L, WdotE, LWdot);
+    /* Eq. 2.5: W_B-dot = L_BE Wdot_E + Ldot_BE W_E = L_BE Wdot_E - om x W_B */
+    ws__cross(om, WB, tmp);
+    for (i = 0; i < 3; i++)
+        wdotB[i] = LWdot[i] - tmp[i];
+
+    /* Eq. 2.15-2.17: the air mass rotates at (1/2) curl W; the
+     * aerodynamic rates are relative to it.  Cases C and E drop it. */
+    half_curl(ad.wind.grad_ned_ps, omW);
+    ws__mat3_vec(L, omW, omWB);
+    for (i = 0; i < 3; i++) {
+        int rot = cfg->wind_rotation && cfg->gradient_terms;
+        ad.omega_wind_body_radps[i] = omWB[i];
+        ad.omega_rel_body_radps[i] = rot ? om[i] - omWB[i] : om[i];
+    }
+
+    /* Eq. 2.12 */
+    uw2 = V[0] * V[0] + V[2] * V[2];
+    Vt = sqrt(uw2 + V[1] * V[1]);
+    if (!(Vt > 1e-3) || !(uw2 > 0.0))
+        return ws__error(err, WS_E_RANGE,
+                         "airspeed %.3g m/s too small for alpha and beta", Vt);
+    ad.airspeed_mps = Vt;
+    ad.alpha_rad = atan2(V[2], V[0]);
+    ad.beta_rad = asin(V[1] / Vt);
+    ad.height_m = -x->pos_ned_m[2];
+    ad.rho_kgpm3 = air_density(cfg, ad.height_m, &rc);
+    if (rc != WS_OK)
+        return ws__error(err, rc, "altitude %.1f m MSL outside the standard "
+                         "atmosphere table", cfg->field_elevation_m + ad.height_m);
+    ad.qbar_Pa = 0.5 * ad.rho_kgpm3 * Vt * Vt;
+    memcpy(ad.wind_body_mps, WB, sizeof WB);
+    memcpy(ad.wind_dot_body_mps2, wdotB, sizeof wdotB);
+
+    /* Forces with alpha-dot = beta-dot = 0 plus their (linear) sensitivity
+     * to the rates: the rates can then be solved exactly (Case A). */
+    memset(&fo, 0, sizeof fo);
+    fin.t_s = t;
+    fin.state = x;
+    fin.controls = u;
+    fin.air = &ad;
+    fin.aircraft = ac;
+    if (e->force(e->force_ud, &fin, &fo) != 0)
+        return ws__error(err, WS_E_CALLBACK,
+                         "force model reported failure at t=%.3f s", t);
+    if (!ws__all_finite(fo.force_body_N, 3)
+        || !ws__all_finite(fo.moment_body_Nm, 3)
+        || !ws__all_finite(fo.dforce_dalphadot, 3)
+        || !ws__all_finite(fo.dmoment_dalphadot, 3)
+        || !ws__all_finite(fo.dforce_dbetadot, 3)
+        || !ws__all_finite(fo.dmoment_dbetadot, 3))
+        return ws__error(err, WS_E_NONFINITE,
+                         "force model returned a non-finite value at t=%.3f s", t);
+
+    /* gravity in body axes: L_BE (0, 0, g) */
+    gE[0] = 0.0;
+    gE[1] = 0.0;
+    gE[2] = cfg->gravity_mps2;
+    ws__mat3_vec(L, gE, gB);
+
+    /* a0: the acceleration the rates are computed from, at zero rates.
+     * Case A/B/C/D: Vdot of (a).  Case E: the inertial body acceleration
+     * d(V_E_B)/dt of Eq. 5.2, which carries no wind derivative. */
+    if (cfg->gradient_terms) {
+        ws__cross(om, V, tmp);
+        for (i = 0; i < 3; i++)
+            a0[i] = fo.force_body_N[i] / m + gB[i] - tmp[i] - LWdot[i];
+    } else {
+        for (i = 0; i < 3; i++)
+            VEb[i] = V[i] + WB[i];
+        ws__cross(om, VEb, tmp);
+        for (i = 0; i < 3; i++)
+            a0[i] = fo.force_body_N[i] / m + gB[i] - tmp[i];
+    }
+    for (i = 0; i < 3; i++) {
+        aA[i] = fo.dforce_dalphadot[i] / m;
+        aB[i] = fo.dforce_dbetadot[i] / m;
+    }
+
+    if (cfg->deriv_mode == WS_DERIV_BACKWARD) {
+        /* Case B (Eq. 5.1): alpha-dot, beta-dot and W_B-dot are backward
+         * differences over the last host step, held over this one. */
+        adot = e->held_alpha_dot;
+        bdot = e->held_beta_dot;
+    } else {
+        /* Solve  r = f(a0) + f(aA) adot + f(aB) bdot  for r = (adot, bdot). */
+        double f0a, f0b, fAa, fAb, fBa, fBb, m11, m12, m21, m22, det;
+        rates_from_accel(V, a0, &f0a, &f0b);
+        rates_from_accel(V, aA, &fAa, &fAb);
+        rates_from_accel(V, aB, &fBa, &fBb);
+        m11 = 1.0 - fAa;
+        m12 = -fBa;
+        m21 = -fAb;
+        m22 = 1.0 - fBb;
+        det = m11 * m22 - m12 * m21;
+        if (!(fabs(det) > 1e-9))
+            return ws__error(err, WS_E_RANGE,
+                             "alpha-dot/beta-dot system singular (det %.3g): "
+                             "force sensitivity to the rates too large", det);
+        adot = (f0a * m22 - m12 * f0b) / det;
+        bdot = (m11 * f0b - m21 * f0a) / det;
+    }
+    ad.alpha_dot_radps = adot;
+    ad.beta_dot_radps = bdot;
+
+    {
+        double F[3], M[3], Ixx = ac->Ixx_kgm2, Iyy = ac->Iyy_kgm2;
+        double Izz = ac->Izz_kgm2, Izx = ac->Izx_kgm2, Iom[3], h[3], rhs[3];
+        double det, p = om[0], q = om[1], r = om[2];
+        for (i = 0; i < 3; i++) {
+            F[i] = fo.force_body_N[i] + fo.dforce_dalphadot[i] * adot
+                   + fo.dforce_dbetadot[i] * bdot;
+            M[i] = fo.moment_body_Nm[i] + fo.dmoment_dalphadot[i] * adot
+                   + fo.dmoment_dbetadot[i] * bdot;
+        }
+        /* Translation: (a), or with Case B's held W_B-dot in Eq. 2.14. */
+        if (cfg->deriv_mode == WS_DERIV_BACKWARD) {
+            for (i = 0; i < 3; i++)
+                VEb[i] = V[i] + WB[i];
+            ws__cross(om, VEb, tmp);
+            for (i = 0; i < 3; i++)
+                xdot->vel_air_body_mps[i] =
+                    F[i] / m + gB[i] - tmp[i] - e->held_wbdot[i];
+        } else {
+            ws__cross(om, V, tmp);
+            for (i = 0; i < 3; i++)
+                xdot->vel_air_body_mps[i] = F[i] / m + gB[i] - tmp[i] - LWdot[i];
+        }
+
+        /* Eq. 2.10: I omega-dot = M - omega x (I omega), with
+         * I = [Ixx 0 -Izx; 0 Iyy 0; -Izx 0 Izz]. */
+        Iom[0] = Ixx * p - Izx * r;
+        Iom[1] = Iyy * q;
+        Iom[2] = Izz * r - Izx * p;
+        ws__cross(om, Iom, h);
+        for (i = 0; i < 3; i++)
+            rhs[i] = M[i] - h[i];
+        det = Ixx * Izz - Izx * Izx;
+        xdot->omega_body_radps[0] = (Izz * rhs[0] + Izx * rhs[2]) / det;
+        xdot->omega_body_radps[1] = rhs[1] / Iyy;
+        xdot->omega_body_radps[2] = (Izx * rhs[0] + Ixx * rhs[2]) / det;
+    }
+
+    /* Eq. 2.8: Euler kinematics (3-2-1). */
+    {
+        double sph = sin(x->euler_rad[0]), cph = cos(x->euler_rad[0]);
+        double cth = cos(x->euler_rad[1]), tth = tan(x->euler_rad[1]);
+        double qr = om[1] * sph + om[2] * cph;
+        xdot->euler_rad[0] = om[0] + qr * tth;
+        xdot->euler_rad[1] = om[1] * cph - om[2] * sph;
+        xdot->euler_rad[2] = qr / cth;
+    }
+    /* Eq. 2.9 (third row corrected). */
+    memcpy(xdot->pos_ned_m, VE, sizeof VE);
+
+    /* Eq. 4.10-4.11: engine lag, with the thrust held inside its limits. */
+    if (ac->engine_mode == WS_ENGINE_LEVEL) {
+        double cmd = u->thrust_cmd;
+        if (cmd > ac->thrust_max_N) cmd = ac->thrust_max_N;
+        if (cmd < ac->thrust_min_N) cmd = ac->thrust_min_N;
+        xdot->thrust_N = (cmd - x->thrust_N) / ac->engine_tau_s;
+        xdot->thrust_rate_Nps = 0.0;
+    } else {
+        double fd = x->thrust_rate_Nps;
+        if ((x->thrust_N >= ac->thrust_max_N && fd > 0.0)
+            || (x->thrust_N <= ac->thrust_min_N && fd < 0.0))
+            fd = 0.0;
+        xdot->thrust_N = fd;
+        xdot->thrust_rate_Nps =
+            (u->thrust_cmd - x->thrust_rate_Nps) / ac->engine_tau_s;
+    }
+    xdot->time_s = 1.0;
+
+    if (!ws__all_finite(xdot->vel_air_body_mps, 3)
+        || !ws__all_finite(xdot->omega_body_radps, 3)
+        || !ws__all_finite(xdot->euler_rad, 3)
+        || !ws__all_finite(xdot->pos_ned_m, 3)
+        || !isfinite(xdot->thrust_N) || !isfinite(xdot->thrust_rate_Nps))
+        return ws__error(err, WS_E_NONFINITE,
+                         "non-finite state derivative at t=%.3f s", t);
+    if (air_out)
+        *air_out = ad;
+    return WS_OK;
+}

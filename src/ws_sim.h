@@ -1,0 +1,69 @@
+/*
+ * ws_sim.h -- the simulation handle and the equations of motion, shared by
+ * ws_eom.c (the right-hand side), ws_sim.c (handle, RK4, stepping API) and
+ * the optional ws_cvode.c backend.  Not installed.
+ */
+#ifndef WS_SIM_H
+#define WS_SIM_H
+
+#include "ws_internal.h"
+
+/* Everything one right-hand-side evaluation needs besides (t, x, u). */
+typedef struct ws__eom {
+    const ws_sim_config *cfg;
+    const ws_aircraft *ac;
+    const ws_wind *wind;          /* NULL = still air */
+    ws_force_fn force;
+    void *force_ud;
+    /* Case B (WS_DERIV_BACKWARD): derivatives held over one host step. */
+    double held_wbdot[3];         /* W_B-dot, body axes, m/s^2 */
+    double held_alpha_dot, held_beta_dot;
+} ws__eom;
+
+/* d(state)/dt at (t, x, u) (Eq. 2.8-2.10, 2.13-2.14, 4.10-4.11).
+ * xdot->time_s = 1.  air may be NULL.  err receives the reason. */
+WS_HIDDEN ws_status ws__eom_eval(const ws__eom *e, double t,
+                                 const ws_state *x, const ws_controls *u,
+                                 ws_state *xdot, ws_air_data *air,
+                                 ws_error *err);
+
+/* The wind at the cg after the configuration options (lateral gradients
+ * zeroed, gradient scale): what the equations see.  wind NULL = zeros. */
+WS_HIDDEN ws_status ws__wind_effective(const ws_wind *wind,
+                                       const ws_sim_config *cfg, double t,
+                                       const double pos_ned_m[3],
+                                       ws_wind_sample *out, ws_error *err);
+
+/* Pack/unpack the WS_NSTATE integrated scalars (time excluded). */
+WS_HIDDEN void ws__state_pack(const ws_state *x, double y[WS_NSTATE]);
+WS_HIDDEN void ws__state_unpack(const double y[WS_NSTATE], double t,
+                                ws_state *x);
+
+typedef struct ws__cvode ws__cvode;   /* ws_cvode.c, opaque */
+
+struct ws_sim {
+    ws_sim_config cfg;
+    ws_aircraft ac;
+    ws__eom eom;                  /* points into cfg, ac */
+    ws_state x;
+    int have_state;
+    /* Case B history: values at the start of the previous step. */
+    int hist_valid;
+    double hist_t, hist_wb[3], hist_alpha, hist_beta;
+    ws__cvode *cv;                /* NULL unless integrator == CVODE */
+    ws_error last;                /* message for ws_sim_errmsg */
+};
+
+/* CVODE backend (ws_cvode.c; stubs when built without it). */
+WS_HIDDEN ws_status ws__cvode_new(ws_sim *sim, ws__cvode **out,
+                                  ws_error *err);
+WS_HIDDEN void ws__cvode_free(ws__cvode *cv);
+/* Integrate sim->x over dt with u held; writes the result into *x_out and
+ * leaves sim->x untouched (the caller commits). */
+WS_HIDDEN ws_status ws__cvode_advance(ws_sim *sim, double dt,
+                                      const ws_controls *u, ws_state *x_out,
+                                      ws_error *err);
+/* The state was set from outside: CVODE must restart from it. */
+WS_HIDDEN void ws__cvode_reset(ws__cvode *cv);
+
+#endif

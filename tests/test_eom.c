@@ -1,0 +1,569 @@
+/*
+ * test_eom.c -- the equations of motion (src/ws_eom.c) against independent
+ * formulations written here from the textbook and from equations.md:
+ *   - zero wind: the classical constant-wind 6-DOF equations (Etkin form)
+ *   - variable wind: an inertial-velocity formulation that needs no wind
+ *     derivative at all, integrated side by side for 60 s
+ *   - constant wind: air-relative motion unchanged, ground track shifted
+ *   - alpha-dot / beta-dot: the solved rates equal the trajectory's rates
+ *   - the five modelling cases of Table 5.3 and the gradient scale
+ */
+#include "test_util.h"
+
+#include <stdlib.h>
+
+#define DEG (3.14159265358979323846 / 180.0)
+
+/* ---- an analytic wind with all 9 gradients and dW/dt non-zero ------- */
+static int wavy_wind(void *ud, double t, const double X[3], ws_wind_sample *o)
+{
+    const double k1 = 2.0 * 3.14159265358979323846 / 3000.0;
+    const double k2 = 2.0 * 3.14159265358979323846 / 2000.0;
+    const double k3 = 2.0 * 3.14159265358979323846 / 4000.0;
+    double x = X[0], y = X[1], z = X[2];
+    double s = (ud ? *(const double *)ud : 1.0);
+    double *G = o->grad_ned_ps;
+    /* W_X = 10 sin(k1 x + 0.05 t) + 0.004 y + 0.01 z
+     * W_Y = 5 cos(k2 y) + 0.003 x - 0.002 z + 2 sin(0.1 t)
+     * W_Z = 3 sin(k3 x) cos(k3 y) + 0.005 z + 0.5 cos(0.07 t) */
+    o->wind_ned_mps[0] = s * (10.0 * sin(k1 * x + 0.05 * t) + 0.004 * y + 0.01 * z);
+    o->wind_ned_mps[1] = s * (5.0 * cos(k2 * y) + 0.003 * x - 0.002 * z + 2.0 * sin(0.1 * t));
+    o->wind_ned_mps[2] = s * (3.0 * sin(k3 * x) * cos(k3 * y) + 0.005 * z + 0.5 * cos(0.07 * t));
+    G[0] = s * 10.0 * k1 * cos(k1 * x + 0.05 * t);
+    G[1] = s * 0.004;
+    G[2] = s * 0.01;
+    G[3] = s * 0.003;
+    G[4] = s * -5.0 * k2 * sin(k2 * y);
+    G[5] = s * -0.002;
+    G[6] = s * 3.0 * k3 * cos(k3 * x) * cos(k3 * y);
+    G[7] = s * -3.0 * k3 * sin(k3 * x) * sin(k3 * y);
+    G[8] = s * 0.005;
+    o->dwdt_ned_mps2[0] = s * 0.5 * cos(k1 * x + 0.05 * t);
+    o->dwdt_ned_mps2[1] = s * 0.2 * cos(0.1 * t);
+    o->dwdt_ned_mps2[2] = s * -0.035 * sin(0.07 * t);
+    return 0;
+}
+
+static void initial_state(ws_state *x)
+{
+    memset(x, 0, sizeof *x);
+    x->vel_air_body_mps[0] = 70.0;
+    x->vel_air_body_mps[1] = 1.5;
+    x->vel_air_body_mps[2] = 70.0 * tan(6.0 * DEG);
+    x->omega_body_radps[0] = 0.01;
+    x->omega_body_radps[1] = -0.005;
+    x->omega_body_radps[2] = 0.02;
+    x->euler_rad[0] = 5.0 * DEG;
+    x->euler_rad[1] = 3.0 * DEG;
+    x->euler_rad[2] = 40.0 * DEG;
+    x->pos_ned_m[0] = 100.0;
+    x->pos_ned_m[1] = -200.0;
+    x->pos_ned_m[2] = -600.0;
+    x->thrust_N = 60000.0;
+}
+
+static void default_controls(ws_controls *u)
+{
+    memset(u, 0, sizeof *u);
+    u->elevator_rad = -1.0 * DEG;
+    u->aileron_rad = 0.5 * DEG;
+    u->rudder_rad = -0.3 * DEG;
+    u->thrust_cmd = 60000.0;
+}
+
+/* Fixed forces and moments: isolates the rigid-body equations. */
+static int fixed_force(void *ud, const ws_force_in *in, ws_force_out *out)
+{
+    (void)ud;
+    (void)in;
+    memset(out, 0, sizeof *out);
+    out->force_body_N[0] = 15000.0;
+    out->force_body_N[1] = -3000.0;
+    out->force_body_N[2] = -600000.0;
+    out->moment_body_Nm[0] = 20000.0;
+    out->moment_body_Nm[1] = -50000.0;
+    out->moment_body_Nm[2] = 8000.0;
+    return 0;
+}
+
+static void textbook_zero_wind(void **st)
+{
+    ws_sim_config cfg;
+    ws_aircraft ac;
+    ws_sim *sim;
+    ws_state x, xd;
+    ws_controls u;
+    double p, q, r, u_, v_, w_, ph, th, ps, g = 9.80665, m, X, Y, Z;
+    double Ixx, Iyy, Izz, Izx, Lm, Mm, Nm, pd, qd, rd;
+    (void)st;
+    ws_sim_config_init(&cfg);
+    ws_aircraft_generic(&ac);
+    ws_assert_ok(ws_sim_create(&cfg, &ac, NULL, &sim, NULL));
+    ws_assert_ok(ws_sim_set_force_model(sim, fixed_force, NULL));
+    initial_state(&x);
+    default_controls(&u);
+    ws_assert_ok(ws_derivatives(sim, &x, &u, &xd, NULL));
+    u_ = x.vel_air_body_mps[0]; v_ = x.vel_air_body_mps[1]; w_ = x.vel_air_body_mps[2];
+    p = x.omega_body_radps[0]; q = x.omega_body_radps[1]; r = x.omega_body_radps[2];
+    ph = x.euler_rad[0]; th = x.euler_rad[1]; ps = x.euler_rad[2];
+    m = ac.mass_kg;
+    X = 15000.0; Y = -3000.0; Z = -600000.0;
+    /* Etkin & Reid (4.7,1): force equations, constant (zero) wind */
+    ws_assert_near(xd.vel_air_body_mps[0], X / m - g * sin(th) - q * w_ + r * v_, 1e-12, 1e-12);
+    ws_assert_near(xd.vel_air_body_mps[1], Y / m + g * cos(th) * sin(ph) - r * u_ + p * w_, 1e-12, 1e-12);
+    ws_assert_near(xd.vel_air_body_mps[2], Z / m + g * cos(th) * cos(ph) - p * v_ + q * u_, 1e-12, 1e-12);
+    /* moment equations with I_zx, solved from
+     *   L = Ixx pd - Izx (rd + p q) + (Izz - Iyy) q r
+     *   M = Iyy qd + (Ixx - Izz) p r + Izx (p^2 - r^2)
+     *   N = Izz rd - Izx (pd - q r) + (Iyy - Ixx) p q                    */
+    Ixx = ac.Ixx_kgm2; Iyy = ac.Iyy_kgm2; Izz = ac.Izz_kgm2; Izx = ac.Izx_kgm2;
+    Lm = 20000.0; Mm = -50000.0; Nm = 8000.0;
+    pd = xd.omega_body_radps[0]; qd = xd.omega_body_radps[1]; rd = xd.omega_body_radps[2];
+    ws_assert_near(Ixx * pd - Izx * (rd + p * q) + (Izz - Iyy) * q * r, Lm, 1e-6, 1e-10);
+    ws_assert_near(Iyy * qd + (Ixx - Izz) * p * r + Izx * (p * p - r * r), Mm, 1e-6, 1e-10);
+    ws_assert_near(Izz * rd - Izx * (pd - q * r) + (Iyy - Ixx) * p * q, Nm, 1e-6, 1e-10);
+    /* Eq. 2.8 */
+    ws_assert_near(xd.euler_rad[0], p + (q * sin(ph) + r * cos(ph)) * tan(th), 1e-15, 1e-12);
+    ws_assert_near(xd.euler_rad[1], q * cos(ph) - r * sin(ph), 1e-15, 1e-12);
+    ws_assert_near(xd.euler_rad[2], (q * sin(ph) + r * cos(ph)) / cos(th), 1e-15, 1e-12);
+    /* Eq. 2.9 written out (third row corrected, equations.md) */
+    ws_assert_near(xd.pos_ned_m[0],
+                   u_ * cos(th) * cos(ps) + v_ * (sin(ph) * sin(th) * cos(ps) - cos(ph) * sin(ps))
+                   + w_ * (cos(ph) * sin(th) * cos(ps) + sin(ph) * sin(ps)), 1e-12, 1e-12);
+    ws_assert_near(xd.pos_ned_m[1],
+                   u_ * cos(th) * sin(ps) + v_ * (sin(ph) * sin(th) * sin(ps) + cos(ph) * cos(ps))
+                   + w_ * (cos(ph) * sin(th) * sin(ps) - sin(ph) * cos(ps)), 1e-12, 1e-12);
+    ws_assert_near(xd.pos_ned_m[2],
+                   -u_ * sin(th) + v_ * sin(ph) * cos(th) + w_ * cos(ph) * cos(th), 1e-12, 1e-12);
+    ws_assert_near(xd.time_s, 1.0, 0, 0);
+    ws_sim_free(sim);
+}
+
+/* ---- the inertial-velocity formulation, written independently -------
+ * State: V_E_B = V + W_B (inertial velocity in body axes), omega, Euler,
+ * position, thrust.  F_B/m + L_BE g_E = d(V_E_B)/dt + omega x V_E_B
+ * needs the wind itself (for the air data) and its curl (for the
+ * relative rates) but no derivative of the wind following the aircraft. */
+typedef struct {
+    ws_aircraft ac;
+    ws_sim_config cfg;
+    double scale;
+} inertial_ctx;
+
+static void dcm(const double e[3], double L[9])
+{
+    double sf = sin(e[0]), cf = cos(e[0]), st = sin(e[1]), ct = cos(e[1]);
+    double sp = sin(e[2]), cp = cos(e[2]);
+    L[0] = ct * cp; L[1] = ct * sp; L[2] = -st;
+    L[3] = sf * st * cp - cf * sp; L[4] = sf * st * sp + cf * cp; L[5] = sf * ct;
+    L[6] = cf * st * cp + sf * sp; L[7] = cf * st * sp - sf * cp; L[8] = cf * ct;
+}
+
+static void inertial_rhs(const inertial_ctx *c, double t, const double y[14],
+                         const ws_controls *u, double yd[14])
+{
+    double L[9], WE[3], WB[3], V[3], omW[3], omWB[3], VE[3];
+    ws_wind_sample s;
+    ws_state x;
+    ws_air_data ad;
+    ws_force_in fin;
+    ws_force_out fo;
+    double m = c->ac.mass_kg, g = 9.80665, rho;
+    const double *om = y + 3;
+    int i, j;
+    double pos[3] = {y[9], y[10], y[11]};
+    dcm(y + 6, L);
+    wavy_wind((void *)&c->scale, t, pos, &s);
+    for (i = 0; i < 3; i++) WE[i] = s.wind_ned_mps[i];
+    for (i = 0; i < 3; i++) {
+        WB[i] = 0;
+        for (j = 0; j < 3; j++) WB[i] += L[i * 3 + j] * WE[j];
+        V[i] = y[i] - WB[i];
+    }
+    omW[0] = 0.5 * (s.grad_ned_ps[7] - s.grad_ned_ps[5]);
+    omW[1] = 0.5 * (s.grad_ned_ps[2] - s.grad_ned_ps[6]);
+    omW[2] = 0.5 * (s.grad_ned_ps[3] - s.grad_ned_ps[1]);
+    for (i = 0; i < 3; i++) {
+        omWB[i] = 0;
+        for (j = 0; j < 3; j++) omWB[i] += L[i * 3 + j] * omW[j];
+    }
+    memset(&x, 0, sizeof x);
+    memset(&ad, 0, sizeof ad);
+    x.time_s = t;
+    memcpy(x.vel_air_body_mps, V, sizeof V);
+    memcpy(x.omega_body_radps, om, 3 * sizeof(double));
+    memcpy(x.euler_rad, y + 6, 3 * sizeof(double));
+    memcpy(x.pos_ned_m, pos, sizeof pos);
+    x.thrust_N = y[12];
+    ad.airspeed_mps = sqrt(V[0] * V[0] + V[1] * V[1] + V[2] * V[2]);
+    ad.alpha_rad = atan2(V[2], V[0]);
+    ad.beta_rad = asin(V[1] / ad.airspeed_mps);
+    for (i = 0; i < 3; i++) ad.omega_rel_body_radps[i] = om[i] - omWB[i];
+    ws_atmosphere_isa(c->cfg.field_elevation_m - pos[2], &rho, NULL, NULL, NULL);
+    ad.rho_kgpm3 = rho;
+    ad.qbar_Pa = 0.5 * rho * ad.airspeed_mps * ad.airspeed_mps;
+    fin.t_s = t; fin.state = &x; fin.controls = u; fin.air = &ad; fin.aircraft = &c->ac;
+    ws_force_builtin(NULL, &fin, &fo);
+    {
+        double gB[3] = {L[2] * g, L[5] * g, L[8] * g};
+        double cr[3] = {om[1] * y[2] - om[2] * y[1], om[2] * y[0] - om[0] * y[2],
+                        om[0] * y[1] - om[1] * y[0]};
+        for (i = 0; i < 3; i++) yd[i] = fo.force_body_N[i] / m + gB[i] - cr[i];
+    }
+    {
+        const ws_aircraft *a = &c->ac;
+        double p = om[0], q = om[1], r = om[2], Lm = fo.moment_body_Nm[0];
+        double Mm = fo.moment_body_Nm[1], Nm = fo.moment_body_Nm[2];
+        /* solve the Etkin moment equations for pd, rd */
+        double bL = Lm + a->Izx_kgm2 * p * q - (a->Izz_kgm2 - a->Iyy_kgm2) * q * r;
+        double bN = Nm - a->Izx_kgm2 * q * r - (a->Iyy_kgm2 - a->Ixx_kgm2) * p * q;
+        double det = a->Ixx_kgm2 * a->Izz_kgm2 - a->Izx_kgm2 * a->Izx_kgm2;
+        yd[3] = (a->Izz_kgm2 * bL + a->Izx_kgm2 * bN) / det;
+        yd[4] = (Mm - (a->Ixx_kgm2 - a->Izz_kgm2) * p * r - a->Izx_kgm2 * (p * p - r * r)) / a->Iyy_kgm2;
+        yd[5] = (a->Izx_kgm2 * bL + a->Ixx_kgm2 * bN) / det;
+    }
+    {
+        double sf = sin(y[6]), cf = cos(y[6]), tt = tan(y[7]), ct = cos(y[7]);
+        yd[6] = om[0] + (om[1] * sf + om[2] * cf) * tt;
+        yd[7] = om[1] * cf - om[2] * sf;
+        yd[8] = (om[1] * sf + om[2] * cf) / ct;
+    }
+    for (i = 0; i < 3; i++) {
+        VE[i] = 0;
+        for (j = 0; j < 3; j++) VE[i] += L[j * 3 + i] * y[j];   /* L^T V_E_B */
+        yd[9 + i] = VE[i];
+    }
+    yd[12] = (u->thrust_cmd - y[12]) / c->ac.engine_tau_s;
+    yd[13] = 0.0;
+}
+
+static void inertial_formulation_agrees(void **st)
+{
+    ws_sim_config cfg;
+    inertial_ctx c;
+    ws_wind *wind;
+    ws_sim *sim;
+    ws_state x, xs;
+    ws_controls u;
+    double y[14], k[4][14], yt[14], L[9], h = 0.005, t = 0.0, maxrel = 0.0;
+    double scale = 1.0;
+    int n, i, j, st_;
+    (void)st;
+    ws_sim_config_init(&cfg);
+    cfg.max_substep_s = h;
+    cfg.field_elevation_m = 1600.0;
+    ws_aircraft_generic(&c.ac);
+    /* the inertial form cannot solve alpha-dot without the wind derivative,
+     * so both run an aircraft whose forces do not depend on it */
+    c.ac.aero.CLadot = 0.0;
+    c.ac.aero.Cmadot = 0.0;
+    c.cfg = cfg;
+    c.scale = scale;
+    ws_assert_ok(ws_wind_create_callback(wavy_wind, &scale, &wind, NULL));
+    ws_assert_ok(ws_sim_create(&cfg, &c.ac, wind, &sim, NULL));
+    initial_state(&x);
+    default_controls(&u);
+    ws_assert_ok(ws_sim_set_state(sim, &x));
+    /* inertial initial state: V_E_B = V + L_BE W_E */
+    {
+        ws_wind_sample s;
+        wavy_wind(&scale, 0.0, x.pos_ned_m, &s);
+        dcm(x.euler_rad, L);
+        for (i = 0; i < 3; i++) {
+            y[i] = x.vel_air_body_mps[i];
+            for (j = 0; j < 3; j++) y[i] += L[i * 3 + j] * s.wind_ned_mps[j];
+            y[3 + i] = x.omega_body_radps[i];
+            y[6 + i] = x.euler_rad[i];
+            y[9 + i] = x.pos_ned_m[i];
+        }
+        y[12] = x.thrust_N;
+        y[13] = 0.0;
+    }
+    for (n = 0; n < 12000; n++) {   /* 60 s */
+        static const double cc[4] = {0.0, 0.5, 0.5, 1.0};
+        for (st_ = 0; st_ < 4; st_++) {
+            for (j = 0; j < 14; j++)
+                yt[j] = st_ == 0 ? y[j] : y[j] + cc[st_] * h * k[st_ - 1][j];
+            inertial_rhs(&c, t + cc[st_] * h, yt, &u, k[st_]);
+        }
+        for (j = 0; j < 14; j++)
+            y[j] += h / 6.0 * (k[0][j] + 2 * k[1][j] + 2 * k[2][j] + k[3][j]);
+        t += h;
+        ws_assert_ok(ws_step(sim, h, &u));
+        if (n % 400 == 399) {
+            ws_wind_sample s;
+            double dpos = 0.0, dist = 0.0, dv = 0.0;
+            ws_assert_ok(ws_sim_get_state(sim, &xs));
+            for (i = 0; i < 3; i++) {
+                dpos += (xs.pos_ned_m[i] - y[9 + i]) * (xs.pos_ned_m[i] - y[9 + i]);
+                dist += (xs.pos_ned_m[i] - x.pos_ned_m[i]) * (xs.pos_ned_m[i] - x.pos_ned_m[i]);
+            }
+            wavy_wind(&scale, t, xs.pos_ned_m, &s);
+            dcm(xs.euler_rad, L);
+            for (i = 0; i < 3; i++) {
+                double ve = xs.vel_air_body_mps[i], d;
+                for (j = 0; j < 3; j++) ve += L[i * 3 + j] * s.wind_ned_mps[j];
+                d = ve - y[i];
+                dv += d * d;
+            }
+            if (sqrt(dpos / dist) > maxrel)
+                maxrel = sqrt(dpos / dist);
+            ws_assert_near(sqrt(dv), 0.0, 1e-8 * 70.0, 0);
+            for (i = 0; i < 3; i++) {
+                ws_assert_near(xs.euler_rad[i], y[6 + i], 1e-9, 0);
+                ws_assert_near(xs.omega_body_radps[i], y[3 + i], 1e-10, 0);
+            }
+        }
+    }
+    /* relative to the distance flown (about 4 km) */
+    assert_true(maxrel < 1e-8);
+    /* the wind mattered: the field varies by several m/s along the path */
+    ws_assert_ok(ws_sim_get_state(sim, &xs));
+    assert_true(fabs(xs.vel_air_body_mps[0] - x.vel_air_body_mps[0]) > 0.5);
+    ws_sim_free(sim);
+    ws_wind_free(wind);
+}
+
+static void constant_wind_shifts_track(void **st)
+{
+    ws_sim_config cfg;
+    ws_aircraft ac;
+    ws_wind *wind;
+    ws_sim *a, *b;
+    ws_state x, xa, xb;
+    ws_controls u;
+    const double W[3] = {-12.0, 7.0, 1.5};
+    int n, i;
+    (void)st;
+    ws_sim_config_init(&cfg);
+    ws_aircraft_generic(&ac);
+    ws_assert_ok(ws_wind_create_constant(W, &wind, NULL));
+    initial_state(&x);
+    default_controls(&u);
+    /* with W_Z != 0 the two fly at different heights: constant density
+     * keeps the air-relative problem identical */
+    cfg.density_mode = WS_DENSITY_CONSTANT;
+    cfg.density_kgpm3 = 1.05;
+    ws_assert_ok(ws_sim_create(&cfg, &ac, NULL, &a, NULL));
+    ws_assert_ok(ws_sim_create(&cfg, &ac, wind, &b, NULL));
+    ws_assert_ok(ws_sim_set_state(a, &x));
+    ws_assert_ok(ws_sim_set_state(b, &x));
+    for (n = 0; n < 1000; n++) {
+        ws_assert_ok(ws_step(a, 0.02, &u));
+        ws_assert_ok(ws_step(b, 0.02, &u));
+    }
+    ws_assert_ok(ws_sim_get_state(a, &xa));
+    ws_assert_ok(ws_sim_get_state(b, &xb));
+    /* air-relative motion: bit for bit (no wind term enters it) */
+    assert_memory_equal(xa.vel_air_body_mps, xb.vel_air_body_mps, 3 * sizeof(double));
+    assert_memory_equal(xa.omega_body_radps, xb.omega_body_radps, 3 * sizeof(double));
+    assert_memory_equal(xa.euler_rad, xb.euler_rad, 3 * sizeof(double));
+    for (i = 0; i < 3; i++)
+        ws_assert_near(xb.pos_ned_m[i] - xa.pos_ned_m[i], W[i] * 20.0, 1e-8, 0);
+    ws_sim_free(a);
+    ws_sim_free(b);
+    ws_wind_free(wind);
+}
+
+/* The alpha-dot and beta-dot the library solves for (Eq. 2.13 with the
+ * forces that depend on them) must be the rates of the trajectory. */
+static void alpha_beta_rates_are_consistent(void **st)
+{
+    ws_sim_config cfg;
+    ws_aircraft ac;
+    ws_wind *wind;
+    ws_sim *sim;
+    ws_state x, x1, x2;
+    ws_controls u;
+    ws_air_data ad;
+    double scale = 1.0, h = 1e-3, a1, a2, b1, b2;
+    (void)st;
+    ws_sim_config_init(&cfg);
+    cfg.max_substep_s = h / 4;
+    ws_aircraft_generic(&ac);
+    ac.aero.CYbdot = 0.5;   /* make beta-dot matter too */
+    ac.aero.Cnbdot = -0.1;
+    ws_assert_ok(ws_wind_create_callback(wavy_wind, &scale, &wind, NULL));
+    ws_assert_ok(ws_sim_create(&cfg, &ac, wind, &sim, NULL));
+    initial_state(&x);
+    x.time_s = 10.0;
+    default_controls(&u);
+    ws_assert_ok(ws_sim_set_state(sim, &x));
+    ws_assert_ok(ws_sim_air_data(sim, &u, &ad));
+    /* central difference of alpha(t), beta(t) along the solution */
+    ws_assert_ok(ws_step(sim, h, &u));
+    ws_assert_ok(ws_sim_get_state(sim, &x2));
+    ws_assert_ok(ws_sim_set_state(sim, &x));
+    /* backwards: integrate with dt > 0 from t - h is not possible, so use
+     * a one-sided second-order difference with two forward points */
+    ws_assert_ok(ws_step(sim, h, &u));
+    ws_assert_ok(ws_step(sim, h, &u));
+    ws_assert_ok(ws_sim_get_state(sim, &x1));
+    a1 = atan2(x2.vel_air_body_mps[2], x2.vel_air_body_mps[0]);
+    a2 = atan2(x1.vel_air_body_mps[2], x1.vel_air_body_mps[0]);
+    b1 = asin(x2.vel_air_body_mps[1] / sqrt(x2.vel_air_body_mps[0] * x2.vel_air_body_mps[0]
+              + x2.vel_air_body_mps[1] * x2.vel_air_body_mps[1] + x2.vel_air_body_mps[2] * x2.vel_air_body_mps[2]));
+    b2 = asin(x1.vel_air_body_mps[1] / sqrt(x1.vel_air_body_mps[0] * x1.vel_air_body_mps[0]
+              + x1.vel_air_body_mps[1] * x1.vel_air_body_mps[1] + x1.vel_air_body_mps[2] * x1.vel_air_body_mps[2]));
+    {
+        double a0 = ad.alpha_rad, b0 = ad.beta_rad;
+        double adot_fd = (-3.0 * a0 + 4.0 * a1 - a2) / (2.0 * h);
+        double bdot_fd = (-3.0 * b0 + 4.0 * b1 - b2) / (2.0 * h);
+        ws_assert_near(ad.alpha_dot_radps, adot_fd, 1e-6, 1e-4);
+        ws_assert_near(ad.beta_dot_radps, bdot_fd, 1e-6, 1e-4);
+        assert_true(fabs(ad.alpha_dot_radps) > 1e-3);   /* not trivially 0 */
+    }
+    ws_sim_free(sim);
+    ws_wind_free(wind);
+}
+
+/* Table 5.3 options change exactly what they say. */
+static void model_cases(void **st)
+{
+    ws_sim_config cfg;
+    ws_aircraft ac;
+    ws_wind *wind;
+    ws_sim *sim;
+    ws_state x, xd;
+    ws_controls u;
+    ws_air_data ad;
+    ws_shear_terms sh, sh2;
+    double scale = 1.0;
+    int i;
+    (void)st;
+    ws_aircraft_generic(&ac);
+    ws_assert_ok(ws_wind_create_callback(wavy_wind, &scale, &wind, NULL));
+    initial_state(&x);
+    default_controls(&u);
+
+    /* C: no rotation, omega_rel == omega */
+    ws_sim_config_init(&cfg);
+    ws_assert_ok(ws_sim_config_case(&cfg, 'C'));
+    ws_assert_ok(ws_sim_create(&cfg, &ac, wind, &sim, NULL));
+    ws_assert_ok(ws_derivatives(sim, &x, &u, &xd, &ad));
+    for (i = 0; i < 3; i++)
+        ws_assert_near(ad.omega_rel_body_radps[i], x.omega_body_radps[i], 0, 0);
+    ws_sim_free(sim);
+
+    /* A: omega_rel = omega - L_BE (1/2 curl W) */
+    ws_sim_config_init(&cfg);
+    ws_assert_ok(ws_sim_create(&cfg, &ac, wind, &sim, NULL));
+    ws_assert_ok(ws_derivatives(sim, &x, &u, &xd, &ad));
+    ws_assert_ok(ws_shear_terms_at(wind, &cfg, 0.0, x.pos_ned_m, x.vel_air_body_mps,
+                                   x.euler_rad, x.omega_body_radps, &sh));
+    for (i = 0; i < 3; i++) {
+        ws_assert_near(ad.omega_rel_body_radps[i],
+                       x.omega_body_radps[i] - sh.omega_wind_body_radps[i], 1e-15, 0);
+        ws_assert_near(ad.wind_dot_body_mps2[i], sh.wind_dot_body_mps2[i], 1e-12, 1e-12);
+    }
+    assert_true(fabs(sh.omega_wind_body_radps[1]) > 1e-4);
+    ws_sim_free(sim);
+
+    /* D: no derivative across the track (track heading 30 deg) */
+    ws_sim_config_init(&cfg);
+    ws_assert_ok(ws_sim_config_case(&cfg, 'D'));
+    cfg.lateral_track_rad = 30.0 * DEG;
+    ws_assert_ok(ws_shear_terms_at(wind, &cfg, 0.0, x.pos_ned_m, x.vel_air_body_mps,
+                                   x.euler_rad, x.omega_body_radps, &sh2));
+    {
+        double nx = -sin(30.0 * DEG), ny = cos(30.0 * DEG);
+        double tx = cos(30.0 * DEG), ty = sin(30.0 * DEG);
+        for (i = 0; i < 3; i++) {
+            const double *G2 = sh2.wind.grad_ned_ps, *G = sh.wind.grad_ned_ps;
+            ws_assert_near(G2[i * 3] * nx + G2[i * 3 + 1] * ny, 0.0, 1e-15, 0);
+            ws_assert_near(G2[i * 3] * tx + G2[i * 3 + 1] * ty,
+                           G[i * 3] * tx + G[i * 3 + 1] * ty, 1e-15, 1e-12);
+            ws_assert_near(G2[i * 3 + 2], G[i * 3 + 2], 0, 0);
+        }
+    }
+
+    /* gradient scale 2: all 12 terms doubled, the wind itself unchanged */
+    ws_sim_config_init(&cfg);
+    cfg.gradient_scale = 2.0;
+    ws_assert_ok(ws_shear_terms_at(wind, &cfg, 0.0, x.pos_ned_m, x.vel_air_body_mps,
+                                   x.euler_rad, x.omega_body_radps, &sh2));
+    for (i = 0; i < 3; i++) {
+        ws_assert_near(sh2.wind.wind_ned_mps[i], sh.wind.wind_ned_mps[i], 0, 0);
+        ws_assert_near(sh2.wind_dot_ned_mps2[i], 2.0 * sh.wind_dot_ned_mps2[i], 1e-15, 1e-14);
+        ws_assert_near(sh2.omega_wind_ned_radps[i], 2.0 * sh.omega_wind_ned_radps[i], 1e-18, 1e-14);
+    }
+
+    /* E: rates from the inertial accelerations (Eq. 5.3 with u^2 + w^2) */
+    ws_sim_config_init(&cfg);
+    ws_assert_ok(ws_sim_config_case(&cfg, 'E'));
+    ac.aero.CLadot = 0.0;
+    ac.aero.Cmadot = 0.0;
+    ws_assert_ok(ws_sim_create(&cfg, &ac, wind, &sim, NULL));
+    ws_assert_ok(ws_derivatives(sim, &x, &u, &xd, &ad));
+    {
+        /* inertial body acceleration = Vdot + W_B-dot (total), Eq. 5.2 */
+        double aE[3], uu = x.vel_air_body_mps[0], vv = x.vel_air_body_mps[1];
+        double ww = x.vel_air_body_mps[2], V2 = uu * uu + vv * vv + ww * ww;
+        for (i = 0; i < 3; i++)
+            aE[i] = xd.vel_air_body_mps[i] + ad.wind_dot_body_mps2[i];
+        ws_assert_near(ad.alpha_dot_radps, (uu * aE[2] - ww * aE[0]) / (uu * uu + ww * ww),
+                       1e-12, 1e-9);
+        ws_assert_near(ad.beta_dot_radps,
+                       (aE[1] * (uu * uu + ww * ww) - vv * (uu * aE[0] + ww * aE[2]))
+                           / (V2 * sqrt(uu * uu + ww * ww)), 1e-12, 1e-9);
+        for (i = 0; i < 3; i++)
+            ws_assert_near(ad.omega_rel_body_radps[i], x.omega_body_radps[i], 0, 0);
+    }
+    ws_sim_free(sim);
+
+    assert_int_equal(ws_sim_config_case(&cfg, 'Q'), WS_E_OPTION);
+    assert_int_equal(ws_sim_config_case(NULL, 'A'), WS_E_NULL);
+    ws_wind_free(wind);
+}
+
+/* Case B: the first step holds zero derivatives, the next ones the
+ * backward differences of W_B, alpha and beta over the last step. */
+static void backward_differences(void **st)
+{
+    ws_sim_config cfg;
+    ws_aircraft ac;
+    ws_wind *wind;
+    ws_sim *sb, *sa;
+    ws_state x, xb, xa;
+    ws_controls u;
+    double scale = 1.0, diff = 0.0;
+    int n, i;
+    (void)st;
+    ws_aircraft_generic(&ac);
+    ws_assert_ok(ws_wind_create_callback(wavy_wind, &scale, &wind, NULL));
+    initial_state(&x);
+    default_controls(&u);
+    ws_sim_config_init(&cfg);
+    ws_assert_ok(ws_sim_create(&cfg, &ac, wind, &sa, NULL));
+    ws_assert_ok(ws_sim_config_case(&cfg, 'B'));
+    ws_assert_ok(ws_sim_create(&cfg, &ac, wind, &sb, NULL));
+    ws_assert_ok(ws_sim_set_state(sa, &x));
+    ws_assert_ok(ws_sim_set_state(sb, &x));
+    /* with small frames B approaches A; with large frames it departs */
+    for (n = 0; n < 500; n++) {
+        ws_assert_ok(ws_step(sa, 0.02, &u));
+        ws_assert_ok(ws_step(sb, 0.02, &u));
+    }
+    ws_assert_ok(ws_sim_get_state(sa, &xa));
+    ws_assert_ok(ws_sim_get_state(sb, &xb));
+    for (i = 0; i < 3; i++)
+        diff += fabs(xa.pos_ned_m[i] - xb.pos_ned_m[i]);
+    assert_true(diff > 1e-6);    /* it is a different model */
+    assert_true(diff < 5.0);     /* but close at 50 Hz */
+    ws_sim_free(sa);
+    ws_sim_free(sb);
+    ws_wind_free(wind);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(textbook_zero_wind),
+        cmocka_unit_test(inertial_formulation_agrees),
+        cmocka_unit_test(constant_wind_shifts_track),
+        cmocka_unit_test(alpha_beta_rates_are_consistent),
+        cmocka_unit_test(model_cases),
+        cmocka_unit_test(backward_differences),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
