@@ -20,7 +20,10 @@ int ws_force_builtin(void *user_data, const ws_force_in *in,
     double cs = ac->chord_m / (2.0 * V), bs = ac->span_m / (2.0 * V);
     double pr = a->omega_rel_body_radps[0], qr = a->omega_rel_body_radps[1];
     double rr = a->omega_rel_body_radps[2];
-    double ca = cos(al), sa = sin(al), ex, CL, CD, CY, Cl, Cm, Cn;
+    const double *Vb = in->state->vel_air_body_mps;
+    double nuw = sqrt(Vb[0] * Vb[0] + Vb[2] * Vb[2]);
+    /* cos(alpha), sin(alpha) from (u, w) directly: alpha = atan2(w, u) */
+    double ca = Vb[0] / nuw, sa = Vb[2] / nuw, ex, CL, CD, CY, Cl, Cm, Cn;
     double L, D, Y, T, dL_dad;
     (void)user_data;
 

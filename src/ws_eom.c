@@ -139,7 +139,7 @@ ws_status ws__eom_eval(const ws__eom *e, double t, const ws_state *x,
     double m = ac->mass_kg;
     int i;
 
-    memset(&ad, 0, sizeof ad);
+    /* every field of ad is assigned below (no memset: hot path) */
     ws_dcm_body_from_ned(x->euler_rad, L);
 
     rc = ws__wind_effective(e->wind, cfg, t, x->pos_ned_m, &ad.wind, err);
@@ -299,10 +299,12 @@ ws_status ws__eom_eval(const ws__eom *e, double t, const ws_state *x,
         xdot->omega_body_radps[2] = (Izx * rhs[0] + Ixx * rhs[2]) / det;
     }
 
-    /* Eq. 2.8: Euler kinematics (3-2-1). */
+    /* Eq. 2.8: Euler kinematics (3-2-1).  The sines and cosines are read
+     * back from L_BE (L[2] = -s(th), L[5] = s(ph)c(th), L[8] = c(ph)c(th))
+     * rather than recomputed: this is the hot path. */
     {
-        double sph = sin(x->euler_rad[0]), cph = cos(x->euler_rad[0]);
-        double cth = cos(x->euler_rad[1]), tth = tan(x->euler_rad[1]);
+        double cth = sqrt(L[5] * L[5] + L[8] * L[8]);
+        double sph = L[5] / cth, cph = L[8] / cth, tth = -L[2] / cth;
         double qr = om[1] * sph + om[2] * cph;
         xdot->euler_rad[0] = om[0] + qr * tth;
         xdot->euler_rad[1] = om[1] * cph - om[2] * sph;

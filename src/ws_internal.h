@@ -31,7 +31,16 @@ WS_HIDDEN ws_status ws__error(ws_error *err, ws_status code, const char *fmt,
                               ...) WS_PRINTF(3, 4);
 WS_HIDDEN ws_status ws__verror(ws_error *err, ws_status code, const char *fmt,
                                va_list ap);
-WS_HIDDEN int ws__all_finite(const double *v, int n);
+/* 1 if all n values are finite.  x * 0 is 0 for finite x and NaN for
+ * NaN or Inf, so one sum tells; inline because it guards the hot path. */
+static inline int ws__all_finite(const double *v, int n)
+{
+    double acc = 0.0;
+    int i;
+    for (i = 0; i < n; i++)
+        acc += v[i] * 0.0;
+    return acc == acc;
+}
 
 /* ---- wind fields (ws_wind.c) ---------------------------------------- */
 /* A wind kind supplies a sample function and a destructor for its private

@@ -63,15 +63,6 @@ ws_status ws__error(ws_error *err, ws_status code, const char *fmt, ...)
     return code;
 }
 
-int ws__all_finite(const double *v, int n)
-{
-    int i;
-    for (i = 0; i < n; i++)
-        if (!isfinite(v[i]))
-            return 0;
-    return 1;
-}
-
 /* SI value of one unit of `unit`; 0 for unknown units. */
 static double unit_factor(int32_t unit)
 {

@@ -1,0 +1,98 @@
+/*
+ * bench_step.c -- median ns per RK4 ws_step (one RK4 step of 4 derivative
+ * evaluations) and per ws_derivatives call, generic aircraft, an analytic
+ * wind with all gradients and dW/dt (a host callback: smooth sinusoids).
+ * Target (issue 2): <= 500 ns per RK4 step.  Run: make bench
+ */
+#define _POSIX_C_SOURCE 199309L
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+#include "windshear.h"
+
+static int wavy(void *ud, double t, const double X[3], ws_wind_sample *o)
+{
+    const double k = 2.0 * 3.14159265358979323846 / 2500.0;
+    (void)ud;
+    o->wind_ned_mps[0] = 8.0 * sin(k * X[0] + 0.03 * t) + 0.01 * X[2];
+    o->wind_ned_mps[1] = 0.004 * X[0];
+    o->wind_ned_mps[2] = 4.0 * cos(k * X[1]);
+    memset(o->grad_ned_ps, 0, sizeof o->grad_ned_ps);
+    o->grad_ned_ps[0] = 8.0 * k * cos(k * X[0] + 0.03 * t);
+    o->grad_ned_ps[2] = 0.01;
+    o->grad_ned_ps[3] = 0.004;
+    o->grad_ned_ps[7] = -4.0 * k * sin(k * X[1]);
+    o->dwdt_ned_mps2[0] = 0.24 * cos(k * X[0] + 0.03 * t);
+    o->dwdt_ned_mps2[1] = 0.0;
+    o->dwdt_ned_mps2[2] = 0.0;
+    return 0;
+}
+
+static double now_ns(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return ts.tv_sec * 1e9 + ts.tv_nsec;
+}
+
+static int cmp(const void *a, const void *b)
+{
+    double x = *(const double *)a, y = *(const double *)b;
+    return (x > y) - (x < y);
+}
+
+int main(void)
+{
+    ws_sim_config cfg;
+    ws_aircraft ac;
+    ws_wind *w;
+    ws_sim *sim;
+    ws_state x0, x, xd;
+    ws_controls u;
+    double step[31], der[31];
+    int r, n, N = getenv("WS_BENCH_N") ? atoi(getenv("WS_BENCH_N")) : 20000;
+    volatile double sink = 0.0;
+
+    ws_sim_config_init(&cfg);
+    ws_aircraft_generic(&ac);
+    ws_wind_create_callback(wavy, NULL, &w, NULL);
+    ws_sim_create(&cfg, &ac, w, &sim, NULL);
+    memset(&x0, 0, sizeof x0);
+    x0.vel_air_body_mps[0] = 70.0;
+    x0.vel_air_body_mps[2] = 8.0;
+    x0.euler_rad[1] = 0.05;
+    x0.pos_ned_m[2] = -600.0;
+    x0.thrust_N = 60000.0;
+    memset(&u, 0, sizeof u);
+    u.thrust_cmd = 60000.0;
+    for (r = 0; r < 31; r++) {
+        double t0;
+        ws_sim_set_state(sim, &x0);
+        t0 = now_ns();
+        for (n = 0; n < N; n++)
+            ws_step(sim, 0.02, &u);    /* max_substep 0.02: one RK4 step */
+        step[r] = (now_ns() - t0) / N;
+        ws_sim_get_state(sim, &x);
+        sink += x.pos_ned_m[0];
+        t0 = now_ns();
+        for (n = 0; n < N; n++) {
+            x0.time_s = n * 1e-4;
+            ws_derivatives(sim, &x0, &u, &xd, NULL);
+            sink += xd.vel_air_body_mps[0];
+        }
+        der[r] = (now_ns() - t0) / N;
+    }
+    x0.time_s = 0.0;
+    qsort(step, 31, sizeof(double), cmp);
+    qsort(der, 31, sizeof(double), cmp);
+    printf("bench_step: RK4 ws_step (1 substep, 4 evaluations): median %.0f ns "
+           "(target <= 500)\n", step[15]);
+    printf("bench_step: ws_derivatives:                        median %.0f ns\n",
+           der[15]);
+    ws_sim_free(sim);
+    ws_wind_free(w);
+    return sink == 12345.0;
+}
