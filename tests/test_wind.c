@@ -1,0 +1,112 @@
+/* test_wind.c -- the wind interface (src/ws_wind.c): constant, callback,
+ * sum; errors leave outputs untouched. */
+#include "test_util.h"
+
+static int lin(void *ud, double t, const double X[3], ws_wind_sample *o)
+{
+    const double *a = (const double *)ud;
+    int i, j;
+    for (i = 0; i < 3; i++) {
+        o->wind_ned_mps[i] = a[i] * t;
+        o->dwdt_ned_mps2[i] = a[i];
+        for (j = 0; j < 3; j++) {
+            o->grad_ned_ps[i * 3 + j] = 0.001 * (i + 1) * (j + 2);
+            o->wind_ned_mps[i] += o->grad_ned_ps[i * 3 + j] * X[j];
+        }
+    }
+    return 0;
+}
+
+static int bad(void *ud, double t, const double X[3], ws_wind_sample *o)
+{
+    (void)X;
+    memset(o, 0, sizeof *o);
+    if (ud) {               /* returns NaN */
+        o->grad_ned_ps[4] = NAN;
+        return 0;
+    }
+    return t > 1.0;         /* fails after 1 s */
+}
+
+static void constant_and_callback(void **st)
+{
+    const double W[3] = {3.0, -4.0, 1.0}, a[3] = {0.1, 0.2, -0.3};
+    const double X[3] = {100.0, 200.0, -300.0};
+    ws_wind *c, *f, *s, *b1, *b2;
+    const ws_wind *parts[2];
+    ws_wind_sample o, keep;
+    int i;
+    (void)st;
+    ws_assert_ok(ws_wind_create_constant(W, &c, NULL));
+    assert_string_equal(ws_wind_kind(c), "constant");
+    ws_assert_ok(ws_wind_sample_at(c, 5.0, X, &o));
+    for (i = 0; i < 3; i++) {
+        ws_assert_near(o.wind_ned_mps[i], W[i], 0, 0);
+        ws_assert_near(o.dwdt_ned_mps2[i], 0.0, 0, 0);
+    }
+    for (i = 0; i < 9; i++)
+        ws_assert_near(o.grad_ned_ps[i], 0.0, 0, 0);
+    ws_assert_ok(ws_wind_create_callback(lin, (void *)a, &f, NULL));
+    parts[0] = c;
+    parts[1] = f;
+    ws_assert_ok(ws_wind_create_sum(parts, 2, &s, NULL));
+    assert_string_equal(ws_wind_kind(s), "sum");
+    ws_assert_ok(ws_wind_sample_at(s, 2.0, X, &o));
+    for (i = 0; i < 3; i++) {
+        double e = W[i] + a[i] * 2.0;
+        int j;
+        for (j = 0; j < 3; j++)
+            e += 0.001 * (i + 1) * (j + 2) * X[j];
+        ws_assert_near(o.wind_ned_mps[i], e, 1e-12, 0);
+        ws_assert_near(o.dwdt_ned_mps2[i], a[i], 0, 0);
+    }
+    ws_assert_near(o.grad_ned_ps[5], 0.001 * 2 * 4, 1e-18, 0);
+
+    /* failures: code returned, output untouched */
+    ws_assert_ok(ws_wind_create_callback(bad, NULL, &b1, NULL));
+    ws_assert_ok(ws_wind_create_callback(bad, (void *)1, &b2, NULL));
+    keep = o;
+    assert_int_equal(ws_wind_sample_at(b1, 2.0, X, &o), WS_E_CALLBACK);
+    assert_memory_equal(&o, &keep, sizeof o);
+    assert_int_equal(ws_wind_sample_at(b2, 0.0, X, &o), WS_E_NONFINITE);
+    assert_memory_equal(&o, &keep, sizeof o);
+    parts[1] = b1;
+    ws_wind_free(s);
+    ws_assert_ok(ws_wind_create_sum(parts, 2, &s, NULL));
+    assert_int_equal(ws_wind_sample_at(s, 2.0, X, &o), WS_E_CALLBACK);
+    assert_memory_equal(&o, &keep, sizeof o);
+    ws_wind_free(s);
+    ws_wind_free(b1);
+    ws_wind_free(b2);
+    ws_wind_free(f);
+    ws_wind_free(c);
+}
+
+static void argument_errors(void **st)
+{
+    const double W[3] = {0, 0, 0}, Wn[3] = {0, NAN, 0}, X[3] = {0, 0, 0};
+    ws_wind *w = (ws_wind *)&w;
+    const ws_wind *parts[1] = {NULL};
+    ws_error err;
+    ws_wind_sample o;
+    (void)st;
+    assert_int_equal(ws_wind_create_constant(Wn, &w, &err), WS_E_NONFINITE);
+    assert_int_equal(ws_wind_create_constant(NULL, &w, &err), WS_E_NULL);
+    assert_int_equal(ws_wind_create_callback(NULL, NULL, &w, &err), WS_E_NULL);
+    assert_int_equal(ws_wind_create_sum(parts, 1, &w, &err), WS_E_NULL);
+    assert_int_equal(ws_wind_create_sum(parts, 0, &w, &err), WS_E_RANGE);
+    assert_int_equal(ws_wind_sample_at(NULL, 0.0, X, &o), WS_E_NULL);
+    ws_assert_ok(ws_wind_create_constant(W, &w, &err));
+    assert_int_equal(ws_wind_sample_at(w, 0.0, NULL, &o), WS_E_NULL);
+    ws_wind_free(w);
+    ws_wind_free(NULL);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(constant_and_callback),
+        cmocka_unit_test(argument_errors),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
