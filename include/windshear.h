@@ -267,6 +267,202 @@ WS_API ws_status ws_grid_export_netcdf(const ws_grid *g, const char *path,
 
 /* ==== BEGIN ANALYTIC SECTION (analytic microbursts, JAWS-like synthesis,
  *      along-path diagnostics) ========================================= */
+/* ------------------------------------------------------------------------
+ * Analytic microbursts (doc/theory-wind-models.md).
+ *
+ * Each cell is an axisymmetric, steady, incompressible downburst written
+ * with a Stokes stream function psi = F(r) G(z) (so div W = 0 exactly):
+ *   WS_MB_OSEGUERA_BOWLES  Oseguera & Bowles 1988, NASA TM-100632:
+ *     u_r = lambda R^2/(2r) (1 - e^{-(r/R)^2}) (e^{-z/z*} - e^{-z/eps})
+ *     w   = -lambda e^{-(r/R)^2} [z*(1 - e^{-z/z*}) - eps(1 - e^{-z/eps})]
+ *   WS_MB_VICROY  Vicroy 1991, NASA TM-104053:
+ *     u_r = (lambda r/2)(e^{c1 z/zm} - e^{c2 z/zm}) e^{(2 - (r/rp)^{2a})/(2a)}
+ *     w   = -lambda [(zm/c1)(e^{c1 z/zm} - 1) - (zm/c2)(e^{c2 z/zm} - 1)]
+ *           (1 - (r/rp)^{2a}/2) e^{(2 - (r/rp)^{2a})/(2a)}
+ * (r, z): distance from the axis and height above the CELL's ground plane,
+ * u_r outward, w positive UP in these formulas; the wind handed out is in
+ * F_E with W_ZE = -w (down positive).
+ *
+ * Project extensions, all of which keep div W = 0 exactly (they act on psi
+ * or are coordinate maps):
+ *   - altitude taper: G(z) -> G(z) exp(-(z/taper_height_m)^2) (0 = off);
+ *     bounds the downdraft aloft, which both published models let grow.
+ *   - elliptical stretch: u' = a u(x/a, y/b, z), v' = b v(x/a, y/b, z),
+ *     w' = w(x/a, y/b, z) in axes along/across axis_azimuth_rad, with
+ *     a = stretch_major, b = stretch_minor (1, 1 = axisymmetric).  Along the
+ *     major axis the outflow peak moves out by a and grows by a.
+ *   - time: the whole cell is multiplied by an envelope A(t) (growth,
+ *     plateau, decay; below) and its centre drifts at drift_ned_mps.
+ *   - superposition of cells plus a constant ambient wind.
+ *
+ * Envelope A(t) (dissertation Fig. 1.1: peak about 5 min after the first
+ * outflow reaches the surface, peak winds lasting 2-5 min).  If
+ * t_end_s > t_start_s:  A = 0 for t <= t_start_s; A = S((t - t_start_s) /
+ * (t_peak_s - t_start_s)) up to t_peak_s; A = 1 up to t_decay_s;
+ * A = 1 - S((t - t_decay_s)/(t_end_s - t_decay_s)) up to t_end_s; 0 after;
+ * S(p) = 3p^2 - 2p^3 (C1).  Required t_start <= t_peak <= t_decay <= t_end.
+ * Otherwise (default: all zero) A = 1 at all times.
+ * ---------------------------------------------------------------------- */
+enum ws_microburst_model {
+    WS_MB_OSEGUERA_BOWLES = 1,
+    WS_MB_VICROY = 2
+};
+
+typedef struct ws_microburst_cell {
+    uint32_t struct_size;     /* set by ws_microburst_cell_init           */
+    int32_t model;            /* enum ws_microburst_model                  */
+    double center_ned_m[3];   /* F_E point of the axis on the cell's ground
+                                 plane at t = t_ref_s; [2] is the Z_E of that
+                                 plane (0: the F_E origin's level; > 0 puts
+                                 the model ground below it).  Model height
+                                 z = center_ned_m[2] - Z_E; z < 0 is
+                                 WS_E_BELOW_GROUND.                        */
+    double peak_outflow_mps;  /* > 0.  Strength: the peak radial outflow of
+                                 the published (untapered, unstretched)
+                                 model.  OB: lambda = u / (0.319086 R g(z_m));
+                                 Vicroy: lambda from TM-104053 eq. A1.     */
+    double radius_m;          /* > 0.  OB: R, downdraft column radius (the
+                                 outflow peaks at r = 1.1209 R); Vicroy: rp,
+                                 radius of the peak outflow.              */
+    double ob_zstar_m;        /* OB z*: depth scale of the outflow, > eps  */
+    double ob_eps_m;          /* OB eps: boundary-layer depth scale, > 0   */
+    double vic_zm_m;          /* Vicroy zm: height of peak outflow, > 0    */
+    double vic_alpha;         /* Vicroy radial shape exponent, 1..10       */
+    double vic_c1, vic_c2;    /* Vicroy vertical shaping constants, < 0,
+                                 c1 != c2 (default -0.15, -3.2175)        */
+    double taper_height_m;    /* >= 0; 0 = no altitude taper (published)   */
+    double axis_azimuth_rad;  /* F_E azimuth of the stretch's major axis
+                                 (from north toward east)                  */
+    double stretch_major;     /* a > 0 (1 = none)                          */
+    double stretch_minor;     /* b > 0 (1 = none)                          */
+    double drift_ned_mps[2];  /* horizontal motion of the centre, F_E      */
+    double t_ref_s;           /* time at which the centre is center_ned_m  */
+    double t_start_s, t_peak_s, t_decay_s, t_end_s; /* envelope, s        */
+} ws_microburst_cell;
+
+/* Defaults: the given model at the F_E origin, steady, axisymmetric,
+ * untapered.  OB: R = 1000 m, z* = 200 m, eps = 30 m; Vicroy: rp = 1000 m,
+ * zm = 100 m, alpha = 2, c1 = -0.15, c2 = -3.2175; peak outflow 10 m/s.
+ * An unknown model leaves model = 0 (rejected by create). */
+WS_API void ws_microburst_cell_init(ws_microburst_cell *cell, int32_t model);
+
+/* A wind field made of n cells (1..64, copied) plus a constant ambient
+ * wind (F_E, m/s; NULL = calm).  Gradients and dW/dt are analytic. */
+WS_API ws_status ws_wind_create_microburst(const ws_microburst_cell *cells,
+                                           int32_t n,
+                                           const double ambient_ned_mps[3],
+                                           ws_wind **out, ws_error *err);
+
+/* The scale factor lambda (1/s) that peak_outflow_mps gives a cell, and the
+ * envelope A(t), dA/dt; for documentation and tests.  Any out may be NULL. */
+WS_API ws_status ws_microburst_cell_lambda(const ws_microburst_cell *cell,
+                                           double *out_lambda_ps,
+                                           ws_error *err);
+WS_API ws_status ws_microburst_envelope(const ws_microburst_cell *cell,
+                                        double t_s, double *out_a,
+                                        double *out_dadt_ps);
+
+/* ------------------------------------------------------------------------
+ * SYNTHETIC JAWS-like data set (doc/theory-wind-models.md, data/README.md).
+ *
+ * The JAWS 5 Aug 1982 multi-Doppler grids are not available; these grids
+ * are SYNTHETIC, sampled from documented analytic cells built to show the
+ * dissertation's figures.  Grid: 81 x 81 x 9 nodes, 150 x 150 x 250 m,
+ * z = 0..2000 m, Q16 storage, name "SYNTHETIC JAWS-like 5AU18xx".
+ *
+ * Frames.  The dissertation measures (x0, y0) from the data set's
+ * north-west corner, x east and y SOUTH (the origin is (-7.05, -18.05) km
+ * from CP-2 and the centre (-1.8, -23.9) km = (5250, 5850) m; Ch. III,
+ * V-1), and path headings theta from +x toward +y, i.e. clockwise seen
+ * from above.  Here the site-frame (and F_E) origin IS that corner:
+ *   site ENU (x_e, y_n, z) = (x, -y, z);   F_E (X_E, Y_E) = (-y, x);
+ *   F_E azimuth of a path  psi = 90 deg + theta.
+ * So the grid's node (0, 0, 0) is the south-west corner at site ENU
+ * (0, -12000, 0) and the microburst centre is F_E (-5850, 5250).
+ * Times are seconds after local midnight MDT (18:45 = 67500 s).
+ * ---------------------------------------------------------------------- */
+#define WS_JAWS_NSNAP 4
+/* snapshot: "5AU1845", "5AU1847", "5AU1850", "5AU1852" (nt = 1) or "ALL"
+ * (nt = 4, all four times, for time interpolation, Eq. 4.4-4.5). */
+WS_API ws_status ws_jaws_synth(const char *snapshot, ws_grid **out,
+                               ws_error *err);
+/* Time (s after midnight MDT) of snapshot k = 0..3 (1845, 1847, 1850,
+ * 1852); NaN for other k. */
+WS_API double ws_jaws_snapshot_time(int32_t k);
+/* The analytic field the grids sample (time-varying; its cells are
+ * evaluated with the same arithmetic as the synthesis). */
+WS_API ws_status ws_jaws_wind_create_analytic(ws_wind **out, ws_error *err);
+/* Convert the dissertation's (x0, y0) [m from the NW corner, y south] to
+ * F_E (X_E, Y_E), and a heading theta (rad from +x toward +y) to the F_E
+ * azimuth psi (rad from north toward east). */
+WS_API void ws_jaws_ned_from_dissertation(double x_m, double y_m,
+                                          double out_ned_m[2]);
+WS_API double ws_jaws_azimuth_from_theta(double theta_rad);
+
+/* The intended paths of Tables 5.1-5.2 ("AB", "YZ", "CD", "GH", "IJ",
+ * "KL"): the reference point (x0, y0) in F_E, the heading, and z0 of the
+ * approach (Table 5.1) and takeoff (Table 5.2) entries (NaN where the
+ * table has no entry). */
+typedef struct ws_jaws_path {
+    char name[4];
+    double ref_ned_m[2];      /* F_E (X_E, Y_E) of (x0, y0)            */
+    double theta_rad;         /* dissertation heading, from +x to +y   */
+    double azimuth_rad;       /* F_E track azimuth = pi/2 + theta      */
+    double z0_approach_m;     /* Table 5.1 (NaN if none)               */
+    double z0_takeoff_m;      /* Table 5.2 (NaN if none)               */
+} ws_jaws_path;
+WS_API ws_status ws_jaws_path_get(const char *name, ws_jaws_path *out);
+
+/* ------------------------------------------------------------------------
+ * Along-path diagnostics.  Points k = 0..n-1 lie on a straight path from
+ * start_ned_m (F_E) with track azimuth heading_rad (from north toward
+ * east) and flight-path angle gamma_rad (+ climbing): the point at
+ * horizontal distance s_k = k ds_m is start + s_k (cos psi, sin psi,
+ * -tan gamma).  The aircraft is taken to move along the path at speed
+ * airspeed_mps, reaching point k at t_k = t_s + s_k / (V cos gamma).
+ * With h = (cos psi, sin psi, 0) the horizontal track direction and
+ * e = (cos g cos psi, cos g sin psi, -sin g) the path direction:
+ *   tailwind   W_x = h . W                    (+ tailwind)
+ *   dWx/dX     = h . G h   (horizontal along-track derivative, frozen)
+ *   dWx/dt     = h . dW/dt + V h . G e   (rate seen moving along the path)
+ *   w_h        = -W_ZE                        (+ up)
+ *   N_S        = (W_ZE / h_agl)(dWx/dX)       Chang Ch. V-2, h_agl = -Z_E
+ *                (NaN where h_agl <= 0); > 0 for downdraft over an
+ *                increasing tailwind.
+ *   F          = (dWx/dt)/g - w_h/V           Bowles' F-factor, g = 9.80665;
+ *                F > 0 is performance-decreasing (increasing tailwind or
+ *                downdraft).
+ *   F_1km      = mean of F over the points with |s - s_k| <= 500 m
+ *                (trapezoidal in s, clipped at the path's ends and at
+ *                failed points; f_factor_1km_span_m gives the length used).
+ * A point where the wind query fails gets status < 0 and NaN values; the
+ * call itself fails only for bad arguments (then out is untouched).
+ * ---------------------------------------------------------------------- */
+typedef struct ws_path_point {
+    double s_m;                 /* horizontal distance from start        */
+    double t_s;                 /* time at the point                     */
+    double pos_ned_m[3];        /* F_E                                   */
+    ws_wind_sample wind;        /* W, 9 gradients, dW/dt (F_E)           */
+    double tailwind_mps;        /* W_x (+ tailwind; headwind = -W_x)     */
+    double crosswind_mps;       /* W . (-sin psi, cos psi, 0), + from the
+                                   left (toward the right wing)          */
+    double updraft_mps;         /* w_h = -W_ZE (+ up)                    */
+    double dwx_dx_ps;           /* h . G h                               */
+    double dwx_dt_mps2;         /* along-path rate                       */
+    double ns_ps2;              /* N_S                                   */
+    double f_factor;            /* F                                     */
+    double f_factor_1km;        /* 1 km centred running mean of F        */
+    double f_factor_1km_span_m; /* path length the mean covers           */
+    int32_t status;             /* WS_OK, or the wind query's error      */
+    int32_t reserved_;
+} ws_path_point;
+
+WS_API ws_status ws_path_diagnostics(const ws_wind *wind, double t_s,
+                                     const double start_ned_m[3],
+                                     double heading_rad, double gamma_rad,
+                                     double airspeed_mps, double ds_m,
+                                     int32_t n, ws_path_point *out,
+                                     ws_error *err);
 /* ==== END ANALYTIC SECTION ============================================ */
 
 /* ------------------------------------------------------------------------

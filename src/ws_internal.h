@@ -64,4 +64,38 @@ WS_HIDDEN void ws__mat3t_vec(const double m[9], const double v[3],
 WS_HIDDEN void ws__cross(const double a[3], const double b[3],
                          double out[3]);
 
+/* ---- analytic microbursts (ws_microburst.c; used by ws_jaws.c) -------
+ * A prepared cell: everything derived from a ws_microburst_cell once.
+ * det != 0 selects the deterministic exp/log below instead of libm, so the
+ * synthetic data set is bit-for-bit reproducible on any IEEE-754 machine
+ * (basic operations only, round to nearest, no x87 excess precision). */
+typedef struct ws__mb_cell {
+    int32_t model;
+    double cn, ce, zg;          /* centre N, E at t_ref; ground Z_E      */
+    double vn, ve, t_ref;       /* drift, F_E m/s                        */
+    double ca, sa;              /* major axis unit vector (N, E)         */
+    double sa_, sb_;            /* stretch a, b                          */
+    double lambda;              /* 1/s                                   */
+    double r2inv;               /* 1 / R^2 (OB) or 1 / rp^2 (Vicroy)     */
+    double zs, eps;             /* OB z*, eps                            */
+    double zm, alpha, c1, c2;   /* Vicroy                                */
+    double zt2inv;              /* 1 / taper^2, 0 = no taper             */
+    int32_t has_env;
+    double t0, t1, t2, t3;      /* envelope times                        */
+} ws__mb_cell;
+
+WS_HIDDEN ws_status ws__mb_prepare(const ws_microburst_cell *c, int det,
+                                   ws__mb_cell *out, ws_error *err);
+/* Add the cell's wind, gradient and dW/dt at (t, pos) to *acc.  Returns
+ * WS_OK or WS_E_BELOW_GROUND (acc then partly updated: use a scratch). */
+WS_HIDDEN ws_status ws__mb_add(const ws__mb_cell *c, int det, double t_s,
+                               const double pos_ned_m[3],
+                               ws_wind_sample *acc);
+WS_HIDDEN double ws__det_exp(double x);
+WS_HIDDEN double ws__det_log(double x);
+/* A microburst wind over prepared cells (copied). */
+WS_HIDDEN ws_status ws__mb_wind_new(const ws__mb_cell *cells, int32_t n,
+                                    const double ambient_ned_mps[3], int det,
+                                    ws_wind **out, ws_error *err);
+
 #endif /* WS_INTERNAL_H */
