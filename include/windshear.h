@@ -317,10 +317,12 @@ typedef struct ws_microburst_cell {
                                  the model ground below it).  Model height
                                  z = center_ned_m[2] - Z_E; z < 0 is
                                  WS_E_BELOW_GROUND.                        */
-    double peak_outflow_mps;  /* > 0.  Strength: the peak radial outflow of
+    double peak_outflow_mps;  /* != 0.  Strength: the peak radial outflow of
                                  the published (untapered, unstretched)
                                  model.  OB: lambda = u / (0.319086 R g(z_m));
-                                 Vicroy: lambda from TM-104053 eq. A1.     */
+                                 Vicroy: lambda from TM-104053 eq. A1.
+                                 < 0 reverses the flow (an updraft cell with
+                                 inflow; still divergence-free).         */
     double radius_m;          /* > 0.  OB: R, downdraft column radius (the
                                  outflow peaks at r = 1.1209 R); Vicroy: rp,
                                  radius of the peak outflow.              */

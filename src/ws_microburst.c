@@ -152,9 +152,10 @@ ws_status ws__mb_prepare(const ws_microburst_cell *c, int det,
                          (int)c->model);
     if (!finite_cell(c))
         return ws__error(err, WS_E_NONFINITE, "cell parameter not finite");
-    if (!(c->peak_outflow_mps > 0.0) || !(c->radius_m > 0.0))
+    if (c->peak_outflow_mps == 0.0 || !(c->radius_m > 0.0))
         return ws__error(err, WS_E_RANGE,
-                         "peak_outflow_mps and radius_m must be > 0");
+                         "peak_outflow_mps must be non-zero and radius_m "
+                         "> 0");
     if (!(c->taper_height_m >= 0.0) || !(c->stretch_major > 0.0) ||
         !(c->stretch_minor > 0.0))
         return ws__error(err, WS_E_RANGE,
@@ -225,7 +226,7 @@ ws_status ws__mb_prepare(const ws_microburst_cell *c, int det,
                    (c->radius_m * (xexp(det, c1) - xexp(det, c2)) *
                     xexp(det, 1.0 / (2.0 * al)));
     }
-    if (!isfinite(p.lambda) || !(p.lambda > 0.0))
+    if (!isfinite(p.lambda) || p.lambda == 0.0)
         return ws__error(err, WS_E_RANGE, "cell parameters give lambda %g",
                          p.lambda);
     *out = p;
