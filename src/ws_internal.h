@@ -64,4 +64,20 @@ WS_HIDDEN void ws__mat3t_vec(const double m[9], const double v[3],
 WS_HIDDEN void ws__cross(const double a[3], const double b[3],
                          double out[3]);
 
+/* ---- NetCDF tables (ws_netcdf.c; ws_netcdf_stub.c without NetCDF) ---
+ * Write a table of nrows x ncols doubles (row-major: data[r * ncols + c])
+ * as a NetCDF file: one unlimited dimension "row", one double variable
+ * per column named names[c] (a valid NetCDF name; duplicates are
+ * WS_E_INVALID) with a "units" attribute units[c] (units, or any units[c],
+ * may be NULL), global attributes Conventions, title (if not NULL) and
+ * source.  Written to "<path>.tmp" and renamed, so a failed write leaves
+ * path untouched.  WS_E_UNSUPPORTED in a build without NetCDF.  For
+ * trajectory output of the scenarios. */
+WS_HIDDEN ws_status ws__netcdf_write_table(const char *path, int32_t ncols,
+                                           const char *const *names,
+                                           const char *const *units,
+                                           const double *data /* row-major nrows x ncols */,
+                                           int32_t nrows, const char *title,
+                                           ws_error *err);
+
 #endif /* WS_INTERNAL_H */

@@ -1,0 +1,1094 @@
+/*
+ * ws_netcdf.c -- NetCDF interop for gridded winds (compiled only when the
+ * build has NetCDF-C: WITH_NETCDF=1 adds -DWS_HAVE_NETCDF=1 and the flags
+ * of `pkg-config netcdf`; ws_netcdf_stub.c supplies the same symbols
+ * otherwise).
+ *
+ * Import reads CF-style gridded winds such as the u, v, w on
+ * (time, z, y, x) that radar wind retrievals like PyDDA write through
+ * Py-ART's write_grid, and export writes the same layout back.  The
+ * accepted convention (names, units, missing values, axis order) is
+ * specified in doc/netcdf.md; the rules in this file are that document's
+ * implementation.  Frames: the file's x, y, z are the site frame of
+ * windshear.h (x east, y north, z up, w positive up), the same frame a
+ * ws_grid holds, so no sign or axis change happens here; the conversion
+ * to F_E (north-east-down) is done once, by the grid wind.
+ *
+ * NetCDF-C is not thread-safe: these calls must not run concurrently
+ * with other NetCDF calls in the process (doc/netcdf.md).  The library
+ * keeps no state of its own here.
+ */
+#include "ws_internal.h"
+
+#include <netcdf.h>
+
+#include <ctype.h>
+#include <float.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+/* Even-spacing tolerance for coordinate variables, as a fraction of the
+ * spacing: float32 coordinates of a 12 km box carry ~1e-3 m of rounding,
+ * well under 1e-4 of any useful spacing (JAWS: 150 m -> 0.015 m). */
+#define WS_NC_SPACING_RTOL 1e-4
+
+/* Reflectivity has no "no data" value in a ws_grid; a missing
+ * reflectivity means "no echo" and is stored as this floor (dBZ).  Missing
+ * WINDS are an error instead (doc/netcdf.md). */
+#define WS_NC_DBZ_FLOOR (-30.0)
+
+#define WS_NC_ATT_CAP 256
+
+/* ---- small helpers ------------------------------------------------------ */
+
+static ws_status nc_status(ws_error *err, int nc, ws_status code,
+                           const char *what, const char *path)
+{
+    return ws__error(err, code, "%s: %s: %s", path, what, nc_strerror(nc));
+}
+
+/* Case-insensitive equality (units and names from foreign writers vary in
+ * case: "dBZ", "DBZ"). */
+static int str_ieq(const char *a, const char *b)
+{
+    while (*a && *b) {
+        if (tolower((unsigned char)*a) != tolower((unsigned char)*b))
+            return 0;
+        a++;
+        b++;
+    }
+    return *a == *b;
+}
+
+/* Text attribute into buf, trimmed and NUL-terminated.  Returns 1 if the
+ * attribute exists and is text, 0 if absent, -1 if present but not text. */
+static int att_text(int ncid, int varid, const char *name, char *buf,
+                    size_t cap)
+{
+    nc_type type;
+    size_t len, start = 0;
+    char *all;
+    buf[0] = '\0';
+    if (nc_inq_att(ncid, varid, name, &type, &len) != NC_NOERR)
+        return 0;
+    if (type != NC_CHAR)
+        return -1;
+    all = malloc(len + 1); /* nc_get_att_text writes the whole value */
+    if (!all)
+        return -1;
+    if (len > 0 && nc_get_att_text(ncid, varid, name, all) != NC_NOERR) {
+        free(all);
+        return -1;
+    }
+    all[len] = '\0';
+    /* Some writers count a trailing NUL in the length. */
+    while (len > 0 && (isspace((unsigned char)all[len - 1]) ||
+                       all[len - 1] == '\0'))
+        all[--len] = '\0';
+    while (all[start] && isspace((unsigned char)all[start]))
+        start++;
+    snprintf(buf, cap, "%s", all + start);
+    free(all);
+    return 1;
+}
+
+/* Numeric attribute values (up to cap).  Returns the count read, 0 if
+ * absent or not numeric. */
+static size_t att_doubles(int ncid, int varid, const char *name, double *v,
+                          size_t cap)
+{
+    nc_type type;
+    size_t len;
+    double tmp[16];
+    if (nc_inq_att(ncid, varid, name, &type, &len) != NC_NOERR)
+        return 0;
+    if (type == NC_CHAR || type == NC_STRING || len == 0 ||
+        len > sizeof tmp / sizeof tmp[0])
+        return 0;
+    if (nc_get_att_double(ncid, varid, name, tmp) != NC_NOERR)
+        return 0;
+    if (len > cap)
+        len = cap;
+    memcpy(v, tmp, len * sizeof *v);
+    return len;
+}
+
+static int type_is_numeric(nc_type t)
+{
+    switch (t) {
+    case NC_BYTE: case NC_SHORT: case NC_INT: case NC_FLOAT: case NC_DOUBLE:
+    case NC_UBYTE: case NC_USHORT: case NC_UINT: case NC_INT64:
+    case NC_UINT64:
+        return 1;
+    default:
+        return 0;
+    }
+}
+
+/* ---- units ---------------------------------------------------------------
+ * Factors to SI for the spellings radar and model writers use (Py-ART:
+ * "m", "meters_per_second"; CF/UDUNITS: "m s-1"; some older files: km).
+ * Returns 0 for an unknown unit. */
+static double units_length(const char *u)
+{
+    static const char *const m[] = {"m", "meter", "meters", "metre",
+                                    "metres"};
+    static const char *const km[] = {"km", "kilometer", "kilometers",
+                                     "kilometre", "kilometres"};
+    size_t i;
+    for (i = 0; i < sizeof m / sizeof m[0]; i++)
+        if (str_ieq(u, m[i]))
+            return 1.0;
+    for (i = 0; i < sizeof km / sizeof km[0]; i++)
+        if (str_ieq(u, km[i]))
+            return 1000.0;
+    return 0.0;
+}
+
+static double units_speed(const char *u)
+{
+    static const char *const mps[] = {
+        "m/s", "m s-1", "m s**-1", "m s^-1", "m.s-1", "ms-1", "m/sec",
+        "meter/second", "meters/second", "metre/second", "metres/second",
+        "meter second-1", "meters_per_second", "meter_per_second",
+        "metres_per_second", "metre_per_second", "meters per second",
+        "meter per second", "metres per second", "metre per second"};
+    static const char *const kt[] = {"kt", "kts", "knot", "knots"};
+    size_t i;
+    for (i = 0; i < sizeof mps / sizeof mps[0]; i++)
+        if (str_ieq(u, mps[i]))
+            return 1.0;
+    for (i = 0; i < sizeof kt / sizeof kt[0]; i++)
+        if (str_ieq(u, kt[i]))
+            return 1852.0 / 3600.0; /* exact knot, as ws_to_si */
+    return 0.0;
+}
+
+/* "s", "seconds", "minutes since 1982-08-05 18:45:00", ... .  The epoch
+ * after "since" is not kept: ws_grid times have no epoch (windshear.h). */
+static double units_time(const char *u)
+{
+    static const struct { const char *name; double f; } t[] = {
+        {"s", 1.0}, {"sec", 1.0}, {"secs", 1.0}, {"second", 1.0},
+        {"seconds", 1.0}, {"min", 60.0}, {"mins", 60.0}, {"minute", 60.0},
+        {"minutes", 60.0}, {"h", 3600.0}, {"hr", 3600.0}, {"hrs", 3600.0},
+        {"hour", 3600.0}, {"hours", 3600.0}, {"d", 86400.0},
+        {"day", 86400.0}, {"days", 86400.0}};
+    char word[32];
+    size_t n = 0, i;
+    while (u[n] && !isspace((unsigned char)u[n]) && n < sizeof word - 1) {
+        word[n] = u[n];
+        n++;
+    }
+    word[n] = '\0';
+    if (u[n] && !isspace((unsigned char)u[n]))
+        return 0.0;
+    if (u[n]) { /* only "<unit> since <anything>" may follow */
+        const char *rest = u + n;
+        while (isspace((unsigned char)*rest))
+            rest++;
+        if (strncmp(rest, "since", 5) != 0 ||
+            !(rest[5] == '\0' || isspace((unsigned char)rest[5])))
+            return 0.0;
+    }
+    for (i = 0; i < sizeof t / sizeof t[0]; i++)
+        if (str_ieq(word, t[i].name))
+            return t[i].f;
+    return 0.0;
+}
+
+/* ---- import ---------------------------------------------------------------- */
+
+typedef struct nc_axis {
+    char dim[NC_MAX_NAME + 1]; /* dimension (and coordinate variable) name */
+    size_t n;
+    double origin_m;  /* smallest coordinate, SI */
+    double spacing_m; /* > 0 */
+    int flip;         /* 1: the file's coordinate decreases */
+} nc_axis;
+
+typedef struct nc_source {
+    int ncid;
+    const char *path;
+    ws_error *err;
+} nc_source;
+
+/* Variable by name from a list, else by CF standard_name.  -1 if none. */
+static int find_var(int ncid, const char *const *names, size_t nnames,
+                    const char *std_name)
+{
+    size_t i;
+    int varid, nvars;
+    for (i = 0; i < nnames; i++)
+        if (nc_inq_varid(ncid, names[i], &varid) == NC_NOERR)
+            return varid;
+    if (std_name && nc_inq_nvars(ncid, &nvars) == NC_NOERR) {
+        char sn[WS_NC_ATT_CAP];
+        for (varid = 0; varid < nvars; varid++)
+            if (att_text(ncid, varid, "standard_name", sn, sizeof sn) == 1 &&
+                strcmp(sn, std_name) == 0)
+                return varid;
+    }
+    return -1;
+}
+
+/* Which CF axis a dimension is, from its coordinate variable's "axis",
+ * "standard_name" or "positive" attributes, else its name.  '?' unknown. */
+static char dim_axis(int ncid, int dimid)
+{
+    char name[NC_MAX_NAME + 1], att[WS_NC_ATT_CAP];
+    int varid;
+    if (nc_inq_dimname(ncid, dimid, name) != NC_NOERR)
+        return '?';
+    if (nc_inq_varid(ncid, name, &varid) == NC_NOERR) {
+        if (att_text(ncid, varid, "axis", att, sizeof att) == 1 &&
+            strlen(att) == 1)
+            return (char)toupper((unsigned char)att[0]);
+        if (att_text(ncid, varid, "standard_name", att, sizeof att) == 1) {
+            if (!strcmp(att, "projection_x_coordinate"))
+                return 'X';
+            if (!strcmp(att, "projection_y_coordinate"))
+                return 'Y';
+            if (!strcmp(att, "projection_z_coordinate") ||
+                !strcmp(att, "height") || !strcmp(att, "altitude"))
+                return 'Z';
+            if (!strcmp(att, "time"))
+                return 'T';
+        }
+        if (att_text(ncid, varid, "positive", att, sizeof att) == 1)
+            return 'Z';
+    }
+    if (str_ieq(name, "x"))
+        return 'X';
+    if (str_ieq(name, "y"))
+        return 'Y';
+    if (str_ieq(name, "z") || str_ieq(name, "height") ||
+        str_ieq(name, "altitude"))
+        return 'Z';
+    if (str_ieq(name, "time") || str_ieq(name, "t"))
+        return 'T';
+    return '?';
+}
+
+/* Read, check and describe one spatial coordinate variable. */
+static ws_status read_axis(const nc_source *s, int dimid, char want,
+                           nc_axis *ax)
+{
+    int varid, ndims, vdim;
+    nc_type type;
+    char units[WS_NC_ATT_CAP];
+    double *c, f, d, tol;
+    size_t i;
+    ws_status rc = WS_OK;
+    const char *path = s->path;
+
+    nc_inq_dim(s->ncid, dimid, ax->dim, &ax->n);
+    if (nc_inq_varid(s->ncid, ax->dim, &varid) != NC_NOERR)
+        return ws__error(s->err, WS_E_FORMAT,
+                         "%s: dimension '%s' (%c axis) has no coordinate "
+                         "variable '%s'", path, ax->dim, want, ax->dim);
+    nc_inq_var(s->ncid, varid, NULL, &type, &ndims, NULL, NULL);
+    if (ndims != 1 || !type_is_numeric(type))
+        return ws__error(s->err, WS_E_FORMAT,
+                         "%s: coordinate variable '%s' must be 1-D numeric",
+                         path, ax->dim);
+    nc_inq_vardimid(s->ncid, varid, &vdim);
+    if (vdim != dimid)
+        return ws__error(s->err, WS_E_FORMAT,
+                         "%s: coordinate variable '%s' is not on dimension "
+                         "'%s'", path, ax->dim, ax->dim);
+    if (ax->n < 2 || ax->n > (size_t)INT32_MAX)
+        return ws__error(s->err, WS_E_FORMAT,
+                         "%s: %c axis '%s' has %zu points; a grid needs at "
+                         "least 2 per axis", path, want, ax->dim, ax->n);
+    if (att_text(s->ncid, varid, "units", units, sizeof units) != 1)
+        return ws__error(s->err, WS_E_FORMAT,
+                         "%s: coordinate variable '%s' has no text 'units' "
+                         "attribute (m or km required)", path, ax->dim);
+    f = units_length(units);
+    if (f == 0.0)
+        return ws__error(s->err, WS_E_FORMAT,
+                         "%s: coordinate variable '%s' has units \"%s\"; "
+                         "expected a length (m or km)", path, ax->dim, units);
+    if (want == 'Z' &&
+        att_text(s->ncid, varid, "positive", units, sizeof units) == 1 &&
+        str_ieq(units, "down"))
+        return ws__error(s->err, WS_E_FORMAT,
+                         "%s: z coordinate '%s' is positive down; heights "
+                         "(positive up) are required", path, ax->dim);
+
+    c = malloc(ax->n * sizeof *c);
+    if (!c)
+        return ws__error(s->err, WS_E_NOMEM, "%s: out of memory", path);
+    {
+        int nc = nc_get_var_double(s->ncid, varid, c);
+        if (nc != NC_NOERR) {
+            rc = nc_status(s->err, nc, WS_E_FORMAT, ax->dim, path);
+            goto done;
+        }
+    }
+    for (i = 0; i < ax->n; i++) {
+        c[i] *= f;
+        if (!isfinite(c[i])) {
+            rc = ws__error(s->err, WS_E_NONFINITE,
+                           "%s: coordinate %s[%zu] is not finite", path,
+                           ax->dim, i);
+            goto done;
+        }
+    }
+    /* Mean spacing from the end points; every node must sit on the
+     * lattice within the tolerance. */
+    d = (c[ax->n - 1] - c[0]) / (double)(ax->n - 1);
+    if (!(fabs(d) > 0.0) || !isfinite(d)) {
+        rc = ws__error(s->err, WS_E_FORMAT,
+                       "%s: coordinate '%s' has zero extent", path, ax->dim);
+        goto done;
+    }
+    tol = WS_NC_SPACING_RTOL * fabs(d);
+    for (i = 1; i < ax->n; i++) {
+        double expect = c[0] + (double)i * d;
+        if (!(fabs(c[i] - expect) <= tol)) {
+            rc = ws__error(s->err, WS_E_FORMAT,
+                           "%s: coordinate '%s' is not evenly spaced: "
+                           "%s[%zu] = %.6g m, a regular grid from %.6g m "
+                           "every %.6g m puts it at %.6g m", path, ax->dim,
+                           ax->dim, i, c[i], c[0], d, expect);
+            goto done;
+        }
+    }
+    ax->flip = d < 0.0;
+    ax->spacing_m = fabs(d);
+    ax->origin_m = ax->flip ? c[ax->n - 1] : c[0];
+done:
+    free(c);
+    return rc;
+}
+
+/* Snapshot times: from the time coordinate of a 4-D file, or a scalar /
+ * length-1 "time" variable of a 3-D one (0 if none). */
+static ws_status read_times(const nc_source *s, int tdim, size_t nt,
+                            double *times)
+{
+    char name[NC_MAX_NAME + 1], units[WS_NC_ATT_CAP];
+    int varid, ndims;
+    nc_type type;
+    size_t i, len = 1;
+    double f;
+    int nc;
+
+    if (tdim >= 0) {
+        nc_inq_dimname(s->ncid, tdim, name);
+    } else {
+        strcpy(name, "time");
+    }
+    if (nc_inq_varid(s->ncid, name, &varid) != NC_NOERR) {
+        if (nt > 1)
+            return ws__error(s->err, WS_E_FORMAT,
+                             "%s: %zu snapshots but no time coordinate "
+                             "variable '%s'", s->path, nt, name);
+        times[0] = 0.0;
+        return WS_OK;
+    }
+    nc_inq_var(s->ncid, varid, NULL, &type, &ndims, NULL, NULL);
+    if (ndims == 1) {
+        int vdim;
+        nc_inq_vardimid(s->ncid, varid, &vdim);
+        nc_inq_dimlen(s->ncid, vdim, &len);
+    }
+    if (!type_is_numeric(type) || ndims > 1 || len != nt)
+        return ws__error(s->err, WS_E_FORMAT,
+                         "%s: time variable '%s' must be numeric with one "
+                         "value per snapshot (%zu)", s->path, name, nt);
+    if (att_text(s->ncid, varid, "units", units, sizeof units) != 1)
+        return ws__error(s->err, WS_E_FORMAT,
+                         "%s: time variable '%s' has no text 'units' "
+                         "attribute", s->path, name);
+    f = units_time(units);
+    if (f == 0.0)
+        return ws__error(s->err, WS_E_FORMAT,
+                         "%s: time variable '%s' has units \"%s\"; expected "
+                         "seconds, minutes, hours or days [since ...]",
+                         s->path, name, units);
+    nc = nc_get_var_double(s->ncid, varid, times);
+    if (nc != NC_NOERR)
+        return nc_status(s->err, nc, WS_E_FORMAT, name, s->path);
+    for (i = 0; i < nt; i++) {
+        times[i] *= f;
+        if (!isfinite(times[i]))
+            return ws__error(s->err, WS_E_NONFINITE,
+                             "%s: time[%zu] is not finite", s->path, i);
+        if (i > 0 && !(times[i] > times[i - 1]))
+            return ws__error(s->err, WS_E_FORMAT,
+                             "%s: times are not strictly increasing: "
+                             "time[%zu] = %.9g s after time[%zu] = %.9g s",
+                             s->path, i, times[i], i - 1, times[i - 1]);
+    }
+    return WS_OK;
+}
+
+/* How one data variable marks missing values and packs its data (CF
+ * sections 2.5.1 and 8.1: _FillValue, missing_value, valid_min/max/range,
+ * scale_factor, add_offset; all tested on the packed value). */
+typedef struct nc_field {
+    const char *label;   /* "u", "v", "w", "reflectivity" */
+    int varid;
+    char name[NC_MAX_NAME + 1];
+    double fill;
+    int has_fill;
+    double missing[8];
+    size_t nmissing;
+    double vmin, vmax;
+    double scale, offset; /* unpacked = packed * scale + offset */
+    double to_si;         /* unit factor after unpacking */
+} nc_field;
+
+static ws_status field_setup(const nc_source *s, int varid,
+                             const char *label, int is_dbz, nc_field *fd)
+{
+    nc_type type;
+    char units[WS_NC_ATT_CAP];
+    double r[2];
+    memset(fd, 0, sizeof *fd);
+    fd->label = label;
+    fd->varid = varid;
+    nc_inq_var(s->ncid, varid, fd->name, &type, NULL, NULL, NULL);
+    if (!type_is_numeric(type))
+        return ws__error(s->err, WS_E_FORMAT,
+                         "%s: variable '%s' (%s) is not numeric", s->path,
+                         fd->name, label);
+    if (att_text(s->ncid, varid, "units", units, sizeof units) != 1)
+        return ws__error(s->err, WS_E_FORMAT,
+                         "%s: variable '%s' (%s) has no text 'units' "
+                         "attribute", s->path, fd->name, label);
+    if (is_dbz) {
+        fd->to_si = str_ieq(units, "dBZ") ? 1.0 : 0.0;
+        if (fd->to_si == 0.0)
+            return ws__error(s->err, WS_E_FORMAT,
+                             "%s: variable '%s' (reflectivity) has units "
+                             "\"%s\"; expected dBZ", s->path, fd->name,
+                             units);
+    } else {
+        fd->to_si = units_speed(units);
+        if (fd->to_si == 0.0)
+            return ws__error(s->err, WS_E_FORMAT,
+                             "%s: variable '%s' (%s) has units \"%s\"; "
+                             "expected a speed (m/s, m s-1, "
+                             "meters_per_second, knots)", s->path, fd->name,
+                             label, units);
+    }
+    if (att_doubles(s->ncid, varid, "_FillValue", &fd->fill, 1) == 1) {
+        fd->has_fill = 1;
+    } else if (type != NC_BYTE && type != NC_UBYTE) {
+        /* NetCDF's default fill marks never-written values (CF 2.5.1; not
+         * applied to bytes). */
+        fd->has_fill = 1;
+        switch (type) {
+        case NC_SHORT: fd->fill = NC_FILL_SHORT; break;
+        case NC_INT: fd->fill = NC_FILL_INT; break;
+        case NC_FLOAT: fd->fill = NC_FILL_FLOAT; break;
+        case NC_DOUBLE: fd->fill = NC_FILL_DOUBLE; break;
+        case NC_USHORT: fd->fill = NC_FILL_USHORT; break;
+        case NC_UINT: fd->fill = NC_FILL_UINT; break;
+        case NC_INT64: fd->fill = (double)NC_FILL_INT64; break;
+        case NC_UINT64: fd->fill = (double)NC_FILL_UINT64; break;
+        default: fd->has_fill = 0; break;
+        }
+    }
+    fd->nmissing = att_doubles(s->ncid, varid, "missing_value", fd->missing,
+                               sizeof fd->missing / sizeof fd->missing[0]);
+    fd->vmin = -HUGE_VAL;
+    fd->vmax = HUGE_VAL;
+    if (att_doubles(s->ncid, varid, "valid_range", r, 2) == 2) {
+        fd->vmin = r[0];
+        fd->vmax = r[1];
+    } else {
+        if (att_doubles(s->ncid, varid, "valid_min", r, 1) == 1)
+            fd->vmin = r[0];
+        if (att_doubles(s->ncid, varid, "valid_max", r, 1) == 1)
+            fd->vmax = r[0];
+    }
+    fd->scale = 1.0;
+    fd->offset = 0.0;
+    att_doubles(s->ncid, varid, "scale_factor", &fd->scale, 1);
+    att_doubles(s->ncid, varid, "add_offset", &fd->offset, 1);
+    if (!isfinite(fd->scale) || !isfinite(fd->offset) || fd->scale == 0.0)
+        return ws__error(s->err, WS_E_FORMAT,
+                         "%s: variable '%s' has an unusable scale_factor or "
+                         "add_offset", s->path, fd->name);
+    return WS_OK;
+}
+
+static int is_missing(const nc_field *fd, double raw)
+{
+    size_t i;
+    if (isnan(raw))
+        return 1; /* NaN is how xarray and Py-ART mask float data */
+    if (fd->has_fill && raw == fd->fill)
+        return 1;
+    for (i = 0; i < fd->nmissing; i++)
+        if (raw == fd->missing[i])
+            return 1;
+    return raw < fd->vmin || raw > fd->vmax;
+}
+
+/* Read snapshot it of one field into vals (ws_grid layout, x fastest),
+ * converting units and reversing decreasing axes. */
+static ws_status read_field(const nc_source *s, const nc_field *fd,
+                            const nc_axis ax[3], int rank, size_t it,
+                            double *raw, float *vals)
+{
+    size_t start[4] = {0, 0, 0, 0}, count[4];
+    size_t nx = ax[0].n, ny = ax[1].n, nz = ax[2].n;
+    size_t ix, iy, iz, nbad = 0, first = 0;
+    int k = 0, nc;
+    const int is_dbz = !strcmp(fd->label, "reflectivity");
+
+    if (rank == 4) {
+        start[0] = it;
+        count[k++] = 1;
+    }
+    count[k++] = nz;
+    count[k++] = ny;
+    count[k++] = nx;
+    nc = nc_get_vara_double(s->ncid, fd->varid, start, count, raw);
+    if (nc != NC_NOERR)
+        return nc_status(s->err, nc, WS_E_FORMAT, fd->name, s->path);
+
+    for (iz = 0; iz < nz; iz++)
+        for (iy = 0; iy < ny; iy++)
+            for (ix = 0; ix < nx; ix++) {
+                size_t fx = ax[0].flip ? nx - 1 - ix : ix;
+                size_t fy = ax[1].flip ? ny - 1 - iy : iy;
+                size_t fz = ax[2].flip ? nz - 1 - iz : iz;
+                size_t src = fx + nx * (fy + ny * fz);
+                double r = raw[src], v;
+                if (is_missing(fd, r)) {
+                    if (is_dbz) {
+                        v = WS_NC_DBZ_FLOOR;
+                    } else {
+                        if (nbad++ == 0)
+                            first = src;
+                        continue;
+                    }
+                } else {
+                    v = (r * fd->scale + fd->offset) * fd->to_si;
+                    if (!isfinite(v) || fabs(v) > FLT_MAX)
+                        return ws__error(
+                            s->err, WS_E_NONFINITE,
+                            "%s: %s[time=%zu, z=%zu, y=%zu, x=%zu] = %g is "
+                            "not a finite float", s->path, fd->name, it,
+                            fz, fy, fx, r);
+                }
+                vals[ix + nx * (iy + ny * iz)] = (float)v;
+            }
+    if (nbad > 0) {
+        size_t fx = first % nx, fy = (first / nx) % ny, fz = first / nx / ny;
+        return ws__error(s->err, WS_E_NONFINITE,
+                         "%s: %s has %zu missing values in snapshot %zu "
+                         "(first at z=%zu, y=%zu, x=%zu: %g); missing winds "
+                         "are not filled, fill or crop them first "
+                         "(doc/netcdf.md)", s->path, fd->name, nbad, it, fz,
+                         fy, fx, raw[first]);
+    }
+    return WS_OK;
+}
+
+static void dims_text(int ncid, const int *dimids, int n, char *buf,
+                      size_t cap)
+{
+    int i;
+    size_t used = 0;
+    buf[0] = '\0';
+    for (i = 0; i < n && used < cap; i++) {
+        char name[NC_MAX_NAME + 1] = "?";
+        nc_inq_dimname(ncid, dimids[i], name);
+        used += (size_t)snprintf(buf + used, cap - used, "%s%s",
+                                 i ? ", " : "", name);
+    }
+}
+
+/* Copy at most cap - 1 bytes and terminate (names are labels: a long
+ * title is cut, not an error). */
+static void copy_cut(char *dst, size_t cap, const char *src)
+{
+    size_t n = strlen(src);
+    if (n >= cap)
+        n = cap - 1;
+    memcpy(dst, src, n);
+    dst[n] = '\0';
+}
+
+/* Grid name: the global "title", else the file's base name. */
+static void grid_name(int ncid, const char *path, char *name, size_t cap)
+{
+    char title[WS_NC_ATT_CAP];
+    if (att_text(ncid, NC_GLOBAL, "title", title, sizeof title) == 1 &&
+        title[0]) {
+        copy_cut(name, cap, title);
+    } else {
+        const char *base = strrchr(path, '/');
+        char *dot;
+        copy_cut(name, cap, base ? base + 1 : path);
+        dot = strrchr(name, '.');
+        if (dot && dot != name)
+            *dot = '\0';
+    }
+}
+
+static ws_status import_open(const nc_source *s, ws_grid **out)
+{
+    static const char *const u_names[] = {"u", "U"};
+    static const char *const v_names[] = {"v", "V"};
+    static const char *const w_names[] = {"w", "W"};
+    static const char *const z_names[] = {"reflectivity", "DBZ", "dbz",
+                                          "corrected_reflectivity"};
+    static const char *const labels[4] = {"u", "v", "w", "reflectivity"};
+    const char *path = s->path;
+    int ncid = s->ncid, varids[4], dimids[4][NC_MAX_VAR_DIMS], rank = 0;
+    int nfields = 3, k, i, tdim = -1;
+    nc_field fields[4];
+    nc_axis ax[3]; /* x, y, z */
+    ws_grid_desc d;
+    ws_grid *g = NULL;
+    double *times = NULL, *raw = NULL;
+    float *vals = NULL;
+    size_t nt = 1, npts;
+    ws_status rc;
+    char buf[WS_NC_ATT_CAP];
+
+    varids[0] = find_var(ncid, u_names, 2, "eastward_wind");
+    varids[1] = find_var(ncid, v_names, 2, "northward_wind");
+    varids[2] = find_var(ncid, w_names, 2, "upward_air_velocity");
+    varids[3] = find_var(ncid, z_names, 4, "equivalent_reflectivity_factor");
+    for (k = 0; k < 3; k++)
+        if (varids[k] < 0)
+            return ws__error(s->err, WS_E_FORMAT,
+                             "%s: no wind variable '%s' (nor one with "
+                             "standard_name %s)", path, labels[k],
+                             k == 0 ? "eastward_wind"
+                                    : k == 1 ? "northward_wind"
+                                             : "upward_air_velocity");
+    if (varids[3] >= 0)
+        nfields = 4;
+
+    for (k = 0; k < nfields; k++) {
+        int nd;
+        nc_inq_varndims(ncid, varids[k], &nd);
+        if (nd > NC_MAX_VAR_DIMS)
+            return ws__error(s->err, WS_E_FORMAT, "%s: too many dims", path);
+        nc_inq_vardimid(ncid, varids[k], dimids[k]);
+        if (k == 0) {
+            rank = nd;
+            if (rank != 3 && rank != 4) {
+                dims_text(ncid, dimids[0], nd, buf, sizeof buf);
+                return ws__error(s->err, WS_E_FORMAT,
+                                 "%s: u has dimensions (%s); expected "
+                                 "(time, z, y, x) or (z, y, x)", path, buf);
+            }
+        } else if (nd != rank ||
+                   memcmp(dimids[k], dimids[0], (size_t)rank * sizeof(int))) {
+            char a[WS_NC_ATT_CAP];
+            char nm[NC_MAX_NAME + 1];
+            nc_inq_varname(ncid, varids[k], nm);
+            dims_text(ncid, dimids[0], rank, a, sizeof a);
+            dims_text(ncid, dimids[k], nd, buf, sizeof buf);
+            return ws__error(s->err, WS_E_FORMAT,
+                             "%s: dimensions mismatch: '%s' is on (%s) but u "
+                             "is on (%s)", path, nm, buf, a);
+        }
+    }
+
+    /* Axis order: (T?, Z, Y, X), x fastest, as Py-ART writes and as the
+     * ws_grid layout is.  Transposed files are rejected, not guessed. */
+    {
+        const char want4[] = "TZYX";
+        const char *want = rank == 4 ? want4 : want4 + 1;
+        for (i = 0; i < rank; i++) {
+            char a = dim_axis(ncid, dimids[0][i]);
+            if (a != '?' && a != want[i]) {
+                dims_text(ncid, dimids[0], rank, buf, sizeof buf);
+                return ws__error(s->err, WS_E_FORMAT,
+                                 "%s: u has dimensions (%s), axes in the "
+                                 "wrong order; expected (%s) as (%s)", path,
+                                 buf, rank == 4 ? "time, z, y, x" : "z, y, x",
+                                 want);
+            }
+        }
+    }
+    if (rank == 4) {
+        tdim = dimids[0][0];
+        nc_inq_dimlen(ncid, tdim, &nt);
+        if (nt < 1 || nt > (size_t)INT32_MAX)
+            return ws__error(s->err, WS_E_FORMAT,
+                             "%s: the time dimension has %zu snapshots",
+                             path, nt);
+    }
+    for (k = 0; k < 3; k++) {
+        rc = read_axis(s, dimids[0][rank - 1 - k], "XYZ"[k], &ax[k]);
+        if (rc != WS_OK)
+            return rc;
+    }
+    npts = ax[0].n * ax[1].n;
+    if (npts / ax[1].n != ax[0].n || (npts * ax[2].n) / ax[2].n != npts ||
+        npts * ax[2].n > SIZE_MAX / sizeof(double))
+        return ws__error(s->err, WS_E_FORMAT, "%s: grid too large", path);
+    npts *= ax[2].n;
+
+    for (k = 0; k < nfields; k++) {
+        rc = field_setup(s, varids[k], labels[k], k == 3, &fields[k]);
+        if (rc != WS_OK)
+            return rc;
+    }
+
+    times = malloc(nt * sizeof *times);
+    raw = malloc(npts * sizeof *raw);
+    vals = malloc(npts * sizeof *vals);
+    if (!times || !raw || !vals) {
+        rc = ws__error(s->err, WS_E_NOMEM, "%s: out of memory", path);
+        goto done;
+    }
+    rc = read_times(s, tdim, nt, times);
+    if (rc != WS_OK)
+        goto done;
+
+    ws_grid_desc_init(&d);
+    d.nx = (int32_t)ax[0].n;
+    d.ny = (int32_t)ax[1].n;
+    d.nz = (int32_t)ax[2].n;
+    d.nt = (int32_t)nt;
+    for (k = 0; k < 3; k++) {
+        d.origin_m[k] = ax[k].origin_m;
+        d.spacing_m[k] = ax[k].spacing_m;
+    }
+    d.has_reflectivity = nfields == 4;
+    d.storage = WS_STORE_F32; /* float data stay float unless asked */
+    if (att_text(ncid, NC_GLOBAL, "ws_storage", buf, sizeof buf) == 1 &&
+        !strcmp(buf, "q16"))
+        d.storage = WS_STORE_Q16;
+    grid_name(ncid, path, d.name, sizeof d.name);
+
+    rc = ws_grid_create(&d, times, &g, s->err);
+    if (rc != WS_OK)
+        goto done;
+    for (i = 0; i < (int)nt; i++)
+        for (k = 0; k < nfields; k++) {
+            rc = read_field(s, &fields[k], ax, rank, (size_t)i, raw, vals);
+            if (rc != WS_OK)
+                goto done;
+            rc = ws_grid_set_var(g, k, i, vals);
+            if (rc != WS_OK) {
+                ws__error(s->err, rc, "%s: storing %s of snapshot %d: %s",
+                          path, fields[k].name, i, ws_strerror(rc));
+                goto done;
+            }
+        }
+    *out = g;
+    g = NULL;
+done:
+    ws_grid_free(g);
+    free(times);
+    free(raw);
+    free(vals);
+    return rc;
+}
+
+ws_status ws_grid_import_netcdf(const char *path, ws_grid **out,
+                                ws_error *err)
+{
+    nc_source s;
+    ws_grid *g = NULL;
+    ws_status rc;
+    int nc;
+    if (!path || !out)
+        return ws__error(err, WS_E_NULL, "path or output pointer is NULL");
+    nc = nc_open(path, NC_NOWRITE, &s.ncid);
+    if (nc != NC_NOERR)
+        /* Positive codes are the system's errno (missing file,
+         * permissions); negative ones mean the bytes are not NetCDF. */
+        return nc_status(err, nc, nc > 0 ? WS_E_IO : WS_E_FORMAT,
+                         "cannot open as NetCDF", path);
+    s.path = path;
+    s.err = err;
+    rc = import_open(&s, &g);
+    nc_close(s.ncid);
+    if (rc == WS_OK)
+        *out = g;
+    return rc;
+}
+
+/* ---- export ---------------------------------------------------------------- */
+
+/* Writes go to "<path>.tmp" and are renamed over path only when complete,
+ * so a failed export leaves any existing file untouched. */
+static char *tmp_path(const char *path)
+{
+    size_t n = strlen(path);
+    char *t = malloc(n + 5);
+    if (t) {
+        memcpy(t, path, n);
+        memcpy(t + n, ".tmp", 5);
+    }
+    return t;
+}
+
+#define NCX(call, what)                                                      \
+    do {                                                                     \
+        int s_ = (call);                                                     \
+        if (s_ != NC_NOERR) {                                                \
+            rc = nc_status(err, s_, s_ > 0 ? WS_E_IO : WS_E_FORMAT, (what), \
+                           path);                                            \
+            goto fail;                                                       \
+        }                                                                    \
+    } while (0)
+
+static int put_text(int ncid, int varid, const char *name, const char *text)
+{
+    return nc_put_att_text(ncid, varid, name, strlen(text), text);
+}
+
+static int def_coord(int ncid, const char *name, int dimid, const char *axis,
+                     const char *std_name, const char *long_name,
+                     const char *units, int *varid)
+{
+    int s = nc_def_var(ncid, name, NC_DOUBLE, 1, &dimid, varid);
+    if (s == NC_NOERR) s = put_text(ncid, *varid, "units", units);
+    if (s == NC_NOERR) s = put_text(ncid, *varid, "axis", axis);
+    if (s == NC_NOERR) s = put_text(ncid, *varid, "standard_name", std_name);
+    if (s == NC_NOERR) s = put_text(ncid, *varid, "long_name", long_name);
+    return s;
+}
+
+static int def_field(int ncid, const char *name, const int dims[4],
+                     const char *std_name, const char *long_name,
+                     const char *units, int *varid)
+{
+    int s = nc_def_var(ncid, name, NC_FLOAT, 4, dims, varid);
+    if (s == NC_NOERR) s = put_text(ncid, *varid, "units", units);
+    if (s == NC_NOERR) s = put_text(ncid, *varid, "standard_name", std_name);
+    if (s == NC_NOERR) s = put_text(ncid, *varid, "long_name", long_name);
+    return s;
+}
+
+ws_status ws_grid_export_netcdf(const ws_grid *g, const char *path,
+                                ws_error *err)
+{
+    ws_grid_desc d;
+    char *tmp = NULL;
+    int ncid = -1, dim[4], vx, vy, vz, vt, vf[4], k, it, nfields;
+    double *coord = NULL;
+    float *vals = NULL;
+    size_t npts, nmax, i;
+    ws_status rc = WS_OK;
+    char source[128];
+
+    if (!g || !path)
+        return ws__error(err, WS_E_NULL, "grid or path is NULL");
+    ws_grid_desc_init(&d);
+    rc = ws_grid_get_desc(g, &d);
+    if (rc != WS_OK)
+        return ws__error(err, rc, "%s: cannot read the grid description",
+                         path);
+    nfields = d.has_reflectivity ? 4 : 3;
+    npts = (size_t)d.nx * (size_t)d.ny * (size_t)d.nz;
+    nmax = (size_t)d.nx;
+    if ((size_t)d.ny > nmax) nmax = (size_t)d.ny;
+    if ((size_t)d.nz > nmax) nmax = (size_t)d.nz;
+    if ((size_t)d.nt > nmax) nmax = (size_t)d.nt;
+    tmp = tmp_path(path);
+    coord = malloc(nmax * sizeof *coord);
+    vals = malloc(npts * sizeof *vals);
+    if (!tmp || !coord || !vals) {
+        rc = ws__error(err, WS_E_NOMEM, "%s: out of memory", path);
+        goto fail;
+    }
+
+    NCX(nc_create(tmp, NC_CLOBBER | NC_64BIT_OFFSET, &ncid), "create");
+    NCX(nc_def_dim(ncid, "time", (size_t)d.nt, &dim[0]), "define time");
+    NCX(nc_def_dim(ncid, "z", (size_t)d.nz, &dim[1]), "define z");
+    NCX(nc_def_dim(ncid, "y", (size_t)d.ny, &dim[2]), "define y");
+    NCX(nc_def_dim(ncid, "x", (size_t)d.nx, &dim[3]), "define x");
+    NCX(def_coord(ncid, "time", dim[0], "T", "time",
+                  "snapshot time (grid time; libwindshear keeps no epoch)",
+                  "s", &vt), "define time variable");
+    NCX(def_coord(ncid, "z", dim[1], "Z", "height",
+                  "height above the site origin (ground), positive up", "m",
+                  &vz), "define z variable");
+    NCX(put_text(ncid, vz, "positive", "up"), "z positive");
+    NCX(def_coord(ncid, "y", dim[2], "Y", "projection_y_coordinate",
+                  "y distance north of the site origin", "m", &vy),
+        "define y variable");
+    NCX(def_coord(ncid, "x", dim[3], "X", "projection_x_coordinate",
+                  "x distance east of the site origin", "m", &vx),
+        "define x variable");
+    NCX(def_field(ncid, "u", dim, "eastward_wind",
+                  "eastward (x) component of wind velocity", "m/s", &vf[0]),
+        "define u");
+    NCX(def_field(ncid, "v", dim, "northward_wind",
+                  "northward (y) component of wind velocity", "m/s", &vf[1]),
+        "define v");
+    NCX(def_field(ncid, "w", dim, "upward_air_velocity",
+                  "vertical component of wind velocity, positive up", "m/s",
+                  &vf[2]), "define w");
+    if (nfields == 4)
+        NCX(def_field(ncid, "reflectivity", dim,
+                      "equivalent_reflectivity_factor",
+                      "equivalent reflectivity factor", "dBZ", &vf[3]),
+            "define reflectivity");
+    snprintf(source, sizeof source,
+             "libwindshear %s ws_grid_export_netcdf", ws_version_string());
+    NCX(put_text(ncid, NC_GLOBAL, "Conventions", "CF-1.8"), "Conventions");
+    NCX(put_text(ncid, NC_GLOBAL, "title", d.name), "title");
+    NCX(put_text(ncid, NC_GLOBAL, "source", source), "source");
+    NCX(put_text(ncid, NC_GLOBAL, "ws_storage",
+                 d.storage == WS_STORE_Q16 ? "q16" : "f32"), "ws_storage");
+    NCX(put_text(ncid, NC_GLOBAL, "comment",
+                 "Site frame east-north-up: x east, y north, z height above "
+                 "ground, w positive up (libwindshear doc/netcdf.md)."),
+        "comment");
+    NCX(nc_enddef(ncid), "end definitions");
+
+    for (it = 0; it < d.nt; it++) {
+        rc = ws_grid_get_time(g, it, &coord[it]);
+        if (rc != WS_OK) {
+            ws__error(err, rc, "%s: reading time %d of the grid", path, it);
+            goto fail;
+        }
+    }
+    NCX(nc_put_var_double(ncid, vt, coord), "write time");
+    for (k = 0; k < 3; k++) {
+        int32_t n = k == 0 ? d.nx : k == 1 ? d.ny : d.nz;
+        for (i = 0; i < (size_t)n; i++)
+            coord[i] = d.origin_m[k] + (double)i * d.spacing_m[k];
+        NCX(nc_put_var_double(ncid, k == 0 ? vx : k == 1 ? vy : vz, coord),
+            "write coordinates");
+    }
+    for (it = 0; it < d.nt; it++)
+        for (k = 0; k < nfields; k++) {
+            size_t start[4] = {0, 0, 0, 0}, count[4];
+            start[0] = (size_t)it;
+            count[0] = 1;
+            count[1] = (size_t)d.nz;
+            count[2] = (size_t)d.ny;
+            count[3] = (size_t)d.nx;
+            rc = ws_grid_get_var(g, k, it, vals);
+            if (rc != WS_OK) {
+                ws__error(err, rc, "%s: reading variable %d of snapshot %d",
+                          path, k, it);
+                goto fail;
+            }
+            NCX(nc_put_vara_float(ncid, vf[k], start, count, vals),
+                "write data");
+        }
+    {
+        int s_ = nc_close(ncid);
+        ncid = -1;
+        if (s_ != NC_NOERR) {
+            rc = nc_status(err, s_, WS_E_IO, "close", path);
+            goto fail;
+        }
+    }
+    if (rename(tmp, path) != 0) {
+        rc = ws__error(err, WS_E_IO, "%s: cannot replace the file", path);
+        goto fail;
+    }
+    free(tmp);
+    free(coord);
+    free(vals);
+    return WS_OK;
+fail:
+    if (ncid >= 0)
+        nc_abort(ncid);
+    if (tmp)
+        remove(tmp);
+    free(tmp);
+    free(coord);
+    free(vals);
+    return rc;
+}
+
+/* ---- tables (trajectory output, for scenarios) ---------------------------- */
+
+ws_status ws__netcdf_write_table(const char *path, int32_t ncols,
+                                 const char *const *names,
+                                 const char *const *units,
+                                 const double *data, int32_t nrows,
+                                 const char *title, ws_error *err)
+{
+    char *tmp = NULL, source[128];
+    int ncid = -1, dim, *varids = NULL;
+    double *col = NULL;
+    int32_t c, r;
+    ws_status rc = WS_OK;
+
+    if (!path || !names || (nrows > 0 && !data))
+        return ws__error(err, WS_E_NULL, "table path, names or data is NULL");
+    if (ncols < 1 || nrows < 0)
+        return ws__error(err, WS_E_INVALID,
+                         "table needs ncols >= 1 and nrows >= 0 (got %d, %d)",
+                         (int)ncols, (int)nrows);
+    for (c = 0; c < ncols; c++)
+        if (!names[c] || !names[c][0])
+            return ws__error(err, WS_E_NULL, "table column %d has no name",
+                             (int)c);
+    tmp = tmp_path(path);
+    varids = malloc((size_t)ncols * sizeof *varids);
+    col = malloc(((size_t)nrows + 1) * sizeof *col);
+    if (!tmp || !varids || !col) {
+        rc = ws__error(err, WS_E_NOMEM, "%s: out of memory", path);
+        goto fail;
+    }
+    NCX(nc_create(tmp, NC_CLOBBER | NC_64BIT_OFFSET, &ncid), "create");
+    /* Unlimited: a table of zero rows is valid, and tools can append. */
+    NCX(nc_def_dim(ncid, "row", NC_UNLIMITED, &dim), "define row");
+    for (c = 0; c < ncols; c++) {
+        int st = nc_def_var(ncid, names[c], NC_DOUBLE, 1, &dim, &varids[c]);
+        if (st == NC_ENAMEINUSE || st == NC_EBADNAME) {
+            rc = ws__error(err, WS_E_INVALID,
+                           "%s: column name '%s': %s", path, names[c],
+                           nc_strerror(st));
+            goto fail;
+        }
+        NCX(st, "define column");
+        if (units && units[c])
+            NCX(put_text(ncid, varids[c], "units", units[c]), "units");
+    }
+    snprintf(source, sizeof source, "libwindshear %s", ws_version_string());
+    NCX(put_text(ncid, NC_GLOBAL, "Conventions", "CF-1.8"), "Conventions");
+    if (title)
+        NCX(put_text(ncid, NC_GLOBAL, "title", title), "title");
+    NCX(put_text(ncid, NC_GLOBAL, "source", source), "source");
+    NCX(nc_enddef(ncid), "end definitions");
+    for (c = 0; c < ncols && nrows > 0; c++) {
+        size_t start = 0, count = (size_t)nrows;
+        for (r = 0; r < nrows; r++)
+            col[r] = data[(size_t)r * (size_t)ncols + (size_t)c];
+        NCX(nc_put_vara_double(ncid, varids[c], &start, &count, col),
+            "write column");
+    }
+    {
+        int s_ = nc_close(ncid);
+        ncid = -1;
+        if (s_ != NC_NOERR) {
+            rc = nc_status(err, s_, WS_E_IO, "close", path);
+            goto fail;
+        }
+    }
+    if (rename(tmp, path) != 0) {
+        rc = ws__error(err, WS_E_IO, "%s: cannot replace the file", path);
+        goto fail;
+    }
+    free(tmp);
+    free(varids);
+    free(col);
+    return WS_OK;
+fail:
+    if (ncid >= 0)
+        nc_abort(ncid);
+    if (tmp)
+        remove(tmp);
+    free(tmp);
+    free(varids);
+    free(col);
+    return rc;
+}
