@@ -1,0 +1,671 @@
+/*
+ * test_netcdf.c -- NetCDF import/export (src/ws_netcdf.c) and, in a build
+ * without NetCDF, the WS_E_UNSUPPORTED stubs (src/ws_netcdf_stub.c).
+ *
+ * The fixture tests/data/pydda_like.cdl is a small grid in PyDDA's layout
+ * whose fields are linear in position and time (formulas in its header and
+ * in lin_* below), so every expected value here comes from the formula,
+ * not from the code.  `ncgen -o` turns it, or a copy with one line edited,
+ * into the .nc each test reads.  The tests skip (with a message) only when
+ * ncgen is missing.
+ */
+#define _POSIX_C_SOURCE 200809L
+
+#include "test_util.h"
+#include "ws_internal.h" /* ws__netcdf_write_table */
+
+#include <stdlib.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#define FIXTURE "tests/data/pydda_like.cdl"
+
+static char g_dir[128];
+static char *g_cdl; /* fixture text */
+
+/* ---- the fixture's fields (site ENU m, t s; see pydda_like.cdl) ------ */
+static double lin_u(double x, double y, double z, double t)
+{
+    return 5 + 0.002 * x - 0.001 * y + 0.004 * z - 0.01 * t;
+}
+static double lin_v(double x, double y, double z, double t)
+{
+    return -3 + 0.001 * x + 0.003 * y - 0.002 * z + 0.005 * t;
+}
+static double lin_w(double x, double y, double z, double t)
+{
+    return 0.5 - 0.0005 * x + 0.0002 * y - 0.003 * z + 0.001 * t;
+}
+static double lin_dbz(double x, double y, double z, double t)
+{
+    return 20 + 0.01 * x + 0.005 * y - 0.02 * z + 0.05 * t;
+}
+typedef double (*lin_fn)(double, double, double, double);
+static const lin_fn LIN[4] = {lin_u, lin_v, lin_w, lin_dbz};
+
+enum { NX = 5, NY = 4, NZ = 3, NT = 2, NPTS = NX * NY * NZ };
+static const double X0 = -1000, Y0 = 0, Z0 = 0, DX = 500, DY = 500,
+                    DZ = 250, T1 = 120;
+
+/* ---- helpers ------------------------------------------------------------ */
+
+static int have_ncgen(void)
+{
+    return system("command -v ncgen >/dev/null 2>&1") == 0;
+}
+
+static char *read_text(const char *path)
+{
+    FILE *f = fopen(path, "rb");
+    long n;
+    char *s;
+    if (!f)
+        return NULL;
+    fseek(f, 0, SEEK_END);
+    n = ftell(f);
+    fseek(f, 0, SEEK_SET);
+    s = malloc((size_t)n + 1);
+    if (s && fread(s, 1, (size_t)n, f) != (size_t)n) {
+        free(s);
+        s = NULL;
+    }
+    if (s)
+        s[n] = '\0';
+    fclose(f);
+    return s;
+}
+
+/* Replace every occurrence of from by to; fails the test if there is none
+ * (an edit that silently misses would make an error test pass for the
+ * wrong reason). */
+static char *replace_all(char *s, const char *from, const char *to)
+{
+    size_t lf = strlen(from), lt = strlen(to), n = 0, len;
+    const char *p;
+    char *out, *q;
+    for (p = s; (p = strstr(p, from)) != NULL; p += lf)
+        n++;
+    if (n == 0)
+        fail_msg("fixture edit: '%s' not found in %s", from, FIXTURE);
+    len = strlen(s) + n * lt - n * lf;
+    out = malloc(len + 1);
+    assert_non_null(out);
+    for (p = s, q = out;;) {
+        const char *hit = strstr(p, from);
+        if (!hit) {
+            strcpy(q, p);
+            break;
+        }
+        memcpy(q, p, (size_t)(hit - p));
+        q += hit - p;
+        memcpy(q, to, lt);
+        q += lt;
+        p = hit + lf;
+    }
+    free(s);
+    return out;
+}
+
+static void write_text(const char *path, const char *text)
+{
+    FILE *f = fopen(path, "wb");
+    assert_non_null(f);
+    assert_int_equal(fputs(text, f) >= 0, 1);
+    fclose(f);
+}
+
+/* ncgen the fixture with edits (from, to pairs, NULL-terminated) into
+ * g_dir/<name>.nc; returns the path in buf. */
+static const char *make_nc(char *buf, size_t cap, const char *name, ...)
+{
+    char cdl[256], cmd[600];
+    char *text = malloc(strlen(g_cdl) + 1);
+    const char *from;
+    va_list ap;
+    assert_non_null(text);
+    strcpy(text, g_cdl);
+    va_start(ap, name);
+    while ((from = va_arg(ap, const char *)) != NULL) {
+        const char *to = va_arg(ap, const char *);
+        text = replace_all(text, from, to);
+    }
+    va_end(ap);
+    snprintf(cdl, sizeof cdl, "%s/%s.cdl", g_dir, name);
+    snprintf(buf, cap, "%s/%s.nc", g_dir, name);
+    write_text(cdl, text);
+    free(text);
+    snprintf(cmd, sizeof cmd, "ncgen -o '%s' '%s'", buf, cdl);
+    if (system(cmd) != 0)
+        fail_msg("ncgen failed on %s", cdl);
+    return buf;
+}
+
+static void expect_error(const char *path, ws_status code, const char *part)
+{
+    ws_grid *g = (ws_grid *)&g_dir; /* sentinel: must stay untouched */
+    ws_error e;
+    ws_status rc;
+    memset(&e, 0, sizeof e);
+    rc = ws_grid_import_netcdf(path, &g, &e);
+    if (rc != code)
+        fail_msg("%s: got %d (%s) '%s', expected %d", path, (int)rc,
+                 ws_strerror(rc), e.message, (int)code);
+    assert_int_equal(e.code, code);
+    assert_ptr_equal(g, (ws_grid *)&g_dir);
+    if (!strstr(e.message, part))
+        fail_msg("message '%s' lacks '%s'", e.message, part);
+}
+
+static int setup(void **state)
+{
+    (void)state;
+    snprintf(g_dir, sizeof g_dir, "/tmp/ws_test_netcdf_%ld", (long)getpid());
+    mkdir(g_dir, 0700);
+    g_cdl = read_text(FIXTURE);
+    return g_cdl ? 0 : -1;
+}
+
+static int teardown(void **state)
+{
+    char cmd[200];
+    (void)state;
+    free(g_cdl);
+    snprintf(cmd, sizeof cmd, "rm -rf '%s'", g_dir);
+    return system(cmd) == 0 ? 0 : -1;
+}
+
+#define NEED_NCGEN()                                                         \
+    do {                                                                     \
+        if (!have_ncgen()) {                                                 \
+            print_message("ncgen not found (apt-get install netcdf-bin): "  \
+                          "skipping\n");                                     \
+            skip();                                                          \
+        }                                                                    \
+    } while (0)
+
+/* Every node of every snapshot equals the formula at that node, with the
+ * file's y axis optionally reversed (node at y holds f(y_src(y))). */
+static void check_nodes(const ws_grid *g, int flip_y, double ufac)
+{
+    float vals[NPTS];
+    int var, it, ix, iy, iz;
+    for (it = 0; it < NT; it++)
+        for (var = 0; var < 4; var++) {
+            ws_assert_ok(ws_grid_get_var(g, var, it, vals));
+            for (iz = 0; iz < NZ; iz++)
+                for (iy = 0; iy < NY; iy++)
+                    for (ix = 0; ix < NX; ix++) {
+                        double x = X0 + ix * DX, y = Y0 + iy * DY,
+                               z = Z0 + iz * DZ;
+                        double ysrc = flip_y ? Y0 + (NY - 1 - iy) * DY : y;
+                        double e = LIN[var](x, ysrc, z, it * T1);
+                        if (var == 0)
+                            e *= ufac;
+                        ws_assert_near(vals[ix + NX * (iy + NY * iz)], e,
+                                       2e-6, 1e-6);
+                    }
+        }
+}
+
+static void check_desc(const ws_grid *g)
+{
+    ws_grid_desc d;
+    double t;
+    ws_grid_desc_init(&d);
+    ws_assert_ok(ws_grid_get_desc(g, &d));
+    assert_int_equal(d.nx, NX);
+    assert_int_equal(d.ny, NY);
+    assert_int_equal(d.nz, NZ);
+    assert_int_equal(d.nt, NT);
+    ws_assert_near(d.origin_m[0], X0, 1e-9, 0);
+    ws_assert_near(d.origin_m[1], Y0, 1e-9, 0);
+    ws_assert_near(d.origin_m[2], Z0, 1e-9, 0);
+    ws_assert_near(d.spacing_m[0], DX, 1e-9, 0);
+    ws_assert_near(d.spacing_m[1], DY, 1e-9, 0);
+    ws_assert_near(d.spacing_m[2], DZ, 1e-9, 0);
+    assert_int_equal(d.has_reflectivity, 1);
+    ws_assert_ok(ws_grid_get_time(g, 0, &t));
+    ws_assert_near(t, 0, 0, 0);
+    ws_assert_ok(ws_grid_get_time(g, 1, &t));
+    ws_assert_near(t, T1, 0, 0);
+}
+
+/* ---- import ----------------------------------------------------------- */
+
+static void test_import_fixture(void **state)
+{
+    char p[256];
+    ws_grid *g = NULL;
+    ws_grid_desc d;
+    ws_error e;
+    (void)state;
+    NEED_NCGEN();
+    make_nc(p, sizeof p, "plain", NULL);
+    ws_assert_ok(ws_grid_import_netcdf(p, &g, &e));
+    check_desc(g);
+    ws_grid_desc_init(&d);
+    ws_assert_ok(ws_grid_get_desc(g, &d));
+    assert_string_equal(d.name, "pydda-like synthetic test grid");
+    assert_int_equal(d.storage, WS_STORE_F32);
+    check_nodes(g, 0, 1.0);
+    ws_grid_free(g);
+}
+
+/* Between nodes, through the grid wind: a linear field is reproduced
+ * exactly by trilinear + linear-in-time interpolation (Eq. 4.1-4.5), and
+ * the F_E mapping of windshear.h holds: (W_XE, W_YE, W_ZE) = (v, u, -w) at
+ * (X_E, Y_E, Z_E) = (y, x, -z). */
+static void test_import_mapping_between_nodes(void **state)
+{
+    char p[256];
+    ws_grid *g = NULL;
+    ws_wind *wind = NULL;
+    ws_grid_wind_opts o;
+    ws_wind_sample s;
+    const double x = -250, y = 700, z = 125, t = 60;
+    const double pos[3] = {y, x, -z};
+    /* dW_i/dX_j in F_E from the formulas' coefficients (see header). */
+    const double grad[9] = {0.003,  0.001,  0.002,   /* v: y, x, -z */
+                            -0.001, 0.002,  -0.004,  /* u */
+                            -0.0002, 0.0005, -0.003}; /* -w */
+    int i;
+    (void)state;
+    NEED_NCGEN();
+    make_nc(p, sizeof p, "between", NULL);
+    ws_assert_ok(ws_grid_import_netcdf(p, &g, NULL));
+    ws_grid_wind_opts_init(&o);
+    ws_assert_ok(ws_wind_create_grid(g, &o, &wind, NULL));
+    ws_assert_ok(ws_wind_sample_at(wind, t, pos, &s));
+    ws_assert_near(s.wind_ned_mps[0], lin_v(x, y, z, t), 1e-5, 0);
+    ws_assert_near(s.wind_ned_mps[1], lin_u(x, y, z, t), 1e-5, 0);
+    ws_assert_near(s.wind_ned_mps[2], -lin_w(x, y, z, t), 1e-5, 0);
+    for (i = 0; i < 9; i++)
+        ws_assert_near(s.grad_ned_ps[i], grad[i], 1e-7, 0);
+    ws_assert_near(s.dwdt_ned_mps2[0], 0.005, 1e-7, 0);
+    ws_assert_near(s.dwdt_ned_mps2[1], -0.01, 1e-7, 0);
+    ws_assert_near(s.dwdt_ned_mps2[2], -0.001, 1e-7, 0);
+    ws_wind_free(wind);
+    ws_grid_free(g);
+}
+
+static void test_import_units_converted(void **state)
+{
+    char p[256];
+    ws_grid *g = NULL;
+    (void)state;
+    NEED_NCGEN();
+    /* x in km with the same positions: the grid must come out identical. */
+    make_nc(p, sizeof p, "km", "x:units = \"m\"", "x:units = \"km\"",
+            "x = -1000, -500, 0, 500, 1000 ;", "x = -1, -0.5, 0, 0.5, 1 ;",
+            NULL);
+    ws_assert_ok(ws_grid_import_netcdf(p, &g, NULL));
+    check_desc(g);
+    check_nodes(g, 0, 1.0);
+    ws_grid_free(g);
+    /* u in knots: values scale by exactly 1852/3600. */
+    make_nc(p, sizeof p, "knots", "u:units = \"meters_per_second\"",
+            "u:units = \"knots\"", NULL);
+    ws_assert_ok(ws_grid_import_netcdf(p, &g, NULL));
+    check_nodes(g, 0, 1852.0 / 3600.0);
+    ws_grid_free(g);
+}
+
+static void test_import_decreasing_axis_reversed(void **state)
+{
+    char p[256];
+    ws_grid *g = NULL;
+    (void)state;
+    NEED_NCGEN();
+    make_nc(p, sizeof p, "ydown", "y = 0, 500, 1000, 1500 ;",
+            "y = 1500, 1000, 500, 0 ;", NULL);
+    ws_assert_ok(ws_grid_import_netcdf(p, &g, NULL));
+    check_desc(g); /* origin is still the smallest y, spacing > 0 */
+    check_nodes(g, 1, 1.0);
+    ws_grid_free(g);
+}
+
+/* Missing reflectivity means "no echo": the documented floor, -30 dBZ. */
+static void test_import_missing_reflectivity_floor(void **state)
+{
+    char p[256];
+    ws_grid *g = NULL;
+    float vals[NPTS];
+    (void)state;
+    NEED_NCGEN();
+    make_nc(p, sizeof p, "dbzfill",
+            "// reflectivity: time=0 s, z=0 m, rows y=0..1500 m, columns "
+            "x=-1000..1000 m\n  10,",
+            "// edited\n  _,", NULL);
+    ws_assert_ok(ws_grid_import_netcdf(p, &g, NULL));
+    ws_assert_ok(ws_grid_get_var(g, WS_VAR_DBZ, 0, vals));
+    ws_assert_near(vals[0], -30.0, 0, 0);
+    ws_assert_near(vals[1], lin_dbz(X0 + DX, Y0, Z0, 0), 1e-5, 0);
+    ws_grid_free(g);
+}
+
+/* A 3-D file (z, y, x) without a time dimension is one snapshot at t = 0
+ * (here with a scalar time variable in minutes: t = 2 min = 120 s). */
+static void test_import_3d(void **state)
+{
+    static const char cdl[] =
+        "netcdf flat {\n"
+        "dimensions:\n z = 2 ; y = 2 ; x = 3 ;\n"
+        "variables:\n"
+        " double time ; time:units = \"minutes since 2000-01-01\" ;\n"
+        " double x(x) ; x:units = \"m\" ;\n"
+        " double y(y) ; y:units = \"m\" ;\n"
+        " double z(z) ; z:units = \"m\" ;\n"
+        " float u(z, y, x) ; u:units = \"m s-1\" ;\n"
+        " float v(z, y, x) ; v:units = \"m/s\" ;\n"
+        " float w(z, y, x) ; w:units = \"m/s\" ;\n"
+        "data:\n time = 2 ;\n x = 10, 20, 30 ;\n y = 5, 15 ;\n z = 0, 100 ;\n"
+        " u = 0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11 ;\n"
+        " v = 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0 ;\n"
+        " w = -1, -1, -1, -1, -1, -1, 1, 1, 1, 1, 1, 1 ;\n}\n";
+    char c[256], p[256], cmd[600];
+    ws_grid *g = NULL;
+    ws_grid_desc d;
+    float vals[12];
+    double t;
+    int i;
+    (void)state;
+    NEED_NCGEN();
+    snprintf(c, sizeof c, "%s/flat.cdl", g_dir);
+    snprintf(p, sizeof p, "%s/flat.nc", g_dir);
+    write_text(c, cdl);
+    snprintf(cmd, sizeof cmd, "ncgen -o '%s' '%s'", p, c);
+    assert_int_equal(system(cmd), 0);
+    ws_assert_ok(ws_grid_import_netcdf(p, &g, NULL));
+    ws_grid_desc_init(&d);
+    ws_assert_ok(ws_grid_get_desc(g, &d));
+    assert_int_equal(d.nx, 3);
+    assert_int_equal(d.ny, 2);
+    assert_int_equal(d.nz, 2);
+    assert_int_equal(d.nt, 1);
+    assert_int_equal(d.has_reflectivity, 0);
+    ws_assert_near(d.origin_m[0], 10, 0, 0);
+    ws_assert_near(d.origin_m[1], 5, 0, 0);
+    ws_assert_near(d.spacing_m[2], 100, 0, 0);
+    assert_string_equal(d.name, "flat"); /* no title: the file name */
+    ws_assert_ok(ws_grid_get_time(g, 0, &t));
+    ws_assert_near(t, 120, 0, 0);
+    ws_assert_ok(ws_grid_get_var(g, WS_VAR_U, 0, vals));
+    for (i = 0; i < 12; i++) /* file order (z, y, x) is the grid layout */
+        ws_assert_near(vals[i], i, 0, 0);
+    ws_assert_ok(ws_grid_get_var(g, WS_VAR_W, 0, vals));
+    ws_assert_near(vals[5], -1, 0, 0);
+    ws_assert_near(vals[6], 1, 0, 0);
+    ws_grid_free(g);
+}
+
+/* ---- import errors: each defect, its code and message ----------------- */
+
+static void test_import_errors(void **state)
+{
+    char p[256];
+    (void)state;
+    NEED_NCGEN();
+    expect_error(make_nc(p, sizeof p, "no_w", "float w(", "float ww(",
+                         "\t\tw:", "\t\tww:", "\n w =\n", "\n ww =\n", NULL),
+                 WS_E_FORMAT, "no wind variable 'w'");
+    expect_error(make_nc(p, sizeof p, "uneven",
+                         "x = -1000, -500, 0, 500, 1000 ;",
+                         "x = -1000, -500, 0, 600, 1000 ;", NULL),
+                 WS_E_FORMAT, "not evenly spaced");
+    expect_error(make_nc(p, sizeof p, "u_kelvin",
+                         "u:units = \"meters_per_second\"",
+                         "u:units = \"K\"", NULL),
+                 WS_E_FORMAT, "units \"K\"");
+    expect_error(make_nc(p, sizeof p, "z_hpa", "z:units = \"m\"",
+                         "z:units = \"hPa\"", NULL),
+                 WS_E_FORMAT, "expected a length");
+    expect_error(make_nc(p, sizeof p, "no_units",
+                         "\t\tv:units = \"meters_per_second\" ;\n", "", NULL),
+                 WS_E_FORMAT, "no text 'units'");
+    expect_error(make_nc(p, sizeof p, "w_inf",
+                         "// w: time=0 s, z=0 m, rows y=0..1500 m, columns "
+                         "x=-1000..1000 m\n  1,",
+                         "// edited\n  Infinity,", NULL),
+                 WS_E_NONFINITE, "not a finite float");
+    expect_error(make_nc(p, sizeof p, "w_fill",
+                         "// w: time=0 s, z=0 m, rows y=0..1500 m, columns "
+                         "x=-1000..1000 m\n  1,",
+                         "// edited\n  _,", NULL),
+                 WS_E_NONFINITE, "w has 1 missing values in snapshot 0");
+    expect_error(make_nc(p, sizeof p, "w_nan",
+                         "// w: time=120 s, z=500 m, rows y=0..1500 m, "
+                         "columns x=-1000..1000 m\n  -0.38,",
+                         "// edited\n  NaN,", NULL),
+                 WS_E_NONFINITE, "missing values in snapshot 1");
+    expect_error(make_nc(p, sizeof p, "v_dims", "float v(time, z, y, x) ;",
+                         "float v(time, z, x, y) ;", NULL),
+                 WS_E_FORMAT, "dimensions mismatch");
+    expect_error(make_nc(p, sizeof p, "transposed", "(time, z, y, x) ;",
+                         "(time, z, x, y) ;", NULL),
+                 WS_E_FORMAT, "wrong order");
+    expect_error(make_nc(p, sizeof p, "no_xcoord", "float x(x) ;",
+                         "float xc(x) ;", "\t\tx:", "\t\txc:", " x = -1000",
+                         " xc = -1000", NULL),
+                 WS_E_FORMAT, "no coordinate variable 'x'");
+    expect_error(make_nc(p, sizeof p, "time_back", "time = 0, 120 ;",
+                         "time = 120, 0 ;", NULL),
+                 WS_E_FORMAT, "not strictly increasing");
+    expect_error(make_nc(p, sizeof p, "z_down", "z:positive = \"up\"",
+                         "z:positive = \"down\"", NULL),
+                 WS_E_FORMAT, "positive down");
+    /* Not NetCDF at all, and no file at all. */
+    expect_error(FIXTURE, WS_E_FORMAT, "cannot open as NetCDF");
+    expect_error("/nonexistent/dir/none.nc", WS_E_IO, "none.nc");
+}
+
+static void test_import_null(void **state)
+{
+    ws_grid *g = NULL;
+    ws_error e;
+    (void)state;
+    assert_int_equal(ws_grid_import_netcdf(NULL, &g, &e), WS_E_NULL);
+    assert_int_equal(ws_grid_import_netcdf("x.nc", NULL, &e), WS_E_NULL);
+    assert_int_equal(ws_grid_export_netcdf(NULL, "x.nc", &e), WS_E_NULL);
+    assert_null(g);
+}
+
+/* ---- export ------------------------------------------------------------- */
+
+static int file_contains(const char *cmd, const char *part)
+{
+    FILE *f = popen(cmd, "r");
+    char line[512];
+    int found = 0;
+    if (!f)
+        return 0;
+    while (fgets(line, sizeof line, f))
+        if (strstr(line, part))
+            found = 1;
+    pclose(f);
+    return found;
+}
+
+static void test_export_round_trip(void **state)
+{
+    char p[256], q[256], cmd[600];
+    ws_grid *a = NULL, *b = NULL;
+    ws_grid_desc da, db;
+    float va[NPTS], vb[NPTS];
+    int var, it;
+    static const char *const attrs[] = {
+        ":Conventions = \"CF-1.8\"", ":source = \"libwindshear",
+        ":title = \"pydda-like synthetic test grid\"",
+        "u:units = \"m/s\"", "u:standard_name = \"eastward_wind\"",
+        "w:standard_name = \"upward_air_velocity\"", "x:axis = \"X\"",
+        "z:positive = \"up\"", "z:units = \"m\"",
+        "reflectivity:units = \"dBZ\"", "float u(time, z, y, x)"};
+    size_t i;
+    (void)state;
+    NEED_NCGEN();
+    make_nc(p, sizeof p, "rt_in", NULL);
+    snprintf(q, sizeof q, "%s/rt_out.nc", g_dir);
+    ws_assert_ok(ws_grid_import_netcdf(p, &a, NULL));
+    ws_assert_ok(ws_grid_export_netcdf(a, q, NULL));
+    ws_assert_ok(ws_grid_import_netcdf(q, &b, NULL));
+    check_desc(b);
+    ws_grid_desc_init(&da);
+    ws_grid_desc_init(&db);
+    ws_assert_ok(ws_grid_get_desc(a, &da));
+    ws_assert_ok(ws_grid_get_desc(b, &db));
+    assert_string_equal(da.name, db.name);
+    assert_int_equal(da.storage, db.storage);
+    for (it = 0; it < NT; it++)
+        for (var = 0; var < 4; var++) {
+            ws_assert_ok(ws_grid_get_var(a, var, it, va));
+            ws_assert_ok(ws_grid_get_var(b, var, it, vb));
+            assert_memory_equal(va, vb, sizeof va); /* float in, float out */
+        }
+    /* The CF metadata a reader relies on. */
+    for (i = 0; i < sizeof attrs / sizeof attrs[0]; i++) {
+        snprintf(cmd, sizeof cmd, "ncdump -h '%s'", q);
+        if (!file_contains(cmd, attrs[i]))
+            fail_msg("ncdump -h %s lacks %s", q, attrs[i]);
+    }
+    ws_grid_free(a);
+    ws_grid_free(b);
+}
+
+/* A Q16 grid keeps its storage through NetCDF (global ws_storage). */
+static void test_export_keeps_storage(void **state)
+{
+    ws_grid_desc d;
+    ws_grid *g = NULL, *h = NULL;
+    const double times[1] = {42.0};
+    float vals[2 * 2 * 2], back[8];
+    char q[256];
+    int i;
+    (void)state;
+    ws_grid_desc_init(&d);
+    d.nx = d.ny = d.nz = 2;
+    d.nt = 1;
+    d.spacing_m[0] = d.spacing_m[1] = 150;
+    d.spacing_m[2] = 250;
+    d.origin_m[2] = 0;
+    d.storage = WS_STORE_Q16;
+    strcpy(d.name, "q16 grid");
+    ws_assert_ok(ws_grid_create(&d, times, &g, NULL));
+    for (i = 0; i < 8; i++)
+        vals[i] = (float)(i - 3) * 0.5f;
+    ws_assert_ok(ws_grid_set_var(g, WS_VAR_V, 0, vals));
+    snprintf(q, sizeof q, "%s/q16.nc", g_dir);
+    ws_assert_ok(ws_grid_export_netcdf(g, q, NULL));
+    ws_assert_ok(ws_grid_import_netcdf(q, &h, NULL));
+    ws_grid_desc_init(&d);
+    ws_assert_ok(ws_grid_get_desc(h, &d));
+    assert_int_equal(d.storage, WS_STORE_Q16);
+    assert_int_equal(d.has_reflectivity, 0);
+    assert_string_equal(d.name, "q16 grid");
+    ws_assert_ok(ws_grid_get_var(h, WS_VAR_V, 0, back));
+    assert_memory_equal(vals, back, sizeof vals);
+    ws_grid_free(g);
+    ws_grid_free(h);
+}
+
+static void test_export_errors(void **state)
+{
+    char p[256];
+    ws_grid *g = NULL;
+    ws_error e;
+    (void)state;
+    NEED_NCGEN();
+    make_nc(p, sizeof p, "exp_err", NULL);
+    ws_assert_ok(ws_grid_import_netcdf(p, &g, NULL));
+    assert_int_equal(ws_grid_export_netcdf(g, "/nonexistent/dir/out.nc", &e),
+                     WS_E_IO);
+    assert_non_null(strstr(e.message, "out.nc"));
+    assert_int_equal(ws_grid_export_netcdf(g, NULL, &e), WS_E_NULL);
+    ws_grid_free(g);
+}
+
+/* ---- table writer (trajectory output) ------------------------------------ */
+
+static void test_table(void **state)
+{
+    const char *names[3] = {"t", "h", "V"};
+    const char *units[3] = {"s", "m", NULL};
+    const double data[4 * 3] = {0, 300, 70, 0.5, 299.5, 70.25,
+                                1, 298.75, 70.5, 1.5, 297.5, 70.75};
+    const char *dup[2] = {"t", "t"};
+    char q[256], cmd[600];
+    ws_error e;
+    (void)state;
+    snprintf(q, sizeof q, "%s/table.nc", g_dir);
+    ws_assert_ok(ws__netcdf_write_table(q, 3, names, units, data, 4,
+                                        "trajectory", &e));
+    snprintf(cmd, sizeof cmd, "ncdump '%s'", q);
+    assert_true(file_contains(cmd, "row = UNLIMITED ; // (4 currently)"));
+    assert_true(file_contains(cmd, "t = 0, 0.5, 1, 1.5 ;"));
+    assert_true(file_contains(cmd, "h = 300, 299.5, 298.75, 297.5 ;"));
+    assert_true(file_contains(cmd, "V = 70, 70.25, 70.5, 70.75 ;"));
+    assert_true(file_contains(cmd, "h:units = \"m\""));
+    assert_true(file_contains(cmd, ":title = \"trajectory\""));
+    assert_false(file_contains(cmd, "V:units"));
+    ws_assert_ok(ws__netcdf_write_table(q, 3, names, NULL, NULL, 0, NULL,
+                                        &e));
+    assert_int_equal(ws__netcdf_write_table(q, 2, dup, NULL, data, 4, NULL,
+                                            &e),
+                     WS_E_INVALID);
+    assert_non_null(strstr(e.message, "'t'"));
+    /* The failed write left the previous (empty) table in place. */
+    assert_true(file_contains(cmd, "row = UNLIMITED ; // (0 currently)"));
+    assert_int_equal(ws__netcdf_write_table(q, 0, names, NULL, data, 4, NULL,
+                                            &e),
+                     WS_E_INVALID);
+    assert_int_equal(ws__netcdf_write_table(q, 3, names, NULL, NULL, 4, NULL,
+                                            &e),
+                     WS_E_NULL);
+    assert_int_equal(ws__netcdf_write_table("/nonexistent/t.nc", 3, names,
+                                            NULL, data, 4, NULL, &e),
+                     WS_E_IO);
+}
+
+/* ---- a build without NetCDF ------------------------------------------------ */
+
+static void test_unsupported(void **state)
+{
+    ws_grid *g = NULL;
+    ws_error e;
+    const char *names[1] = {"t"};
+    const double data[1] = {0};
+    (void)state;
+    assert_int_equal(ws_has_feature(WS_FEATURE_NETCDF), 0);
+    assert_int_equal(ws_grid_import_netcdf("x.nc", &g, &e),
+                     WS_E_UNSUPPORTED);
+    assert_int_equal(e.code, WS_E_UNSUPPORTED);
+    assert_non_null(strstr(e.message, "WITH_NETCDF=1"));
+    assert_null(g);
+    assert_int_equal(ws_grid_export_netcdf(NULL, "x.nc", &e),
+                     WS_E_UNSUPPORTED);
+    assert_int_equal(ws__netcdf_write_table("x.nc", 1, names, NULL, data, 1,
+                                            NULL, &e),
+                     WS_E_UNSUPPORTED);
+}
+
+int main(void)
+{
+    const struct CMUnitTest with[] = {
+        cmocka_unit_test(test_import_fixture),
+        cmocka_unit_test(test_import_mapping_between_nodes),
+        cmocka_unit_test(test_import_units_converted),
+        cmocka_unit_test(test_import_decreasing_axis_reversed),
+        cmocka_unit_test(test_import_missing_reflectivity_floor),
+        cmocka_unit_test(test_import_3d),
+        cmocka_unit_test(test_import_errors),
+        cmocka_unit_test(test_import_null),
+        cmocka_unit_test(test_export_round_trip),
+        cmocka_unit_test(test_export_keeps_storage),
+        cmocka_unit_test(test_export_errors),
+        cmocka_unit_test(test_table),
+    };
+    const struct CMUnitTest without[] = {
+        cmocka_unit_test(test_unsupported),
+    };
+    if (!ws_has_feature(WS_FEATURE_NETCDF))
+        return cmocka_run_group_tests(without, NULL, NULL);
+    return cmocka_run_group_tests(with, setup, teardown);
+}
