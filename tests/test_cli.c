@@ -1,0 +1,438 @@
+/*
+ * test_cli.c -- the ws-grid command line tool (tools/ws-grid.c), run as a
+ * program: outputs and exit codes.  The tool is found next to this test,
+ * $(BUILD)/bin/ws-grid for $(BUILD)/tests/test_cli (make test-c builds the
+ * tools first).
+ *
+ * The input grid is made here through the library (linear fields, as in
+ * tests/data/pydda_like.cdl), so expected CSV values and ranges come from
+ * the formulas.  NetCDF conversions run when the build has NetCDF; the
+ * fixture conversion also needs ncgen.
+ */
+#define _POSIX_C_SOURCE 200809L
+
+#include "test_util.h"
+
+#include <stdlib.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+static char g_tool[512];
+static char g_dir[128];
+static char g_wsg[256]; /* the linear grid, f32 */
+
+static double lin_u(double x, double y, double z, double t)
+{
+    return 5 + 0.002 * x - 0.001 * y + 0.004 * z - 0.01 * t;
+}
+static double lin_v(double x, double y, double z, double t)
+{
+    return -3 + 0.001 * x + 0.003 * y - 0.002 * z + 0.005 * t;
+}
+static double lin_w(double x, double y, double z, double t)
+{
+    return 0.5 - 0.0005 * x + 0.0002 * y - 0.003 * z + 0.001 * t;
+}
+static double lin_dbz(double x, double y, double z, double t)
+{
+    return 20 + 0.01 * x + 0.005 * y - 0.02 * z + 0.05 * t;
+}
+typedef double (*lin_fn)(double, double, double, double);
+static const lin_fn LIN[4] = {lin_u, lin_v, lin_w, lin_dbz};
+
+enum { NX = 5, NY = 4, NZ = 3, NT = 2, NPTS = NX * NY * NZ };
+static const double X0 = -1000, Y0 = 0, Z0 = 0, DX = 500, DY = 500,
+                    DZ = 250, T1 = 120;
+
+/* Output of one run (stdout and stderr together) and its exit status. */
+typedef struct run_out {
+    char text[65536];
+    int status;
+} run_out;
+
+static run_out g_out;
+
+static int run(const char *args)
+{
+    char cmd[1024];
+    FILE *p;
+    size_t n = 0, got;
+    int st;
+    snprintf(cmd, sizeof cmd, "'%s' %s 2>&1", g_tool, args);
+    p = popen(cmd, "r");
+    assert_non_null(p);
+    while ((got = fread(g_out.text + n, 1, sizeof g_out.text - 1 - n, p)) > 0)
+        n += got;
+    g_out.text[n] = '\0';
+    st = pclose(p);
+    g_out.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+    return g_out.status;
+}
+
+static void expect_run(const char *args, int status, const char *part)
+{
+    int st = run(args);
+    if (st != status)
+        fail_msg("ws-grid %s: exit %d, expected %d; output:\n%s", args, st,
+                 status, g_out.text);
+    if (part && !strstr(g_out.text, part))
+        fail_msg("ws-grid %s: output lacks '%s':\n%s", args, part,
+                 g_out.text);
+}
+
+/* The value on the line of `info` output that starts with key. */
+static const char *info_field(const char *key)
+{
+    static char line[256];
+    const char *p = g_out.text;
+    size_t lk = strlen(key);
+    while (p && *p) {
+        const char *nl = strchr(p, '\n');
+        size_t len = nl ? (size_t)(nl - p) : strlen(p);
+        if (len > lk && !strncmp(p, key, lk) && p[lk] == ' ') {
+            if (len >= sizeof line)
+                len = sizeof line - 1;
+            memcpy(line, p + lk, len - lk);
+            line[len - lk] = '\0';
+            return line + strspn(line, " "); /* value, aligned by spaces */
+        }
+        p = nl ? nl + 1 : NULL;
+    }
+    fail_msg("info output has no '%s' line:\n%s", key, g_out.text);
+    return "";
+}
+
+/* Parse the CSV of a slice: check the header, then every row's value
+ * against expect(x, y, z) within tol; returns the row count. */
+static int check_csv(const char *header, double (*expect)(double, double,
+                                                          double),
+                     double tol)
+{
+    const char *p = g_out.text;
+    int rows = 0;
+    if (strncmp(p, header, strlen(header)) != 0)
+        fail_msg("CSV header is not '%s':\n%s", header, p);
+    p = strchr(p, '\n');
+    while (p && p[1]) {
+        double x, y, z, v;
+        p++;
+        if (sscanf(p, "%lf,%lf,%lf,%lf", &x, &y, &z, &v) != 4)
+            fail_msg("bad CSV row: %.60s", p);
+        ws_assert_near(v, expect(x, y, z), tol, 0);
+        rows++;
+        p = strchr(p, '\n');
+    }
+    return rows;
+}
+
+static double t_now; /* snapshot time for the expectations below */
+static double e_u(double x, double y, double z) { return lin_u(x, y, z, t_now); }
+static double e_w(double x, double y, double z) { return lin_w(x, y, z, t_now); }
+static double e_dbz(double x, double y, double z)
+{
+    return lin_dbz(x, y, z, t_now);
+}
+static double e_speed(double x, double y, double z)
+{
+    return hypot(lin_u(x, y, z, t_now), lin_v(x, y, z, t_now));
+}
+
+static int make_linear_grid(const char *path)
+{
+    ws_grid_desc d;
+    ws_grid *g = NULL;
+    const double times[NT] = {0, T1};
+    float vals[NPTS];
+    int it, var, ix, iy, iz;
+    ws_grid_desc_init(&d);
+    d.nx = NX;
+    d.ny = NY;
+    d.nz = NZ;
+    d.nt = NT;
+    d.origin_m[0] = X0;
+    d.origin_m[1] = Y0;
+    d.origin_m[2] = Z0;
+    d.spacing_m[0] = DX;
+    d.spacing_m[1] = DY;
+    d.spacing_m[2] = DZ;
+    d.has_reflectivity = 1;
+    strcpy(d.name, "linear test grid");
+    if (ws_grid_create(&d, times, &g, NULL) != WS_OK)
+        return -1;
+    for (it = 0; it < NT; it++)
+        for (var = 0; var < 4; var++) {
+            for (iz = 0; iz < NZ; iz++)
+                for (iy = 0; iy < NY; iy++)
+                    for (ix = 0; ix < NX; ix++)
+                        vals[ix + NX * (iy + NY * iz)] = (float)LIN[var](
+                            X0 + ix * DX, Y0 + iy * DY, Z0 + iz * DZ,
+                            it * T1);
+            ws_grid_set_var(g, var, it, vals);
+        }
+    it = ws_grid_save(g, path, NULL) == WS_OK ? 0 : -1;
+    ws_grid_free(g);
+    return it;
+}
+
+static int setup(void **state)
+{
+    (void)state;
+    snprintf(g_dir, sizeof g_dir, "/tmp/ws_test_cli_%ld", (long)getpid());
+    mkdir(g_dir, 0700);
+    snprintf(g_wsg, sizeof g_wsg, "%s/linear.wsg", g_dir);
+    return make_linear_grid(g_wsg);
+}
+
+static int teardown(void **state)
+{
+    char cmd[200];
+    (void)state;
+    snprintf(cmd, sizeof cmd, "rm -rf '%s'", g_dir);
+    return system(cmd) == 0 ? 0 : -1;
+}
+
+/* ---- tests ---------------------------------------------------------------- */
+
+static void test_usage(void **state)
+{
+    (void)state;
+    expect_run("", 2, "usage: ws-grid");
+    expect_run("frobnicate", 2, "unknown command 'frobnicate'");
+    expect_run("--help", 0, "slice FILE");
+    expect_run("info", 2, "usage:");
+    expect_run("convert onlyone.wsg", 2, "convert needs IN and OUT");
+}
+
+static void test_info(void **state)
+{
+    char args[400];
+    double lo, hi, lo_e = HUGE_VAL, hi_e = -HUGE_VAL;
+    int ix, iy, iz, it;
+    (void)state;
+    snprintf(args, sizeof args, "info '%s'", g_wsg);
+    expect_run(args, 0, "checksum ok");
+    assert_string_equal(info_field("dims"),
+                        "nx 5  ny 4  nz 3  nt 2  (60 nodes)");
+    assert_string_equal(info_field("spacing_m"), "dx 500  dy 500  dz 250");
+    assert_non_null(strstr(info_field("origin_m"), "x -1000  y 0  z 0"));
+    assert_string_equal(info_field("times_s"), "0 120");
+    assert_string_equal(info_field("storage"), "f32");
+    assert_string_equal(info_field("name"), "linear test grid");
+    /* u range: the formula's extremes over the nodes and both times. */
+    for (it = 0; it < NT; it++)
+        for (iz = 0; iz < NZ; iz++)
+            for (iy = 0; iy < NY; iy++)
+                for (ix = 0; ix < NX; ix++) {
+                    double u = (float)lin_u(X0 + ix * DX, Y0 + iy * DY,
+                                            Z0 + iz * DZ, it * T1);
+                    if (u < lo_e) lo_e = u;
+                    if (u > hi_e) hi_e = u;
+                }
+    assert_int_equal(sscanf(info_field("u"), "%lf %lf", &lo, &hi), 2);
+    ws_assert_near(lo, lo_e, 1e-6, 1e-6);
+    ws_assert_near(hi, hi_e, 1e-6, 1e-6);
+    expect_run("info /nonexistent/none.wsg", 1, "/nonexistent/none.wsg");
+    expect_run("info notagrid.txt", 1, "unknown file type");
+    /* A corrupt file: the library's message, exit 1. */
+    {
+        char buf[100], path[300];
+        FILE *in = fopen(g_wsg, "rb"), *out;
+        assert_non_null(in);
+        assert_int_equal(fread(buf, 1, sizeof buf, in), sizeof buf);
+        fclose(in);
+        snprintf(path, sizeof path, "%s/short.wsg", g_dir);
+        out = fopen(path, "wb");
+        assert_non_null(out);
+        assert_int_equal(fwrite(buf, 1, sizeof buf, out), sizeof buf);
+        fclose(out);
+    }
+    snprintf(args, sizeof args, "info '%s/short.wsg'", g_dir);
+    assert_int_equal(run(args), 1);
+    assert_non_null(strstr(g_out.text, "short.wsg"));
+}
+
+static void test_slice(void **state)
+{
+    char args[400];
+    (void)state;
+    /* Horizontal plane between levels (z = 125 m), snapshot 1. */
+    t_now = T1;
+    snprintf(args, sizeof args, "slice '%s' --z 125 --time 1 --var u",
+             g_wsg);
+    expect_run(args, 0, NULL);
+    assert_int_equal(check_csv("x_m,y_m,z_m,u_mps\n", e_u, 2e-5), NX * NY);
+    /* Vertical plane x = 250 m (between columns), w, snapshot 0. */
+    t_now = 0;
+    snprintf(args, sizeof args, "slice '%s' --x 250 --var w", g_wsg);
+    expect_run(args, 0, NULL);
+    assert_int_equal(check_csv("x_m,y_m,z_m,w_mps\n", e_w, 2e-5), NY * NZ);
+    /* y = 1500 m (the last plane), reflectivity. */
+    snprintf(args, sizeof args, "slice '%s' --y 1500 --var dbz", g_wsg);
+    expect_run(args, 0, NULL);
+    assert_int_equal(check_csv("x_m,y_m,z_m,dbz\n", e_dbz, 2e-4), NX * NZ);
+    /* Default variable: horizontal speed at a node plane (no
+     * interpolation, so exact up to float rounding). */
+    snprintf(args, sizeof args, "slice '%s' --z 250", g_wsg);
+    expect_run(args, 0, NULL);
+    assert_int_equal(check_csv("x_m,y_m,z_m,speed_mps\n", e_speed, 2e-5),
+                     NX * NY);
+    /* Errors. */
+    snprintf(args, sizeof args, "slice '%s' --z 600", g_wsg);
+    expect_run(args, 1, "outside the grid");
+    snprintf(args, sizeof args, "slice '%s' --z -1", g_wsg);
+    expect_run(args, 1, "outside the grid");
+    snprintf(args, sizeof args, "slice '%s' --z 100 --time 2", g_wsg);
+    expect_run(args, 1, "2 snapshot(s)");
+    snprintf(args, sizeof args, "slice '%s' --z 100 --var q", g_wsg);
+    expect_run(args, 2, "--var needs");
+    snprintf(args, sizeof args, "slice '%s'", g_wsg);
+    expect_run(args, 2, "one of --x, --y, --z");
+    snprintf(args, sizeof args, "slice '%s' --x 0 --z 0", g_wsg);
+    expect_run(args, 2, "one of --x, --y, --z");
+    snprintf(args, sizeof args, "slice '%s' --z abc", g_wsg);
+    expect_run(args, 2, "position in metres");
+}
+
+static void test_convert_storage(void **state)
+{
+    char args[1024], q[300];
+    ws_grid *a = NULL, *b = NULL;
+    float va[NPTS], vb[NPTS];
+    int i;
+    double maxerr = 0;
+    (void)state;
+    snprintf(q, sizeof q, "%s/q16.wsg", g_dir);
+    snprintf(args, sizeof args, "convert '%s' '%s' --storage q16", g_wsg, q);
+    expect_run(args, 0, NULL);
+    snprintf(args, sizeof args, "info '%s'", q);
+    expect_run(args, 0, "checksum ok");
+    assert_string_equal(info_field("storage"), "q16");
+    /* Q16 is lossy within half a quantum of the snapshot's range. */
+    ws_assert_ok(ws_grid_load(g_wsg, &a, NULL));
+    ws_assert_ok(ws_grid_load(q, &b, NULL));
+    ws_assert_ok(ws_grid_get_var(a, WS_VAR_U, 0, va));
+    ws_assert_ok(ws_grid_get_var(b, WS_VAR_U, 0, vb));
+    for (i = 0; i < NPTS; i++)
+        if (fabs(va[i] - vb[i]) > maxerr)
+            maxerr = fabs(va[i] - vb[i]);
+    assert_true(maxerr <= 0.5 * (9.0 - 1.5) / 65535.0 + 1e-6);
+    ws_grid_free(a);
+    ws_grid_free(b);
+    snprintf(args, sizeof args, "convert '%s' '%s/out.txt'", g_wsg, g_dir);
+    expect_run(args, 2, "OUT must end in .wsg or .nc");
+    snprintf(args, sizeof args, "convert '%s' '%s/x.wsg' --storage f16",
+             g_wsg, g_dir);
+    expect_run(args, 2, "--storage needs q16 or f32");
+}
+
+static void test_convert_netcdf(void **state)
+{
+    char args[1024], nc[300], back[300];
+    ws_grid *a = NULL, *b = NULL;
+    float va[NPTS], vb[NPTS];
+    int var, it;
+    (void)state;
+    snprintf(nc, sizeof nc, "%s/linear.nc", g_dir);
+    snprintf(back, sizeof back, "%s/back.wsg", g_dir);
+    snprintf(args, sizeof args, "convert '%s' '%s'", g_wsg, nc);
+    if (!ws_has_feature(WS_FEATURE_NETCDF)) {
+        expect_run(args, 1, "without NetCDF");
+        return;
+    }
+    expect_run(args, 0, NULL);
+    snprintf(args, sizeof args, "info '%s'", nc);
+    expect_run(args, 0, "format     NetCDF");
+    snprintf(args, sizeof args, "convert '%s' '%s'", nc, back);
+    expect_run(args, 0, NULL);
+    ws_assert_ok(ws_grid_load(g_wsg, &a, NULL));
+    ws_assert_ok(ws_grid_load(back, &b, NULL));
+    for (it = 0; it < NT; it++)
+        for (var = 0; var < 4; var++) {
+            ws_assert_ok(ws_grid_get_var(a, var, it, va));
+            ws_assert_ok(ws_grid_get_var(b, var, it, vb));
+            assert_memory_equal(va, vb, sizeof va);
+        }
+    ws_grid_free(a);
+    ws_grid_free(b);
+    /* Slicing reads NetCDF directly too. */
+    t_now = 0;
+    snprintf(args, sizeof args, "slice '%s' --z 375 --var u", nc);
+    expect_run(args, 0, NULL);
+    assert_int_equal(check_csv("x_m,y_m,z_m,u_mps\n", e_u, 2e-5), NX * NY);
+}
+
+/* The PyDDA-like NetCDF fixture through the CLI (needs ncgen). */
+static void test_convert_fixture(void **state)
+{
+    char args[1024], nc[300];
+    (void)state;
+    if (!ws_has_feature(WS_FEATURE_NETCDF) ||
+        system("command -v ncgen >/dev/null 2>&1") != 0) {
+        print_message("no NetCDF or no ncgen: skipping the fixture\n");
+        skip();
+    }
+    snprintf(nc, sizeof nc, "%s/pydda_like.nc", g_dir);
+    snprintf(args, sizeof args, "ncgen -o '%s' tests/data/pydda_like.cdl",
+             nc);
+    assert_int_equal(system(args), 0);
+    snprintf(args, sizeof args, "info '%s'", nc);
+    expect_run(args, 0, "pydda-like synthetic test grid");
+    assert_string_equal(info_field("dims"),
+                        "nx 5  ny 4  nz 3  nt 2  (60 nodes)");
+    snprintf(args, sizeof args, "convert '%s' '%s/pydda_like.wsg'", nc,
+             g_dir);
+    expect_run(args, 0, NULL);
+}
+
+static void test_synth(void **state)
+{
+    char args[600];
+    (void)state;
+#ifdef WS_JAWS_NSNAP
+    snprintf(args, sizeof args, "synth 5AU1845 '%s/s.wsg'", g_dir);
+    expect_run(args, 0, NULL);
+    snprintf(args, sizeof args, "info '%s/s.wsg'", g_dir);
+    expect_run(args, 0, "SYNTHETIC");
+    /* The JAWS grid of the issue: 81 x 81 x 9, 150 x 150 x 250 m. */
+    assert_non_null(strstr(info_field("dims"), "nx 81  ny 81  nz 9  nt 1"));
+    assert_string_equal(info_field("spacing_m"), "dx 150  dy 150  dz 250");
+    snprintf(args, sizeof args, "synth 5AU1845 '%s/s32.wsg' --storage f32",
+             g_dir);
+    expect_run(args, 0, NULL);
+    snprintf(args, sizeof args, "info '%s/s32.wsg'", g_dir);
+    expect_run(args, 0, NULL);
+    assert_string_equal(info_field("storage"), "f32");
+    snprintf(args, sizeof args, "synth 5AU9999 '%s/bad.wsg'", g_dir);
+    expect_run(args, 1, "5AU9999");
+#else
+    snprintf(args, sizeof args, "synth 5AU1845 '%s/s.wsg'", g_dir);
+    expect_run(args, 1, "no JAWS-like synthesis");
+#endif
+    expect_run("synth 5AU1845", 2, "synth needs SNAPSHOT and OUT.wsg");
+}
+
+int main(int argc, char **argv)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_usage),
+        cmocka_unit_test(test_info),
+        cmocka_unit_test(test_slice),
+        cmocka_unit_test(test_convert_storage),
+        cmocka_unit_test(test_convert_netcdf),
+        cmocka_unit_test(test_convert_fixture),
+        cmocka_unit_test(test_synth),
+    };
+    /* $(BUILD)/tests/test_cli -> $(BUILD)/bin/ws-grid */
+    const char *slash = argc > 0 ? strrchr(argv[0], '/') : NULL;
+    if (slash)
+        snprintf(g_tool, sizeof g_tool, "%.*s/../bin/ws-grid",
+                 (int)(slash - argv[0]), argv[0]);
+    else
+        snprintf(g_tool, sizeof g_tool, "../bin/ws-grid");
+    if (access(g_tool, X_OK) != 0) {
+        fprintf(stderr, "test_cli: %s not found (make tools)\n", g_tool);
+        return 1;
+    }
+    return cmocka_run_group_tests(tests, setup, teardown);
+}
