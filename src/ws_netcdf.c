@@ -585,7 +585,7 @@ static ws_status read_field(const nc_source *s, const nc_field *fd,
     if (nbad > 0) {
         size_t fx = first % nx, fy = (first / nx) % ny, fz = first / nx / ny;
         return ws__error(s->err, WS_E_NONFINITE,
-                         "%s: %s has %zu missing values in snapshot %zu "
+                         "%s: %s has %zu missing value(s) in snapshot %zu "
                          "(first at z=%zu, y=%zu, x=%zu: %g); missing winds "
                          "are not filled, fill or crop them first "
                          "(doc/netcdf.md)", s->path, fd->name, nbad, it, fz,

@@ -431,12 +431,12 @@ static void test_import_errors(void **state)
                          "// w: time=0 s, z=0 m, rows y=0..1500 m, columns "
                          "x=-1000..1000 m\n  1,",
                          "// edited\n  _,", NULL),
-                 WS_E_NONFINITE, "w has 1 missing values in snapshot 0");
+                 WS_E_NONFINITE, "w has 1 missing value(s) in snapshot 0");
     expect_error(make_nc(p, sizeof p, "w_nan",
                          "// w: time=120 s, z=500 m, rows y=0..1500 m, "
                          "columns x=-1000..1000 m\n  -0.38,",
                          "// edited\n  NaN,", NULL),
-                 WS_E_NONFINITE, "missing values in snapshot 1");
+                 WS_E_NONFINITE, "missing value(s) in snapshot 1");
     expect_error(make_nc(p, sizeof p, "v_dims", "float v(time, z, y, x) ;",
                          "float v(time, z, x, y) ;", NULL),
                  WS_E_FORMAT, "dimensions mismatch");

@@ -46,11 +46,16 @@ static int usage_error(const char *fmt, const char *arg)
     return EXIT_USAGE;
 }
 
+/* The library's message, prefixed with what failed unless the message
+ * already names it (the loaders put the path in). */
 static int lib_error(const char *what, ws_status rc, const ws_error *e)
 {
-    fprintf(stderr, "ws-grid: %s: %s (%s)\n", what,
-            e && e->message[0] ? e->message : ws_strerror(rc),
-            ws_strerror(rc));
+    const char *msg = e && e->message[0] ? e->message : ws_strerror(rc);
+    if (strstr(msg, what))
+        fprintf(stderr, "ws-grid: %s (%s)\n", msg, ws_strerror(rc));
+    else
+        fprintf(stderr, "ws-grid: %s: %s (%s)\n", what, msg,
+                ws_strerror(rc));
     return EXIT_FAILURE;
 }
 
