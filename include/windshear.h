@@ -547,7 +547,206 @@ WS_API ws_status ws_shear_terms_at(const ws_wind *wind,
 WS_API void ws_dcm_body_from_ned(const double euler_rad[3], double out[9]);
 
 /* ==== BEGIN TURBULENCE SECTION (Dryden / von Karman, spatial field) ====
- * ==== END TURBULENCE SECTION ========================================== */
+ * Two kinds of turbulence, both delivered as ordinary ws_wind fields, so
+ * they reach the equations only through the wind sample: their gradients
+ * enter the shear terms of Eq. 2.6 and their rotation (1/2 curl W,
+ * Eq. 2.15-2.17) is subtracted from the body rates in the aerodynamics,
+ * exactly like the mean field's.  Add one to any field with
+ * ws_wind_create_sum().  Derivations: doc/theory-turbulence.md.
+ *
+ * Both are pure functions of (t, position) built once at creation from a
+ * seed (own counter-based generator, no global state), so they are
+ * reproducible, thread-shareable and independent of the host frame rate:
+ * the same (t, position) gives the same bits whatever the step size.
+ *
+ * Severity (MIL-F-8785C, 3.7.3.4, low altitude): W20, the wind speed at
+ * 20 ft, is 15 / 30 / 45 kt for light / moderate / severe.
+ * ---------------------------------------------------------------------- */
+enum ws_turb_severity {
+    WS_TURB_NONE = 0,
+    WS_TURB_LIGHT = 1,       /* W20 = 15 kt */
+    WS_TURB_MODERATE = 2,    /* W20 = 30 kt */
+    WS_TURB_SEVERE = 3       /* W20 = 45 kt */
+};
+/* W20 in m/s for a severity (0 for NONE); NaN for an unknown value. */
+WS_API double ws_turb_w20_mps(int32_t severity);
+
+/* MIL-F-8785C / MIL-HDBK-1797 low-altitude (h < 1000 ft) intensities and
+ * scale lengths, in SI.  With h in ft: sigma_w = 0.1 W20,
+ * sigma_u = sigma_v = sigma_w / (0.177 + 0.000823 h)^0.4, L_w = h,
+ * L_u = L_v = h / (0.177 + 0.000823 h)^1.2 (these are the 8785C lengths;
+ * the 1797 form writes the same spectra with L/2 and 2L).  h is clamped
+ * below at 10 ft; h above 1000 ft (304.8 m) is WS_E_RANGE (the medium /
+ * high altitude exceedance tables are not implemented).  w20 >= 0. */
+typedef struct ws_turb_mil_scales {
+    double sigma_mps[3];      /* sigma_u, sigma_v, sigma_w, m/s          */
+    double scale_m[3];        /* L_u, L_v, L_w (8785C), m                */
+} ws_turb_mil_scales;
+WS_API ws_status ws_turb_mil_low_altitude(double height_m, double w20_mps,
+                                          ws_turb_mil_scales *out);
+
+/* ---- time-domain (along-track) MIL-F-8785C turbulence -----------------
+ * The classic simulator model: gust velocities u_g, v_g, w_g and gust
+ * rates p_g, q_g, r_g with the MIL-F-8785C spectra, in PATH axes
+ *   x_P along the track (horizontal, heading track_heading_rad from north
+ *   toward east), y_P to the right (horizontal), z_P down.
+ * The gusts are a frozen random function of the along-track coordinate
+ *   xi = x_P . (X_E - track_origin - advect * (t - t0))   (TRACK clock)
+ *   xi = airspeed * (t - t0)                              (TIME clock)
+ * synthesised on a node grid along xi (spectral synthesis with the model
+ * PSD: exact Dryden and EXACT von Karman spectra, no rational
+ * approximation) and interpolated (C1 cubic Hermite with the exact node
+ * derivatives for u, v, w; linear for p, q, r).  The realisation is
+ * periodic in xi with period period_m.
+ *
+ * MIL-F-8785C conventions for the rates (spatial, Taylor frozen field):
+ *   p_g = dw_g/dy (span-averaged), q_g = dw_g/dx, r_g = -dv_g/dx
+ *   (q_g, r_g through the 4b/pi and 3b/pi span/tail lags of 8785C).
+ * The wind sample is, in F_E, the rotation by the track heading of
+ *   W_P = (u_g, v_g, w_g),
+ *   grad W_P = | du   dv + 2 r_g   dw - 2 q_g |   (d = dW_P/dxi, exact
+ *              | dv   0           -p_g        |    derivative of the
+ *              | dw   p_g         -du         |    interpolant)
+ *   partial dW/dt = -(grad W) advect (TRACK), 0 (TIME: Taylor).
+ * so that (1/2) curl W_P = (p_g, -q_g, -r_g): p_rel = p - p_g,
+ * q_rel = q + q_g, r_rel = r + r_g in path axes (the kinematics of a gust
+ * gradient across wing and tail), the along-track column of the gradient
+ * is exactly dW/dxi (so Eq. 2.6 reproduces the gust rate the aircraft
+ * meets when it flies along the track), and div W = 0.
+ * ---------------------------------------------------------------------- */
+enum ws_turb_form {
+    WS_TURB_DRYDEN = 0,      /* MIL-F-8785C Dryden spectra              */
+    WS_TURB_VON_KARMAN = 1   /* MIL-F-8785C von Karman spectra (u, v, w);
+                                p, q, r as in the Dryden form (8785C)   */
+};
+enum ws_turb_clock {
+    WS_TURB_CLOCK_TRACK = 0, /* xi from the position along the track
+                                (frozen field; the encounter frequency
+                                follows the aircraft's actual speed)    */
+    WS_TURB_CLOCK_TIME = 1   /* xi = airspeed * (t - t0), position ignored
+                                (the classic time-series use)           */
+};
+
+typedef struct ws_turb_params {
+    uint32_t struct_size;       /* set by ws_turb_params_init           */
+    int32_t form;               /* enum ws_turb_form                    */
+    int32_t clock;              /* enum ws_turb_clock                   */
+    int32_t use_custom;         /* 1: sigma_mps/scale_m below are used
+                                   instead of height_m and w20_mps      */
+    uint64_t seed;              /* realisation; same seed, same field   */
+    double height_m;            /* reference height AGL for the MIL
+                                   scales (fixed for the whole field)   */
+    double w20_mps;             /* wind at 20 ft (ws_turb_w20_mps()),
+                                   sigma_w = 0.1 W20; 0 = no turbulence */
+    double sigma_mps[3];        /* custom sigma_u, sigma_v, sigma_w >= 0 */
+    double scale_m[3];          /* custom L_u, L_v, L_w > 0 (8785C)     */
+    double intensity_scale;     /* multiplies every sigma (1); 0 gives
+                                   a field that is exactly zero         */
+    double span_m;              /* wing span b > 0 (p, q, r filters)    */
+    double track_heading_rad;   /* heading of x_P, from north to east   */
+    double track_origin_ned_m[3]; /* F_E point where xi = 0 (TRACK)     */
+    double advect_ned_mps[3];   /* F_E velocity that carries the frozen
+                                   field (TRACK; e.g. the mean wind)    */
+    double airspeed_mps;        /* > 0; the xi rate in the TIME clock   */
+    double t0_s;                /* time origin                          */
+    double period_m;            /* realisation period along xi (65536) */
+    double spacing_m;           /* node spacing; 0 = automatic
+                                   (min(L_u, L_v, L_w, 3b/pi) / 64)     */
+} ws_turb_params;
+
+/* Defaults: Dryden, TRACK clock, seed 1, height 300 m (984 ft, the
+ * dissertation's wagon-wheel height), w20 = moderate (30 kt), span 32.9 m
+ * (B727), heading 0, origin 0, advect 0, airspeed 70 m/s, period 65536 m,
+ * automatic spacing, intensity_scale 1. */
+WS_API void ws_turb_params_init(ws_turb_params *p);
+/* Build the field.  WS_E_RANGE / WS_E_OPTION / WS_E_NONFINITE /
+ * WS_E_VERSION for bad parameters (more than 2^21 nodes is WS_E_RANGE). */
+WS_API ws_status ws_wind_create_turb_mil(const ws_turb_params *p,
+                                         ws_wind **out, ws_error *err);
+
+/* What a MIL turbulence wind was built with. */
+typedef struct ws_turb_info {
+    double sigma_mps[3];        /* sigma_u, sigma_v, sigma_w after scaling */
+    double scale_m[3];          /* L_u, L_v, L_w                        */
+    double sigma_p_radps;       /* rms of p_g (model)                   */
+    double sigma_q_radps;       /* rms of q_g, r_g of the realised      */
+    double sigma_r_radps;       /*   spectrum (band-limited)            */
+    double spacing_m;           /* node spacing                         */
+    double period_m;            /* realisation period                   */
+    int32_t n_nodes;
+    int32_t reserved_;
+    /* The node grid resolves wavenumbers 2 pi/period .. pi/spacing only.
+     * The u, v, w, p amplitudes are scaled by band_gain (>= 1, typically
+     * < 1.05) so that the realised variance is the model's sigma^2; the
+     * resolved PSD is then band_gain^2 times the model PSD. */
+    double band_gain[4];        /* u, v, w, p                           */
+} ws_turb_info;
+/* WS_E_INVALID if wind is not a MIL turbulence wind. */
+WS_API ws_status ws_turb_get_info(const ws_wind *wind, ws_turb_info *out);
+
+/* The six gusts in PATH axes at (t, pos): out[0..2] = u_g, v_g, w_g (m/s),
+ * out[3..5] = p_g, q_g, r_g (rad/s, MIL-F-8785C signs as above).
+ * WS_E_INVALID if wind is not a MIL turbulence wind. */
+WS_API ws_status ws_turb_gusts_at(const ws_wind *wind, double t_s,
+                                  const double pos_ned_m[3],
+                                  double out_gusts[6]);
+
+/* ---- spatial turbulence field -----------------------------------------
+ * A frozen, isotropic, homogeneous, exactly divergence-free 3-D velocity
+ * field with the von Karman energy spectrum
+ *   E(k) ~ sigma^2 L (1.339 L k)^4 / (1 + (1.339 L k)^2)^(17/6)
+ * (whose 1-D longitudinal and transverse spectra are the MIL-F-8785C von
+ * Karman Phi_u, Phi_v), built as a sum of n_modes random Fourier modes
+ *   W(x) = sum_n 2 A_n s_n cos(k_n . (x - advect (t - t0)) + psi_n),
+ *   s_n . k_n = 0 (so div W = 0 exactly), |k_n| log-spaced over
+ *   [2 pi / wavelength_max, 2 pi / wavelength_min], directions uniform on
+ *   the sphere, A_n^2 = E(|k_n|) dk_n scaled so that the realised field's
+ *   variance per component is sigma^2 (exactly, summed over the three
+ *   components, in the infinite-domain mean).
+ * There is no k = 0 mode: averaged over space the field adds nothing.
+ * The sample is exact: wind, its analytic gradient, and partial dW/dt =
+ * -(grad W) advect.  F_E throughout.  Isotropic, so sigma and L are single
+ * numbers; note that the gradient rms grows like wavelength_min^(-2/3):
+ * state the cut-off with any result.
+ * ---------------------------------------------------------------------- */
+typedef struct ws_turb_field_params {
+    uint32_t struct_size;       /* set by ws_turb_field_params_init     */
+    int32_t n_modes;            /* 1 .. 65536 (128)                     */
+    uint64_t seed;
+    double sigma_mps;           /* rms of each component >= 0 (0: the
+                                   field is exactly zero)               */
+    double scale_m;             /* L > 0, longitudinal integral scale   */
+    double wavelength_min_m;    /* > 0 (10 m: well below the 150 m grid) */
+    double wavelength_max_m;    /* > wavelength_min_m (0 = 20 L)        */
+    double advect_ned_mps[3];   /* F_E velocity carrying the field (0)  */
+    double t0_s;
+} ws_turb_field_params;
+
+/* Defaults: 128 modes, seed 1, moderate intensity at 300 m (see preset),
+ * wavelengths 10 m .. 20 L, no advection. */
+WS_API void ws_turb_field_params_init(ws_turb_field_params *p);
+/* Set sigma_mps and scale_m from MIL-F-8785C low altitude at height_m for
+ * a severity: sigma = rms of (sigma_u, sigma_v, sigma_w), L = L_u (at
+ * 984 ft the low-altitude model is isotropic to 0.5 %: sigma_u/sigma_w =
+ * 1.005, L_u = 1000 ft, L_w = 984 ft).  Errors as ws_turb_mil_low_altitude,
+ * WS_E_OPTION for an unknown severity; *p unchanged on error. */
+WS_API ws_status ws_turb_field_preset(ws_turb_field_params *p,
+                                      int32_t severity, double height_m);
+WS_API ws_status ws_wind_create_turb_field(const ws_turb_field_params *p,
+                                           ws_wind **out, ws_error *err);
+
+typedef struct ws_turb_field_info {
+    double sigma_mps, scale_m;
+    double k_min_radpm, k_max_radpm;
+    int32_t n_modes;
+    int32_t reserved_;
+    double spectrum_gain;       /* A_n^2 = spectrum_gain E(k_n) dk_n     */
+    double grad_rms_ps;         /* sqrt(mean over space of sum_ij
+                                   (dW_i/dX_j)^2 / 9) of this realisation */
+} ws_turb_field_info;
+WS_API ws_status ws_turb_field_get_info(const ws_wind *wind,
+                                        ws_turb_field_info *out);
+/* ==== END TURBULENCE SECTION ========================================== */
 
 /* ==== BEGIN AIRCRAFT-DATA SECTION (aircraft files, trim, modes) ========
  * ==== END AIRCRAFT-DATA SECTION ======================================= */

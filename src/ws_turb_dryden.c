@@ -1,0 +1,603 @@
+/*
+ * ws_turb_dryden.c -- MIL-F-8785C / MIL-HDBK-1797 low-altitude turbulence
+ * (Dryden and von Karman) as a ws_wind: linear gusts u_g, v_g, w_g and
+ * gust rates p_g, q_g, r_g along a straight track.
+ *
+ * Why a frozen function of the along-track coordinate instead of shaping
+ * filters stepped by the host: a ws_wind is an immutable, pure function of
+ * (t, position) shared between threads, and a stepped filter depends on the
+ * host's step size.  Here the whole realisation is synthesised once, at
+ * creation, on a fixed node grid in xi (metres along the track) from the
+ * model PSDs (Taylor's frozen-field hypothesis, the same hypothesis under
+ * which the MIL time-domain filters H(s) are derived from the spatial
+ * spectra Phi(Omega) with omega = V Omega).  Any host rate, and any RK4
+ * substep, samples the same continuous function.  The derivation of the
+ * gradient that carries p_g, q_g, r_g into Eq. 2.6 and Eq. 2.17 is in
+ * doc/theory-turbulence.md.
+ *
+ * Units inside: SI (the MIL length formulas are evaluated in ft).
+ */
+#include "ws_internal.h"
+
+#include <stdlib.h>
+#include <string.h>
+
+#define FT 0.3048
+#define KT (1852.0 / 3600.0)
+#define VK_A 1.339           /* von Karman constant of MIL-F-8785C       */
+#define MAX_LOG2_NODES 21
+
+/* ---- counter-based random numbers (shared pattern with the field) --- */
+/* splitmix64 finaliser: a bijective 64-bit mixer (Steele et al. 2014).
+ * A deviate is a pure function of (seed, stream, index): no state, no
+ * ordering dependence. */
+static uint64_t mix64(uint64_t z)
+{
+    z += 0x9E3779B97F4A7C15ULL;
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
+    return z ^ (z >> 31);
+}
+
+static double u01(uint64_t seed, uint64_t stream, uint64_t index)
+{
+    uint64_t h = mix64(mix64(seed ^ mix64(stream)) + index);
+    /* (0, 1]: 53 random bits, never 0 so log() in Box-Muller is finite */
+    return ((double)(h >> 11) + 1.0) * (1.0 / 9007199254740992.0);
+}
+
+/* Two independent N(0,1) deviates (Box-Muller). */
+static void normal2(uint64_t seed, uint64_t stream, uint64_t k, double *g1,
+                    double *g2)
+{
+    double r = sqrt(-2.0 * log(u01(seed, stream, 2 * k)));
+    double th = 2.0 * WS_PI * u01(seed, stream, 2 * k + 1);
+    *g1 = r * cos(th);
+    *g2 = r * sin(th);
+}
+
+/* ---- radix-2 complex FFT, x_n = sum_k X_k exp(+2 pi i k n / N) ------ */
+static void fft_inverse(double *re, double *im, size_t n, const double *cs,
+                        const double *sn)
+{
+    size_t i, j, len;
+    for (i = 1, j = 0; i < n; i++) { /* bit reversal */
+        size_t bit = n >> 1;
+        for (; j & bit; bit >>= 1)
+            j ^= bit;
+        j ^= bit;
+        if (i < j) {
+            double t = re[i];
+            re[i] = re[j];
+            re[j] = t;
+            t = im[i];
+            im[i] = im[j];
+            im[j] = t;
+        }
+    }
+    for (len = 2; len <= n; len <<= 1) {
+        size_t half = len >> 1, step = n / len, s;
+        for (s = 0; s < n; s += len) {
+            size_t m;
+            for (m = 0; m < half; m++) {
+                double wr = cs[m * step], wi = sn[m * step];
+                size_t a = s + m, b = a + half;
+                double xr = re[b] * wr - im[b] * wi;
+                double xi = re[b] * wi + im[b] * wr;
+                re[b] = re[a] - xr;
+                im[b] = im[a] - xi;
+                re[a] += xr;
+                im[a] += xi;
+            }
+        }
+    }
+}
+
+/* ---- MIL-F-8785C low altitude ------------------------------------- */
+double ws_turb_w20_mps(int32_t severity)
+{
+    switch (severity) {
+    case WS_TURB_NONE: return 0.0;
+    case WS_TURB_LIGHT: return 15.0 * KT;
+    case WS_TURB_MODERATE: return 30.0 * KT;
+    case WS_TURB_SEVERE: return 45.0 * KT;
+    default: return NAN;
+    }
+}
+
+ws_status ws_turb_mil_low_altitude(double height_m, double w20_mps,
+                                   ws_turb_mil_scales *out)
+{
+    double h, f;
+    if (!out)
+        return WS_E_NULL;
+    if (!isfinite(height_m) || !isfinite(w20_mps))
+        return WS_E_NONFINITE;
+    if (w20_mps < 0.0 || height_m > 1000.0 * FT)
+        return WS_E_RANGE;
+    h = height_m / FT;
+    if (h < 10.0)
+        h = 10.0; /* MIL-F-8785C lower limit (JSBSim clips the same) */
+    f = 0.177 + 0.000823 * h;
+    out->sigma_mps[2] = 0.1 * w20_mps;
+    out->sigma_mps[0] = out->sigma_mps[1] = out->sigma_mps[2] / pow(f, 0.4);
+    out->scale_m[2] = h * FT;
+    out->scale_m[0] = out->scale_m[1] = h / pow(f, 1.2) * FT;
+    return WS_OK;
+}
+
+/* One-sided MIL-F-8785C spatial PSDs, Omega in rad/m, variance =
+ * integral over Omega >= 0.  chan 0 = u (longitudinal), 1 = v, 2 = w
+ * (transverse), 3 = p. */
+static double mil_psd(int form, int chan, double sigma, double L, double b,
+                      double om)
+{
+    double x;
+    if (chan == 3) { /* p_g, MIL-F-8785C (same for both forms) */
+        double c = 4.0 * b / WS_PI;
+        return sigma * sigma / L * 0.8 * pow(WS_PI * L / (4.0 * b), 1.0 / 3.0) /
+               (1.0 + c * c * om * om);
+    }
+    if (form == WS_TURB_DRYDEN) {
+        x = L * om;
+        if (chan == 0)
+            return sigma * sigma * 2.0 * L / WS_PI / (1.0 + x * x);
+        return sigma * sigma * L / WS_PI * (1.0 + 3.0 * x * x) /
+               ((1.0 + x * x) * (1.0 + x * x));
+    }
+    x = VK_A * L * om;
+    if (chan == 0)
+        return sigma * sigma * 2.0 * L / WS_PI / pow(1.0 + x * x, 5.0 / 6.0);
+    return sigma * sigma * L / WS_PI * (1.0 + 8.0 / 3.0 * x * x) /
+           pow(1.0 + x * x, 11.0 / 6.0);
+}
+
+/* ---- the wind ------------------------------------------------------ */
+enum { N_VAL = 9 }; /* per node: u, v, w, du, dv, dw (per m), p, q, r */
+
+typedef struct turb_mil {
+    int32_t clock;
+    int32_t zero;                 /* exactly zero field */
+    size_t n;                     /* nodes, power of two */
+    double dx, inv_dx;
+    double cpsi, spsi;            /* track heading */
+    double origin[3], advect[3];
+    double airspeed, t0;
+    ws_turb_info info;
+    double *node;                 /* n * N_VAL */
+} turb_mil;
+
+static const char turb_mil_kind[] = "turbulence-mil";
+
+static void turb_mil_destroy(void *impl)
+{
+    turb_mil *m = impl;
+    if (m) {
+        free(m->node);
+        free(m);
+    }
+}
+
+/* Along-track coordinate for (t, pos). */
+static double turb_xi(const turb_mil *m, double t, const double pos[3])
+{
+    if (m->clock == WS_TURB_CLOCK_TIME)
+        return m->airspeed * (t - m->t0);
+    {
+        double dt = t - m->t0;
+        double dxn = pos[0] - m->origin[0] - m->advect[0] * dt;
+        double dxe = pos[1] - m->origin[1] - m->advect[1] * dt;
+        return m->cpsi * dxn + m->spsi * dxe;
+    }
+}
+
+/* Gusts (path axes) and along-track derivatives d[3] at xi. */
+static void turb_eval(const turb_mil *m, double xi, double g[6], double d[3])
+{
+    double s = xi * m->inv_dx;
+    double fl = floor(s), f = s - fl;
+    double nn = (double)m->n;
+    double im = fl - nn * floor(fl / nn); /* 0 <= im < n, exact */
+    size_t i0 = (size_t)im, i1;
+    const double *a, *b;
+    double h00, h10, h01, h11, e00, e10, e11;
+    int c;
+    if (i0 >= m->n) /* rounding guard */
+        i0 = 0;
+    i1 = (i0 + 1) & (m->n - 1);
+    a = m->node + i0 * N_VAL;
+    b = m->node + i1 * N_VAL;
+    /* cubic Hermite with node derivatives: C1, its derivative is the
+     * along-track gradient (consistent with the values) */
+    h00 = (1.0 + 2.0 * f) * (1.0 - f) * (1.0 - f);
+    h10 = f * (1.0 - f) * (1.0 - f);
+    h01 = f * f * (3.0 - 2.0 * f);
+    h11 = f * f * (f - 1.0);
+    e00 = 6.0 * f * (f - 1.0) * m->inv_dx; /* d h00 / dxi = -d h01 / dxi */
+    e10 = 1.0 - 4.0 * f + 3.0 * f * f;
+    e11 = 3.0 * f * f - 2.0 * f;
+    for (c = 0; c < 3; c++) {
+        g[c] = h00 * a[c] + h01 * b[c] +
+               m->dx * (h10 * a[3 + c] + h11 * b[3 + c]);
+        d[c] = e00 * (a[c] - b[c]) + e10 * a[3 + c] + e11 * b[3 + c];
+    }
+    for (c = 0; c < 3; c++)
+        g[3 + c] = a[6 + c] + f * (b[6 + c] - a[6 + c]);
+}
+
+static ws_status turb_mil_sample(const void *impl, double t,
+                                 const double pos[3], ws_wind_sample *out)
+{
+    const turb_mil *m = impl;
+    double g[6], d[3], G[9], R[9], T[9];
+    int i, j, k;
+    memset(out, 0, sizeof *out);
+    if (m->zero)
+        return WS_OK;
+    turb_eval(m, turb_xi(m, t, pos), g, d);
+    /* path-axis gradient: half curl = (p_g, -q_g, -r_g), column x = d,
+     * trace 0 (doc/theory-turbulence.md, "gradient") */
+    G[0] = d[0];
+    G[1] = d[1] + 2.0 * g[5];
+    G[2] = d[2] - 2.0 * g[4];
+    G[3] = d[1];
+    G[4] = 0.0;
+    G[5] = -g[3];
+    G[6] = d[2];
+    G[7] = g[3];
+    G[8] = -d[0];
+    /* R: columns are the path axes in F_E */
+    R[0] = m->cpsi; R[1] = -m->spsi; R[2] = 0.0;
+    R[3] = m->spsi; R[4] = m->cpsi;  R[5] = 0.0;
+    R[6] = 0.0;     R[7] = 0.0;      R[8] = 1.0;
+    ws__mat3_vec(R, g, out->wind_ned_mps);
+    for (i = 0; i < 3; i++) /* T = R G */
+        for (j = 0; j < 3; j++) {
+            double acc = 0.0;
+            for (k = 0; k < 3; k++)
+                acc += R[i * 3 + k] * G[k * 3 + j];
+            T[i * 3 + j] = acc;
+        }
+    for (i = 0; i < 3; i++) /* G_E = T R^T */
+        for (j = 0; j < 3; j++) {
+            double acc = 0.0;
+            for (k = 0; k < 3; k++)
+                acc += T[i * 3 + k] * R[j * 3 + k];
+            out->grad_ned_ps[i * 3 + j] = acc;
+        }
+    if (m->clock == WS_TURB_CLOCK_TRACK) {
+        /* frozen field carried by advect: dW/dt = -(grad W) advect */
+        double v[3];
+        ws__mat3_vec(out->grad_ned_ps, m->advect, v);
+        for (i = 0; i < 3; i++)
+            out->dwdt_ned_mps2[i] = -v[i];
+    }
+    /* TIME clock: partial dW/dt = 0, the Taylor reading; the along-track
+     * gradient times the ground speed carries the rate of change. */
+    return WS_OK;
+}
+
+void ws_turb_params_init(ws_turb_params *p)
+{
+    if (!p)
+        return;
+    memset(p, 0, sizeof *p);
+    p->struct_size = (uint32_t)sizeof *p;
+    p->form = WS_TURB_DRYDEN;
+    p->clock = WS_TURB_CLOCK_TRACK;
+    p->seed = 1;
+    p->height_m = 300.0;
+    p->w20_mps = 30.0 * KT;
+    p->intensity_scale = 1.0;
+    p->span_m = 108.0 * FT; /* B727 */
+    p->airspeed_mps = 70.0;
+    p->period_m = 65536.0;
+}
+
+static ws_status check_params(const ws_turb_params *p, ws_error *err)
+{
+    int i;
+    if (p->struct_size != sizeof *p)
+        return ws__error(err, WS_E_VERSION,
+                         "ws_turb_params.struct_size %u, expected %u "
+                         "(call ws_turb_params_init)",
+                         (unsigned)p->struct_size, (unsigned)sizeof *p);
+    if (p->form != WS_TURB_DRYDEN && p->form != WS_TURB_VON_KARMAN)
+        return ws__error(err, WS_E_OPTION, "unknown turbulence form %d",
+                         (int)p->form);
+    if (p->clock != WS_TURB_CLOCK_TRACK && p->clock != WS_TURB_CLOCK_TIME)
+        return ws__error(err, WS_E_OPTION, "unknown turbulence clock %d",
+                         (int)p->clock);
+    if (!isfinite(p->height_m) || !isfinite(p->w20_mps) ||
+        !ws__all_finite(p->sigma_mps, 3) || !ws__all_finite(p->scale_m, 3) ||
+        !isfinite(p->intensity_scale) || !isfinite(p->span_m) ||
+        !isfinite(p->track_heading_rad) ||
+        !ws__all_finite(p->track_origin_ned_m, 3) ||
+        !ws__all_finite(p->advect_ned_mps, 3) || !isfinite(p->airspeed_mps) ||
+        !isfinite(p->t0_s) || !isfinite(p->period_m) ||
+        !isfinite(p->spacing_m))
+        return ws__error(err, WS_E_NONFINITE,
+                         "turbulence parameter is not finite");
+    if (p->intensity_scale < 0.0)
+        return ws__error(err, WS_E_RANGE, "intensity_scale %g < 0",
+                         p->intensity_scale);
+    if (!(p->span_m > 0.0))
+        return ws__error(err, WS_E_RANGE, "span_m %g must be > 0",
+                         p->span_m);
+    if (p->clock == WS_TURB_CLOCK_TIME && !(p->airspeed_mps > 0.0))
+        return ws__error(err, WS_E_RANGE, "airspeed_mps %g must be > 0",
+                         p->airspeed_mps);
+    if (!(p->period_m > 0.0) || p->spacing_m < 0.0)
+        return ws__error(err, WS_E_RANGE,
+                         "period_m %g must be > 0 and spacing_m %g >= 0",
+                         p->period_m, p->spacing_m);
+    if (p->use_custom) {
+        for (i = 0; i < 3; i++)
+            if (p->sigma_mps[i] < 0.0 || !(p->scale_m[i] > 0.0))
+                return ws__error(err, WS_E_RANGE,
+                                 "custom sigma[%d] %g must be >= 0 and "
+                                 "scale[%d] %g > 0",
+                                 i, p->sigma_mps[i], i, p->scale_m[i]);
+    } else {
+        if (p->w20_mps < 0.0)
+            return ws__error(err, WS_E_RANGE, "w20_mps %g < 0", p->w20_mps);
+        if (p->height_m > 1000.0 * FT)
+            return ws__error(err, WS_E_RANGE,
+                             "height %g m above the MIL-F-8785C low-altitude "
+                             "band (304.8 m); medium/high altitude is not "
+                             "implemented",
+                             p->height_m);
+    }
+    return WS_OK;
+}
+
+/* Fill node column `col` (stride N_VAL) with the real part of
+ * sum_k X_k exp(2 pi i k n / N); re/im are overwritten. */
+static void synth(turb_mil *m, double *re, double *im, const double *cs,
+                  const double *sn, int col)
+{
+    size_t i;
+    fft_inverse(re, im, m->n, cs, sn);
+    for (i = 0; i < m->n; i++)
+        m->node[i * N_VAL + col] = re[i];
+}
+
+ws_status ws_wind_create_turb_mil(const ws_turb_params *p, ws_wind **out,
+                                  ws_error *err)
+{
+    ws_turb_mil_scales sc;
+    turb_mil *m;
+    double lmin, dx, P, dom, b, sigp;
+    double *re = NULL, *im = NULL, *cs = NULL, *sn = NULL;
+    double *zr[4] = {NULL, NULL, NULL, NULL}, *zi[4] = {NULL, NULL, NULL, NULL};
+    double var_q = 0.0, var_r = 0.0;
+    size_t n, k, half;
+    int c, log2n;
+    ws_status rc;
+
+    if (!p || !out)
+        return ws__error(err, WS_E_NULL, "NULL argument");
+    rc = check_params(p, err);
+    if (rc != WS_OK)
+        return rc;
+    if (p->use_custom) {
+        memcpy(sc.sigma_mps, p->sigma_mps, sizeof sc.sigma_mps);
+        memcpy(sc.scale_m, p->scale_m, sizeof sc.scale_m);
+    } else {
+        rc = ws_turb_mil_low_altitude(p->height_m, p->w20_mps, &sc);
+        if (rc != WS_OK)
+            return ws__error(err, rc, "bad MIL-F-8785C height or W20");
+    }
+    for (c = 0; c < 3; c++)
+        sc.sigma_mps[c] *= p->intensity_scale;
+
+    b = p->span_m;
+    lmin = 3.0 * b / WS_PI;
+    for (c = 0; c < 3; c++)
+        if (sc.scale_m[c] < lmin)
+            lmin = sc.scale_m[c];
+    P = p->period_m;
+    dx = p->spacing_m > 0.0 ? p->spacing_m : lmin / 64.0;
+    for (log2n = 4; log2n <= MAX_LOG2_NODES; log2n++)
+        if (ldexp(1.0, log2n) * dx >= P)
+            break;
+    if (log2n > MAX_LOG2_NODES)
+        return ws__error(err, WS_E_RANGE,
+                         "period %g m / spacing %g m needs more than 2^%d "
+                         "nodes; shorten period_m or raise spacing_m",
+                         P, dx, MAX_LOG2_NODES);
+    n = (size_t)1 << log2n;
+    dx = P / (double)n;
+    dom = 2.0 * WS_PI / P;
+    half = n / 2;
+
+    m = calloc(1, sizeof *m);
+    if (!m)
+        return ws__error(err, WS_E_NOMEM, "out of memory");
+    m->clock = p->clock;
+    m->n = n;
+    m->dx = dx;
+    m->inv_dx = 1.0 / dx;
+    m->cpsi = cos(p->track_heading_rad);
+    m->spsi = sin(p->track_heading_rad);
+    memcpy(m->origin, p->track_origin_ned_m, sizeof m->origin);
+    memcpy(m->advect, p->advect_ned_mps, sizeof m->advect);
+    m->airspeed = p->airspeed_mps;
+    m->t0 = p->t0_s;
+    memcpy(m->info.sigma_mps, sc.sigma_mps, sizeof sc.sigma_mps);
+    memcpy(m->info.scale_m, sc.scale_m, sizeof sc.scale_m);
+    m->info.spacing_m = dx;
+    m->info.period_m = P;
+    m->info.n_nodes = (int32_t)n;
+    /* sigma_p^2 = integral of Phi_p: (sigma_w^2 / L_w) 0.8
+     * (pi L_w / 4b)^(1/3) (pi / 2) (pi / 4b) */
+    sigp = sc.sigma_mps[2] *
+           sqrt(0.8 * pow(WS_PI * sc.scale_m[2] / (4.0 * b), 1.0 / 3.0) *
+                WS_PI * WS_PI / (8.0 * b * sc.scale_m[2]));
+    m->info.sigma_p_radps = sigp;
+    m->zero = sc.sigma_mps[0] == 0.0 && sc.sigma_mps[1] == 0.0 &&
+              sc.sigma_mps[2] == 0.0;
+
+    m->node = calloc(n * N_VAL, sizeof *m->node);
+    re = malloc(n * sizeof *re);
+    im = malloc(n * sizeof *im);
+    cs = malloc(half * sizeof *cs);
+    sn = malloc(half * sizeof *sn);
+    for (c = 0; c < 4; c++) {
+        zr[c] = calloc(half, sizeof *zr[c]);
+        zi[c] = calloc(half, sizeof *zi[c]);
+    }
+    if (!m->node || !re || !im || !cs || !sn || !zr[0] || !zr[1] || !zr[2] ||
+        !zr[3] || !zi[0] || !zi[1] || !zi[2] || !zi[3]) {
+        rc = ws__error(err, WS_E_NOMEM, "out of memory for %lu nodes",
+                       (unsigned long)n);
+        goto done;
+    }
+    for (k = 0; k < half; k++) {
+        double a = 2.0 * WS_PI * (double)k / (double)n;
+        cs[k] = cos(a);
+        sn[k] = sin(a);
+    }
+
+    /* Spectral amplitudes: x(xi) = sum_k A_k (g1 cos + g2 sin)(Om_k xi)
+     * = Re sum_k A_k (g1 - i g2) e^{i Om_k xi}, A_k^2 = Phi(Om_k) dOm,
+     * for k = 1 .. n/2 - 1; the 4 channels use independent streams. */
+    for (c = 0; c < 4 && !m->zero; c++) {
+        /* p_g's PSD is written with sigma_w, L_w; its variance is sigp^2 */
+        double sig = c < 3 ? sc.sigma_mps[c] : sc.sigma_mps[2];
+        double L = c < 3 ? sc.scale_m[c] : sc.scale_m[2];
+        double target = c < 3 ? sig * sig : sigp * sigp;
+        double sum = 0.0, gain;
+        for (k = 1; k < half; k++) {
+            double A2 = mil_psd(p->form, c, sig, L, b, dom * (double)k) * dom;
+            zr[c][k] = A2; /* temporarily the variance */
+            sum += A2;
+        }
+        /* band gain: realised variance = model variance sig^2 */
+        gain = sum > 0.0 ? sqrt(target / sum) : 0.0;
+        m->info.band_gain[c] = gain;
+        for (k = 1; k < half; k++) {
+            double g1, g2, A = gain * sqrt(zr[c][k]);
+            normal2(p->seed, (uint64_t)c + 1, (uint64_t)k, &g1, &g2);
+            zr[c][k] = A * g1;
+            zi[c][k] = -A * g2;
+        }
+    }
+
+    if (!m->zero) {
+        /* u, v, w and their exact xi-derivatives (multiply by i Om) */
+        for (c = 0; c < 3; c++) {
+            memset(re, 0, n * sizeof *re);
+            memset(im, 0, n * sizeof *im);
+            memcpy(re, zr[c], half * sizeof *re);
+            memcpy(im, zi[c], half * sizeof *im);
+            synth(m, re, im, cs, sn, c);
+            memset(re, 0, n * sizeof *re);
+            memset(im, 0, n * sizeof *im);
+            for (k = 1; k < half; k++) {
+                double om = dom * (double)k;
+                re[k] = -om * zi[c][k];
+                im[k] = om * zr[c][k];
+            }
+            synth(m, re, im, cs, sn, 3 + c);
+        }
+        /* p_g: its own stream */
+        memset(re, 0, n * sizeof *re);
+        memset(im, 0, n * sizeof *im);
+        memcpy(re, zr[3], half * sizeof *re);
+        memcpy(im, zi[3], half * sizeof *im);
+        synth(m, re, im, cs, sn, 6);
+        /* q_g = dw/dx through 1/(1 + (4b/pi) s'), r_g = -dv/dx through
+         * 1/(1 + (3b/pi) s'), s' = i Om (MIL-F-8785C forms in space) */
+        for (c = 0; c < 2; c++) {
+            double tau = (c == 0 ? 4.0 : 3.0) * b / WS_PI;
+            double sgn = c == 0 ? 1.0 : -1.0;
+            const double *xr = zr[c == 0 ? 2 : 1], *xi_ = zi[c == 0 ? 2 : 1];
+            double var = 0.0;
+            memset(re, 0, n * sizeof *re);
+            memset(im, 0, n * sizeof *im);
+            for (k = 1; k < half; k++) {
+                double om = dom * (double)k;
+                /* H = sgn i om / (1 + i om tau) */
+                double den = 1.0 + om * om * tau * tau;
+                double hr = sgn * om * om * tau / den, hi = sgn * om / den;
+                double ar = hr * xr[k] - hi * xi_[k];
+                double ai = hr * xi_[k] + hi * xr[k];
+                double var_k =
+                    (hr * hr + hi * hi) *
+                    (m->info.band_gain[c == 0 ? 2 : 1] *
+                     m->info.band_gain[c == 0 ? 2 : 1]) *
+                    mil_psd(p->form, c == 0 ? 2 : 1,
+                            sc.sigma_mps[c == 0 ? 2 : 1],
+                            sc.scale_m[c == 0 ? 2 : 1], b, om) *
+                    dom;
+                var += var_k;
+                re[k] = ar;
+                im[k] = ai;
+            }
+            if (c == 0)
+                var_q = var;
+            else
+                var_r = var;
+            synth(m, re, im, cs, sn, 7 + c);
+        }
+    }
+    m->info.sigma_q_radps = sqrt(var_q);
+    m->info.sigma_r_radps = sqrt(var_r);
+    rc = WS_OK;
+done:
+    free(re);
+    free(im);
+    free(cs);
+    free(sn);
+    for (c = 0; c < 4; c++) {
+        free(zr[c]);
+        free(zi[c]);
+    }
+    if (rc != WS_OK) {
+        turb_mil_destroy(m);
+        return rc;
+    }
+    return ws__wind_new(turb_mil_kind, turb_mil_sample, turb_mil_destroy, m,
+                        out, err);
+}
+
+static const turb_mil *as_mil(const ws_wind *w)
+{
+    if (!w || w->sample != turb_mil_sample)
+        return NULL;
+    return w->impl;
+}
+
+ws_status ws_turb_get_info(const ws_wind *wind, ws_turb_info *out)
+{
+    const turb_mil *m;
+    if (!wind || !out)
+        return WS_E_NULL;
+    m = as_mil(wind);
+    if (!m)
+        return WS_E_INVALID;
+    *out = m->info;
+    return WS_OK;
+}
+
+ws_status ws_turb_gusts_at(const ws_wind *wind, double t_s,
+                           const double pos_ned_m[3], double out_gusts[6])
+{
+    const turb_mil *m;
+    double g[6], d[3];
+    if (!wind || !pos_ned_m || !out_gusts)
+        return WS_E_NULL;
+    m = as_mil(wind);
+    if (!m)
+        return WS_E_INVALID;
+    if (!isfinite(t_s) || !ws__all_finite(pos_ned_m, 3))
+        return WS_E_NONFINITE;
+    if (m->zero) {
+        memset(out_gusts, 0, 6 * sizeof *out_gusts);
+        return WS_OK;
+    }
+    turb_eval(m, turb_xi(m, t_s, pos_ned_m), g, d);
+    memcpy(out_gusts, g, sizeof g);
+    return WS_OK;
+}

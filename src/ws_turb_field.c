@@ -1,0 +1,273 @@
+/*
+ * ws_turb_field.c -- spatial turbulence: a frozen, isotropic, exactly
+ * divergence-free random-Fourier-mode velocity field with the von Karman
+ * energy spectrum, as a ws_wind with its exact gradient.
+ *
+ * Its gradients are what the 150 x 150 x 250 m JAWS grid cannot hold
+ * (Chang 1985, Ch. V-2 and VI, "twice the gradients" stand-in); through
+ * ws_wind they enter the shear terms (grad W) V_E of Eq. 2.6 and the
+ * air-mass rotation (1/2) curl W of Eq. 2.15-2.17 like the mean field's.
+ * Derivations and normalisation: doc/theory-turbulence.md.
+ */
+#include "ws_internal.h"
+
+#include <stdlib.h>
+#include <string.h>
+
+#define FT 0.3048
+#define VK_A 1.339
+#define MAX_MODES 65536
+/* (55/9) Gamma(5/6) / (sqrt(pi) Gamma(1/3)) * 1.339: integral of
+ * E = VK_C sigma^2 L shape(k) over k is (3/2) sigma^2 */
+#define VK_C 1.94525
+
+/* splitmix64-based counter generator (same construction as
+ * ws_turb_dryden.c; kept static so each file stays self-contained). */
+static uint64_t mix64(uint64_t z)
+{
+    z += 0x9E3779B97F4A7C15ULL;
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
+    return z ^ (z >> 31);
+}
+
+static double u01(uint64_t seed, uint64_t stream, uint64_t index)
+{
+    uint64_t h = mix64(mix64(seed ^ mix64(stream + 0x5EEDULL)) + index);
+    return ((double)(h >> 11) + 1.0) * (1.0 / 9007199254740992.0);
+}
+
+/* Mode n: wavevector k (rad/m), amplitude vector c = 2 A s (m/s, c.k = 0)
+ * and phase psi. */
+typedef struct turb_mode {
+    double k[3];
+    double c[3];
+    double psi;
+} turb_mode;
+
+typedef struct turb_field {
+    int32_t n;
+    int32_t zero;
+    double advect[3], t0;
+    ws_turb_field_info info;
+    turb_mode *mode;
+} turb_field;
+
+static void turb_field_destroy(void *impl)
+{
+    turb_field *f = impl;
+    if (f) {
+        free(f->mode);
+        free(f);
+    }
+}
+
+static ws_status turb_field_sample(const void *impl, double t,
+                                   const double pos[3], ws_wind_sample *out)
+{
+    const turb_field *f = impl;
+    double x0, x1, x2, w0 = 0, w1 = 0, w2 = 0;
+    double g[9] = {0, 0, 0, 0, 0, 0, 0, 0, 0};
+    double dt = t - f->t0;
+    int32_t n;
+    int i;
+    memset(out, 0, sizeof *out);
+    if (f->zero)
+        return WS_OK;
+    x0 = pos[0] - f->advect[0] * dt;
+    x1 = pos[1] - f->advect[1] * dt;
+    x2 = pos[2] - f->advect[2] * dt;
+    for (n = 0; n < f->n; n++) {
+        const turb_mode *m = &f->mode[n];
+        double th = m->k[0] * x0 + m->k[1] * x1 + m->k[2] * x2 + m->psi;
+        double cth = cos(th), sth = sin(th);
+        double a0 = m->c[0] * sth, a1 = m->c[1] * sth, a2 = m->c[2] * sth;
+        w0 += m->c[0] * cth;
+        w1 += m->c[1] * cth;
+        w2 += m->c[2] * cth;
+        /* d/dx_j of c_i cos(k.x + psi) = -c_i sin() k_j */
+        g[0] -= a0 * m->k[0];
+        g[1] -= a0 * m->k[1];
+        g[2] -= a0 * m->k[2];
+        g[3] -= a1 * m->k[0];
+        g[4] -= a1 * m->k[1];
+        g[5] -= a1 * m->k[2];
+        g[6] -= a2 * m->k[0];
+        g[7] -= a2 * m->k[1];
+        g[8] -= a2 * m->k[2];
+    }
+    out->wind_ned_mps[0] = w0;
+    out->wind_ned_mps[1] = w1;
+    out->wind_ned_mps[2] = w2;
+    memcpy(out->grad_ned_ps, g, sizeof g);
+    /* frozen field carried by advect: dW/dt = -(grad W) advect */
+    for (i = 0; i < 3; i++)
+        out->dwdt_ned_mps2[i] =
+            -(g[i * 3] * f->advect[0] + g[i * 3 + 1] * f->advect[1] +
+              g[i * 3 + 2] * f->advect[2]);
+    return WS_OK;
+}
+
+void ws_turb_field_params_init(ws_turb_field_params *p)
+{
+    if (!p)
+        return;
+    memset(p, 0, sizeof *p);
+    p->struct_size = (uint32_t)sizeof *p;
+    p->n_modes = 128;
+    p->seed = 1;
+    p->wavelength_min_m = 10.0;
+    p->wavelength_max_m = 0.0;
+    /* moderate at 300 m cannot fail */
+    (void)ws_turb_field_preset(p, WS_TURB_MODERATE, 300.0);
+}
+
+ws_status ws_turb_field_preset(ws_turb_field_params *p, int32_t severity,
+                               double height_m)
+{
+    ws_turb_mil_scales sc;
+    double w20 = ws_turb_w20_mps(severity);
+    ws_status rc;
+    if (!p)
+        return WS_E_NULL;
+    if (isnan(w20))
+        return WS_E_OPTION;
+    rc = ws_turb_mil_low_altitude(height_m, w20, &sc);
+    if (rc != WS_OK)
+        return rc;
+    p->sigma_mps = sqrt((sc.sigma_mps[0] * sc.sigma_mps[0] +
+                         sc.sigma_mps[1] * sc.sigma_mps[1] +
+                         sc.sigma_mps[2] * sc.sigma_mps[2]) /
+                        3.0);
+    p->scale_m = sc.scale_m[0];
+    return WS_OK;
+}
+
+/* Von Karman energy spectrum shape, E(k) / (sigma^2 L) up to the constant
+ * (55/9) Gamma(5/6) / (sqrt(pi) Gamma(1/3)) * 1.339 = 1.9452, which the
+ * band normalisation makes irrelevant. */
+static double vk_shape(double L, double k)
+{
+    double x2 = (VK_A * L * k) * (VK_A * L * k);
+    return x2 * x2 / pow(1.0 + x2, 17.0 / 6.0);
+}
+
+ws_status ws_wind_create_turb_field(const ws_turb_field_params *p,
+                                    ws_wind **out, ws_error *err)
+{
+    turb_field *f;
+    double lmax, kmin, kmax, dlk, sumE = 0.0, gain, gsum = 0.0;
+    int32_t n, N;
+    if (!p || !out)
+        return ws__error(err, WS_E_NULL, "NULL argument");
+    if (p->struct_size != sizeof *p)
+        return ws__error(err, WS_E_VERSION,
+                         "ws_turb_field_params.struct_size %u, expected %u "
+                         "(call ws_turb_field_params_init)",
+                         (unsigned)p->struct_size, (unsigned)sizeof *p);
+    if (!isfinite(p->sigma_mps) || !isfinite(p->scale_m) ||
+        !isfinite(p->wavelength_min_m) || !isfinite(p->wavelength_max_m) ||
+        !ws__all_finite(p->advect_ned_mps, 3) || !isfinite(p->t0_s))
+        return ws__error(err, WS_E_NONFINITE,
+                         "turbulence field parameter is not finite");
+    if (p->n_modes < 1 || p->n_modes > MAX_MODES)
+        return ws__error(err, WS_E_RANGE, "n_modes %d not in 1..%d",
+                         (int)p->n_modes, MAX_MODES);
+    if (p->sigma_mps < 0.0 || !(p->scale_m > 0.0))
+        return ws__error(err, WS_E_RANGE,
+                         "sigma %g must be >= 0 and scale %g > 0",
+                         p->sigma_mps, p->scale_m);
+    lmax = p->wavelength_max_m > 0.0 ? p->wavelength_max_m : 20.0 * p->scale_m;
+    if (!(p->wavelength_min_m > 0.0) || !(lmax > p->wavelength_min_m))
+        return ws__error(err, WS_E_RANGE,
+                         "wavelengths %g .. %g m: need 0 < min < max",
+                         p->wavelength_min_m, lmax);
+    N = p->n_modes;
+    f = calloc(1, sizeof *f);
+    if (!f)
+        return ws__error(err, WS_E_NOMEM, "out of memory");
+    f->mode = calloc((size_t)N, sizeof *f->mode);
+    if (!f->mode) {
+        turb_field_destroy(f);
+        return ws__error(err, WS_E_NOMEM, "out of memory for %d modes",
+                         (int)N);
+    }
+    f->n = N;
+    memcpy(f->advect, p->advect_ned_mps, sizeof f->advect);
+    f->t0 = p->t0_s;
+    kmin = 2.0 * WS_PI / lmax;
+    kmax = 2.0 * WS_PI / p->wavelength_min_m;
+    dlk = log(kmax / kmin) / (double)N;
+    /* shells: k_n at the log-midpoint of [kmin e^{n dlk}, kmin e^{(n+1)dlk}],
+     * dk_n = k_n dlk (midpoint rule in ln k) */
+    for (n = 0; n < N; n++) {
+        double kn = kmin * exp(((double)n + 0.5) * dlk);
+        sumE += vk_shape(p->scale_m, kn) * kn * dlk;
+    }
+    /* realised energy sum_n A_n^2 = (3/2) sigma^2, i.e. sigma^2 per
+     * component; A_n^2 = gain E_shape(k_n) dk_n */
+    gain = sumE > 0.0 ? 1.5 * p->sigma_mps * p->sigma_mps / sumE : 0.0;
+    for (n = 0; n < N; n++) {
+        turb_mode *m = &f->mode[n];
+        double kn = kmin * exp(((double)n + 0.5) * dlk);
+        double A = sqrt(gain * vk_shape(p->scale_m, kn) * kn * dlk);
+        double ct = 2.0 * u01(p->seed, (uint64_t)n, 0) - 1.0; /* cos theta */
+        double st = sqrt(fmax(0.0, 1.0 - ct * ct));
+        double ph = 2.0 * WS_PI * u01(p->seed, (uint64_t)n, 1);
+        double al = 2.0 * WS_PI * u01(p->seed, (uint64_t)n, 2);
+        double kh[3], e1[3], e2[3], dot;
+        int i;
+        kh[0] = st * cos(ph);
+        kh[1] = st * sin(ph);
+        kh[2] = ct;
+        /* e1, e2: orthonormal basis of the plane normal to kh */
+        if (fabs(kh[2]) < 0.9) {
+            double z[3] = {0.0, 0.0, 1.0};
+            ws__cross(kh, z, e1);
+        } else {
+            double x[3] = {1.0, 0.0, 0.0};
+            ws__cross(kh, x, e1);
+        }
+        dot = sqrt(e1[0] * e1[0] + e1[1] * e1[1] + e1[2] * e1[2]);
+        for (i = 0; i < 3; i++)
+            e1[i] /= dot;
+        ws__cross(kh, e1, e2);
+        for (i = 0; i < 3; i++) {
+            m->k[i] = kn * kh[i];
+            m->c[i] = 2.0 * A * (cos(al) * e1[i] + sin(al) * e2[i]);
+        }
+        /* remove the rounding residue of c.k so div W is zero to the
+         * rounding of the sample sums */
+        dot = (m->c[0] * m->k[0] + m->c[1] * m->k[1] + m->c[2] * m->k[2]) /
+              (kn * kn);
+        for (i = 0; i < 3; i++)
+            m->c[i] -= dot * m->k[i];
+        m->psi = 2.0 * WS_PI * u01(p->seed, (uint64_t)n, 3);
+        /* mean over space of |grad|_F^2 of this mode: |c|^2 |k|^2 / 2 */
+        gsum += 0.5 * (m->c[0] * m->c[0] + m->c[1] * m->c[1] +
+                       m->c[2] * m->c[2]) * kn * kn;
+    }
+    f->zero = p->sigma_mps == 0.0;
+    f->info.sigma_mps = p->sigma_mps;
+    f->info.scale_m = p->scale_m;
+    f->info.k_min_radpm = kmin;
+    f->info.k_max_radpm = kmax;
+    f->info.n_modes = N;
+    /* relative to the full von Karman E(k) = C sigma^2 L shape(k) */
+    f->info.spectrum_gain =
+        gain > 0.0 ? gain / (VK_C * p->sigma_mps * p->sigma_mps * p->scale_m)
+                   : 0.0;
+    f->info.grad_rms_ps = sqrt(gsum / 9.0);
+    return ws__wind_new("turbulence-field", turb_field_sample,
+                        turb_field_destroy, f, out, err);
+}
+
+ws_status ws_turb_field_get_info(const ws_wind *wind, ws_turb_field_info *out)
+{
+    if (!wind || !out)
+        return WS_E_NULL;
+    if (wind->sample != turb_field_sample)
+        return WS_E_INVALID;
+    *out = ((const turb_field *)wind->impl)->info;
+    return WS_OK;
+}

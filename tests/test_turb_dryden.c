@@ -1,0 +1,542 @@
+/*
+ * test_turb_dryden.c -- MIL-F-8785C time-domain (along-track) turbulence.
+ *
+ * The expected spectra below are written out from MIL-F-8785C here, not
+ * taken from the library, and every statistical tolerance is derived from
+ * the number of independent spectral samples (stated at each check).
+ */
+#include "test_util.h"
+
+#include <stdlib.h>
+
+#define FT 0.3048
+#define KT (1852.0 / 3600.0)
+#define PI 3.14159265358979323846
+
+/* ---- independent model: one-sided spatial PSDs, rad/m --------------- */
+static double psd_model(int form, int ch, const ws_turb_info *in, double b,
+                        double om)
+{
+    double su = in->sigma_mps[0], sv = in->sigma_mps[1], sw = in->sigma_mps[2];
+    double Lu = in->scale_m[0], Lv = in->scale_m[1], Lw = in->scale_m[2];
+    double x, pw, pv;
+    if (form == WS_TURB_DRYDEN) {
+        x = Lw * om;
+        pw = sw * sw * Lw / PI * (1 + 3 * x * x) / ((1 + x * x) * (1 + x * x));
+        x = Lv * om;
+        pv = sv * sv * Lv / PI * (1 + 3 * x * x) / ((1 + x * x) * (1 + x * x));
+    } else {
+        x = 1.339 * Lw * om;
+        pw = sw * sw * Lw / PI * (1 + 8.0 / 3.0 * x * x) /
+             pow(1 + x * x, 11.0 / 6.0);
+        x = 1.339 * Lv * om;
+        pv = sv * sv * Lv / PI * (1 + 8.0 / 3.0 * x * x) /
+             pow(1 + x * x, 11.0 / 6.0);
+    }
+    switch (ch) {
+    case 0:
+        if (form == WS_TURB_DRYDEN)
+            return su * su * 2 * Lu / PI / (1 + Lu * Lu * om * om);
+        x = 1.339 * Lu * om;
+        return su * su * 2 * Lu / PI / pow(1 + x * x, 5.0 / 6.0);
+    case 1: return pv;
+    case 2: return pw;
+    case 3: {
+        double c = 4 * b / PI;
+        return sw * sw / Lw * 0.8 * pow(PI * Lw / (4 * b), 1.0 / 3.0) /
+               (1 + c * c * om * om);
+    }
+    case 4: {
+        double c = 4 * b / PI;
+        return om * om / (1 + c * c * om * om) * pw;
+    }
+    default: {
+        double c = 3 * b / PI;
+        return om * om / (1 + c * c * om * om) * pv;
+    }
+    }
+}
+
+/* small radix-2 FFT (forward), for the Welch estimate */
+static void fft(double *re, double *im, int n)
+{
+    int i, j = 0, len;
+    for (i = 1; i < n; i++) {
+        int bit = n >> 1;
+        for (; j & bit; bit >>= 1)
+            j ^= bit;
+        j ^= bit;
+        if (i < j) {
+            double t = re[i]; re[i] = re[j]; re[j] = t;
+            t = im[i]; im[i] = im[j]; im[j] = t;
+        }
+    }
+    for (len = 2; len <= n; len <<= 1) {
+        double a = -2 * PI / len;
+        for (i = 0; i < n; i += len) {
+            int k;
+            for (k = 0; k < len / 2; k++) {
+                double wr = cos(a * k), wi = sin(a * k);
+                double xr = re[i + k + len / 2] * wr - im[i + k + len / 2] * wi;
+                double xi = re[i + k + len / 2] * wi + im[i + k + len / 2] * wr;
+                re[i + k + len / 2] = re[i + k] - xr;
+                im[i + k + len / 2] = im[i + k] - xi;
+                re[i + k] += xr;
+                im[i + k] += xi;
+            }
+        }
+    }
+}
+
+static void base_params(ws_turb_params *p, int form, uint64_t seed)
+{
+    ws_turb_params_init(p);
+    p->form = form;
+    p->seed = seed;
+    p->height_m = 150 * FT;       /* L_w = 45.7 m, L_u = 194 m */
+    p->w20_mps = ws_turb_w20_mps(WS_TURB_MODERATE);
+    p->span_m = 20.0;
+    p->period_m = 16384.0;        /* short, for valgrind */
+    p->spacing_m = 2.0;           /* 8192 nodes */
+    p->track_heading_rad = 0.7;
+    p->clock = WS_TURB_CLOCK_TIME;
+    p->airspeed_mps = 64.0;
+}
+
+/* ---- MIL scales ---------------------------------------------------- */
+static void test_mil_scales(void **st)
+{
+    ws_turb_mil_scales s, s10;
+    (void)st;
+    ws_assert_near(ws_turb_w20_mps(WS_TURB_LIGHT), 15 * KT, 0, 1e-15);
+    ws_assert_near(ws_turb_w20_mps(WS_TURB_SEVERE), 45 * KT, 0, 1e-15);
+    assert_true(ws_turb_w20_mps(WS_TURB_NONE) == 0.0);
+    assert_true(isnan(ws_turb_w20_mps(7)));
+    /* At 1000 ft the low-altitude model meets the medium-altitude one:
+     * isotropic, L = 1000 ft (0.177 + 0.823 = 1). */
+    ws_assert_ok(ws_turb_mil_low_altitude(1000 * FT, 10.0, &s));
+    ws_assert_near(s.sigma_mps[2], 1.0, 0, 1e-14);
+    ws_assert_near(s.sigma_mps[0], 1.0, 0, 1e-14);
+    ws_assert_near(s.scale_m[0], 1000 * FT, 0, 1e-12);
+    ws_assert_near(s.scale_m[2], 1000 * FT, 0, 1e-12);
+    /* At 100 ft: f = 0.2593, sigma_u/sigma_w = 0.2593^-0.4 = 1.71585,
+     * L_u = 100 ft * 0.2593^-1.2 = 505.17 ft (evaluated separately) */
+    ws_assert_ok(ws_turb_mil_low_altitude(100 * FT, 10.0, &s));
+    ws_assert_near(s.sigma_mps[0] / s.sigma_mps[2], 1.71585, 1e-5, 0);
+    ws_assert_near(s.sigma_mps[1], s.sigma_mps[0], 0, 1e-15);
+    ws_assert_near(s.scale_m[0] / FT, 505.169, 1e-3, 0);
+    ws_assert_near(s.scale_m[2] / FT, 100.0, 1e-9, 0);
+    /* clamped at 10 ft */
+    ws_assert_ok(ws_turb_mil_low_altitude(1.0, 10.0, &s));
+    ws_assert_ok(ws_turb_mil_low_altitude(10 * FT, 10.0, &s10));
+    assert_memory_equal(&s, &s10, sizeof s);
+    assert_int_equal(ws_turb_mil_low_altitude(1001 * FT, 10, &s), WS_E_RANGE);
+    assert_int_equal(ws_turb_mil_low_altitude(100, -1, &s), WS_E_RANGE);
+    assert_int_equal(ws_turb_mil_low_altitude(NAN, 1, &s), WS_E_NONFINITE);
+    assert_int_equal(ws_turb_mil_low_altitude(100, 1, NULL), WS_E_NULL);
+}
+
+/* ---- errors ---------------------------------------------------------- */
+static void test_errors(void **st)
+{
+    ws_turb_params p;
+    ws_wind *w = NULL;
+    ws_error e;
+    double g[6], pos[3] = {0, 0, 0};
+    ws_wind *c;
+    double zero[3] = {0, 0, 0};
+    ws_turb_info info;
+    (void)st;
+    assert_int_equal(ws_wind_create_turb_mil(NULL, &w, &e), WS_E_NULL);
+    ws_turb_params_init(&p);
+    p.struct_size = 3;
+    assert_int_equal(ws_wind_create_turb_mil(&p, &w, &e), WS_E_VERSION);
+    ws_turb_params_init(&p);
+    p.form = 9;
+    assert_int_equal(ws_wind_create_turb_mil(&p, &w, &e), WS_E_OPTION);
+    ws_turb_params_init(&p);
+    p.height_m = 400.0;
+    assert_int_equal(ws_wind_create_turb_mil(&p, &w, &e), WS_E_RANGE);
+    assert_true(strstr(e.message, "low-altitude") != NULL);
+    ws_turb_params_init(&p);
+    p.span_m = 0.0;
+    assert_int_equal(ws_wind_create_turb_mil(&p, &w, &e), WS_E_RANGE);
+    ws_turb_params_init(&p);
+    p.airspeed_mps = NAN;
+    assert_int_equal(ws_wind_create_turb_mil(&p, &w, &e), WS_E_NONFINITE);
+    ws_turb_params_init(&p);
+    p.spacing_m = 1e-3; /* 65536 m / 1 mm: too many nodes */
+    assert_int_equal(ws_wind_create_turb_mil(&p, &w, &e), WS_E_RANGE);
+    ws_turb_params_init(&p);
+    p.use_custom = 1; /* scales left at 0 */
+    assert_int_equal(ws_wind_create_turb_mil(&p, &w, &e), WS_E_RANGE);
+    /* not a MIL wind */
+    ws_assert_ok(ws_wind_create_constant(zero, &c, NULL));
+    assert_int_equal(ws_turb_gusts_at(c, 0, pos, g), WS_E_INVALID);
+    assert_int_equal(ws_turb_get_info(c, &info), WS_E_INVALID);
+    ws_wind_free(c);
+}
+
+/* ---- exactness: zero intensity, seeds, frame rates ------------------- */
+static void test_zero_intensity(void **st)
+{
+    ws_turb_params p;
+    ws_wind *w;
+    int i, j;
+    (void)st;
+    for (j = 0; j < 2; j++) {
+        base_params(&p, WS_TURB_VON_KARMAN, 5);
+        p.clock = WS_TURB_CLOCK_TRACK;
+        if (j == 0)
+            p.intensity_scale = 0.0;
+        else
+            p.w20_mps = 0.0;
+        ws_assert_ok(ws_wind_create_turb_mil(&p, &w, NULL));
+        for (i = 0; i < 50; i++) {
+            double pos[3] = {37.1 * i, -3.0 * i, -100.0};
+            ws_wind_sample s;
+            int k;
+            ws_assert_ok(ws_wind_sample_at(w, 0.3 * i, pos, &s));
+            for (k = 0; k < 3; k++) {
+                assert_true(s.wind_ned_mps[k] == 0.0);
+                assert_true(s.dwdt_ned_mps2[k] == 0.0);
+            }
+            for (k = 0; k < 9; k++)
+                assert_true(s.grad_ned_ps[k] == 0.0);
+        }
+        ws_wind_free(w);
+    }
+}
+
+static void sample_series(const ws_wind *w, int n, double t0, double dt,
+                          ws_wind_sample *out)
+{
+    int i;
+    double pos[3] = {0, 0, 0};
+    for (i = 0; i < n; i++)
+        ws_assert_ok(ws_wind_sample_at(w, t0 + dt * i, pos, &out[i]));
+}
+
+static void test_seed_and_frame_rate(void **st)
+{
+    ws_turb_params p;
+    ws_wind *a, *b, *c;
+    ws_wind_sample *s50, *s20, *sb, *sc;
+    int i, n50 = 2000, n20 = 800, differ = 0;
+    double v50 = 0, v20 = 0;
+    (void)st;
+    base_params(&p, WS_TURB_DRYDEN, 11);
+    ws_assert_ok(ws_wind_create_turb_mil(&p, &a, NULL));
+    ws_assert_ok(ws_wind_create_turb_mil(&p, &b, NULL)); /* same seed */
+    p.seed = 12;
+    ws_assert_ok(ws_wind_create_turb_mil(&p, &c, NULL));
+    s50 = malloc(sizeof *s50 * n50);
+    s20 = malloc(sizeof *s20 * n20);
+    sb = malloc(sizeof *sb * n50);
+    sc = malloc(sizeof *sc * n50);
+    /* 40 s of flight at 50 Hz and at 20 Hz */
+    sample_series(a, n50, 0.0, 1.0 / 50, s50);
+    sample_series(a, n20, 0.0, 1.0 / 20, s20);
+    sample_series(b, n50, 0.0, 1.0 / 50, sb);
+    sample_series(c, n50, 0.0, 1.0 / 50, sc);
+    /* same seed, separately built: identical bits */
+    assert_memory_equal(s50, sb, sizeof *s50 * n50);
+    for (i = 0; i < n50; i++)
+        differ += s50[i].wind_ned_mps[2] != sc[i].wind_ned_mps[2];
+    assert_true(differ > n50 - 5);
+    /* shared instants t = k/10 s: bit-identical whatever the host rate
+     * (the sample is a pure function of t; t computed identically) */
+    for (i = 0; i < n20; i += 2) {
+        double t20 = 0.0 + (1.0 / 20) * i;
+        int j = (int)(t20 * 50 + 0.5);
+        double t50 = 0.0 + (1.0 / 50) * j;
+        if (t20 == t50)
+            assert_memory_equal(&s20[i], &s50[j], sizeof s20[i]);
+        else { /* different rounding of t: equal to the rounding */
+            int k;
+            for (k = 0; k < 3; k++)
+                ws_assert_near(s20[i].wind_ned_mps[k], s50[j].wind_ned_mps[k],
+                               1e-9, 0);
+        }
+    }
+    /* statistics agree: the same continuous function sampled at two
+     * rates; over 40 s (2560 m, ~56 L_w) the mean squares of w agree to
+     * the quadrature error of a smooth function (< 2 %) */
+    for (i = 0; i < n50; i++)
+        v50 += s50[i].wind_ned_mps[2] * s50[i].wind_ned_mps[2];
+    for (i = 0; i < n20; i++)
+        v20 += s20[i].wind_ned_mps[2] * s20[i].wind_ned_mps[2];
+    v50 /= n50;
+    v20 /= n20;
+    ws_assert_near(v20, v50, 0, 0.02);
+    free(s50);
+    free(s20);
+    free(sb);
+    free(sc);
+    ws_wind_free(a);
+    ws_wind_free(b);
+    ws_wind_free(c);
+}
+
+/* ---- the gradient carries the MIL rates into Eq. 2.6 / 2.17 ---------- */
+static void test_gradient_model(void **st)
+{
+    ws_turb_params p;
+    ws_wind *w;
+    ws_turb_info info;
+    int i;
+    double psi = 0.7, ex[3], ey[3], ez[3] = {0, 0, 1};
+    (void)st;
+    base_params(&p, WS_TURB_VON_KARMAN, 3);
+    p.clock = WS_TURB_CLOCK_TRACK;
+    p.track_heading_rad = psi;
+    p.track_origin_ned_m[0] = 100.0;
+    p.advect_ned_mps[0] = 3.0 * cos(psi); /* along-track advection */
+    p.advect_ned_mps[1] = 3.0 * sin(psi);
+    ws_assert_ok(ws_wind_create_turb_mil(&p, &w, NULL));
+    ws_assert_ok(ws_turb_get_info(w, &info));
+    ex[0] = cos(psi); ex[1] = sin(psi); ex[2] = 0;
+    ey[0] = -sin(psi); ey[1] = cos(psi); ey[2] = 0;
+    for (i = 0; i < 200; i++) {
+        double pos[3] = {13.7 * i - 400.0, 5.1 * i, -60.0}, t = 0.37 * i;
+        double g[6], om[3], omP[3], WP[3], div, h = 1e-5;
+        double pp[3], pm[3];
+        ws_wind_sample s, sp, sm;
+        const double *G;
+        int k;
+        ws_assert_ok(ws_wind_sample_at(w, t, pos, &s));
+        ws_assert_ok(ws_turb_gusts_at(w, t, pos, g));
+        G = s.grad_ned_ps;
+        /* wind = rotation of (u_g, v_g, w_g) by the heading */
+        for (k = 0; k < 3; k++)
+            WP[k] = k == 0 ? ex[0] * s.wind_ned_mps[0] + ex[1] * s.wind_ned_mps[1]
+                  : k == 1 ? ey[0] * s.wind_ned_mps[0] + ey[1] * s.wind_ned_mps[1]
+                           : s.wind_ned_mps[2];
+        for (k = 0; k < 3; k++)
+            ws_assert_near(WP[k], g[k], 1e-12, 0);
+        /* (1/2) curl W (Eq. 2.16, F_E) in path axes = (p_g, -q_g, -r_g) */
+        om[0] = 0.5 * (G[7] - G[5]);
+        om[1] = 0.5 * (G[2] - G[6]);
+        om[2] = 0.5 * (G[3] - G[1]);
+        omP[0] = ex[0] * om[0] + ex[1] * om[1] + ex[2] * om[2];
+        omP[1] = ey[0] * om[0] + ey[1] * om[1] + ey[2] * om[2];
+        omP[2] = ez[2] * om[2];
+        ws_assert_near(omP[0], g[3], 1e-14, 0);
+        ws_assert_near(omP[1], -g[4], 1e-14, 0);
+        ws_assert_near(omP[2], -g[5], 1e-14, 0);
+        div = G[0] + G[4] + G[8];
+        ws_assert_near(div, 0.0, 1e-15, 0);
+        /* along-track column of the gradient = central difference of the
+         * wind along the track (the frozen-field consistency) */
+        for (k = 0; k < 3; k++) {
+            pp[k] = pos[k] + h * ex[k];
+            pm[k] = pos[k] - h * ex[k];
+        }
+        ws_assert_ok(ws_wind_sample_at(w, t, pp, &sp));
+        ws_assert_ok(ws_wind_sample_at(w, t, pm, &sm));
+        for (k = 0; k < 3; k++) {
+            double fd = (sp.wind_ned_mps[k] - sm.wind_ned_mps[k]) / (2 * h);
+            double an = G[k * 3] * ex[0] + G[k * 3 + 1] * ex[1];
+            /* h = 1e-5 m: the Hermite interpolant's f'' jumps at nodes,
+             * which costs at most h |jump| / 2 ~ 5e-6 /s */
+            ws_assert_near(an, fd, 1e-5, 1e-5);
+        }
+        /* partial dW/dt = central difference in time (advection) */
+        ws_assert_ok(ws_wind_sample_at(w, t + h, pos, &sp));
+        ws_assert_ok(ws_wind_sample_at(w, t - h, pos, &sm));
+        for (k = 0; k < 3; k++) {
+            double fd = (sp.wind_ned_mps[k] - sm.wind_ned_mps[k]) / (2 * h);
+            ws_assert_near(s.dwdt_ned_mps2[k], fd, 1e-5, 1e-5);
+        }
+    }
+    ws_wind_free(w);
+}
+
+static void test_clock_equivalence(void **st)
+{
+    ws_turb_params p;
+    ws_wind *wt, *wx;
+    int i;
+    (void)st;
+    /* an aircraft flying the track at the nominal speed sees the same
+     * gusts in the TIME and TRACK clocks */
+    base_params(&p, WS_TURB_DRYDEN, 21);
+    ws_assert_ok(ws_wind_create_turb_mil(&p, &wt, NULL));
+    p.clock = WS_TURB_CLOCK_TRACK;
+    ws_assert_ok(ws_wind_create_turb_mil(&p, &wx, NULL));
+    for (i = 0; i < 300; i++) {
+        double t = 0.05 * i, d = p.airspeed_mps * t;
+        double pos[3] = {d * cos(p.track_heading_rad),
+                         d * sin(p.track_heading_rad), -45.0};
+        double a[6], b[6];
+        int k;
+        ws_assert_ok(ws_turb_gusts_at(wt, t, pos, a));
+        ws_assert_ok(ws_turb_gusts_at(wx, t, pos, b));
+        for (k = 0; k < 6; k++)
+            ws_assert_near(a[k], b[k], 1e-9, 1e-9);
+    }
+    ws_wind_free(wt);
+    ws_wind_free(wx);
+}
+
+/* ---- spectra and variances ------------------------------------------ */
+/* Welch estimate (Hann, no overlap, segments of M samples) of the six
+ * gust channels, pooled over NSEED seeds, each sampled at 50 Hz over one
+ * full period, compared band by band with the MIL-F-8785C PSDs. */
+#define NSEED 4
+#define M 512
+static void check_spectra(int form)
+{
+    ws_turb_params p;
+    double fs = 50.0, V = 64.0, dxi = V / fs;
+    int nper = (int)(16384.0 / dxi); /* samples per period: 12800 */
+    int nseg = nper / M, ch, s, j;
+    double *acc = calloc(6 * (M / 2), sizeof *acc);
+    double *x = malloc(sizeof *x * 6 * nper);
+    double var_sum[3] = {0, 0, 0}, wsum2 = 0, sig2[3] = {0, 0, 0};
+    double relsd[3] = {0, 0, 0};
+    ws_turb_info info;
+    for (j = 0; j < M; j++) {
+        double wj = 0.5 - 0.5 * cos(2 * PI * j / M);
+        wsum2 += wj * wj;
+    }
+    for (s = 0; s < NSEED; s++) {
+        ws_wind *w;
+        int i;
+        base_params(&p, form, 100 + s);
+        ws_assert_ok(ws_wind_create_turb_mil(&p, &w, NULL));
+        ws_assert_ok(ws_turb_get_info(w, &info));
+        for (i = 0; i < nper; i++) {
+            double pos[3] = {0, 0, 0}, g[6];
+            ws_assert_ok(ws_turb_gusts_at(w, i / fs, pos, g));
+            for (ch = 0; ch < 6; ch++)
+                x[ch * nper + i] = g[ch];
+        }
+        for (ch = 0; ch < 3; ch++) {
+            double v = 0;
+            for (i = 0; i < nper; i++)
+                v += x[ch * nper + i] * x[ch * nper + i];
+            var_sum[ch] += v / nper;
+        }
+        for (ch = 0; ch < 6; ch++) {
+            int g;
+            for (g = 0; g < nseg; g++) {
+                double re[M], im[M];
+                for (j = 0; j < M; j++) {
+                    double wj = 0.5 - 0.5 * cos(2 * PI * j / M);
+                    re[j] = wj * x[ch * nper + g * M + j];
+                    im[j] = 0;
+                }
+                fft(re, im, M);
+                /* one-sided PSD per rad/m: 2 |X|^2 dxi / (2 pi sum w^2) */
+                for (j = 1; j < M / 2; j++)
+                    acc[ch * (M / 2) + j] += 2 * (re[j] * re[j] + im[j] * im[j]) *
+                                            dxi / (2 * PI * wsum2);
+            }
+        }
+        ws_wind_free(w);
+    }
+    /* Variance over one full period: E = sigma^2 (band_gain makes the
+     * realised expectation the model's); its relative standard deviation
+     * is sqrt(sum A_k^4)/sum A_k^2 over the period's spectral lines
+     * (each line's power is exponential, variance = mean^2), computed here
+     * from the model; pooled over NSEED seeds, tolerance 4 sd. */
+    for (ch = 0; ch < 3; ch++) {
+        double s2 = 0, s4 = 0, dom = 2 * PI / 16384.0;
+        int k;
+        for (k = 1; k < 4096; k++) {
+            double a2 = psd_model(form, ch, &info, p.span_m, k * dom) * dom;
+            s2 += a2;
+            s4 += a2 * a2;
+        }
+        relsd[ch] = sqrt(s4) / s2 / sqrt((double)NSEED);
+        sig2[ch] = info.sigma_mps[ch] * info.sigma_mps[ch];
+        ws_assert_near(var_sum[ch] / NSEED, sig2[ch], 0, 4 * relsd[ch]);
+    }
+    /* sigma_w = 0.1 W20 and the 8785C ratio at 150 ft */
+    ws_assert_near(info.sigma_mps[2], 0.1 * 30 * KT, 0, 1e-12);
+    for (ch = 0; ch < 4; ch++) {
+        assert_true(info.band_gain[ch] >= 1.0);
+        assert_true(info.band_gain[ch] < 1.06);
+    }
+    /* Bands of 8 bins from bin 2 up to Omega = 0.2 rad/m (0.4 for u, v, w:
+     * where node interpolation and host aliasing stay < 2 %).  Each bin of
+     * a Hann-windowed segment is a chi^2_2 / 2 variable; Hann makes
+     * neighbours correlated, so count 8 bins as 4 independent: the band
+     * mean over K = nseg * NSEED segments has relative sd
+     * 1 / sqrt(4 K).  Tolerance: 4 sd plus 3 % for the band-gain/Hann
+     * leakage bias. */
+    {
+        int K = nseg * NSEED;
+        double sd = 1.0 / sqrt(4.0 * K), tol = 4 * sd + 0.03;
+        double dom = 2 * PI / (M * dxi);
+        for (ch = 0; ch < 6; ch++) {
+            double ommax = ch < 3 ? 0.4 : 0.2;
+            int j0;
+            for (j0 = 2; (j0 + 8) * dom <= ommax; j0 += 8) {
+                double est = 0, mod = 0, gain = 1.0;
+                if (ch < 4)
+                    gain = info.band_gain[ch] * info.band_gain[ch];
+                else
+                    gain = info.band_gain[ch == 4 ? 2 : 1] *
+                           info.band_gain[ch == 4 ? 2 : 1];
+                for (j = j0; j < j0 + 8; j++) {
+                    est += acc[ch * (M / 2) + j] / K;
+                    mod += gain * psd_model(form, ch, &info, p.span_m, j * dom);
+                }
+                if (fabs(est / mod - 1) > tol)
+                    fail_msg("form %d channel %d band at %.4f rad/m: "
+                             "Welch/model = %.4f (tol %.3f)",
+                             form, ch, j0 * dom, est / mod, tol);
+            }
+        }
+    }
+    free(acc);
+    free(x);
+}
+
+static void test_spectra_dryden(void **st)
+{
+    (void)st;
+    check_spectra(WS_TURB_DRYDEN);
+}
+
+static void test_spectra_von_karman(void **st)
+{
+    (void)st;
+    check_spectra(WS_TURB_VON_KARMAN);
+}
+
+static void test_heading(void **st)
+{
+    ws_turb_params p;
+    ws_wind *w;
+    double pos[3] = {0, 0, 0}, g[6];
+    ws_wind_sample s;
+    (void)st;
+    base_params(&p, WS_TURB_DRYDEN, 9);
+    p.track_heading_rad = PI / 2; /* track due east: u_g is W_YE */
+    ws_assert_ok(ws_wind_create_turb_mil(&p, &w, NULL));
+    ws_assert_ok(ws_wind_sample_at(w, 3.3, pos, &s));
+    ws_assert_ok(ws_turb_gusts_at(w, 3.3, pos, g));
+    ws_assert_near(s.wind_ned_mps[1], g[0], 1e-12, 0);
+    ws_assert_near(s.wind_ned_mps[0], -g[1], 1e-12, 0);
+    ws_assert_near(s.wind_ned_mps[2], g[2], 0, 0);
+    ws_wind_free(w);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_mil_scales),
+        cmocka_unit_test(test_errors),
+        cmocka_unit_test(test_zero_intensity),
+        cmocka_unit_test(test_seed_and_frame_rate),
+        cmocka_unit_test(test_gradient_model),
+        cmocka_unit_test(test_clock_equivalence),
+        cmocka_unit_test(test_heading),
+        cmocka_unit_test(test_spectra_dryden),
+        cmocka_unit_test(test_spectra_von_karman),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}

@@ -1,0 +1,304 @@
+/*
+ * test_turb_field.c -- spatial random-Fourier-mode von Karman turbulence.
+ * Expected moments are integrated here from the von Karman spectrum, not
+ * taken from the library; statistical tolerances are derived at each
+ * check from the number of independent samples.
+ */
+#include "test_util.h"
+
+#include <stdlib.h>
+
+#define FT 0.3048
+#define KT (1852.0 / 3600.0)
+#define PI 3.14159265358979323846
+
+/* deterministic uniform points (tests own generator: LCG + xorshift) */
+static uint64_t rng_state = 88172645463325252ULL;
+static double urand(void)
+{
+    rng_state ^= rng_state << 13;
+    rng_state ^= rng_state >> 7;
+    rng_state ^= rng_state << 17;
+    return (double)(rng_state >> 11) / 9007199254740992.0;
+}
+
+static void params(ws_turb_field_params *p, uint64_t seed, int modes)
+{
+    ws_turb_field_params_init(p);
+    p->seed = seed;
+    p->n_modes = modes;
+    p->sigma_mps = 2.0;
+    p->scale_m = 300.0;
+    p->wavelength_min_m = 10.0;
+    p->wavelength_max_m = 6000.0;
+}
+
+static void test_errors_and_preset(void **st)
+{
+    ws_turb_field_params p, q;
+    ws_wind *w = NULL;
+    ws_error e;
+    ws_turb_field_info info;
+    double z[3] = {0, 0, 0};
+    ws_wind *c;
+    (void)st;
+    assert_int_equal(ws_wind_create_turb_field(NULL, &w, &e), WS_E_NULL);
+    params(&p, 1, 8);
+    p.struct_size = 1;
+    assert_int_equal(ws_wind_create_turb_field(&p, &w, &e), WS_E_VERSION);
+    params(&p, 1, 0);
+    assert_int_equal(ws_wind_create_turb_field(&p, &w, &e), WS_E_RANGE);
+    params(&p, 1, 8);
+    p.scale_m = 0;
+    assert_int_equal(ws_wind_create_turb_field(&p, &w, &e), WS_E_RANGE);
+    params(&p, 1, 8);
+    p.wavelength_max_m = 5.0; /* below min */
+    assert_int_equal(ws_wind_create_turb_field(&p, &w, &e), WS_E_RANGE);
+    params(&p, 1, 8);
+    p.sigma_mps = NAN;
+    assert_int_equal(ws_wind_create_turb_field(&p, &w, &e), WS_E_NONFINITE);
+    assert_true(w == NULL);
+    /* preset: moderate at 984 ft (300 m). sigma_w = 0.1 * 30 kt; there
+     * the low-altitude model is nearly isotropic: sigma_u/sigma_w =
+     * 0.98683^-0.4 = 1.0053, L_u = 984 ft * 0.98683^-1.2 = 999.78 ft */
+    params(&p, 1, 8);
+    ws_assert_ok(ws_turb_field_preset(&p, WS_TURB_MODERATE, 984 * FT));
+    ws_assert_near(p.sigma_mps, 0.1 * 30 * KT * sqrt((2 * 1.0053 * 1.0053 + 1) / 3),
+                   0, 2e-4);
+    ws_assert_near(p.scale_m / FT, 999.78, 0.01, 0);
+    q = p;
+    assert_int_equal(ws_turb_field_preset(&p, 9, 100), WS_E_OPTION);
+    assert_int_equal(ws_turb_field_preset(&p, WS_TURB_LIGHT, 500), WS_E_RANGE);
+    assert_memory_equal(&p, &q, sizeof p); /* unchanged on error */
+    ws_assert_ok(ws_wind_create_constant(z, &c, NULL));
+    assert_int_equal(ws_turb_field_get_info(c, &info), WS_E_INVALID);
+    ws_wind_free(c);
+}
+
+static void test_divergence_and_gradient(void **st)
+{
+    ws_turb_field_params p;
+    ws_wind *w;
+    ws_turb_field_info info;
+    int i;
+    (void)st;
+    params(&p, 7, 64);
+    p.advect_ned_mps[0] = 5.0;
+    p.advect_ned_mps[1] = -3.0;
+    p.advect_ned_mps[2] = 1.0;
+    ws_assert_ok(ws_wind_create_turb_field(&p, &w, NULL));
+    ws_assert_ok(ws_turb_field_get_info(w, &info));
+    for (i = 0; i < 200; i++) {
+        double x[3] = {4000 * urand(), 4000 * urand(), -600 * urand()};
+        double t = 100 * urand(), h = 1e-3, gmax = 0;
+        ws_wind_sample s, sp, sm;
+        int j, k;
+        ws_assert_ok(ws_wind_sample_at(w, t, x, &s));
+        for (k = 0; k < 9; k++)
+            gmax = fmax(gmax, fabs(s.grad_ned_ps[k]));
+        /* div W: each mode has c.k = 0 to rounding; the sum of 64 modes
+         * rounds at ~64 eps max|c k| */
+        ws_assert_near(s.grad_ned_ps[0] + s.grad_ned_ps[4] + s.grad_ned_ps[8],
+                       0.0, 1e-13 * info.grad_rms_ps * 64, 0);
+        /* central differences: truncation (k_max h)^2 / 6 = 7e-8
+         * relative, rounding eps |W| / h ~ 1e-12 */
+        for (j = 0; j < 3; j++) {
+            double xp[3] = {x[0], x[1], x[2]}, xm[3] = {x[0], x[1], x[2]};
+            xp[j] += h;
+            xm[j] -= h;
+            ws_assert_ok(ws_wind_sample_at(w, t, xp, &sp));
+            ws_assert_ok(ws_wind_sample_at(w, t, xm, &sm));
+            for (k = 0; k < 3; k++) {
+                double fd = (sp.wind_ned_mps[k] - sm.wind_ned_mps[k]) / (2 * h);
+                ws_assert_near(s.grad_ned_ps[k * 3 + j], fd,
+                               1e-6 * info.grad_rms_ps + 1e-11, 0);
+            }
+        }
+        /* partial dW/dt of the advected frozen field */
+        ws_assert_ok(ws_wind_sample_at(w, t + h, x, &sp));
+        ws_assert_ok(ws_wind_sample_at(w, t - h, x, &sm));
+        for (k = 0; k < 3; k++)
+            ws_assert_near(s.dwdt_ned_mps2[k],
+                           (sp.wind_ned_mps[k] - sm.wind_ned_mps[k]) / (2 * h),
+                           1e-5 * info.grad_rms_ps * 6 + 1e-10, 0);
+        (void)gmax;
+    }
+    ws_wind_free(w);
+}
+
+static void test_zero_and_seeds(void **st)
+{
+    ws_turb_field_params p;
+    ws_wind *a, *b, *c, *z;
+    int i, differ = 0;
+    (void)st;
+    params(&p, 3, 32);
+    ws_assert_ok(ws_wind_create_turb_field(&p, &a, NULL));
+    ws_assert_ok(ws_wind_create_turb_field(&p, &b, NULL));
+    p.seed = 4;
+    ws_assert_ok(ws_wind_create_turb_field(&p, &c, NULL));
+    p.sigma_mps = 0.0;
+    ws_assert_ok(ws_wind_create_turb_field(&p, &z, NULL));
+    for (i = 0; i < 100; i++) {
+        double x[3] = {1e4 * urand(), 1e4 * urand(), -1e3 * urand()};
+        ws_wind_sample sa, sb, sc, sz;
+        int k;
+        ws_assert_ok(ws_wind_sample_at(a, 0.5 * i, x, &sa));
+        ws_assert_ok(ws_wind_sample_at(b, 0.5 * i, x, &sb));
+        ws_assert_ok(ws_wind_sample_at(c, 0.5 * i, x, &sc));
+        ws_assert_ok(ws_wind_sample_at(z, 0.5 * i, x, &sz));
+        assert_memory_equal(&sa, &sb, sizeof sa);
+        differ += sa.wind_ned_mps[0] != sc.wind_ned_mps[0];
+        for (k = 0; k < 3; k++) {
+            assert_true(sz.wind_ned_mps[k] == 0.0);
+            assert_true(sz.dwdt_ned_mps2[k] == 0.0);
+        }
+        for (k = 0; k < 9; k++)
+            assert_true(sz.grad_ned_ps[k] == 0.0);
+    }
+    assert_int_equal(differ, 100);
+    ws_wind_free(a);
+    ws_wind_free(b);
+    ws_wind_free(c);
+    ws_wind_free(z);
+}
+
+/* integral of k^q E_shape(k) over [k0, k1] (log-trapezoid, 20000 nodes) */
+static double vk_moment(double L, double k0, double k1, int q)
+{
+    int i, n = 20000;
+    double s = 0, d = log(k1 / k0) / n;
+    for (i = 0; i <= n; i++) {
+        double k = k0 * exp(i * d), x2 = (1.339 * L * k) * (1.339 * L * k);
+        double f = x2 * x2 / pow(1 + x2, 17.0 / 6.0) * pow(k, q) * k;
+        s += (i == 0 || i == n) ? 0.5 * f : f;
+    }
+    return s * d;
+}
+
+static void test_statistics(void **st)
+{
+    /* NPT random points in a box of 100 L (mean spacing ~ 7 L, so nearly
+     * independent samples), pooled over NSEED realisations. */
+    enum { NSEED = 4, NPT = 1500 };
+    int s, i, k;
+    double sum[3] = {0, 0, 0}, sum2 = 0, g2 = 0, gl = 0, gt = 0;
+    double sigma = 2.0, L = 300.0, box = 100 * 300.0, kmin, kmax, K2;
+    (void)st;
+    for (s = 0; s < NSEED; s++) {
+        ws_turb_field_params p;
+        ws_wind *w;
+        params(&p, 1000 + s, 64);
+        ws_assert_ok(ws_wind_create_turb_field(&p, &w, NULL));
+        for (i = 0; i < NPT; i++) {
+            double x[3] = {box * urand(), box * urand(), -box * urand()};
+            ws_wind_sample sm;
+            ws_assert_ok(ws_wind_sample_at(w, 0.0, x, &sm));
+            for (k = 0; k < 3; k++) {
+                sum[k] += sm.wind_ned_mps[k];
+                sum2 += sm.wind_ned_mps[k] * sm.wind_ned_mps[k];
+            }
+            for (k = 0; k < 9; k++) {
+                double gk = sm.grad_ned_ps[k] * sm.grad_ned_ps[k];
+                g2 += gk;
+                if (k == 0 || k == 4 || k == 8)
+                    gl += gk;
+                else
+                    gt += gk;
+            }
+        }
+        ws_wind_free(w);
+    }
+    /* Variance: 3 NSEED NPT Gaussian samples (the three components at a
+     * point are uncorrelated in isotropic turbulence): the relative sd of
+     * the sample variance is sqrt(2 / N) = 0.0105; tolerance 5 sd. */
+    {
+        double n = 3.0 * NSEED * NPT, var = sum2 / n;
+        ws_assert_near(var, sigma * sigma, 0, 5 * sqrt(2 / n));
+        /* Mean: no k = 0 mode; sd of a component mean sigma/sqrt(N) */
+        for (k = 0; k < 3; k++)
+            ws_assert_near(sum[k] / (NSEED * NPT), 0.0,
+                           5 * sigma / sqrt((double)NSEED * NPT), 0);
+    }
+    /* Gradient moments of isotropic turbulence (e.g. Pope 2000, 6.5):
+     * mean of sum_ij (dW_i/dX_j)^2 = 2 int k^2 E dk; longitudinal terms
+     * (i = j) carry 2/15 of it each... in total 3 * (2/15) / 2 = 1/5, the
+     * transverse six 4/5.  E is normalised to int E = (3/2) sigma^2 over
+     * the band.  The sample sum over ~64 modes is dominated by the
+     * highest shells (k^2 E ~ k^(1/3)); with NSEED x 64 random directions
+     * and the Monte-Carlo noise the tolerances are 12 % (total) and
+     * 0.05 absolute on the 1/5 share. */
+    kmin = 2 * PI / 6000.0;
+    kmax = 2 * PI / 10.0;
+    K2 = 1.5 * sigma * sigma * vk_moment(L, kmin, kmax, 2) /
+         vk_moment(L, kmin, kmax, 0);
+    ws_assert_near(g2 / (NSEED * NPT), 2 * K2, 0, 0.12);
+    ws_assert_near(gl / g2, 0.2, 0.05, 0);
+    (void)gt;
+}
+
+static void test_info(void **st)
+{
+    ws_turb_field_params p;
+    ws_wind *w;
+    ws_turb_field_info in;
+    double K2;
+    (void)st;
+    params(&p, 5, 256);
+    ws_assert_ok(ws_wind_create_turb_field(&p, &w, NULL));
+    ws_assert_ok(ws_turb_field_get_info(w, &in));
+    ws_assert_near(in.k_min_radpm, 2 * PI / 6000.0, 0, 1e-14);
+    ws_assert_near(in.k_max_radpm, 2 * PI / 10.0, 0, 1e-14);
+    /* the band 6000 m .. 10 m holds most of the von Karman energy: the
+     * normalisation gain stays within 5 % of the full spectrum's */
+    assert_true(in.spectrum_gain > 1.0 && in.spectrum_gain < 1.05);
+    /* grad_rms (exact for the realisation) vs 2 int k^2 E / 9 */
+    K2 = 1.5 * 4.0 * vk_moment(300, in.k_min_radpm, in.k_max_radpm, 2) /
+         vk_moment(300, in.k_min_radpm, in.k_max_radpm, 0);
+    ws_assert_near(in.grad_rms_ps, sqrt(2 * K2 / 9), 0, 0.02);
+    ws_wind_free(w);
+}
+
+/* Superposition: summed onto a constant wind, the field's spatial mean
+ * vanishes and the sum's gradient is the field's. */
+static void test_sum(void **st)
+{
+    ws_turb_field_params p;
+    ws_wind *w, *c, *sum;
+    double mean[3] = {4.0, -2.0, 0.5};
+    const ws_wind *parts[2];
+    int i, k;
+    (void)st;
+    params(&p, 8, 32);
+    ws_assert_ok(ws_wind_create_turb_field(&p, &w, NULL));
+    ws_assert_ok(ws_wind_create_constant(mean, &c, NULL));
+    parts[0] = c;
+    parts[1] = w;
+    ws_assert_ok(ws_wind_create_sum(parts, 2, &sum, NULL));
+    for (i = 0; i < 20; i++) {
+        double x[3] = {1e3 * urand(), 1e3 * urand(), -300 * urand()};
+        ws_wind_sample a, b;
+        ws_assert_ok(ws_wind_sample_at(sum, 1.0, x, &a));
+        ws_assert_ok(ws_wind_sample_at(w, 1.0, x, &b));
+        for (k = 0; k < 3; k++)
+            ws_assert_near(a.wind_ned_mps[k], mean[k] + b.wind_ned_mps[k],
+                           1e-14, 0);
+        assert_memory_equal(a.grad_ned_ps, b.grad_ned_ps, sizeof a.grad_ned_ps);
+    }
+    ws_wind_free(sum);
+    ws_wind_free(c);
+    ws_wind_free(w);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_errors_and_preset),
+        cmocka_unit_test(test_divergence_and_gradient),
+        cmocka_unit_test(test_zero_and_seeds),
+        cmocka_unit_test(test_statistics),
+        cmocka_unit_test(test_info),
+        cmocka_unit_test(test_sum),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
