@@ -1,0 +1,940 @@
+"""libwindshear from Python: a ctypes layer with numpy arrays in and out.
+
+    import windshear as ws
+    wind = ws.Wind.constant([5.0, 0.0, 0.0])      # F_E (NED), m/s
+    sim = ws.Sim(ws.Aircraft.generic(), wind)
+    sim.set_state(ws.make_state(vel=(70, 0, 4), euler=(0, 0.05, 0),
+                                pos=(0, 0, -300), thrust=6e4))
+    traj = sim.run(100, 0.05, ws.Controls(thrust_cmd=6e4))
+    traj.x.shape, traj["x"], traj.air["alpha_rad"]
+
+Units are SI and frames are those of include/windshear.h (F_E north-east-
+down, F_B forward-right-down).  Every library error becomes a
+WindshearError carrying the status code, its name and the library's
+message (ws_error.message for constructors, ws_sim_errmsg for a sim).
+The low-level mirrors and bindings are in windshear._lib.
+
+States are float64 arrays of 15 numbers in ws_state's memory order:
+t, u, v, w, p, q, r, phi, theta, psi, x, y, z, thrust, thrust_rate
+(STATE_NAMES, STATE_INDEX).
+"""
+import ctypes
+from collections import namedtuple
+
+import numpy as np
+
+from . import _lib
+from ._lib import (STATUS, STATUS_NAME, STATE_NAMES, WS_NSTATE, UNITS,
+                   ws_state, ws_controls, ws_air_data, ws_wind_sample,
+                   ws_shear_terms, ws_error)
+
+__all__ = [
+    "WindshearError", "version", "version_number", "strerror",
+    "has_feature", "to_si", "from_si", "isa", "dcm_body_from_ned",
+    "Wind", "WindSample", "Grid", "Aircraft", "Config", "Controls", "Sim",
+    "Trajectory", "make_state", "state_dict", "shear_terms", "STATE_NAMES",
+    "STATE_INDEX", "STATUS", "UNITS", "struct_to_dict",
+]
+
+STATE_INDEX = {n: i for i, n in enumerate(STATE_NAMES)}
+NSTATE_ALL = WS_NSTATE + 1  # with time
+
+
+def _L():
+    return _lib.lib()
+
+
+# ------------------------------------------------------------- errors
+class WindshearError(Exception):
+    """A libwindshear call failed.
+
+    code     the ws_status value (negative)
+    name     its enum name, e.g. "WS_E_RANGE"
+    message  the library's detail message (or ws_strerror text)
+    """
+
+    def __init__(self, code, message=None, func=None):
+        self.code = int(code)
+        self.name = STATUS_NAME.get(self.code, "WS_E_?%d" % self.code)
+        self.message = message or strerror(self.code)
+        self.func = func
+        where = "%s: " % func if func else ""
+        super().__init__("%s%s (%s, %d)" % (where, self.message, self.name,
+                                            self.code))
+
+
+def _msg_from_err(err):
+    m = err.message.decode("utf-8", "replace")
+    return m or None
+
+
+def _raise_err(rc, err, func):
+    raise WindshearError(rc, _msg_from_err(err), func)
+
+
+def strerror(code):
+    """Static English text of a status code."""
+    return _L().ws_strerror(int(code)).decode()
+
+
+def version():
+    return _L().ws_version_string().decode()
+
+
+def version_number():
+    return int(_L().ws_version_number())
+
+
+_FEATURES = {"cvode": _lib.WS_FEATURE_CVODE, "netcdf": _lib.WS_FEATURE_NETCDF}
+
+
+def has_feature(name):
+    """True if the build has 'cvode' or 'netcdf' (or an int feature id)."""
+    f = _FEATURES[name.lower()] if isinstance(name, str) else int(name)
+    return bool(_L().ws_has_feature(f))
+
+
+# -------------------------------------------------------------- units
+def _unit(unit):
+    if isinstance(unit, str):
+        try:
+            return UNITS[unit]
+        except KeyError:
+            raise ValueError("unknown unit %r (known: %s)" %
+                             (unit, ", ".join(UNITS))) from None
+    return int(unit)
+
+
+def to_si(value, unit):
+    """value in `unit` ('ft', 'kt', 'deg', ... see UNITS) to SI.
+
+    Works on scalars and arrays.  The library's conversion is
+    value * factor, so multiplying by ws_to_si(1, unit) is bit-identical.
+    """
+    f = _L().ws_to_si(1.0, _unit(unit))
+    if np.isnan(f):
+        raise ValueError("unit %r unknown to the library" % (unit,))
+    out = np.asarray(value, dtype=float) * f
+    return float(out) if out.ndim == 0 else out
+
+
+def from_si(value_si, unit):
+    """SI value to `unit` (the library divides by the same factor)."""
+    f = _L().ws_to_si(1.0, _unit(unit))
+    if np.isnan(f):
+        raise ValueError("unit %r unknown to the library" % (unit,))
+    out = np.asarray(value_si, dtype=float) / f
+    return float(out) if out.ndim == 0 else out
+
+
+# ------------------------------------------------------ small helpers
+def _dvec(values, n, what):
+    a = np.ascontiguousarray(values, dtype=np.float64).reshape(-1)
+    if a.size != n:
+        raise ValueError("%s needs %d numbers, got %d" % (what, n, a.size))
+    return (ctypes.c_double * n)(*a)
+
+
+def _arr(carray):
+    return np.array(carray[:], dtype=np.float64)
+
+
+def struct_to_dict(s):
+    """Recursively turn a ctypes Structure into a dict of floats, ints,
+    numpy arrays (for fixed arrays) and nested dicts.  Pointers and
+    reserved_ fields are left out."""
+    out = {}
+    for name, ctype in s._fields_:
+        if name.endswith("reserved_"):
+            continue
+        v = getattr(s, name)
+        if isinstance(v, ctypes.Structure):
+            out[name] = struct_to_dict(v)
+        elif isinstance(v, ctypes.Array):
+            if ctype._type_ is ctypes.c_char:
+                out[name] = v.value.decode("utf-8", "replace")
+            else:
+                out[name] = np.array(v[:])
+        elif isinstance(v, bytes):
+            out[name] = v.decode("utf-8", "replace")
+        elif isinstance(v, (int, float)):
+            out[name] = v
+    return out
+
+
+def _dtype(cstruct):
+    """numpy dtype with ws_* struct layout (numpy reads ctypes structs)."""
+    return np.dtype(cstruct)
+
+
+def isa(alt_msl_m):
+    """1976 US Standard Atmosphere at geometric altitude (m MSL).
+    Returns (rho kg/m^3, T K, p Pa, a m/s)."""
+    rho, T, p, a = (ctypes.c_double() for _ in range(4))
+    rc = _L().ws_atmosphere_isa(float(alt_msl_m), ctypes.byref(rho),
+                                ctypes.byref(T), ctypes.byref(p),
+                                ctypes.byref(a))
+    if rc < 0:
+        raise WindshearError(rc, "altitude %g m outside the ISA range" %
+                             alt_msl_m, "ws_atmosphere_isa")
+    return rho.value, T.value, p.value, a.value
+
+
+def dcm_body_from_ned(euler_rad):
+    """L_BE (3x3): body components = L_BE @ earth components."""
+    out = (ctypes.c_double * 9)()
+    _L().ws_dcm_body_from_ned(_dvec(euler_rad, 3, "euler_rad"), out)
+    return _arr(out).reshape(3, 3)
+
+
+# -------------------------------------------------------------- state
+def make_state(t=0.0, vel=(0.0, 0.0, 0.0), omega=(0.0, 0.0, 0.0),
+               euler=(0.0, 0.0, 0.0), pos=(0.0, 0.0, 0.0), thrust=0.0,
+               thrust_rate=0.0):
+    """A 15-vector in ws_state order from named parts (SI, F_B/F_E)."""
+    x = np.empty(NSTATE_ALL)
+    x[0] = t
+    x[1:4] = vel
+    x[4:7] = omega
+    x[7:10] = euler
+    x[10:13] = pos
+    x[13] = thrust
+    x[14] = thrust_rate
+    return x
+
+
+def state_dict(x):
+    """Named view of a 15-vector (or of an (n, 15) history: columns)."""
+    x = np.asarray(x, dtype=float)
+    return {n: x[..., i] for i, n in enumerate(STATE_NAMES)}
+
+
+def _to_cstate(x):
+    if isinstance(x, ws_state):
+        return x
+    a = np.ascontiguousarray(x, dtype=np.float64).reshape(-1)
+    if a.size != NSTATE_ALL:
+        raise ValueError("a state has %d numbers (t + %d), got %d" %
+                         (NSTATE_ALL, WS_NSTATE, a.size))
+    s = ws_state()
+    ctypes.memmove(ctypes.byref(s), a.ctypes.data, ctypes.sizeof(s))
+    return s
+
+
+def _from_cstate(s):
+    return np.frombuffer(bytes(s), dtype=np.float64).copy()
+
+
+class Controls(ws_controls):
+    """ws_controls with keyword construction:
+    Controls(elevator_rad=0, aileron_rad=0, rudder_rad=0,
+             stabilizer_rad=0, thrust_cmd=0)."""
+
+    def __init__(self, elevator_rad=0.0, aileron_rad=0.0, rudder_rad=0.0,
+                 stabilizer_rad=0.0, thrust_cmd=0.0):
+        super().__init__(elevator_rad, aileron_rad, rudder_rad,
+                         stabilizer_rad, thrust_cmd)
+
+    def __repr__(self):
+        return "Controls(%s)" % ", ".join(
+            "%s=%g" % (n, getattr(self, n)) for n, _ in self._fields_)
+
+
+def _to_ccontrols(u):
+    if u is None:
+        return ws_controls()
+    if isinstance(u, ws_controls):
+        return u
+    if isinstance(u, dict):
+        return Controls(**u)
+    a = np.asarray(u, dtype=float).reshape(-1)
+    if a.size != 5:
+        raise ValueError("controls need 5 numbers (de, da, dr, iT, "
+                         "thrust_cmd), got %d" % a.size)
+    return Controls(*a)
+
+
+# ------------------------------------------------------------- aircraft
+class Aircraft(_lib.ws_aircraft):
+    """ws_aircraft (SI) with helpers.  Fields as in the header:
+    ac.mass_kg, ac.aero.CLa, ..."""
+
+    @classmethod
+    def generic(cls):
+        """The library's generic test transport (ws_aircraft_generic)."""
+        ac = cls()
+        _L().ws_aircraft_generic(ac)
+        return ac
+
+    def check(self):
+        """Raise WindshearError if ws_aircraft_check rejects it."""
+        err = ws_error()
+        rc = _L().ws_aircraft_check(self, ctypes.byref(err))
+        if rc < 0:
+            _raise_err(rc, err, "ws_aircraft_check")
+        return self
+
+    def copy(self):
+        c = type(self)()
+        ctypes.pointer(c)[0] = self
+        return c
+
+    def to_dict(self):
+        return struct_to_dict(self)
+
+    def __repr__(self):
+        return "Aircraft(%r, mass_kg=%g)" % (self.name.decode(),
+                                             self.mass_kg)
+
+
+class Config(_lib.ws_sim_config):
+    """ws_sim_config initialised by ws_sim_config_init.
+
+    Config(case='B', max_substep_s=0.01, ...): the case preset (Table 5.3)
+    is applied first, then the keyword fields."""
+
+    def __init__(self, case=None, **fields):
+        super().__init__()
+        _L().ws_sim_config_init(self)
+        if case is not None:
+            self.set_case(case)
+        for k, v in fields.items():
+            if k not in dict(self._fields_):
+                raise AttributeError("ws_sim_config has no field %r" % k)
+            setattr(self, k, v)
+
+    def set_case(self, case):
+        c = case.encode() if isinstance(case, str) else bytes([case])
+        if len(c) != 1:
+            raise ValueError("model case is one letter 'A'..'E'")
+        rc = _L().ws_sim_config_case(self, c)
+        if rc < 0:
+            raise WindshearError(rc, "model case %r is not one of A-E" %
+                                 case, "ws_sim_config_case")
+        return self
+
+    def to_dict(self):
+        return struct_to_dict(self)
+
+
+# ---------------------------------------------------------------- winds
+WindSample = namedtuple("WindSample", "wind grad dwdt")
+WindSample.__doc__ = """wind (..., 3) F_E m/s; grad (..., 3, 3) with
+grad[i, j] = dW_i/dX_j (1/s); dwdt (..., 3) partial dW/dt (m/s^2)."""
+
+
+def _sample_to_tuple(s):
+    return WindSample(_arr(s.wind_ned_mps), _arr(s.grad_ned_ps).reshape(3, 3),
+                      _arr(s.dwdt_ned_mps2))
+
+
+class _Handle:
+    """Owns one library handle; frees it once (close() or GC)."""
+
+    _free_name = None
+
+    def __init__(self, ptr):
+        self._ptr = ptr
+
+    @property
+    def handle(self):
+        if self._ptr is None:
+            raise ValueError("%s is closed" % type(self).__name__)
+        return self._ptr
+
+    def close(self):
+        p, self._ptr = getattr(self, "_ptr", None), None
+        if p:
+            getattr(_L(), self._free_name)(p)
+
+    def __del__(self):
+        try:
+            self.close()
+        except Exception:
+            pass
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exc):
+        self.close()
+
+
+class Wind(_Handle):
+    """A wind field (ws_wind).  Build with Wind.constant, Wind.callback,
+    Wind.sum, Grid.wind, or the analytic constructors.  Objects the field
+    borrows (grid, parts, the Python callback) are kept alive by it."""
+
+    _free_name = "ws_wind_free"
+
+    def __init__(self, ptr, keep=()):
+        super().__init__(ptr)
+        self._keep = list(keep)
+        self._cb_error = None
+
+    @staticmethod
+    def _create(func_name, *args, keep=()):
+        out = ctypes.c_void_p()
+        err = ws_error()
+        rc = getattr(_L(), func_name)(*args, ctypes.byref(out),
+                                      ctypes.byref(err))
+        if rc < 0:
+            _raise_err(rc, err, func_name)
+        return Wind(out.value, keep)
+
+    @classmethod
+    def constant(cls, wind_ned_mps):
+        """Uniform steady wind, F_E (NED) m/s: W_ZE > 0 is a downdraft."""
+        return cls._create("ws_wind_create_constant",
+                           _dvec(wind_ned_mps, 3, "wind_ned_mps"))
+
+    @classmethod
+    def callback(cls, fn):
+        """A field computed by fn(t_s, pos_ned_m) in Python.
+
+        fn returns wind (3,), or (wind, grad) or (wind, grad, dwdt) with
+        grad (3, 3) or (9,) row-major dW_i/dX_j; missing parts are zero.
+        An exception in fn makes the library see a callback failure
+        (WS_E_CALLBACK); the wrapper then re-raises the Python exception
+        from the call that triggered it.
+        """
+        holder = {}
+
+        def trampoline(user, t, pos, out):
+            try:
+                p = np.array(pos[:3])
+                r = fn(t, p)
+                if isinstance(r, tuple) and len(r) in (2, 3) and \
+                        np.ndim(r[0]) == 1:
+                    parts = list(r) + [None] * (3 - len(r))
+                else:
+                    parts = [r, None, None]
+                w = np.asarray(parts[0], dtype=float).reshape(3)
+                g = np.zeros(9) if parts[1] is None else \
+                    np.asarray(parts[1], dtype=float).reshape(9)
+                d = np.zeros(3) if parts[2] is None else \
+                    np.asarray(parts[2], dtype=float).reshape(3)
+                o = out[0]
+                o.wind_ned_mps[:] = w.tolist()
+                o.grad_ned_ps[:] = g.tolist()
+                o.dwdt_ned_mps2[:] = d.tolist()
+                return 0
+            except BaseException as e:  # never unwind through C
+                w_obj = holder.get("wind")
+                if w_obj is not None:
+                    w_obj._cb_error = e
+                return 1
+
+        cfn = _lib.ws_wind_fn(trampoline)
+        w = cls._create("ws_wind_create_callback", cfn, None, keep=(cfn, fn))
+        holder["wind"] = w
+        return w
+
+    @classmethod
+    def sum(cls, *parts):
+        """Superposition of fields (gradients and dW/dt add)."""
+        if len(parts) == 1 and isinstance(parts[0], (list, tuple)):
+            parts = tuple(parts[0])
+        arr = (ctypes.c_void_p * len(parts))(*[p.handle for p in parts])
+        return cls._create("ws_wind_create_sum", arr, len(parts),
+                           keep=parts)
+
+    @property
+    def kind(self):
+        return _L().ws_wind_kind(self.handle).decode()
+
+    def _reraise_callback(self, rc, func):
+        """Re-raise a Python exception captured in any callback field this
+        wind reaches (itself or its parts)."""
+        stack = [self]
+        while stack:
+            w = stack.pop()
+            e, w._cb_error = w._cb_error, None
+            if e is not None:
+                raise WindshearError(rc, "Python wind callback raised %s: %s"
+                                     % (type(e).__name__, e), func) from e
+            stack.extend(k for k in w._keep if isinstance(k, Wind))
+
+    def sample(self, t_s, pos_ned_m):
+        """Sample at time t_s and F_E position(s).
+
+        pos_ned_m (3,) gives a WindSample of (3,), (3, 3), (3,) arrays;
+        (n, 3) positions (t_s scalar or (n,)) give (n, 3), (n, 3, 3), (n, 3).
+        """
+        pos = np.asarray(pos_ned_m, dtype=float)
+        if pos.ndim == 1:
+            return self._sample1(float(t_s), pos)
+        pos = pos.reshape(-1, 3)
+        n = pos.shape[0]
+        ts = np.broadcast_to(np.asarray(t_s, dtype=float), (n,))
+        W = np.empty((n, 3))
+        G = np.empty((n, 3, 3))
+        D = np.empty((n, 3))
+        for k in range(n):
+            s = self._sample1(float(ts[k]), pos[k])
+            W[k], G[k], D[k] = s
+        return WindSample(W, G, D)
+
+    def _sample1(self, t, p):
+        s = ws_wind_sample()
+        rc = _L().ws_wind_sample_at(self.handle, t, _dvec(p, 3, "pos_ned_m"),
+                                    ctypes.byref(s))
+        if rc < 0:
+            self._reraise_callback(rc, "ws_wind_sample_at")
+            raise WindshearError(rc, "%s at t = %g s, pos_ned = (%g, %g, %g)"
+                                 " m" % (strerror(rc), t, p[0], p[1], p[2]),
+                                 "ws_wind_sample_at")
+        return _sample_to_tuple(s)
+
+    def __repr__(self):
+        return "Wind(%s)" % (self.kind if self._ptr else "closed")
+
+
+def shear_terms(wind, t_s, pos_ned_m, vel_air_body_mps, euler_rad,
+                omega_body_radps, config=None):
+    """ws_shear_terms_at: the wind-shear terms for a host with its own
+    equations.  Returns a dict of numpy arrays (field names of
+    ws_shear_terms; 'wind' is a dict of the sample after the options)."""
+    out = ws_shear_terms()
+    whandle = wind.handle if wind is not None else None
+    rc = _L().ws_shear_terms_at(
+        whandle, config, float(t_s), _dvec(pos_ned_m, 3, "pos_ned_m"),
+        _dvec(vel_air_body_mps, 3, "vel_air_body_mps"),
+        _dvec(euler_rad, 3, "euler_rad"),
+        _dvec(omega_body_radps, 3, "omega_body_radps"), ctypes.byref(out))
+    if rc < 0:
+        if wind is not None:
+            wind._reraise_callback(rc, "ws_shear_terms_at")
+        raise WindshearError(rc, None, "ws_shear_terms_at")
+    d = struct_to_dict(out)
+    g = d["wind"]["grad_ned_ps"]
+    d["wind"]["grad_ned_ps"] = g.reshape(3, 3)
+    return d
+
+
+# ---------------------------------------------------------------- grid
+GRID_VARS = {"u": _lib.WS_VAR_U, "v": _lib.WS_VAR_V, "w": _lib.WS_VAR_W,
+             "dbz": _lib.WS_VAR_DBZ}
+INTERP = {"trilinear": _lib.WS_INTERP_TRILINEAR,
+          "tricubic": _lib.WS_INTERP_TRICUBIC}
+OUTSIDE = {"error": _lib.WS_OUTSIDE_ERROR, "clamp": _lib.WS_OUTSIDE_CLAMP,
+           "ambient": _lib.WS_OUTSIDE_AMBIENT}
+STORAGE = {"f32": _lib.WS_STORE_F32, "q16": _lib.WS_STORE_Q16}
+
+
+def _enum(table, v, what):
+    if isinstance(v, str):
+        try:
+            return table[v.lower()]
+        except KeyError:
+            raise ValueError("unknown %s %r (known: %s)" %
+                             (what, v, ", ".join(table))) from None
+    return int(v)
+
+
+class Grid(_Handle):
+    """A gridded wind (ws_grid): nt snapshots of u, v, w (+ dBZ) in the
+    METEOROLOGICAL site frame (x east, y north, z up, w positive up).
+    Arrays are (nz, ny, nx), x fastest, as the library stores them."""
+
+    _free_name = "ws_grid_free"
+
+    @staticmethod
+    def _load(func, *args):
+        out = ctypes.c_void_p()
+        err = ws_error()
+        rc = getattr(_L(), func)(*args, ctypes.byref(out), ctypes.byref(err))
+        if rc < 0:
+            _raise_err(rc, err, func)
+        return Grid(out.value)
+
+    @classmethod
+    def load(cls, path):
+        return cls._load("ws_grid_load", str(path).encode())
+
+    @classmethod
+    def load_buffer(cls, data):
+        data = bytes(data)
+        buf = ctypes.create_string_buffer(data, len(data))
+        return cls._load("ws_grid_load_buffer", buf, len(data))
+
+    @classmethod
+    def import_netcdf(cls, path):
+        return cls._load("ws_grid_import_netcdf", str(path).encode())
+
+    @classmethod
+    def create(cls, shape, times_s, origin_m=(0, 0, 0),
+               spacing_m=(1, 1, 1), has_reflectivity=False, storage="f32",
+               name=""):
+        """A zero grid.  shape = (nx, ny, nz) node counts; times_s (nt,)."""
+        d = _lib.ws_grid_desc()
+        _L().ws_grid_desc_init(d)
+        d.nx, d.ny, d.nz = (int(n) for n in shape)
+        times = np.atleast_1d(np.asarray(times_s, dtype=float))
+        d.nt = times.size
+        d.origin_m[:] = [float(v) for v in origin_m]
+        d.spacing_m[:] = [float(v) for v in spacing_m]
+        d.has_reflectivity = 1 if has_reflectivity else 0
+        d.storage = _enum(STORAGE, storage, "storage")
+        d.name = name.encode()[:63]
+        return cls._load("ws_grid_create", ctypes.byref(d),
+                         _dvec(times, times.size, "times_s"))
+
+    @classmethod
+    def from_arrays(cls, u, v, w, times_s=(0.0,), origin_m=(0, 0, 0),
+                    spacing_m=(1, 1, 1), dbz=None, storage="f32", name=""):
+        """A grid from arrays (nt, nz, ny, nx) or (nz, ny, nx) if nt = 1."""
+        arrs = [np.asarray(a, dtype=np.float32) for a in (u, v, w)]
+        if arrs[0].ndim == 3:
+            arrs = [a[None] for a in arrs]
+        if dbz is not None:
+            dbz = np.asarray(dbz, dtype=np.float32)
+            if dbz.ndim == 3:
+                dbz = dbz[None]
+        nt, nz, ny, nx = arrs[0].shape
+        g = cls.create((nx, ny, nz), times_s, origin_m, spacing_m,
+                       dbz is not None, storage, name)
+        try:
+            for it in range(nt):
+                for var, a in zip("uvw", arrs):
+                    g.set_var(var, it, a[it])
+                if dbz is not None:
+                    g.set_var("dbz", it, dbz[it])
+        except Exception:
+            g.close()
+            raise
+        return g
+
+    @property
+    def desc(self):
+        """Descriptor as a dict (nx, ny, nz, nt, origin_m, spacing_m, ...)."""
+        d = _lib.ws_grid_desc()
+        _L().ws_grid_desc_init(d)
+        rc = _L().ws_grid_get_desc(self.handle, d)
+        if rc < 0:
+            raise WindshearError(rc, None, "ws_grid_get_desc")
+        out = struct_to_dict(d)
+        out.pop("struct_size", None)
+        return out
+
+    @property
+    def shape(self):
+        """(nz, ny, nx): the shape of get_var's arrays."""
+        d = self.desc
+        return d["nz"], d["ny"], d["nx"]
+
+    @property
+    def times(self):
+        nt = self.desc["nt"]
+        out = np.empty(nt)
+        t = ctypes.c_double()
+        for it in range(nt):
+            rc = _L().ws_grid_get_time(self.handle, it, ctypes.byref(t))
+            if rc < 0:
+                raise WindshearError(rc, None, "ws_grid_get_time")
+            out[it] = t.value
+        return out
+
+    def axes(self):
+        """Site ENU node coordinates (x (nx,), y (ny,), z (nz,)) in m."""
+        d = self.desc
+        return tuple(d["origin_m"][k] + d["spacing_m"][k] *
+                     np.arange(d[n]) for k, n in enumerate(("nx", "ny", "nz")))
+
+    def get_var(self, var, it=0):
+        """Variable 'u', 'v', 'w' or 'dbz' of snapshot it: float32
+        (nz, ny, nx); m/s, ENU (w up) or dBZ."""
+        out = np.empty(self.shape, dtype=np.float32)
+        rc = _L().ws_grid_get_var(
+            self.handle, _enum(GRID_VARS, var, "grid variable"), int(it),
+            out.ctypes.data_as(ctypes.POINTER(ctypes.c_float)))
+        if rc < 0:
+            raise WindshearError(rc, "get_var(%r, %d): %s" %
+                                 (var, it, strerror(rc)), "ws_grid_get_var")
+        return out
+
+    def set_var(self, var, it, values):
+        a = np.ascontiguousarray(values, dtype=np.float32)
+        if a.shape != self.shape:
+            raise ValueError("values must have shape %s (nz, ny, nx), got %s"
+                             % (self.shape, a.shape))
+        rc = _L().ws_grid_set_var(
+            self.handle, _enum(GRID_VARS, var, "grid variable"), int(it),
+            a.ctypes.data_as(ctypes.POINTER(ctypes.c_float)))
+        if rc < 0:
+            raise WindshearError(rc, "set_var(%r, %d): %s" %
+                                 (var, it, strerror(rc)), "ws_grid_set_var")
+
+    def save(self, path):
+        err = ws_error()
+        rc = _L().ws_grid_save(self.handle, str(path).encode(),
+                               ctypes.byref(err))
+        if rc < 0:
+            _raise_err(rc, err, "ws_grid_save")
+
+    def export_netcdf(self, path):
+        err = ws_error()
+        rc = _L().ws_grid_export_netcdf(self.handle, str(path).encode(),
+                                        ctypes.byref(err))
+        if rc < 0:
+            _raise_err(rc, err, "ws_grid_export_netcdf")
+
+    def wind(self, interp="trilinear", outside="error", time_clamp=True,
+             ambient_ned_mps=(0.0, 0.0, 0.0), blend_m=None,
+             time_offset_s=0.0):
+        """A Wind over this grid (keeps the grid alive)."""
+        o = _lib.ws_grid_wind_opts()
+        _L().ws_grid_wind_opts_init(o)
+        o.interp = _enum(INTERP, interp, "interpolation")
+        o.outside = _enum(OUTSIDE, outside, "outside policy")
+        o.time_clamp = 1 if time_clamp else 0
+        o.ambient_ned_mps[:] = [float(v) for v in ambient_ned_mps]
+        if blend_m is not None:
+            o.blend_m = float(blend_m)
+        o.time_offset_s = float(time_offset_s)
+        return Wind._create("ws_wind_create_grid", self.handle,
+                            ctypes.byref(o), keep=(self,))
+
+    def __repr__(self):
+        if not self._ptr:
+            return "Grid(closed)"
+        d = self.desc
+        return "Grid(%r, nx=%d, ny=%d, nz=%d, nt=%d)" % (
+            d["name"], d["nx"], d["ny"], d["nz"], d["nt"])
+
+
+# ----------------------------------------------------------- simulation
+class Trajectory:
+    """What Sim.run returns.
+
+    t      (n,) s
+    x      (n, 15) states in ws_state order (x[:, 0] == t)
+    air    (n,) structured array with ws_air_data's fields at each state
+           (air['alpha_rad'], air['wind']['wind_ned_mps'] (n, 3), ...);
+           None when run(..., air=False)
+    status the last ws_step status (0, or a WS_EVENT_* that ended the run)
+    traj['u'], traj['z'], ... give state columns by STATE_NAMES.
+    """
+
+    def __init__(self, t, x, air, status):
+        self.t, self.x, self.air, self.status = t, x, air, status
+
+    def __getitem__(self, name):
+        return self.x[:, STATE_INDEX[name]]
+
+    def __len__(self):
+        return self.x.shape[0]
+
+    @property
+    def event(self):
+        return STATUS_NAME.get(self.status) if self.status > 0 else None
+
+    def __repr__(self):
+        return "Trajectory(%d states, t = %g..%g s, status %s)" % (
+            len(self), self.t[0], self.t[-1],
+            STATUS_NAME.get(self.status, self.status))
+
+
+class Sim(_Handle):
+    """A simulation handle (ws_sim).
+
+    Sim(aircraft=None, wind=None, config=None, state=None)
+      aircraft  Aircraft / ws_aircraft (None: the generic transport); copied
+      wind      Wind or None (still air); borrowed, kept alive here
+      config    Config / ws_sim_config (None: ws_sim_config_init defaults)
+    """
+
+    _free_name = "ws_sim_free"
+
+    def __init__(self, aircraft=None, wind=None, config=None, state=None):
+        super().__init__(None)
+        self.aircraft = aircraft if aircraft is not None \
+            else Aircraft.generic()
+        self.config = config if config is not None else Config()
+        self._wind = wind
+        self._force = None
+        out = ctypes.c_void_p()
+        err = ws_error()
+        rc = _L().ws_sim_create(self.config, self.aircraft,
+                                wind.handle if wind is not None else None,
+                                ctypes.byref(out), ctypes.byref(err))
+        if rc < 0:
+            _raise_err(rc, err, "ws_sim_create")
+        self._ptr = out.value
+        if state is not None:
+            self.set_state(state)
+
+    # -- errors
+    @property
+    def errmsg(self):
+        m = _L().ws_sim_errmsg(self.handle)
+        return m.decode("utf-8", "replace") if m else ""
+
+    def _check(self, rc, func):
+        if rc < 0:
+            msg = self.errmsg or None
+            if self._wind is not None:
+                self._wind._reraise_callback(rc, func + ": " + (msg or ""))
+            e, self._force_error = getattr(self, "_force_error", None), None
+            if e is not None:
+                raise WindshearError(rc, "%s (Python force model raised %s:"
+                                     " %s)" % (msg or strerror(rc),
+                                               type(e).__name__, e),
+                                     func) from e
+            raise WindshearError(rc, msg, func)
+        return rc
+
+    # -- wind and force model
+    @property
+    def wind(self):
+        return self._wind
+
+    def set_wind(self, wind):
+        self._check(_L().ws_sim_set_wind(
+            self.handle, wind.handle if wind is not None else None),
+            "ws_sim_set_wind")
+        self._wind = wind
+
+    def set_force_model(self, fn):
+        """fn(fin, fout) with fin a ws_force_in (fin.air[0].alpha_rad,
+        fin.state[0], fin.controls[0], fin.aircraft[0]) and fout a
+        ws_force_out to fill (body axes, N and N m, gravity excluded);
+        return None or 0 for success.  builtin_force(fin, fout) calls the
+        library's model.  fn=None restores the built-in model."""
+        if fn is None:
+            self._check(_L().ws_sim_set_force_model(
+                self.handle, ctypes.cast(None, _lib.ws_force_fn), None),
+                "ws_sim_set_force_model")
+            self._force = None
+            return
+
+        def trampoline(user, fin, fout):
+            try:
+                r = fn(fin[0], fout[0])
+                return 0 if r is None else int(r)
+            except BaseException as e:  # never unwind through C
+                self._force_error = e
+                return 1
+
+        cfn = _lib.ws_force_fn(trampoline)
+        self._check(_L().ws_sim_set_force_model(self.handle, cfn, None),
+                    "ws_sim_set_force_model")
+        self._force = (cfn, fn)
+
+    # -- state
+    def set_state(self, x):
+        """Set the 15-vector state (validated by the library)."""
+        self._check(_L().ws_sim_set_state(self.handle, _to_cstate(x)),
+                    "ws_sim_set_state")
+
+    def get_state(self):
+        s = ws_state()
+        self._check(_L().ws_sim_get_state(self.handle, s),
+                    "ws_sim_get_state")
+        return _from_cstate(s)
+
+    state = property(get_state, set_state)
+
+    @property
+    def time(self):
+        return float(self.get_state()[0])
+
+    # -- stepping
+    def step(self, dt_s, controls=None):
+        """One ws_step of dt_s.  Returns 0 or a positive event code
+        (WS_EVENT_GROUND, ...); raises WindshearError on error (the state
+        is then unchanged)."""
+        u = _to_ccontrols(controls)
+        return self._check(_L().ws_step(self.handle, float(dt_s), u),
+                           "ws_step")
+
+    def run(self, n, dt_s, controls=None, air=True, stop_on_event=True):
+        """n steps of dt_s.  controls: None, one set (Controls, dict, 5
+        numbers), an (n, 5) schedule, or a function f(t, x) -> controls
+        called before each step.  Returns a Trajectory of the n + 1
+        states (fewer if an event stopped the run)."""
+        n = int(n)
+        if callable(controls) and not isinstance(controls, ws_controls):
+            get_u = lambda k, t, x: _to_ccontrols(controls(t, x))  # noqa
+        else:
+            sched = None
+            if controls is not None and not isinstance(
+                    controls, (ws_controls, dict)):
+                a = np.asarray(controls, dtype=float)
+                if a.ndim == 2:
+                    if a.shape != (n, 5):
+                        raise ValueError("control schedule must be (n, 5)")
+                    sched = [_to_ccontrols(r) for r in a]
+            if sched is not None:
+                get_u = lambda k, t, x: sched[k]  # noqa
+            else:
+                u0 = _to_ccontrols(controls)
+                get_u = lambda k, t, x: u0  # noqa
+        xs = np.empty((n + 1, NSTATE_ALL))
+        adt = _dtype(ws_air_data)
+        airs = np.zeros(n + 1, dtype=adt) if air else None
+        L = _L()
+        s = ws_state()
+        a = ws_air_data()
+        self._check(L.ws_sim_get_state(self.handle, s), "ws_sim_get_state")
+        xs[0] = _from_cstate(s)
+        status = 0
+        k = 0
+        u = get_u(0, xs[0, 0], xs[0])
+        if air:
+            self._check(L.ws_sim_air_data(self.handle, u, a),
+                        "ws_sim_air_data")
+            airs[0] = np.frombuffer(bytes(a), dtype=adt)[0]
+        while k < n:
+            u = get_u(k, xs[k, 0], xs[k])
+            status = self._check(L.ws_step(self.handle, float(dt_s), u),
+                                 "ws_step")
+            k += 1
+            L.ws_sim_get_state(self.handle, s)
+            xs[k] = _from_cstate(s)
+            if air:
+                self._check(L.ws_sim_air_data(self.handle, u, a),
+                            "ws_sim_air_data")
+                airs[k] = np.frombuffer(bytes(a), dtype=adt)[0]
+            if status > 0 and stop_on_event:
+                break
+        xs = xs[:k + 1]
+        if air:
+            airs = airs[:k + 1]
+        return Trajectory(xs[:, 0].copy(), xs, airs, status)
+
+    # -- evaluation
+    def derivatives(self, x=None, controls=None, air=False):
+        """d(state)/dt at (x, controls) (x defaults to the current state).
+        Returns the 15-vector xdot (xdot[0] == 1), and the air data dict
+        too when air=True."""
+        xs = _to_cstate(self.get_state() if x is None else x)
+        u = _to_ccontrols(controls)
+        xdot = ws_state()
+        ad = ws_air_data()
+        self._check(_L().ws_derivatives(self.handle, xs, u, xdot,
+                                        ad if air else None),
+                    "ws_derivatives")
+        d = _from_cstate(xdot)
+        return (d, struct_to_dict(ad)) if air else d
+
+    def air_data(self, controls=None):
+        """ws_sim_air_data at the current state, as a dict."""
+        ad = ws_air_data()
+        self._check(_L().ws_sim_air_data(self.handle,
+                                         _to_ccontrols(controls), ad),
+                    "ws_sim_air_data")
+        return struct_to_dict(ad)
+
+    def shear_terms(self, x=None):
+        """ws_shear_terms_at with this sim's wind and config at state x
+        (default: the current state)."""
+        x = self.get_state() if x is None else np.asarray(x, dtype=float)
+        return shear_terms(self._wind, x[0], x[10:13], x[1:4], x[7:10],
+                           x[4:7], self.config)
+
+
+def builtin_force(fin, fout):
+    """The library's built-in force model (ws_force_builtin) from inside a
+    Python force model.  Returns its int result."""
+    return _L().ws_force_builtin(None, ctypes.byref(fin), ctypes.byref(fout))

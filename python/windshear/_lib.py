@@ -1,0 +1,342 @@
+"""Low-level ctypes layer over libwindshear.so.
+
+Every public struct of include/windshear.h has a ctypes.Structure mirror
+here with the same field order and types (tests/python/test_layout.py checks
+the layout against the C compiler and against the header text), and every
+WS_API function has an entry in FUNCTIONS giving its restype and argtypes
+(tests/python/test_bindings.py checks the table against the header).
+
+Opaque handles (ws_wind, ws_grid, ws_sim) travel as c_void_p.  Nothing
+here allocates or frees library objects; the high-level layer in
+windshear/__init__.py owns handle lifetimes.
+
+Library search order: $WS_LIBRARY, then <repo>/build/libwindshear.so
+relative to this package (python/windshear -> ../../build), then the
+system loader (ctypes.util.find_library("windshear")).
+"""
+import ctypes
+import ctypes.util
+import os
+from ctypes import (POINTER, CFUNCTYPE, Structure, c_char, c_char_p,
+                    c_double, c_float, c_int, c_int32, c_size_t, c_uint32,
+                    c_void_p)
+
+_d3 = c_double * 3
+_d9 = c_double * 9
+
+WS_ERRMSG_CAP = 256
+WS_NSTATE = 14
+
+# ---------------------------------------------------------------- status
+# Mirrors WS_STATUS_LIST (test_bindings.py compares with the header).
+STATUS = {
+    "WS_OK": 0,
+    "WS_EVENT_GROUND": 1,
+    "WS_EVENT_LEFT_FIELD": 2,
+    "WS_E_INVALID": -1,
+    "WS_E_NOMEM": -2,
+    "WS_E_NULL": -3,
+    "WS_E_UNSUPPORTED": -4,
+    "WS_E_IO": -5,
+    "WS_E_FORMAT": -6,
+    "WS_E_RANGE": -7,
+    "WS_E_NONFINITE": -8,
+    "WS_E_SOLVER": -9,
+    "WS_E_CALLBACK": -10,
+    "WS_E_NOCONVERGE": -11,
+    "WS_E_OPTION": -12,
+    "WS_E_OUTSIDE": -13,
+    "WS_E_BELOW_GROUND": -14,
+    "WS_E_CHECKSUM": -15,
+    "WS_E_VERSION": -16,
+}
+STATUS_NAME = {v: k for k, v in STATUS.items()}
+globals().update(STATUS)
+
+WS_FEATURE_CVODE = 1
+WS_FEATURE_NETCDF = 2
+
+# enum ws_unit
+WS_UNIT_FT, WS_UNIT_FT_S, WS_UNIT_KT, WS_UNIT_FPM, WS_UNIT_LBF, WS_UNIT_LB, \
+    WS_UNIT_SLUG, WS_UNIT_SLUG_FT2, WS_UNIT_FT2, WS_UNIT_SLUG_FT3, \
+    WS_UNIT_DEG, WS_UNIT_LBF_FT, WS_UNIT_NMI = range(1, 14)
+UNITS = {
+    "ft": WS_UNIT_FT, "ft/s": WS_UNIT_FT_S, "kt": WS_UNIT_KT,
+    "fpm": WS_UNIT_FPM, "lbf": WS_UNIT_LBF, "lb": WS_UNIT_LB,
+    "slug": WS_UNIT_SLUG, "slug*ft^2": WS_UNIT_SLUG_FT2,
+    "ft^2": WS_UNIT_FT2, "slug/ft^3": WS_UNIT_SLUG_FT3, "deg": WS_UNIT_DEG,
+    "lbf*ft": WS_UNIT_LBF_FT, "nmi": WS_UNIT_NMI,
+}
+
+# grid enums
+WS_STORE_F32, WS_STORE_Q16 = 0, 1
+WS_VAR_U, WS_VAR_V, WS_VAR_W, WS_VAR_DBZ = 0, 1, 2, 3
+WS_INTERP_TRILINEAR, WS_INTERP_TRICUBIC = 0, 1
+WS_OUTSIDE_ERROR, WS_OUTSIDE_CLAMP, WS_OUTSIDE_AMBIENT = 0, 1, 2
+# aircraft / sim enums
+WS_AXES_STABILITY, WS_AXES_BODY = 0, 1
+WS_ENGINE_RATE, WS_ENGINE_LEVEL = 0, 1
+WS_INTEG_RK4, WS_INTEG_CVODE = 0, 1
+WS_DERIV_EXACT, WS_DERIV_BACKWARD = 0, 1
+WS_DENSITY_ISA, WS_DENSITY_CONSTANT = 0, 1
+
+
+# ------------------------------------------------------------ structures
+class ws_error(Structure):
+    _fields_ = [("code", c_int32), ("message", c_char * WS_ERRMSG_CAP)]
+
+
+class ws_wind_sample(Structure):
+    _fields_ = [("wind_ned_mps", _d3), ("grad_ned_ps", _d9),
+                ("dwdt_ned_mps2", _d3)]
+
+
+class ws_grid_desc(Structure):
+    _fields_ = [("struct_size", c_uint32),
+                ("nx", c_int32), ("ny", c_int32), ("nz", c_int32),
+                ("nt", c_int32),
+                ("origin_m", _d3), ("spacing_m", _d3),
+                ("has_reflectivity", c_int32), ("storage", c_int32),
+                ("name", c_char * 64)]
+
+
+class ws_grid_wind_opts(Structure):
+    _fields_ = [("struct_size", c_uint32), ("interp", c_int32),
+                ("outside", c_int32), ("time_clamp", c_int32),
+                ("ambient_ned_mps", _d3), ("blend_m", c_double),
+                ("time_offset_s", c_double)]
+
+
+AERO_FIELDS = [
+    "CL0", "CLa", "CLa2", "alpha_star_rad", "CLadot", "CLq", "CLde", "CLit",
+    "CD0", "CDa", "CDa2", "CDde",
+    "CYb", "CYp", "CYr", "CYbdot", "CYda", "CYdr",
+    "Clb", "Clp", "Clr", "Clbdot", "Clda", "Cldr",
+    "Cm0", "Cma", "Cmadot", "Cmq", "Cmde", "Cmit",
+    "Cnb", "Cnp", "Cnr", "Cnbdot", "Cnda", "Cndr",
+]
+
+
+class ws_aero_coeffs(Structure):
+    _fields_ = [(n, c_double) for n in AERO_FIELDS] + [
+        ("moment_axes", c_int32), ("reserved_", c_int32)]
+
+
+class ws_aircraft(Structure):
+    _fields_ = [("name", c_char * 32), ("mass_kg", c_double),
+                ("Ixx_kgm2", c_double), ("Iyy_kgm2", c_double),
+                ("Izz_kgm2", c_double), ("Izx_kgm2", c_double),
+                ("wing_area_m2", c_double), ("span_m", c_double),
+                ("chord_m", c_double), ("thrust_z_m", c_double),
+                ("thrust_incidence_rad", c_double),
+                ("thrust_min_N", c_double), ("thrust_max_N", c_double),
+                ("engine_tau_s", c_double), ("engine_mode", c_int32),
+                ("reserved_", c_int32), ("aero", ws_aero_coeffs)]
+
+
+class ws_state(Structure):
+    _fields_ = [("time_s", c_double), ("vel_air_body_mps", _d3),
+                ("omega_body_radps", _d3), ("euler_rad", _d3),
+                ("pos_ned_m", _d3), ("thrust_N", c_double),
+                ("thrust_rate_Nps", c_double)]
+
+
+# Flat names of the 1 + WS_NSTATE doubles of ws_state, in memory order.
+STATE_NAMES = ["t", "u", "v", "w", "p", "q", "r", "phi", "theta", "psi",
+               "x", "y", "z", "thrust", "thrust_rate"]
+
+
+class ws_controls(Structure):
+    _fields_ = [("elevator_rad", c_double), ("aileron_rad", c_double),
+                ("rudder_rad", c_double), ("stabilizer_rad", c_double),
+                ("thrust_cmd", c_double)]
+
+
+class ws_air_data(Structure):
+    _fields_ = [("airspeed_mps", c_double), ("alpha_rad", c_double),
+                ("beta_rad", c_double), ("alpha_dot_radps", c_double),
+                ("beta_dot_radps", c_double),
+                ("omega_rel_body_radps", _d3),
+                ("omega_wind_body_radps", _d3),
+                ("rho_kgpm3", c_double), ("qbar_Pa", c_double),
+                ("height_m", c_double), ("wind_body_mps", _d3),
+                ("wind_dot_body_mps2", _d3), ("wind", ws_wind_sample)]
+
+
+class ws_force_in(Structure):
+    _fields_ = [("t_s", c_double), ("state", POINTER(ws_state)),
+                ("controls", POINTER(ws_controls)),
+                ("air", POINTER(ws_air_data)),
+                ("aircraft", POINTER(ws_aircraft))]
+
+
+class ws_force_out(Structure):
+    _fields_ = [("force_body_N", _d3), ("moment_body_Nm", _d3),
+                ("dforce_dalphadot", _d3), ("dmoment_dalphadot", _d3),
+                ("dforce_dbetadot", _d3), ("dmoment_dbetadot", _d3)]
+
+
+class ws_sim_config(Structure):
+    _fields_ = [("struct_size", c_uint32), ("integrator", c_int32),
+                ("max_substep_s", c_double), ("cvode_rtol", c_double),
+                ("cvode_atol", c_double), ("deriv_mode", c_int32),
+                ("wind_rotation", c_int32), ("lateral_gradients", c_int32),
+                ("gradient_terms", c_int32),
+                ("lateral_track_rad", c_double),
+                ("gradient_scale", c_double), ("density_mode", c_int32),
+                ("reserved_", c_int32), ("field_elevation_m", c_double),
+                ("density_kgpm3", c_double), ("gravity_mps2", c_double)]
+
+
+class ws_shear_terms(Structure):
+    _fields_ = [("wind_body_mps", _d3), ("wind_dot_body_mps2", _d3),
+                ("wind_dot_ned_mps2", _d3), ("omega_wind_ned_radps", _d3),
+                ("omega_wind_body_radps", _d3),
+                ("vel_inertial_ned_mps", _d3), ("wind", ws_wind_sample)]
+
+
+# Every mirror, by its C name (tests iterate over this).
+STRUCTS = {cls.__name__: cls for cls in (
+    ws_error, ws_wind_sample, ws_grid_desc, ws_grid_wind_opts,
+    ws_aero_coeffs, ws_aircraft, ws_state, ws_controls, ws_air_data,
+    ws_force_in, ws_force_out, ws_sim_config, ws_shear_terms)}
+
+# ------------------------------------------------------------- callbacks
+# typedef int (*ws_wind_fn)(void *, double, const double[3], ws_wind_sample *)
+ws_wind_fn = CFUNCTYPE(c_int, c_void_p, c_double, POINTER(c_double),
+                       POINTER(ws_wind_sample))
+# typedef int (*ws_force_fn)(void *, const ws_force_in *, ws_force_out *)
+ws_force_fn = CFUNCTYPE(c_int, c_void_p, POINTER(ws_force_in),
+                        POINTER(ws_force_out))
+
+CALLBACKS = {"ws_wind_fn": ws_wind_fn, "ws_force_fn": ws_force_fn}
+
+# Opaque handle types (passed as void pointers).
+OPAQUE = ("ws_wind", "ws_grid", "ws_sim")
+
+# --------------------------------------------------------- function table
+_pd = POINTER(c_double)
+_pf = POINTER(c_float)
+_pp = POINTER(c_void_p)   # ws_X ** out-parameters, arrays of handles
+_perr = POINTER(ws_error)
+_h = c_void_p             # ws_wind *, ws_grid *, ws_sim *
+
+FUNCTIONS = {
+    # version, status, features, units
+    "ws_version_number": (c_int32, []),
+    "ws_version_string": (c_char_p, []),
+    "ws_strerror": (c_char_p, [c_int32]),
+    "ws_has_feature": (c_int32, [c_int32]),
+    "ws_to_si": (c_double, [c_double, c_int32]),
+    "ws_from_si": (c_double, [c_double, c_int32]),
+    # winds
+    "ws_wind_create_constant": (c_int32, [_pd, _pp, _perr]),
+    "ws_wind_create_callback": (c_int32, [ws_wind_fn, c_void_p, _pp, _perr]),
+    "ws_wind_create_sum": (c_int32, [_pp, c_int32, _pp, _perr]),
+    "ws_wind_sample_at": (c_int32, [_h, c_double, _pd,
+                                    POINTER(ws_wind_sample)]),
+    "ws_wind_kind": (c_char_p, [_h]),
+    "ws_wind_free": (None, [_h]),
+    # grid
+    "ws_grid_desc_init": (None, [POINTER(ws_grid_desc)]),
+    "ws_grid_create": (c_int32, [POINTER(ws_grid_desc), _pd, _pp, _perr]),
+    "ws_grid_set_var": (c_int32, [_h, c_int32, c_int32, _pf]),
+    "ws_grid_get_var": (c_int32, [_h, c_int32, c_int32, _pf]),
+    "ws_grid_get_desc": (c_int32, [_h, POINTER(ws_grid_desc)]),
+    "ws_grid_get_time": (c_int32, [_h, c_int32, _pd]),
+    "ws_grid_load": (c_int32, [c_char_p, _pp, _perr]),
+    "ws_grid_load_buffer": (c_int32, [c_void_p, c_size_t, _pp, _perr]),
+    "ws_grid_save": (c_int32, [_h, c_char_p, _perr]),
+    "ws_grid_free": (None, [_h]),
+    "ws_grid_wind_opts_init": (None, [POINTER(ws_grid_wind_opts)]),
+    "ws_wind_create_grid": (c_int32, [_h, POINTER(ws_grid_wind_opts), _pp,
+                                      _perr]),
+    "ws_grid_import_netcdf": (c_int32, [c_char_p, _pp, _perr]),
+    "ws_grid_export_netcdf": (c_int32, [_h, c_char_p, _perr]),
+    # atmosphere, aircraft, forces
+    "ws_atmosphere_isa": (c_int32, [c_double, _pd, _pd, _pd, _pd]),
+    "ws_aircraft_generic": (None, [POINTER(ws_aircraft)]),
+    "ws_aircraft_check": (c_int32, [POINTER(ws_aircraft), _perr]),
+    "ws_force_builtin": (c_int, [c_void_p, POINTER(ws_force_in),
+                                 POINTER(ws_force_out)]),
+    # configuration and simulation
+    "ws_sim_config_init": (None, [POINTER(ws_sim_config)]),
+    "ws_sim_config_case": (c_int32, [POINTER(ws_sim_config), c_char]),
+    "ws_sim_create": (c_int32, [POINTER(ws_sim_config), POINTER(ws_aircraft),
+                                _h, _pp, _perr]),
+    "ws_sim_free": (None, [_h]),
+    "ws_sim_set_force_model": (c_int32, [_h, ws_force_fn, c_void_p]),
+    "ws_sim_set_wind": (c_int32, [_h, _h]),
+    "ws_sim_set_state": (c_int32, [_h, POINTER(ws_state)]),
+    "ws_sim_get_state": (c_int32, [_h, POINTER(ws_state)]),
+    "ws_step": (c_int32, [_h, c_double, POINTER(ws_controls)]),
+    "ws_sim_air_data": (c_int32, [_h, POINTER(ws_controls),
+                                  POINTER(ws_air_data)]),
+    "ws_derivatives": (c_int32, [_h, POINTER(ws_state), POINTER(ws_controls),
+                                 POINTER(ws_state), POINTER(ws_air_data)]),
+    "ws_sim_errmsg": (c_char_p, [_h]),
+    # shear terms only
+    "ws_shear_terms_at": (c_int32, [_h, POINTER(ws_sim_config), c_double,
+                                    _pd, _pd, _pd, _pd,
+                                    POINTER(ws_shear_terms)]),
+    "ws_dcm_body_from_ned": (None, [_pd, _pd]),
+}
+
+
+# ------------------------------------------------------------ loading
+def library_path():
+    """Path of the shared library that load() opens (None: system search)."""
+    env = os.environ.get("WS_LIBRARY")
+    if env:
+        return env
+    here = os.path.dirname(os.path.abspath(__file__))
+    for rel in (("..", "..", "build"), ("..", "build"), ("build",)):
+        cand = os.path.normpath(os.path.join(here, *rel, "libwindshear.so"))
+        if os.path.exists(cand):
+            return cand
+    return ctypes.util.find_library("windshear")
+
+
+class Library:
+    """The loaded CDLL with every FUNCTIONS entry bound as an attribute.
+
+    Symbols the header declares but this build does not export (a branch
+    that has the declaration before the implementation) are listed in
+    `missing`; calling one raises AttributeError naming it.
+    """
+
+    def __init__(self, path=None):
+        path = path or library_path()
+        if not path:
+            raise OSError("libwindshear.so not found: set WS_LIBRARY or "
+                          "run `make` in the repository")
+        self.path = path
+        self.cdll = ctypes.CDLL(path)
+        self.missing = []
+        for name, (restype, argtypes) in FUNCTIONS.items():
+            try:
+                fn = getattr(self.cdll, name)
+            except AttributeError:
+                self.missing.append(name)
+                continue
+            fn.restype = restype
+            fn.argtypes = argtypes
+            setattr(self, name, fn)
+
+    def __getattr__(self, name):
+        # Only reached for names not set in __init__.
+        if name.startswith("ws_"):
+            raise AttributeError("%s is not exported by %s" %
+                                 (name, self.__dict__.get("path")))
+        raise AttributeError(name)
+
+
+_LIB = None
+
+
+def lib():
+    """The process-wide Library (loaded on first use)."""
+    global _LIB
+    if _LIB is None:
+        _LIB = Library()
+    return _LIB
