@@ -32,7 +32,9 @@ __all__ = [
     "WindshearError", "version", "version_number", "strerror",
     "has_feature", "to_si", "from_si", "isa", "dcm_body_from_ned",
     "Wind", "WindSample", "Grid", "Aircraft", "Config", "Controls", "Sim",
-    "Trajectory", "make_state", "state_dict", "shear_terms", "STATE_NAMES",
+    "Trajectory", "MicroburstCell", "jaws_snapshot_time",
+    "jaws_ned_from_dissertation", "jaws_azimuth_from_theta", "jaws_path",
+    "path_diagnostics", "builtin_force", "make_state", "state_dict", "shear_terms", "STATE_NAMES",
     "STATE_INDEX", "STATUS", "UNITS", "struct_to_dict",
 ]
 
@@ -665,6 +667,36 @@ class Grid(_Handle):
             raise WindshearError(rc, "set_var(%r, %d): %s" %
                                  (var, it, strerror(rc)), "ws_grid_set_var")
 
+    def set_storage(self, storage):
+        """'f32' or 'q16': how save/save_buffer write the values."""
+        rc = _L().ws_grid_set_storage(self.handle,
+                                      _enum(STORAGE, storage, "storage"))
+        if rc < 0:
+            raise WindshearError(rc, "storage %r: %s" % (storage,
+                                                         strerror(rc)),
+                                 "ws_grid_set_storage")
+
+    def save_buffer(self):
+        """The file image (bytes) that save() would write."""
+        size = ctypes.c_size_t()
+        err = ws_error()
+        rc = _L().ws_grid_save_buffer(self.handle, None, 0,
+                                      ctypes.byref(size), ctypes.byref(err))
+        if rc < 0:
+            _raise_err(rc, err, "ws_grid_save_buffer")
+        buf = ctypes.create_string_buffer(size.value)
+        rc = _L().ws_grid_save_buffer(self.handle, buf, size.value,
+                                      ctypes.byref(size), ctypes.byref(err))
+        if rc < 0:
+            _raise_err(rc, err, "ws_grid_save_buffer")
+        return buf.raw[:size.value]
+
+    @classmethod
+    def jaws_synth(cls, snapshot="5AU1847"):
+        """The SYNTHETIC JAWS-like grid ("5AU1845", "5AU1847", "5AU1850",
+        "5AU1852", or "ALL" for the four-snapshot time series)."""
+        return cls._load("ws_jaws_synth", snapshot.encode())
+
     def save(self, path):
         err = ws_error()
         rc = _L().ws_grid_save(self.handle, str(path).encode(),
@@ -679,19 +711,26 @@ class Grid(_Handle):
         if rc < 0:
             _raise_err(rc, err, "ws_grid_export_netcdf")
 
-    def wind(self, interp="trilinear", outside="error", time_clamp=True,
-             ambient_ned_mps=(0.0, 0.0, 0.0), blend_m=None,
-             time_offset_s=0.0):
-        """A Wind over this grid (keeps the grid alive)."""
+    def wind(self, interp=None, outside=None, time_clamp=None,
+             ambient_ned_mps=None, blend_m=None, time_offset_s=None):
+        """A Wind over this grid (keeps the grid alive).  Options left at
+        None keep ws_grid_wind_opts_init's defaults (trilinear, error
+        outside, no time clamp, calm ambient, 1000 m blend, no offset).
+        interp 'trilinear'|'tricubic'; outside 'error'|'clamp'|'ambient'."""
         o = _lib.ws_grid_wind_opts()
         _L().ws_grid_wind_opts_init(o)
-        o.interp = _enum(INTERP, interp, "interpolation")
-        o.outside = _enum(OUTSIDE, outside, "outside policy")
-        o.time_clamp = 1 if time_clamp else 0
-        o.ambient_ned_mps[:] = [float(v) for v in ambient_ned_mps]
+        if interp is not None:
+            o.interp = _enum(INTERP, interp, "interpolation")
+        if outside is not None:
+            o.outside = _enum(OUTSIDE, outside, "outside policy")
+        if time_clamp is not None:
+            o.time_clamp = 1 if time_clamp else 0
+        if ambient_ned_mps is not None:
+            o.ambient_ned_mps[:] = [float(v) for v in ambient_ned_mps]
         if blend_m is not None:
             o.blend_m = float(blend_m)
-        o.time_offset_s = float(time_offset_s)
+        if time_offset_s is not None:
+            o.time_offset_s = float(time_offset_s)
         return Wind._create("ws_wind_create_grid", self.handle,
                             ctypes.byref(o), keep=(self,))
 
@@ -701,6 +740,119 @@ class Grid(_Handle):
         d = self.desc
         return "Grid(%r, nx=%d, ny=%d, nz=%d, nt=%d)" % (
             d["name"], d["nx"], d["ny"], d["nz"], d["nt"])
+
+
+# ------------------------------------------------------------- analytic
+MB_MODELS = {"oseguera_bowles": _lib.WS_MB_OSEGUERA_BOWLES,
+             "ob": _lib.WS_MB_OSEGUERA_BOWLES, "vicroy": _lib.WS_MB_VICROY}
+
+
+class MicroburstCell(_lib.ws_microburst_cell):
+    """ws_microburst_cell from ws_microburst_cell_init(model), then the
+    keyword fields: MicroburstCell('vicroy', radius_m=800,
+    peak_outflow_mps=15, center_ned_m=(0, 2000, 0))."""
+
+    def __init__(self, model="oseguera_bowles", **fields):
+        super().__init__()
+        _L().ws_microburst_cell_init(self, _enum(MB_MODELS, model,
+                                                 "microburst model"))
+        for k, v in fields.items():
+            if k not in dict(self._fields_):
+                raise AttributeError("ws_microburst_cell has no field %r" % k)
+            cur = getattr(self, k)
+            if isinstance(cur, ctypes.Array):
+                cur[:] = [float(x) for x in v]
+            else:
+                setattr(self, k, v)
+
+    @property
+    def lambda_ps(self):
+        """The model's scale factor lambda (1/s) for peak_outflow_mps."""
+        lam = ctypes.c_double()
+        err = ws_error()
+        rc = _L().ws_microburst_cell_lambda(self, ctypes.byref(lam),
+                                            ctypes.byref(err))
+        if rc < 0:
+            _raise_err(rc, err, "ws_microburst_cell_lambda")
+        return lam.value
+
+    def envelope(self, t_s):
+        """(A(t), dA/dt) of the time envelope."""
+        a, da = ctypes.c_double(), ctypes.c_double()
+        rc = _L().ws_microburst_envelope(self, float(t_s), ctypes.byref(a),
+                                         ctypes.byref(da))
+        if rc < 0:
+            raise WindshearError(rc, None, "ws_microburst_envelope")
+        return a.value, da.value
+
+    def to_dict(self):
+        return struct_to_dict(self)
+
+
+def _microburst(cls, cells, ambient_ned_mps=None):
+    """Wind.microburst(cells, ambient_ned_mps=None): analytic cells (1..64,
+    copied) plus a constant ambient wind (F_E)."""
+    if isinstance(cells, _lib.ws_microburst_cell):
+        cells = [cells]
+    arr = (_lib.ws_microburst_cell * len(cells))(*cells)
+    amb = None if ambient_ned_mps is None else \
+        _dvec(ambient_ned_mps, 3, "ambient_ned_mps")
+    return cls._create("ws_wind_create_microburst", arr, len(cells), amb)
+
+
+def _jaws_analytic(cls):
+    """The time-varying analytic field the SYNTHETIC JAWS-like grids
+    sample."""
+    return cls._create("ws_jaws_wind_create_analytic")
+
+
+Wind.microburst = classmethod(_microburst)
+Wind.jaws_analytic = classmethod(_jaws_analytic)
+
+
+def jaws_snapshot_time(k):
+    """Seconds after midnight MDT of snapshot k = 0..3."""
+    return _L().ws_jaws_snapshot_time(int(k))
+
+
+def jaws_ned_from_dissertation(x_m, y_m):
+    """Dissertation (x0, y0) (m from the NW corner, y south) -> F_E (N, E)."""
+    out = (ctypes.c_double * 2)()
+    _L().ws_jaws_ned_from_dissertation(float(x_m), float(y_m), out)
+    return np.array(out[:])
+
+
+def jaws_azimuth_from_theta(theta_rad):
+    return _L().ws_jaws_azimuth_from_theta(float(theta_rad))
+
+
+def jaws_path(name):
+    """Intended path of Tables 5.1-5.2 ("AB", "CD", ...) as a dict."""
+    p = _lib.ws_jaws_path()
+    rc = _L().ws_jaws_path_get(name.encode(), p)
+    if rc < 0:
+        raise WindshearError(rc, "no JAWS path named %r" % name,
+                             "ws_jaws_path_get")
+    return struct_to_dict(p)
+
+
+def path_diagnostics(wind, t_s, start_ned_m, heading_rad, gamma_rad,
+                     airspeed_mps, ds_m, n):
+    """ws_path_diagnostics: n points along a straight path, as a numpy
+    structured array with ws_path_point's fields (out['f_factor'],
+    out['wind']['wind_ned_mps'] (n, 3), out['status'], ...)."""
+    n = int(n)
+    pts = (_lib.ws_path_point * max(n, 1))()
+    err = ws_error()
+    rc = _L().ws_path_diagnostics(
+        wind.handle, float(t_s), _dvec(start_ned_m, 3, "start_ned_m"),
+        float(heading_rad), float(gamma_rad), float(airspeed_mps),
+        float(ds_m), n, pts, ctypes.byref(err))
+    if rc < 0:
+        wind._reraise_callback(rc, "ws_path_diagnostics")
+        _raise_err(rc, err, "ws_path_diagnostics")
+    return np.frombuffer(bytes(pts), dtype=_dtype(_lib.ws_path_point))[:n] \
+        .copy()
 
 
 # ----------------------------------------------------------- simulation

@@ -73,6 +73,9 @@ WS_STORE_F32, WS_STORE_Q16 = 0, 1
 WS_VAR_U, WS_VAR_V, WS_VAR_W, WS_VAR_DBZ = 0, 1, 2, 3
 WS_INTERP_TRILINEAR, WS_INTERP_TRICUBIC = 0, 1
 WS_OUTSIDE_ERROR, WS_OUTSIDE_CLAMP, WS_OUTSIDE_AMBIENT = 0, 1, 2
+# analytic enums
+WS_MB_OSEGUERA_BOWLES, WS_MB_VICROY = 1, 2
+WS_JAWS_NSNAP = 4
 # aircraft / sim enums
 WS_AXES_STABILITY, WS_AXES_BODY = 0, 1
 WS_ENGINE_RATE, WS_ENGINE_LEVEL = 0, 1
@@ -195,11 +198,44 @@ class ws_shear_terms(Structure):
                 ("vel_inertial_ned_mps", _d3), ("wind", ws_wind_sample)]
 
 
+# ---- ANALYTIC section
+class ws_microburst_cell(Structure):
+    _fields_ = [("struct_size", c_uint32), ("model", c_int32),
+                ("center_ned_m", _d3), ("peak_outflow_mps", c_double),
+                ("radius_m", c_double), ("ob_zstar_m", c_double),
+                ("ob_eps_m", c_double), ("vic_zm_m", c_double),
+                ("vic_alpha", c_double), ("vic_c1", c_double),
+                ("vic_c2", c_double), ("taper_height_m", c_double),
+                ("axis_azimuth_rad", c_double), ("stretch_major", c_double),
+                ("stretch_minor", c_double), ("drift_ned_mps", c_double * 2),
+                ("t_ref_s", c_double), ("t_start_s", c_double),
+                ("t_peak_s", c_double), ("t_decay_s", c_double),
+                ("t_end_s", c_double)]
+
+
+class ws_jaws_path(Structure):
+    _fields_ = [("name", c_char * 4), ("ref_ned_m", c_double * 2),
+                ("theta_rad", c_double), ("azimuth_rad", c_double),
+                ("z0_approach_m", c_double), ("z0_takeoff_m", c_double)]
+
+
+class ws_path_point(Structure):
+    _fields_ = [("s_m", c_double), ("t_s", c_double), ("pos_ned_m", _d3),
+                ("wind", ws_wind_sample), ("tailwind_mps", c_double),
+                ("crosswind_mps", c_double), ("updraft_mps", c_double),
+                ("dwx_dx_ps", c_double), ("dwx_dt_mps2", c_double),
+                ("ns_ps2", c_double), ("f_factor", c_double),
+                ("f_factor_1km", c_double),
+                ("f_factor_1km_span_m", c_double), ("status", c_int32),
+                ("reserved_", c_int32)]
+
+
 # Every mirror, by its C name (tests iterate over this).
 STRUCTS = {cls.__name__: cls for cls in (
     ws_error, ws_wind_sample, ws_grid_desc, ws_grid_wind_opts,
     ws_aero_coeffs, ws_aircraft, ws_state, ws_controls, ws_air_data,
-    ws_force_in, ws_force_out, ws_sim_config, ws_shear_terms)}
+    ws_force_in, ws_force_out, ws_sim_config, ws_shear_terms,
+    ws_microburst_cell, ws_jaws_path, ws_path_point)}
 
 # ------------------------------------------------------------- callbacks
 # typedef int (*ws_wind_fn)(void *, double, const double[3], ws_wind_sample *)
@@ -246,13 +282,33 @@ FUNCTIONS = {
     "ws_grid_get_time": (c_int32, [_h, c_int32, _pd]),
     "ws_grid_load": (c_int32, [c_char_p, _pp, _perr]),
     "ws_grid_load_buffer": (c_int32, [c_void_p, c_size_t, _pp, _perr]),
+    "ws_grid_set_storage": (c_int32, [_h, c_int32]),
     "ws_grid_save": (c_int32, [_h, c_char_p, _perr]),
+    "ws_grid_save_buffer": (c_int32, [_h, c_void_p, c_size_t,
+                                      POINTER(c_size_t), _perr]),
     "ws_grid_free": (None, [_h]),
     "ws_grid_wind_opts_init": (None, [POINTER(ws_grid_wind_opts)]),
     "ws_wind_create_grid": (c_int32, [_h, POINTER(ws_grid_wind_opts), _pp,
                                       _perr]),
     "ws_grid_import_netcdf": (c_int32, [c_char_p, _pp, _perr]),
     "ws_grid_export_netcdf": (c_int32, [_h, c_char_p, _perr]),
+    # ANALYTIC section: microbursts, synthetic JAWS-like set, diagnostics
+    "ws_microburst_cell_init": (None, [POINTER(ws_microburst_cell), c_int32]),
+    "ws_wind_create_microburst": (c_int32, [POINTER(ws_microburst_cell),
+                                            c_int32, _pd, _pp, _perr]),
+    "ws_microburst_cell_lambda": (c_int32, [POINTER(ws_microburst_cell), _pd,
+                                            _perr]),
+    "ws_microburst_envelope": (c_int32, [POINTER(ws_microburst_cell),
+                                         c_double, _pd, _pd]),
+    "ws_jaws_synth": (c_int32, [c_char_p, _pp, _perr]),
+    "ws_jaws_snapshot_time": (c_double, [c_int32]),
+    "ws_jaws_wind_create_analytic": (c_int32, [_pp, _perr]),
+    "ws_jaws_ned_from_dissertation": (None, [c_double, c_double, _pd]),
+    "ws_jaws_azimuth_from_theta": (c_double, [c_double]),
+    "ws_jaws_path_get": (c_int32, [c_char_p, POINTER(ws_jaws_path)]),
+    "ws_path_diagnostics": (c_int32, [_h, c_double, _pd, c_double, c_double,
+                                      c_double, c_double, c_int32,
+                                      POINTER(ws_path_point), _perr]),
     # atmosphere, aircraft, forces
     "ws_atmosphere_isa": (c_int32, [c_double, _pd, _pd, _pd, _pd]),
     "ws_aircraft_generic": (None, [POINTER(ws_aircraft)]),
