@@ -1,0 +1,352 @@
+"""The simulation handle from Python: reproducibility, the constant-wind
+invariance of the air-relative motion, callback winds and force models
+through ctypes, the derivative function against ws_step, transactional
+errors, and the numpy shapes of what Sim.run returns."""
+import math
+
+import numpy as np
+import pytest
+
+import windshear as ws
+from conftest import needs
+
+pytestmark = needs("ws_sim_create", "ws_step", "ws_derivatives")
+
+DEG = math.pi / 180.0
+
+
+def start_state(z=-600.0):
+    # The same start as tests/test_sim.c: a descending, slightly pitched,
+    # slightly rolling-in transport at 600 m.
+    return ws.make_state(vel=(69.0, 0.0, 8.0), omega=(0.0, 0.01, 0.0),
+                         euler=(0.0, 2.0 * DEG, 0.3), pos=(0.0, 0.0, z),
+                         thrust=50000.0)
+
+
+CONTROLS = ws.Controls(elevator_rad=-2.0 * DEG, aileron_rad=1.0 * DEG,
+                       thrust_cmd=50000.0)
+
+
+def wavy(t, X):
+    """A wind varying in space and time with its exact gradient and dW/dt
+    (the field of tests/test_sim.c)."""
+    k = 2.0 * math.pi / 2500.0
+    W = np.array([8.0 * math.sin(k * X[0] + 0.03 * t) + 0.01 * X[2],
+                  0.004 * X[0], 4.0 * math.cos(k * X[1])])
+    G = np.zeros((3, 3))
+    G[0, 0] = 8.0 * k * math.cos(k * X[0] + 0.03 * t)
+    G[0, 2] = 0.01
+    G[1, 0] = 0.004
+    G[2, 1] = -4.0 * k * math.sin(k * X[1])
+    D = np.array([0.24 * math.cos(k * X[0] + 0.03 * t), 0.0, 0.0])
+    return W, G, D
+
+
+def fly(wind=None, config=None, n=150, dt=0.02, controls=CONTROLS, **kw):
+    sim = ws.Sim(ws.Aircraft.generic(), wind, config, start_state(), **kw)
+    return sim, sim.run(n, dt, controls)
+
+
+def test_run_is_reproducible_bit_for_bit():
+    _, a = fly(ws.Wind.callback(wavy))
+    _, b = fly(ws.Wind.callback(wavy))
+    assert np.array_equal(a.x, b.x)
+    assert a.air.tobytes() == b.air.tobytes()
+
+
+def test_run_shapes_and_fields():
+    sim, tr = fly(n=40)
+    assert tr.x.shape == (41, 15) and tr.t.shape == (41,)
+    assert np.array_equal(tr.t, tr.x[:, 0])
+    assert tr.t[-1] == pytest.approx(40 * 0.02, rel=1e-12)
+    assert tr.air.shape == (41,)
+    assert tr.air["wind"]["grad_ned_ps"].shape == (41, 9)
+    assert tr.air["omega_rel_body_radps"].shape == (41, 3)
+    assert tr["z"].shape == (41,) and tr["z"][0] == -600.0
+    assert np.array_equal(sim.get_state(), tr.x[-1])
+    assert tr.status == 0 and tr.event is None
+    # air data agree with the state they belong to
+    V = np.linalg.norm(tr.x[:, 1:4], axis=1)
+    assert np.allclose(tr.air["airspeed_mps"], V, rtol=1e-14)
+    assert np.allclose(tr.air["alpha_rad"], np.arctan2(tr["w"], tr["u"]),
+                       rtol=1e-14)
+    assert np.allclose(tr.air["height_m"], -tr["z"], rtol=0, atol=0)
+
+
+def test_constant_wind_shifts_ground_track_by_Wt():
+    # Constant density: the air-relative motion must not depend on the
+    # altitude change a vertical wind adds.
+    W = np.array([6.0, -4.0, 1.5])
+    cfg = ws.Config(density_mode=ws._lib.WS_DENSITY_CONSTANT,
+                    density_kgpm3=1.1)
+    _, still = fly(None, cfg, n=500, dt=0.02)
+    _, windy = fly(ws.Wind.constant(W), cfg, n=500, dt=0.02)
+    air_rel = list(range(1, 10)) + [13, 14]     # u..psi, thrust states
+    assert np.allclose(windy.x[:, air_rel], still.x[:, air_rel],
+                       rtol=1e-10, atol=1e-10)
+    shift = windy.x[:, 10:13] - still.x[:, 10:13]
+    assert np.allclose(shift, np.outer(still.t, W), rtol=0, atol=1e-8)
+    # the aircraft really manoeuvred (the test is not trivially static)
+    assert np.ptp(still["theta"]) > 1e-3 and np.ptp(still["psi"]) > 1e-3
+
+
+def test_callback_constant_wind_equals_constant_wind_bit_for_bit():
+    W = [5.0, 2.0, -1.0]
+    _, a = fly(ws.Wind.constant(W))
+    _, b = fly(ws.Wind.callback(lambda t, p: (np.array(W), None)))
+    assert np.array_equal(a.x, b.x)
+
+
+def test_python_force_model_through_builtin_is_bit_identical():
+    calls = []
+
+    def model(fin, fout):
+        calls.append(fin.t_s)
+        return ws.builtin_force(fin, fout)
+
+    _, ref = fly(ws.Wind.callback(wavy), n=30)
+    sim = ws.Sim(ws.Aircraft.generic(), ws.Wind.callback(wavy), None,
+                 start_state())
+    sim.set_force_model(model)
+    tr = sim.run(30, 0.02, CONTROLS)
+    assert np.array_equal(tr.x, ref.x)
+    assert len(calls) >= 30 * 4            # RK4: four evaluations a step
+    sim.set_force_model(None)              # back to the built-in model
+    sim.step(0.02, CONTROLS)
+
+
+def test_python_force_model_sees_library_air_data():
+    seen = {}
+
+    def model(fin, fout):
+        a = fin.air[0]
+        seen["V"] = a.airspeed_mps
+        seen["mass"] = fin.aircraft[0].mass_kg
+        seen["de"] = fin.controls[0].elevator_rad
+        seen["u"] = fin.state[0].vel_air_body_mps[0]
+        return ws.builtin_force(fin, fout)
+
+    sim = ws.Sim(state=start_state())
+    sim.set_force_model(model)
+    sim.derivatives(controls=CONTROLS)
+    assert seen["V"] == pytest.approx(math.hypot(69.0, 8.0), rel=1e-14)
+    assert seen["mass"] == sim.aircraft.mass_kg
+    assert seen["de"] == CONTROLS.elevator_rad and seen["u"] == 69.0
+
+
+def test_python_rk4_on_derivatives_matches_ws_step():
+    # A host that keeps its own integrator: classic RK4 over
+    # ws_derivatives must reproduce ws_step (one substep per step).
+    dt = 0.05
+    cfg = ws.Config(max_substep_s=dt)
+    wind = ws.Wind.callback(wavy)
+    sim = ws.Sim(ws.Aircraft.generic(), wind, cfg, start_state())
+    x = start_state()
+    for _ in range(20):
+        k1 = sim.derivatives(x, CONTROLS)
+        k2 = sim.derivatives(x + 0.5 * dt * k1, CONTROLS)
+        k3 = sim.derivatives(x + 0.5 * dt * k2, CONTROLS)
+        k4 = sim.derivatives(x + dt * k3, CONTROLS)
+        x = x + dt / 6.0 * (k1 + 2 * k2 + 2 * k3 + k4)
+        sim.step(dt, CONTROLS)
+    ref = sim.get_state()
+    assert np.allclose(x, ref, rtol=1e-12, atol=1e-12)
+
+
+def test_derivatives_and_air_data():
+    sim = ws.Sim(state=start_state())
+    xdot, air = sim.derivatives(controls=CONTROLS, air=True)
+    assert xdot.shape == (15,) and xdot[0] == 1.0
+    assert air["airspeed_mps"] == pytest.approx(math.hypot(69.0, 8.0))
+    assert air["wind"]["grad_ned_ps"].shape == (9,)
+    # position rate is the inertial velocity L_BE^T V in still air
+    L = ws.dcm_body_from_ned(start_state()[7:10])
+    assert np.allclose(xdot[10:13], L.T @ start_state()[1:4], rtol=1e-14)
+    ad = sim.air_data(CONTROLS)
+    assert ad["alpha_rad"] == pytest.approx(math.atan2(8.0, 69.0), rel=1e-14)
+
+
+def test_shear_terms_constant_wind():
+    W = np.array([4.0, -3.0, 2.0])
+    wind = ws.Wind.constant(W)
+    sim = ws.Sim(wind=wind, state=start_state())
+    st = sim.shear_terms()
+    x = start_state()
+    L = ws.dcm_body_from_ned(x[7:10])
+    assert np.allclose(st["wind_body_mps"], L @ W, rtol=1e-14, atol=1e-14)
+    assert np.allclose(st["vel_inertial_ned_mps"], L.T @ x[1:4] + W,
+                       rtol=1e-14)
+    assert not st["omega_wind_ned_radps"].any()
+    assert st["wind"]["grad_ned_ps"].shape == (3, 3)
+    # total derivative in body axes of a constant W_E: -omega x W_B
+    assert np.allclose(st["wind_dot_body_mps2"],
+                       -np.cross(x[4:7], L @ W), atol=1e-14)
+
+
+def test_shear_terms_linear_field_earth_rate():
+    # Eq. 2.6: dW/dt total = G Xdot_E + dW/dt partial
+    wind = ws.Wind.callback(wavy)
+    x = start_state()
+    st = ws.shear_terms(wind, 3.0, x[10:13], x[1:4], x[7:10], x[4:7])
+    W, G, D = wavy(3.0, x[10:13])
+    Xdot = st["vel_inertial_ned_mps"]
+    assert np.allclose(st["wind_dot_ned_mps2"], G @ Xdot + D, rtol=1e-12,
+                       atol=1e-14)
+    # (1/2) curl W
+    curl = np.array([G[2, 1] - G[1, 2], G[0, 2] - G[2, 0], G[1, 0] - G[0, 1]])
+    assert np.allclose(st["omega_wind_ned_radps"], 0.5 * curl, atol=1e-15)
+
+
+# ------------------------------------------------------------ errors
+def expect_unchanged(sim, fn, code):
+    before = sim.get_state()
+    with pytest.raises(ws.WindshearError) as e:
+        fn()
+    assert e.value.code == ws.STATUS[code], e.value
+    assert e.value.message and e.value.message == sim.errmsg
+    assert np.array_equal(sim.get_state(), before)
+    return e.value
+
+
+def test_bad_step_raises_with_message_and_leaves_state():
+    sim = ws.Sim(state=start_state())
+    sim.step(0.02, CONTROLS)
+    e = expect_unchanged(sim, lambda: sim.step(0.0, CONTROLS), "WS_E_RANGE")
+    assert "dt" in e.message
+    expect_unchanged(sim, lambda: sim.step(float("nan"), CONTROLS),
+                     "WS_E_RANGE")
+    bad_u = ws.Controls(elevator_rad=float("inf"))
+    expect_unchanged(sim, lambda: sim.step(0.02, bad_u), "WS_E_NONFINITE")
+    sim.step(0.02, CONTROLS)               # still usable
+    assert sim.errmsg == ""
+
+
+def test_bad_state_raises_and_leaves_state():
+    sim = ws.Sim(state=start_state())
+    x = start_state()
+    x[5] = float("nan")
+    expect_unchanged(sim, lambda: sim.set_state(x), "WS_E_NONFINITE")
+    x = start_state()
+    x[8] = 95 * DEG
+    e = expect_unchanged(sim, lambda: sim.set_state(x), "WS_E_RANGE")
+    assert "pitch" in e.message
+    x = start_state()
+    x[1:4] = 0.0
+    expect_unchanged(sim, lambda: sim.set_state(x), "WS_E_RANGE")
+    with pytest.raises(ValueError):
+        sim.set_state(np.zeros(14))
+
+
+def test_failing_callback_wind_rolls_back_the_step():
+    state = {"fail": False}
+
+    def flaky(t, p):
+        if state["fail"]:
+            raise ZeroDivisionError("data gap")
+        return wavy(t, p)
+
+    sim = ws.Sim(wind=ws.Wind.callback(flaky), state=start_state())
+    sim.step(0.02, CONTROLS)
+    before = sim.get_state()
+    state["fail"] = True
+    with pytest.raises(ws.WindshearError) as e:
+        sim.step(0.02, CONTROLS)
+    assert e.value.code == ws.STATUS["WS_E_CALLBACK"]
+    assert isinstance(e.value.__cause__, ZeroDivisionError)
+    assert np.array_equal(sim.get_state(), before)
+    state["fail"] = False
+    sim.step(0.02, CONTROLS)
+
+
+def test_failing_force_model_rolls_back_the_step():
+    sim = ws.Sim(state=start_state())
+
+    def broken(fin, fout):
+        raise ValueError("table lookup out of range")
+    sim.set_force_model(broken)
+    before = sim.get_state()
+    with pytest.raises(ws.WindshearError) as e:
+        sim.step(0.02, CONTROLS)
+    assert e.value.code == ws.STATUS["WS_E_CALLBACK"]
+    assert "table lookup" in str(e.value)
+    assert isinstance(e.value.__cause__, ValueError)
+    assert np.array_equal(sim.get_state(), before)
+    sim.set_force_model(lambda fin, fout: 1)    # plain failure code
+    with pytest.raises(ws.WindshearError) as e:
+        sim.step(0.02, CONTROLS)
+    assert e.value.code == ws.STATUS["WS_E_CALLBACK"]
+
+
+def test_create_errors():
+    ac = ws.Aircraft.generic()
+    ac.mass_kg = -1.0
+    with pytest.raises(ws.WindshearError) as e:
+        ws.Sim(ac)
+    assert "mass" in e.value.message
+    with pytest.raises(ws.WindshearError) as e:
+        ac.check()
+    assert e.value.code == ws.STATUS["WS_E_RANGE"]
+    cfg = ws.Config()
+    cfg.integrator = 7
+    with pytest.raises(ws.WindshearError) as e:
+        ws.Sim(config=cfg)
+    assert e.value.code == ws.STATUS["WS_E_OPTION"]
+    assert "integrator" in e.value.message
+    with pytest.raises(ws.WindshearError) as e:
+        ws.Config(case="Z")
+    assert e.value.code == ws.STATUS["WS_E_OPTION"]
+    sim = ws.Sim()
+    with pytest.raises(ws.WindshearError) as e:
+        sim.step(0.02)                        # no state yet
+    assert e.value.code == ws.STATUS["WS_E_INVALID"]
+    assert "set_state" in e.value.message
+
+
+def test_case_presets():
+    assert ws.Config(case="A").gradient_terms == 1
+    assert ws.Config(case="B").deriv_mode == ws._lib.WS_DERIV_BACKWARD
+    assert ws.Config(case="C").wind_rotation == 0
+    assert ws.Config(case="D").lateral_gradients == 0
+    e = ws.Config(case="E")
+    assert e.gradient_terms == 0 and e.wind_rotation == 0
+
+
+def test_ground_event_stops_the_run():
+    sim = ws.Sim(state=start_state(z=-5.0))
+    tr = sim.run(1000, 0.05, CONTROLS)
+    assert tr.status == ws.STATUS["WS_EVENT_GROUND"]
+    assert tr.event == "WS_EVENT_GROUND"
+    assert len(tr) < 1001 and tr["z"][-1] >= 0.0 > tr["z"][-2]
+
+
+def test_control_schedule_and_function():
+    n = 10
+    sched = np.tile([-2.0 * DEG, 1.0 * DEG, 0.0, 0.0, 50000.0], (n, 1))
+    _, a = fly(n=n, controls=sched)
+    _, b = fly(n=n, controls=lambda t, x: CONTROLS)
+    _, c = fly(n=n)
+    assert np.array_equal(a.x, c.x) and np.array_equal(b.x, c.x)
+    with pytest.raises(ValueError):
+        fly(n=n, controls=sched[:5])
+
+
+@pytest.mark.skipif(not ws.has_feature("cvode"), reason="built without CVODE")
+def test_cvode_agrees_with_rk4():
+    _, rk = fly(ws.Wind.callback(wavy), n=100, dt=0.05)
+    cfg = ws.Config(integrator=ws._lib.WS_INTEG_CVODE, cvode_rtol=1e-10,
+                    cvode_atol=1e-10)
+    _, cv = fly(ws.Wind.callback(wavy), cfg, n=100, dt=0.05)
+    assert np.allclose(cv.x[:, 10:13], rk.x[:, 10:13], rtol=0, atol=1e-3)
+    assert np.allclose(cv.x[:, 1:4], rk.x[:, 1:4], rtol=0, atol=1e-5)
+
+
+def test_wind_can_be_replaced_and_is_kept_alive():
+    sim = ws.Sim(wind=ws.Wind.constant([3, 0, 0]), state=start_state())
+    sim.step(0.02, CONTROLS)
+    sim.set_wind(ws.Wind.callback(wavy))
+    assert sim.wind.kind == "callback"
+    import gc
+    gc.collect()
+    sim.run(5, 0.02, CONTROLS)
+    sim.set_wind(None)
+    sim.step(0.02, CONTROLS)
