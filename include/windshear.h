@@ -553,7 +553,405 @@ WS_API void ws_dcm_body_from_ned(const double euler_rad[3], double out[9]);
  * ==== END AIRCRAFT-DATA SECTION ======================================= */
 
 /* ==== BEGIN SCENARIO SECTION (control laws, go-around, takeoff,
- *      approach/takeoff scenarios, CAT II window) ====================== */
+ *      approach/takeoff scenarios, CAT II window) ======================
+ * Three layers, each usable alone (derivations in doc/theory-control.md,
+ * usage in doc/scenarios.md):
+ *   1. ws_autopilot: the automatic control laws of Chang Eq. 4.6-4.11 with
+ *      the Table 4.2 gains (SI), engine lag and surface/thrust limits.  A
+ *      host computes the guidance inputs (ws_control_input) each frame.
+ *   2. ws_path: where a flight goes relative to the microburst centre
+ *      (Fig. 5.1, 5.4; Tables 5.1-5.2 presets).
+ *   3. ws_scenario: an approach (with the go-around logic and the severity
+ *      classification of Ch. V-1) or a takeoff, flown at a fixed host frame
+ *      dt with ws_step through any ws_wind; results include the CAT II
+ *      window (Fig. 5.8-5.11), N_S time ratios, F-factor and standard
+ *      deviations inside the microburst cell (Fig. 5.24-5.25).
+ * All structs are plain (no pointers except where stated), start with
+ * struct_size and have a *_init function; no callbacks are required.
+ * ---------------------------------------------------------------------- */
+
+/* Flight phase: selects the Table 4.2 column and the scenario kind. */
+enum ws_phase { WS_PHASE_APPROACH = 0, WS_PHASE_TAKEOFF = 1 };
+
+/* Gains of Eq. 4.6-4.9, SI.  Table 4.2 prints English units; the
+ * conversions are in doc/theory-control.md:
+ *   rad/(ft/s) -> rad/(m/s): divide by 0.3048;
+ *   thrust gain: Table 4.2's "lbf/ft s^-1" is read as a thrust RATE per
+ *   unit airspeed error, (lbf/s)/(ft/s) -> (N/s)/(m/s): x 4.4482216/0.3048.
+ * Sign convention: the Table 4.2 signs are kept.  They assume elevator
+ * +TE down with Cm_de < 0, and aileron/rudder deflections whose positive
+ * sense gives a positive rolling/yawing moment; ws_autopilot_init reads
+ * the aircraft's Cm_de, Cl_da, Cn_dr and flips the sense of a surface
+ * whose data use the opposite convention (sense_* fields). */
+typedef struct ws_control_gains {
+    uint32_t struct_size;     /* set by ws_control_gains_init            */
+    int32_t reserved_;
+    double kE_zdot;           /* d(delta_E)/d(Zdot), rad per m/s (Zdot down +) */
+    double kE_theta;          /* d(delta_E)/d(theta), rad/rad            */
+    double kR_ydot;           /* d(delta_R)/d(Ydot), rad per m/s (Ydot right +) */
+    double kR_psi;            /* d(delta_R)/d(psi), rad/rad              */
+    double kA_ydot;           /* d(delta_A)/d(Ydot), rad per m/s         */
+    double kA_phi;            /* d(delta_A)/d(phi), rad/rad              */
+    double kT_xdot;           /* d(delta_T)/d(Xdot), (N/s) per (m/s)     */
+} ws_control_gains;
+
+/* PA landing column of Table 4.2 (converted). */
+WS_API void ws_control_gains_init(ws_control_gains *g);
+/* Table 4.2 column for an aircraft: "PA", "EJ", "STOL" (landing) or "PA"
+ * (takeoff, phase WS_PHASE_TAKEOFF).  Matching is on the name's prefix,
+ * case-insensitive ("PA-TO" -> PA; "generic" -> PA).  WS_E_OPTION for a
+ * name or phase without a column (e.g. EJ takeoff), *out unchanged. */
+WS_API ws_status ws_control_gains_table42(const char *aircraft_name,
+                                          int32_t phase,
+                                          ws_control_gains *out);
+
+/* Pitch/thrust modes of the autopilot. */
+enum ws_pitch_mode {
+    WS_PITCH_PATH = 0,      /* Eq. 4.6: sink-rate and pitch terms        */
+    WS_PITCH_ATTITUDE = 1   /* Eq. 4.6 without the sink-rate term: holds
+                               theta_cmd (go-around, takeoff climb)     */
+};
+enum ws_thrust_mode {
+    WS_THRUST_LAW = 0,      /* Eq. 4.9: rate command from airspeed error */
+    WS_THRUST_HOLD = 1,     /* delta_T = 0: thrust held (takeoff > 65 kt) */
+    WS_THRUST_FULL = 2      /* go to thrust_max_N (go-around)           */
+};
+
+/* Control-law state and configuration.  Fill with ws_autopilot_init, then
+ * set trim/reference fields (the scenario does this from the trim). */
+typedef struct ws_autopilot {
+    uint32_t struct_size;     /* set by ws_autopilot_init                */
+    int32_t pitch_mode;       /* enum ws_pitch_mode                      */
+    int32_t thrust_mode;      /* enum ws_thrust_mode                     */
+    int32_t engine_mode;      /* enum ws_engine_mode, from the aircraft   */
+    ws_control_gains gains;
+    /* trim values delta_EN, delta_AN, delta_RN and i_T (held fixed); the
+     * trim's thrust_cmd is ignored (delta_TN = 0 in rate mode). */
+    ws_controls trim;
+    double theta_ref_rad;     /* theta_N (Eq. 4.6)                        */
+    double phi_ref_rad;       /* phi_N (Eq. 4.8)                          */
+    double psi_ref_rad;       /* psi_N (Eq. 4.7); psi errors wrap to +-pi */
+    double airspeed_ref_mps;  /* Xdot_N, the trimmed airspeed (Eq. 4.9)   */
+    double theta_cmd_rad;     /* WS_PITCH_ATTITUDE target                 */
+    double theta_cmd_rate_radps; /* > 0: the pitch target moves toward
+                                    theta_cmd at this rate (3 deg/s)     */
+    double elevator_min_rad, elevator_max_rad; /* surface limits         */
+    double aileron_max_rad;   /* |delta_A| limit                          */
+    double rudder_max_rad;    /* |delta_R| limit                          */
+    double thrust_min_N, thrust_max_N; /* from the aircraft              */
+    double engine_tau_s;      /* t_c of Eq. 4.9-4.10, from the aircraft   */
+    double sense_elevator;    /* +1 or -1 (see ws_control_gains)          */
+    double sense_aileron;
+    double sense_rudder;
+    /* internal state (reset by ws_autopilot_reset) */
+    double theta_target_rad;  /* current (rate-limited) pitch target      */
+    double thrust_level_cmd_N;/* WS_ENGINE_LEVEL: integrated delta_T     */
+    int32_t started;          /* 0 until the first update                 */
+    int32_t target_mode;      /* pitch mode the target was last set for   */
+} ws_autopilot;
+
+/* Guidance inputs for one frame.  "Path frame": x along the intended
+ * track, y to its right, z down; inertial (ground-referenced) rates. */
+typedef struct ws_control_input {
+    uint32_t struct_size;     /* set by ws_control_input_init            */
+    int32_t reserved_;
+    double sink_rate_mps;     /* Zdot: inertial, down positive           */
+    double sink_rate_ref_mps; /* Zdot_R (ws_reference_rates)             */
+    double side_speed_mps;    /* Ydot: inertial, to the right of track   */
+    double side_speed_ref_mps;/* Ydot_R                                  */
+    double euler_rad[3];      /* phi, theta, psi of the state            */
+    double airspeed_mps;      /* Xdot of Eq. 4.9: V relative to the air  */
+    double airspeed_dot_mps2; /* Xddot: dV/dt                            */
+    double thrust_N;          /* state F_T                               */
+    double thrust_rate_Nps;   /* state dF_T/dt                           */
+} ws_control_input;
+
+WS_API void ws_control_input_init(ws_control_input *in);
+/* Gains from gains (NULL: Table 4.2 for the aircraft's name, approach),
+ * limits and engine data from the aircraft, trim and references zero,
+ * modes PATH/LAW.  Surface limits: elevator -20..+15 deg, aileron 20 deg,
+ * rudder 25 deg (doc/theory-control.md).  WS_E_OPTION if gains is NULL
+ * and the name has no Table 4.2 column. */
+WS_API ws_status ws_autopilot_init(ws_autopilot *ap, const ws_aircraft *ac,
+                                   const ws_control_gains *gains,
+                                   ws_error *err);
+/* Forget the internal state (pitch target, integrated thrust command). */
+WS_API void ws_autopilot_reset(ws_autopilot *ap);
+/* One frame of Eq. 4.6-4.9: fills *out (held over the next ws_step of
+ * dt_s).  Surfaces are clipped to their limits; the thrust command is
+ * bounded so that the lagged engine (Eq. 4.10-4.11) approaches, but does
+ * not overshoot, thrust_min_N/thrust_max_N.  Updates the internal state. */
+WS_API ws_status ws_autopilot_update(ws_autopilot *ap,
+                                     const ws_control_input *in, double dt_s,
+                                     ws_controls *out);
+
+/* Reference sink and side speeds toward the touchdown (or, for takeoff,
+ * the reference) point: the rates that carry the aircraft from where it is
+ * to the point at its present ground speed:
+ *   Zdot_R = h V_g / d,  Ydot_R = -y V_g / d,  d = max(dist_to_go, d_min)
+ * h height above the point (m), y lateral offset (m, right +), dist_to_go
+ * along-track distance still to fly (m), V_g along-track ground speed
+ * (m/s), d_min > 0 (m) keeps the rates bounded at the point. */
+WS_API void ws_reference_rates(double height_m, double lateral_m,
+                               double dist_to_go_m, double ground_speed_mps,
+                               double d_min_m, double *out_zdot_ref_mps,
+                               double *out_ydot_ref_mps);
+
+/* ---- go-around and severity (Ch. IV-4, V-1) ------------------------ */
+/* 1 if the point is outside the cone of half-angle cone_rad about the
+ * beam (glide slope gamma_rad down to the touchdown point, localizer along
+ * the track) and above min_height_m; 0 otherwise.  Vertical and lateral
+ * angles are seen from the touchdown point. */
+WS_API int32_t ws_outside_cone(double height_m, double lateral_m,
+                               double dist_to_go_m, double gamma_rad,
+                               double cone_rad, double min_height_m);
+
+enum ws_outcome {
+    WS_OUTCOME_NONE = 0,          /* not flown                            */
+    WS_OUTCOME_TOUCHDOWN = 1,     /* on the runway, sink rate acceptable  */
+    WS_OUTCOME_GROUND_CONTACT = 2,/* ground short/off the runway, hard, or
+                                     during a go-around or climb-out     */
+    WS_OUTCOME_GO_AROUND = 3,     /* go-around reached the success height */
+    WS_OUTCOME_CLIMB_OUT = 4,     /* takeoff reached the end height       */
+    WS_OUTCOME_LEFT_FIELD = 5,    /* wind field reported the aircraft out */
+    WS_OUTCOME_TIME_LIMIT = 6,
+    WS_OUTCOME_NO_LIFTOFF = 7,    /* takeoff ran off the runway end       */
+    WS_OUTCOME_FAILED = 8         /* integrator/field error (see message) */
+};
+WS_API const char *ws_outcome_name(int32_t outcome); /* static */
+
+enum ws_severity {
+    WS_SEVERITY_NONE = 0,         /* not classified (takeoff, or no run)  */
+    WS_SEVERITY_LIGHT = 1,        /* never left the 0.7 deg cone          */
+    WS_SEVERITY_MODERATE = 2,     /* the 15 deg go-around succeeded       */
+    WS_SEVERITY_MODERATE_20 = 3,  /* only the 20 deg re-run succeeded (the
+                                     text leaves this case open; reported
+                                     apart so hosts can choose)          */
+    WS_SEVERITY_SEVERE = 4        /* both go-arounds ended on the ground  */
+};
+WS_API const char *ws_severity_name(int32_t severity); /* static */
+/* Classification from the three facts.  ga15/ga20: enum ws_outcome of the
+ * go-around flights (NONE if not flown).  A go-around succeeds unless it
+ * ends in WS_OUTCOME_GROUND_CONTACT or WS_OUTCOME_FAILED. */
+WS_API int32_t ws_severity_classify(int32_t left_cone, int32_t ga15_outcome,
+                                    int32_t ga20_outcome);
+
+/* ---- paths (Fig. 5.1, 5.4; Tables 5.1-5.2) ------------------------- */
+/* The point (x0, y0) is where the intended path meets the microburst
+ * centre, in the SITE frame of the wind data (east-north-up, the grid's
+ * frame; F_E X_E = y, Y_E = x).  heading: direction of flight, measured
+ * from site +x toward site +y (counter-clockwise seen from above; the F_E
+ * heading is psi = pi/2 - heading).  Approach: z0 is the height at which
+ * the glide slope passes (x0, y0); the touchdown point is z0/tan(gamma)
+ * beyond it.  Takeoff: z0 is the height of the 10 deg reference climb
+ * (after a 5000 ft reference ground run) at (x0, y0); negative z0 puts the
+ * centre |z0|/tan(10 deg) before the reference liftoff point. */
+typedef struct ws_path {
+    uint32_t struct_size;     /* set by ws_path_init                     */
+    int32_t reserved_;
+    double x0_m, y0_m;        /* site frame, m                           */
+    double z0_m;              /* m, see above                            */
+    double heading_rad;       /* from site +x toward +y                  */
+} ws_path;
+
+WS_API void ws_path_init(ws_path *p);   /* AB approach preset */
+/* Named preset "AB", "CD", "GH", "YZ", "IJ", "KL" (case-insensitive):
+ * x0, y0, heading from Tables 5.1-5.2 in the frame of the bundled
+ * 5AU18xx data (doc/scenarios.md); z0 from the table of the phase, 0 where
+ * that table does not list the path.  WS_E_OPTION for other names. */
+WS_API ws_status ws_path_preset(const char *name, int32_t phase,
+                                ws_path *out);
+
+/* ---- scenarios ------------------------------------------------------ */
+/* Ground/gear model for the takeoff roll (and approach touchdown test):
+ * two gear legs (nose and main, the main leg standing for both main gears)
+ * as spring-dampers normal to the runway, rolling friction along the
+ * wheel's heading, a saturating cornering force across it. */
+typedef struct ws_gear {
+    uint32_t struct_size;     /* set by ws_gear_init                     */
+    int32_t reserved_;
+    double nose_x_m;          /* body x of the nose wheel (+ ahead of cg) */
+    double main_x_m;          /* body x of the main wheels (- behind)     */
+    double strut_z_m;         /* body z of the wheel contact at zero
+                                 compression (+ below cg)                 */
+    double stiffness_Npm;     /* total vertical stiffness, N/m            */
+    double damping_Nspm;      /* total vertical damping, N s/m            */
+    double mu_roll;           /* rolling friction coefficient             */
+    double mu_side;           /* cornering force limit / normal force     */
+    double side_speed_ref_mps;/* lateral slip speed giving tanh(1) of it  */
+} ws_gear;
+/* B727-sized defaults (doc/theory-control.md); stiffness/damping scale
+ * with mass_kg so that the static compression is 0.25 m at zeta 0.7. */
+WS_API void ws_gear_init(ws_gear *g, double mass_kg);
+
+typedef struct ws_scenario_spec {
+    uint32_t struct_size;     /* set by ws_scenario_spec_init            */
+    int32_t phase;            /* enum ws_phase                           */
+    ws_path path;
+    ws_sim_config sim;        /* integrator, Case A-E, density, ...       */
+    double dt_s;              /* host frame (0.05 s)                      */
+    double time_limit_s;      /* 0: automatic (from the path length)      */
+    int32_t gains_from_table; /* 1: Table 4.2 by aircraft name; 0: gains  */
+    int32_t trim_surface;     /* WS_TRIM_STABILIZER or WS_TRIM_ELEVATOR;
+                                 -1: from the aircraft (stabilizer if
+                                 Cm_iT != 0, else elevator)               */
+    ws_control_gains gains;
+    /* approach */
+    double glide_slope_rad;   /* 3 deg                                    */
+    double start_height_m;    /* 600 m (1968 ft), trimmed there          */
+    double airspeed_mps;      /* trim airspeed (136 kt for PA)           */
+    double touchdown_height_m;/* cg height that counts as ground (0)     */
+    double runway_length_m;   /* beyond the threshold (3200 m)           */
+    double runway_half_width_m; /* 22.5 m                                 */
+    double max_touchdown_sink_mps; /* harder is ground contact (3.05)    */
+    int32_t classify;         /* 1: fly the go-around re-runs (severity) */
+    int32_t go_around;        /* 1: the primary flight also goes around  */
+    double cone_rad;          /* 0.7 deg                                  */
+    double cone_min_height_m; /* 100 ft                                   */
+    double ga_pitch1_rad;     /* 15 deg                                   */
+    double ga_pitch2_rad;     /* 20 deg                                   */
+    double ga_pitch_rate_radps;  /* 3 deg/s toward the go-around pitch    */
+    double ga_success_height_m;  /* 1000 ft: go-around has succeeded      */
+    double window_height_m;   /* 100 ft decision height                   */
+    double window_half_height_m; /* 12 ft                                 */
+    double window_half_width_m;  /* 75 ft                                 */
+    double ns_threshold1_ps2; /* 5e-5 s^-2                                */
+    double ns_threshold2_ps2; /* 1e-4 s^-2                                */
+    double cell_radius_m;     /* 18000 ft: the "microburst cell" for SDs  */
+    double ref_dmin_m;        /* d_min of ws_reference_rates (150 m)      */
+    /* takeoff */
+    ws_gear gear;             /* ws_gear_init with the aircraft's mass if
+                                 struct_size == 0 at create time         */
+    double ref_ground_run_m;  /* 5000 ft (Fig. 5.4 reference)             */
+    double ref_climb_rad;     /* 10 deg (Fig. 5.4 reference)              */
+    double initial_speed_mps; /* ground speed at brake release (> 0: the
+                                 equations need V > 0) (1 m/s)            */
+    double thrust_law_speed_mps; /* thrust law to this airspeed, then held
+                                    (65 kt)                              */
+    double rotate_speed_mps;  /* rotation starts (airspeed, 130 kt)       */
+    double rotate_pitch_rad;  /* 10 deg                                   */
+    double rotate_rate_radps; /* 3 deg/s                                  */
+    double end_height_m;      /* climb-out ends here (1500 ft)            */
+    double takeoff_runway_m;  /* runway available from brake release;
+                                 beyond it without liftoff: NO_LIFTOFF
+                                 (3500 m)                                 */
+} ws_scenario_spec;
+
+WS_API void ws_scenario_spec_init(ws_scenario_spec *s, int32_t phase);
+
+/* Standard deviations "from trim" (root mean square of the departure from
+ * the trimmed value) over the frames within cell_radius_m of (x0, y0),
+ * Fig. 5.24-5.25.  Angles rad, speeds m/s, gradients 1/s in the path
+ * frame (x along track, z down). */
+typedef struct ws_cell_sd {
+    int32_t n_frames;
+    int32_t reserved_;
+    double theta_rad, phi_rad, psi_rad, beta_rad, alpha_rad;
+    double thrust_ratio;      /* (F_T - F_trim) / F_trim                  */
+    double sink_rate_mps;     /* Zdot - Zdot_trim                         */
+    double dWx_dx_ps, dWx_dz_ps, dWz_dx_ps, dWz_dz_ps;
+} ws_cell_sd;
+
+typedef struct ws_scenario_results {
+    uint32_t struct_size;     /* caller sets sizeof; checked             */
+    int32_t phase;
+    int32_t outcome;          /* primary flight, enum ws_outcome          */
+    int32_t severity;         /* enum ws_severity (approach, classify=1)  */
+    int32_t left_cone;        /* primary flight left the cone above 100 ft */
+    int32_t ga15_outcome, ga20_outcome; /* go-around re-runs (or NONE)   */
+    int32_t window_reached;   /* primary flight crossed the window plane  */
+    int32_t window_met;       /* |dZ100| <= 12 ft and |dY100| <= 75 ft    */
+    int32_t n_flights;        /* trajectories stored (1..3)               */
+    int32_t reserved_;
+    /* trim at the start (approach) or the climb reference (takeoff) */
+    double trim_airspeed_mps, trim_alpha_rad, trim_theta_rad, trim_thrust_N;
+    double trim_stabilizer_rad, trim_elevator_rad, trim_residual;
+    /* CAT II window (Fig. 5.10-5.11, Tables 5.4-5.5), primary flight:
+     * dZ height above the glide slope, dU airspeed minus trim airspeed,
+     * dY right of the localizer, dV = dY/dt; at the along-track station
+     * where the glide slope is at window_height_m (NaN if not reached). */
+    double dZ100_m, dU100_mps, dY100_m, dV100_mps;
+    double ga_time_s;         /* primary flight's cone exit (NaN if none) */
+    double ga_height_m;
+    /* N_S = (W_Z/Z) dW_X/dX along the primary flight, from the start to
+     * the window (to the end if the window is not reached) */
+    double ns_time_ratio1, ns_time_ratio2; /* shares of frames, 0..1      */
+    double ns_max_abs_ps2;
+    /* F-factor F = Wdot_X/g + W_ZE/V (along-track, W_ZE down +) */
+    double ffactor_peak;
+    double ffactor_1km_peak;  /* largest mean of F over 1 km of track     */
+    ws_cell_sd cell;
+    /* end of the primary flight */
+    double end_time_s, end_x_m, end_y_m; /* x from the touchdown (approach)
+                                            or brake-release point, path
+                                            frame */
+    double end_height_m, end_sink_rate_mps, min_height_m;
+    double max_dz_m;          /* largest |height - glide slope| above the
+                                 window (approach)                        */
+    /* takeoff */
+    double liftoff_distance_m, liftoff_airspeed_mps, liftoff_time_s;
+    double thrust_ratio_hold; /* F_T / thrust_max_N when the thrust law
+                                 stops (65 kt)                             */
+    double climb_angle_rad;   /* inertial flight-path angle, mean of the
+                                 last 20 s                                 */
+    double climb_rate_mps, climb_airspeed_mps, climb_theta_rad;
+} ws_scenario_results;
+
+typedef struct ws_scenario ws_scenario;
+
+/* Copies spec and aircraft; wind is borrowed (NULL = still air) and must
+ * outlive the scenario.  Trims the aircraft (approach: at the start point
+ * in the wind sampled there; takeoff: the climb-out reference) and checks
+ * the spec.  Errors: WS_E_NULL, WS_E_VERSION (struct_size), WS_E_RANGE,
+ * WS_E_OPTION, the trim's and the wind's errors. */
+WS_API ws_status ws_scenario_create(const ws_scenario_spec *spec,
+                                    const ws_aircraft *aircraft,
+                                    const ws_wind *wind, ws_scenario **out,
+                                    ws_error *err);
+WS_API void ws_scenario_free(ws_scenario *sc);   /* NULL is a no-op */
+/* Fly: the primary flight and, for an approach with classify = 1 that
+ * left the cone, the 15 deg and (if that ends on the ground) 20 deg
+ * go-around re-runs.  WS_OK when the flights ran to an outcome (whatever
+ * it is); errors only for misuse or memory.  May be called again (runs
+ * afresh). */
+WS_API ws_status ws_scenario_run(ws_scenario *sc);
+WS_API ws_status ws_scenario_get_results(const ws_scenario *sc,
+                                         ws_scenario_results *out);
+/* Trajectory of flight i (0 primary, 1 go-around 15 deg, 2 20 deg):
+ * row-major table of *n_rows x WS_TRAJ_NCOLS doubles, owned by the
+ * scenario, valid until the next run or free.  NULL if not flown. */
+enum ws_traj_col {
+    WS_TRAJ_T = 0, WS_TRAJ_X_NED, WS_TRAJ_Y_NED, WS_TRAJ_Z_NED,
+    WS_TRAJ_X_PATH,           /* along track from TD / brake release, m   */
+    WS_TRAJ_Y_PATH,           /* right of track, m                        */
+    WS_TRAJ_HEIGHT,           /* m                                        */
+    WS_TRAJ_DZ,               /* height above the reference path, m       */
+    WS_TRAJ_AIRSPEED, WS_TRAJ_GROUNDSPEED, WS_TRAJ_SINK_RATE,
+    WS_TRAJ_ALPHA, WS_TRAJ_BETA, WS_TRAJ_PHI, WS_TRAJ_THETA, WS_TRAJ_PSI,
+    WS_TRAJ_P, WS_TRAJ_Q, WS_TRAJ_R,
+    WS_TRAJ_ELEVATOR, WS_TRAJ_AILERON, WS_TRAJ_RUDDER, WS_TRAJ_STABILIZER,
+    WS_TRAJ_THRUST, WS_TRAJ_THRUST_CMD,
+    WS_TRAJ_WIND_X, WS_TRAJ_WIND_Y, WS_TRAJ_WIND_Z, /* path frame, m/s:
+                                    x tailwind +, z down +                */
+    WS_TRAJ_FFACTOR, WS_TRAJ_NS,
+    WS_TRAJ_MODE,             /* 0 approach/roll, 1 go-around, 2 rotation
+                                 or climb, 3 on ground after touchdown    */
+    WS_TRAJ_NCOLS
+};
+WS_API const double *ws_scenario_trajectory(const ws_scenario *sc,
+                                            int32_t flight,
+                                            int32_t *n_rows);
+/* Column name (static; "" if out of range), SI units in doc/scenarios.md */
+WS_API const char *ws_traj_column_name(int32_t col);
+/* Write flight i as CSV (header line of column names).  NetCDF needs a
+ * WITH_NETCDF build (WS_E_UNSUPPORTED otherwise). */
+WS_API ws_status ws_scenario_write_csv(const ws_scenario *sc, int32_t flight,
+                                       const char *path, ws_error *err);
+WS_API ws_status ws_scenario_write_netcdf(const ws_scenario *sc,
+                                          int32_t flight, const char *path,
+                                          ws_error *err);
+/* Message for the last failure on this scenario ("" if none). */
+WS_API const char *ws_scenario_errmsg(const ws_scenario *sc);
 /* ==== END SCENARIO SECTION ============================================ */
 
 /* ==== BEGIN STUDY SECTION (Chapter V studies, parallel sweeps) ========
