@@ -936,27 +936,32 @@ WS_API int32_t ws_severity_classify(int32_t left_cone, int32_t ga15_outcome,
 
 /* ---- paths (Fig. 5.1, 5.4; Tables 5.1-5.2) ------------------------- */
 /* The point (x0, y0) is where the intended path meets the microburst
- * centre, in the SITE frame of the wind data (east-north-up, the grid's
- * frame; F_E X_E = y, Y_E = x).  heading: direction of flight, measured
- * from site +x toward site +y (counter-clockwise seen from above; the F_E
- * heading is psi = pi/2 - heading).  Approach: z0 is the height at which
- * the glide slope passes (x0, y0); the touchdown point is z0/tan(gamma)
- * beyond it.  Takeoff: z0 is the height of the 10 deg reference climb
- * (after a 5000 ft reference ground run) at (x0, y0); negative z0 puts the
- * centre |z0|/tan(10 deg) before the reference liftoff point. */
+ * centre, in the DISSERTATION's horizontal frame (Fig. 5.1, Ch. III):
+ * metres from the F_E origin, x EAST and y SOUTH; for the bundled
+ * 5AU18xx data that origin is the data set's north-west corner (the
+ * convention of the analytic section, ws_jaws_ned_from_dissertation):
+ *   F_E (X_E, Y_E) = (-y0, x0).
+ * heading: the dissertation's theta, direction of flight measured from +x
+ * toward +y (clockwise seen from above); F_E track azimuth
+ *   psi = pi/2 + theta (from north toward east).
+ * Approach: z0 is the height at which the glide slope passes (x0, y0);
+ * the touchdown point is z0/tan(gamma) beyond it.  Takeoff: z0 is the
+ * height of the 10 deg reference climb (after a 5000 ft reference ground
+ * run) at (x0, y0); negative z0 puts the centre |z0|/tan(10 deg) before
+ * the reference liftoff point (Fig. 5.4). */
 typedef struct ws_path {
     uint32_t struct_size;     /* set by ws_path_init                     */
     int32_t reserved_;
-    double x0_m, y0_m;        /* site frame, m                           */
+    double x0_m, y0_m;        /* m, x east, y south (see above)          */
     double z0_m;              /* m, see above                            */
-    double heading_rad;       /* from site +x toward +y                  */
+    double heading_rad;       /* theta, from +x toward +y (clockwise)    */
 } ws_path;
 
 WS_API void ws_path_init(ws_path *p);   /* AB approach preset */
 /* Named preset "AB", "CD", "GH", "YZ", "IJ", "KL" (case-insensitive):
- * x0, y0, heading from Tables 5.1-5.2 in the frame of the bundled
- * 5AU18xx data (doc/scenarios.md); z0 from the table of the phase, 0 where
- * that table does not list the path.  WS_E_OPTION for other names. */
+ * x0, y0, heading from Tables 5.1-5.2 (ws_jaws_path_get); z0 from the
+ * table of the phase, 0 where that table does not list the path.
+ * WS_E_OPTION for other names. */
 WS_API ws_status ws_path_preset(const char *name, int32_t phase,
                                 ws_path *out);
 
@@ -1001,6 +1006,9 @@ typedef struct ws_scenario_spec {
     double touchdown_height_m;/* cg height that counts as ground (0)     */
     double runway_length_m;   /* beyond the threshold (3200 m)           */
     double runway_half_width_m; /* 22.5 m                                 */
+    double touchdown_short_m; /* touching down up to this far before the
+                                 threshold still counts (60 m; no flare
+                                 is modelled)                            */
     double max_touchdown_sink_mps; /* harder is ground contact (3.05)    */
     int32_t classify;         /* 1: fly the go-around re-runs (severity) */
     int32_t go_around;        /* 1: the primary flight also goes around  */
