@@ -179,7 +179,8 @@ ws_status ws__eom_eval(const ws__eom *e, double t, const ws_state *x,
         return ws__error(err, WS_E_RANGE,
                          "airspeed %.3g m/s too small for alpha and beta", Vt);
     ad.airspeed_mps = Vt;
-    ad.alpha_rad = atan2(V[2], V[0]);
+    /* atan(w/u) is atan2(w, u) for u > 0 and about half the cost */
+    ad.alpha_rad = V[0] > 0.0 ? atan(V[2] / V[0]) : atan2(V[2], V[0]);
     ad.beta_rad = asin(V[1] / Vt);
     ad.height_m = -x->pos_ned_m[2];
     ad.rho_kgpm3 = air_density(cfg, ad.height_m, &rc);
