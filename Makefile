@@ -92,7 +92,7 @@ TESTS     := $(patsubst tests/%.c,$(BUILD)/tests/%,$(TEST_SRCS))
 BENCH_SRCS:= $(wildcard bench/*.c)
 BENCHES   := $(patsubst bench/%.c,$(BUILD)/bench/%,$(BENCH_SRCS))
 
-.PHONY: all lib tools examples demo test test-c test-python deps asan \
+.PHONY: FORCE all lib tools examples demo test test-c test-python deps asan \
         valgrind fuzz bench install uninstall config clean check-symbols
 
 all: lib tools
@@ -208,7 +208,8 @@ check-symbols: $(STATIC)
 	echo "check-symbols: no printing, exiting or aborting in the library"
 
 # ---- install ------------------------------------------------------------------
-$(BUILD)/windshear.pc: windshear.pc.in include/windshear.h
+# Regenerated on every install: it records PREFIX, which may differ per call.
+$(BUILD)/windshear.pc: windshear.pc.in include/windshear.h FORCE
 	@mkdir -p $(dir $@)
 	sed -e 's|@PREFIX@|$(PREFIX)|' -e 's|@LIBDIR@|$(LIBDIR)|' \
 	    -e 's|@INCLUDEDIR@|$(INCLUDEDIR)|' -e 's|@VERSION@|$(VERSION)|' \
@@ -238,5 +239,7 @@ config:
 
 clean:
 	rm -rf build build-asan build-vg build-fuzz
+
+FORCE:
 
 -include $(LIB_OBJS:.o=.d)
