@@ -48,6 +48,7 @@ static int cmp_d(const void *a, const void *b)
     return (x > y) - (x < y);
 }
 
+/* Median of n values (sorts v; v[0] is then the minimum). */
 static double median(double *v, int n)
 {
     qsort(v, (size_t)n, sizeof *v, cmp_d);
@@ -98,7 +99,7 @@ static ws_grid *synth(int32_t nt, int32_t storage)
 }
 
 static double bench_query(const ws_wind *wind, const double (*pos)[3],
-                          const double *t, double *sink)
+                          const double *t, double *sink, double *best)
 {
     double per[REPS];
     int r, i;
@@ -112,7 +113,9 @@ static double bench_query(const ws_wind *wind, const double (*pos)[3],
         }
         per[r] = (now_s() - t0) / NQ * 1e9;
     }
-    return median(per, REPS);
+    (void)median(per, REPS); /* sorts */
+    *best = per[0];
+    return per[REPS / 2];
 }
 
 static double bench_load(const char *const *paths, int nfiles)
@@ -143,7 +146,7 @@ int main(void)
     const char *four[4];
     ws_grid *g = synth(4, WS_STORE_Q16), *g1;
     unsigned seed = 7;
-    double sink = 0.0, ns;
+    double sink = 0.0, ns, best;
     int i, interp, f;
 
     for (i = 0; i < NQ; i++) {
@@ -163,7 +166,8 @@ int main(void)
         tq[i] = 130.0 + 0.01 * i; /* inside the 2nd snapshot interval */
     }
     printf("bench_grid: synthetic %dx%dx%d grid, 4 snapshots, %d queries x "
-           "%d reps, median\n",
+           "%d reps, median (and minimum) of the per-rep means, thread CPU "
+           "time\n",
            NX, NY, NZ, NQ, REPS);
     for (interp = 0; interp < 2; interp++) {
         ws_grid_wind_opts o;
@@ -172,14 +176,14 @@ int main(void)
         o.interp = interp;
         if (ws_wind_create_grid(g, &o, &w, NULL) != WS_OK)
             return 1;
-        ns = bench_query(w, (const double(*)[3])pos, tq, &sink);
-        printf("  query %-9s random points : %7.1f ns  (wind + 9 gradients "
-               "+ dW/dt, time-interpolated)%s\n",
-               interp ? "tricubic" : "trilinear", ns,
+        ns = bench_query(w, (const double(*)[3])pos, tq, &sink, &best);
+        printf("  query %-9s random points : %7.1f ns (min %6.1f)  (wind + "
+               "9 gradients + dW/dt, time-interpolated)%s\n",
+               interp ? "tricubic" : "trilinear", ns, best,
                interp ? "" : "  target <= 40 ns");
-        ns = bench_query(w, (const double(*)[3])path, tq, &sink);
-        printf("  query %-9s along a path   : %7.1f ns\n",
-               interp ? "tricubic" : "trilinear", ns);
+        ns = bench_query(w, (const double(*)[3])path, tq, &sink, &best);
+        printf("  query %-9s along a path   : %7.1f ns (min %6.1f)\n",
+               interp ? "tricubic" : "trilinear", ns, best);
         ws_wind_free(w);
     }
 

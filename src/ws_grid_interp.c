@@ -326,13 +326,23 @@ static WS_INLINE void tri_two(const size_t co[8], const float *a,
 {
     __m128d f[8], d[8], ex0, ex1, ex2, ex3, c00, c10, c01, c11, h0, h1, c0,
         c1, g0, g1, e0, e1;
-    int k;
-    for (k = 0; k < 8; k++) {
-        const __m128d fa = w_lane ? ld_w(a + co[k]) : ld_uv(a + co[k]);
-        const __m128d fb = w_lane ? ld_w(b + co[k]) : ld_uv(b + co[k]);
-        d[k] = _mm_sub_pd(fb, fa);
-        f[k] = _mm_add_pd(fa, _mm_mul_pd(s, d[k]));
-    }
+    /* written out (no loop) so that everything stays in registers */
+#define WS_NODE2_(k)                                                         \
+    do {                                                                     \
+        const __m128d fa_ = w_lane ? ld_w(a + co[k]) : ld_uv(a + co[k]);     \
+        const __m128d fb_ = w_lane ? ld_w(b + co[k]) : ld_uv(b + co[k]);     \
+        d[k] = _mm_sub_pd(fb_, fa_);                                         \
+        f[k] = _mm_add_pd(fa_, _mm_mul_pd(s, d[k]));                         \
+    } while (0)
+    WS_NODE2_(0);
+    WS_NODE2_(1);
+    WS_NODE2_(2);
+    WS_NODE2_(3);
+    WS_NODE2_(4);
+    WS_NODE2_(5);
+    WS_NODE2_(6);
+    WS_NODE2_(7);
+#undef WS_NODE2_
     ex0 = _mm_sub_pd(f[1], f[0]);
     ex1 = _mm_sub_pd(f[3], f[2]);
     ex2 = _mm_sub_pd(f[5], f[4]);
@@ -362,7 +372,7 @@ static WS_INLINE void tri_two(const size_t co[8], const float *a,
 
 /* Snapshot bracket of grid time tg (Eq. 4.4): A = snapshot ia, B = ib,
  * weight s of B, idt = 1 / (t_ib - t_ia) (0 for a held snapshot). */
-static ws_status time_bracket(const grid_wind *gw, double tg,
+static WS_INLINE ws_status time_bracket(const grid_wind *gw, double tg,
                               const float **A, const float **B, double *s,
                               double *idt)
 {
