@@ -871,6 +871,50 @@ static void test_in_sum(void **state)
     ws_grid_free(g);
 }
 
+/* The inside fast path (SIMD on x86-64) and the general path (scalar, used
+ * outside the box) agree: a point a hair outside a face is clamped onto
+ * the face and evaluated by the general path; the face point itself goes
+ * through the fast path. */
+static void test_fast_path_matches_general(void **state)
+{
+    ws_grid *g = make_grid(wavy_field, 3);
+    ws_wind *w = make_wind(g, WS_INTERP_TRILINEAR, WS_OUTSIDE_CLAMP, 0);
+    unsigned seed = 99;
+    int face, i, k;
+    (void)state;
+    for (face = 0; face < 6; face++) {
+        int a = face / 2, hi = face % 2;
+        /* NED column of site axis a */
+        int col = a == 0 ? 1 : a == 1 ? 0 : 2;
+        if (a == 2 && !hi)
+            continue; /* below the bottom face is below the ground */
+        for (i = 0; i < 50; i++) {
+            double p[3], t, q[3], n1[3], n2[3];
+            ws_wind_sample s_in, s_out;
+            random_inside(&seed, p, &t);
+            p[a] = hi ? HI[a] : LO[a];
+            memcpy(q, p, sizeof q);
+            q[a] += hi ? 1e-6 : -1e-6;
+            enu_to_ned_pos(p, n1);
+            enu_to_ned_pos(q, n2);
+            ws_assert_ok(ws_wind_sample_at(w, t, n1, &s_in));
+            ws_assert_ok(ws_wind_sample_at(w, t, n2, &s_out));
+            for (k = 0; k < 3; k++) {
+                ws_assert_near(s_in.wind_ned_mps[k], s_out.wind_ned_mps[k],
+                               1e-12, 1e-13);
+                ws_assert_near(s_in.dwdt_ned_mps2[k],
+                               s_out.dwdt_ned_mps2[k], 1e-15, 1e-12);
+            }
+            for (k = 0; k < 9; k++)
+                if (k % 3 != col)
+                    ws_assert_near(s_in.grad_ned_ps[k], s_out.grad_ned_ps[k],
+                                   1e-15, 1e-12);
+        }
+    }
+    ws_wind_free(w);
+    ws_grid_free(g);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -889,6 +933,7 @@ int main(void)
         cmocka_unit_test(test_ambient_continuity_line),
         cmocka_unit_test(test_opts_errors),
         cmocka_unit_test(test_in_sum),
+        cmocka_unit_test(test_fast_path_matches_general),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
