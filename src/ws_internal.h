@@ -108,6 +108,8 @@ typedef struct ws__mb_cell {
     double r2inv;               /* 1 / R^2 (OB) or 1 / rp^2 (Vicroy)     */
     double zs, eps;             /* OB z*, eps                            */
     double zm, alpha, c1, c2;   /* Vicroy                                */
+    double cut_sigma;           /* Vicroy: (r/rp)^2 beyond which the cell
+                                   is below 1e-35 of its scale: skipped */
     double zt2inv;              /* 1 / taper^2, 0 = no taper             */
     int32_t has_env;
     double t0, t1, t2, t3;      /* envelope times                        */

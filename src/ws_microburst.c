@@ -42,9 +42,9 @@ double ws__det_exp(double x)
         return 0.0;
     k = floor(x * INV_LN2 + 0.5);
     r = (x - k * LN2_HI) - k * LN2_LO; /* |r| <= 0.35 (Cody-Waite) */
-    /* Taylor series to r^17/17!: truncation < 1e-20 for |r| <= 0.35. */
+    /* Taylor series to r^13/13!: truncation < 5e-18 for |r| <= 0.347. */
     p = 1.0;
-    for (i = 17; i >= 1; i--)
+    for (i = 13; i >= 1; i--)
         p = 1.0 + p * r / (double)i;
     return ldexp(p, (int)k);
 }
@@ -219,6 +219,10 @@ ws_status ws__mb_prepare(const ws_microburst_cell *c, int det,
                              "Vicroy alpha %g not in 1..10", al);
         p.zm = c->vic_zm_m;
         p.alpha = al;
+        /* sigma with sigma^alpha = 160 alpha + 2 (see ws__mb_add) */
+        p.cut_sigma = al == 2.0 ? sqrt(322.0)
+                                : (al == 1.0 ? 162.0
+                                             : pow(160.0 * al + 2.0, 1.0 / al));
         p.c1 = c1;
         p.c2 = c2;
         /* TM-104053 eq. A1 */
@@ -402,6 +406,12 @@ ws_status ws__mb_add(const ws__mb_cell *c, int det, double t,
     xi = xi_ / c->sa_;
     eta = eta_ / c->sb_;
     s = xi * xi + eta * eta;
+    /* Vicroy decays like exp(-(r/rp)^(2 alpha)/(2 alpha)): beyond
+     * q = 160 alpha + 2 every term is below e^-80 (1e-35) of the cell's
+     * scale, so the cell is skipped there (a fixed, documented cut-off;
+     * it keeps superpositions of many small cells cheap). */
+    if (c->model == WS_MB_VICROY && s * c->r2inv > c->cut_sigma)
+        return WS_OK;
     radial(c, det, s, &ra, &rap, &f2, &f2p);
     vertical(c, det, z, &G, &G1, &G2);
     lam = c->lambda; /* unit envelope; A applied below */
