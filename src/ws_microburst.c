@@ -19,6 +19,12 @@
  */
 #include "ws_internal.h"
 
+/* No fused multiply-add contraction: the data set must be bit-for-bit
+ * reproducible (GCC already disables it in ISO C mode). */
+#if defined(__clang__)
+#pragma STDC FP_CONTRACT OFF
+#endif
+
 #include <stdlib.h>
 #include <string.h>
 
