@@ -431,7 +431,7 @@ static void check_same_bytes(const ws_grid *g, const char *path)
     ws_assert_ok(ws_grid_save_buffer(g, mem, m, &m, NULL));
     if (memcmp(mem, file, n) != 0)
         fail_msg("%s differs from a fresh ws_jaws_synth (regenerate with "
-                 "build/bin/ws-jaws-synth data, see data/README.md)", path);
+                 "build/bin/ws-grid synth, see data/README.md)", path);
     free(mem);
     free(file);
 }
