@@ -119,6 +119,8 @@ typedef struct ws__mb_cell {
     double cut_sigma;           /* Vicroy: (r/rp)^2 beyond which the cell
                                    is below 1e-35 of its scale: skipped */
     double zt2inv;              /* 1 / taper^2, 0 = no taper             */
+    double gsub;                /* subtracted from G(z) (ws__mb_raise_ground) */
+    double zfloor;              /* largest Z_E accepted (the ground)     */
     int32_t has_env;
     double t0, t1, t2, t3;      /* envelope times                        */
 } ws__mb_cell;
@@ -130,6 +132,14 @@ WS_HIDDEN ws_status ws__mb_prepare(const ws_microburst_cell *c, int det,
 WS_HIDDEN ws_status ws__mb_add(const ws__mb_cell *c, int det, double t_s,
                                const double pos_ned_m[3],
                                ws_wind_sample *acc);
+/* Put the cell's ground at F_E Z_E = ground_ned_z above its model
+ * ground (ground_ned_z < zg): G(z) -> G(z) - G(z_g), a constant change of
+ * the stream function, so continuity stays exact, the horizontal wind is
+ * unchanged and w = 0 on the new ground; queries below it are
+ * WS_E_BELOW_GROUND.  Used by the JAWS-like synthesis: radar syntheses
+ * put the lowest-scan outflow at z = 0 and integrate w up from w = 0. */
+WS_HIDDEN void ws__mb_raise_ground(ws__mb_cell *c, int det,
+                                   double ground_ned_z);
 WS_HIDDEN double ws__det_exp(double x);
 WS_HIDDEN double ws__det_log(double x);
 /* A microburst wind over prepared cells (copied). */

@@ -56,8 +56,8 @@ static const char *const SNAP_NAME[WS_JAWS_NSNAP] = {"5AU1845", "5AU1847",
 /* main cell, Vicroy alpha = 2, elongated along theta = 45 deg */
 #define MAIN_X_M 5250.0
 #define MAIN_Y_M 5850.0
-#define MAIN_PEAK_MPS 9.0
-#define MAIN_RP_M 750.0
+#define MAIN_PEAK_MPS 9.1
+#define MAIN_RP_M 650.0
 #define MAIN_STRETCH 1.35       /* a; b = 1/a */
 /* secondary cell near GH's effective centre (Table 5.1: 4050, 7650) */
 #define SEC_X_M 4050.0
@@ -131,7 +131,17 @@ static void base_cell(ws_microburst_cell *c, double x, double y)
 }
 
 /* Build the prepared cells (det arithmetic).  Returns the count. */
+static int32_t jaws_cells_raw(ws__mb_cell *out);
 static int32_t jaws_cells(ws__mb_cell *out)
+{
+    /* every cell's ground is raised to the grid's z = 0: w = 0 there */
+    int32_t n = jaws_cells_raw(out), k;
+    for (k = 0; k < n; k++)
+        ws__mb_raise_ground(&out[k], 1, 0.0);
+    return n;
+}
+
+static int32_t jaws_cells_raw(ws__mb_cell *out)
 {
     ws_microburst_cell c;
     uint64_t st = TEX_SEED;

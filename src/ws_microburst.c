@@ -171,6 +171,8 @@ ws_status ws__mb_prepare(const ws_microburst_cell *c, int det,
     p.cn = c->center_ned_m[0];
     p.ce = c->center_ned_m[1];
     p.zg = c->center_ned_m[2];
+    p.zfloor = p.zg; /* queries below the model ground are errors */
+    p.gsub = 0.0;
     p.vn = c->drift_ned_mps[0];
     p.ve = c->drift_ned_mps[1];
     p.t_ref = c->t_ref_s;
@@ -398,7 +400,7 @@ ws_status ws__mb_add(const ws__mb_cell *c, int det, double t,
     int i, j, k;
 
     z = c->zg - pos[2];
-    if (z < 0.0)
+    if (z < 0.0 || pos[2] > c->zfloor)
         return WS_E_BELOW_GROUND;
     envelope(c, t, &A, &dA);
     dt = t - c->t_ref;
@@ -420,6 +422,7 @@ ws_status ws__mb_add(const ws__mb_cell *c, int det, double t,
         return WS_OK;
     radial(c, det, s, &ra, &rap, &f2, &f2p);
     vertical(c, det, z, &G, &G1, &G2);
+    G -= c->gsub; /* psi-level constant: w = 0 at a raised ground */
     lam = c->lambda; /* unit envelope; A applied below */
 
     /* stretched field: u_l = a_s u~(xi, eta), v_l = b_s v~, w = w~ */
@@ -474,6 +477,14 @@ ws_status ws__mb_add(const ws__mb_cell *c, int det, double t,
             acc->grad_ned_ps[i * 3 + j] += A * Gn[i][j];
     }
     return WS_OK;
+}
+
+void ws__mb_raise_ground(ws__mb_cell *c, int det, double ground_ned_z)
+{
+    double G, G1, G2;
+    vertical(c, det, c->zg - ground_ned_z, &G, &G1, &G2);
+    c->gsub = G;
+    c->zfloor = ground_ned_z;
 }
 
 /* ---- the wind kind ------------------------------------------------------- */

@@ -352,6 +352,10 @@ static void test_continuity(void **state)
         }
     for (i = 0; i < NN; i++)
         wmin = fmin(wmin, f->wz[i]);
+    /* as in radar syntheses, w = 0 on the ground and the downdraft aloft
+     * is the upward integral of the horizontal convergence */
+    for (i = 0; i < NX * NY; i++)
+        assert_true(f->wz[i] == 0.0f);
     print_message("grid div W (central differences), interior levels: max "
                   "%.2e rms %.2e 1/s; z = 0 level (one-sided dw/dz): max "
                   "%.2e; strongest downdraft %.1f m/s\n",
@@ -459,6 +463,18 @@ static void test_errors(void **state)
     assert_int_equal(ws_jaws_synth("5AU1847", NULL, &err), WS_E_NULL);
     assert_ptr_equal(g, (ws_grid *)0x1);
     assert_int_equal(ws_jaws_wind_create_analytic(NULL, &err), WS_E_NULL);
+    {
+        ws_wind *an;
+        ws_wind_sample s;
+        double p[3] = {-5850.0, 5250.0, 0.5}; /* half a metre underground */
+        ws_assert_ok(ws_jaws_wind_create_analytic(&an, NULL));
+        assert_int_equal(ws_wind_sample_at(an, 67620.0, p, &s),
+                         WS_E_BELOW_GROUND);
+        p[2] = 0.0;
+        ws_assert_ok(ws_wind_sample_at(an, 67620.0, p, &s));
+        ws_assert_near(s.wind_ned_mps[2], 0.0, 1e-12, 0);
+        ws_wind_free(an);
+    }
     assert_int_equal(ws_jaws_path_get(NULL, NULL), WS_E_NULL);
 }
 

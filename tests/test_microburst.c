@@ -523,6 +523,45 @@ static void test_errors(void **state)
     ws_wind_free(w);
 }
 
+/* ws__mb_raise_ground (used by the JAWS-like set): horizontal wind and
+ * gradients of u, v unchanged, w = 0 on the new ground, still exactly
+ * divergence-free, WS_E_BELOW_GROUND under the new ground */
+static void test_raise_ground(void **state)
+{
+    ws_microburst_cell c;
+    ws__mb_cell p0, p1;
+    int i, k;
+    (void)state;
+    busy_cell(&c, WS_MB_VICROY);
+    c.center_ned_m[2] = 75.0;
+    ws_assert_ok(ws__mb_prepare(&c, 1, &p0, NULL));
+    p1 = p0;
+    ws__mb_raise_ground(&p1, 1, 0.0);
+    for (k = 0; k < 40; k++) {
+        double pos[3] = {-1500.0 + 75.0 * k, 300.0 - 20.0 * k, -13.0 * k};
+        ws_wind_sample a, b;
+        memset(&a, 0, sizeof a);
+        memset(&b, 0, sizeof b);
+        ws_assert_ok(ws__mb_add(&p0, 1, 60.0, pos, &a));
+        ws_assert_ok(ws__mb_add(&p1, 1, 60.0, pos, &b));
+        for (i = 0; i < 2; i++)
+            ws_assert_near(b.wind_ned_mps[i], a.wind_ned_mps[i], 0, 0);
+        for (i = 0; i < 6; i++)
+            ws_assert_near(b.grad_ned_ps[i], a.grad_ned_ps[i], 0, 0);
+        ws_assert_near(b.grad_ned_ps[0] + b.grad_ned_ps[4] + b.grad_ned_ps[8],
+                       0.0, 1e-15, 0);
+        if (k == 0)
+            ws_assert_near(b.wind_ned_mps[2], 0.0, 1e-15, 0);
+    }
+    {
+        double pos[3] = {0, 0, 1.0};
+        ws_wind_sample a;
+        memset(&a, 0, sizeof a);
+        assert_int_equal(ws__mb_add(&p1, 1, 0.0, pos, &a), WS_E_BELOW_GROUND);
+        ws_assert_ok(ws__mb_add(&p0, 1, 0.0, pos, &a));
+    }
+}
+
 /* the deterministic exp/log used for the data set agree with libm */
 static void test_det_math(void **state)
 {
@@ -559,6 +598,7 @@ int main(void)
         cmocka_unit_test(test_drift_rotation),
         cmocka_unit_test(test_taper),
         cmocka_unit_test(test_errors),
+        cmocka_unit_test(test_raise_ground),
         cmocka_unit_test(test_det_math),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
