@@ -523,6 +523,68 @@ static void test_errors(void **state)
     ws_wind_free(w);
 }
 
+/* The published fields sampled on a JAWS-like lattice and differenced
+ * centrally (what a "continuity check" on gridded data sees): the residual
+ * is truncation error only, so it falls as the spacing shrinks.  Printed
+ * figures are quoted in doc/theory-wind-models.md. */
+static double lattice_div(const ws_wind *w, double f, double *rms)
+{
+    /* nodes of a 150/150/250 m lattice around the axis, z = 250..1750 m;
+     * central differences with half-steps f * (150, 150, 250) m */
+    const double hx = 150.0 * f, hz = 250.0 * f;
+    int i, j, k, n = 0;
+    double mx = 0, ss = 0;
+    for (k = 1; k <= 7; k++)
+        for (j = -20; j <= 20; j++)
+            for (i = -20; i <= 20; i++) {
+                double x = i * 150.0, y = j * 150.0, z = k * 250.0, d;
+                ws_wind_sample a, b;
+                a = at(w, 0, x + hx, y, -z);
+                b = at(w, 0, x - hx, y, -z);
+                d = (a.wind_ned_mps[0] - b.wind_ned_mps[0]) / (2 * hx);
+                a = at(w, 0, x, y + hx, -z);
+                b = at(w, 0, x, y - hx, -z);
+                d += (a.wind_ned_mps[1] - b.wind_ned_mps[1]) / (2 * hx);
+                a = at(w, 0, x, y, -(z + hz));
+                b = at(w, 0, x, y, -(z - hz));
+                /* W_ZE is down-positive: d(W_ZE)/dZ_E = d(w_up)/dz */
+                d += (a.wind_ned_mps[2] - b.wind_ned_mps[2]) / (-2 * hz);
+                mx = fmax(mx, fabs(d));
+                ss += d * d;
+                n++;
+            }
+    *rms = sqrt(ss / n);
+    return mx;
+}
+
+static void test_lattice_continuity(void **state)
+{
+    int32_t models[2] = {WS_MB_OSEGUERA_BOWLES, WS_MB_VICROY};
+    int m, r;
+    (void)state;
+    for (m = 0; m < 2; m++) {
+        ws_microburst_cell c;
+        ws_wind *w;
+        double d[3], rms[3], g;
+        ws_microburst_cell_init(&c, models[m]);
+        if (models[m] == WS_MB_OSEGUERA_BOWLES)
+            c.peak_outflow_mps = 11.415; /* the sect. 1.3 oracle */
+        w = make(&c, 1, NULL);
+        g = fabs(at(w, 0, 0, 0, -250).grad_ned_ps[0]);
+        for (r = 0; r < 3; r++)
+            d[r] = lattice_div(w, 1.0 / (1 << (3 * r)), &rms[r]); /* 1, 1/8, 1/64 */
+        print_message("model %d, 150/150/250 m lattice, z = 250..1750 m: "
+                      "central-difference max |div| %.4e (rms %.4e) 1/s; "
+                      "steps /8: %.2e; /64: %.2e (du/dx on the axis at 250 m:"
+                      " %.4f 1/s)\n",
+                      (int)models[m], d[0], rms[0], d[1], d[2], g);
+        /* pure truncation: falls as O(h^2) once the step resolves the field */
+        assert_true(d[1] < 0.1 * d[0]);
+        assert_true(d[2] < 0.1 * d[1]);
+        ws_wind_free(w);
+    }
+}
+
 /* ws__mb_raise_ground (used by the JAWS-like set): horizontal wind and
  * gradients of u, v unchanged, w = 0 on the new ground, still exactly
  * divergence-free, WS_E_BELOW_GROUND under the new ground */
@@ -598,6 +660,7 @@ int main(void)
         cmocka_unit_test(test_drift_rotation),
         cmocka_unit_test(test_taper),
         cmocka_unit_test(test_errors),
+        cmocka_unit_test(test_lattice_continuity),
         cmocka_unit_test(test_raise_ground),
         cmocka_unit_test(test_det_math),
     };
