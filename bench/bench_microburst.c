@@ -1,7 +1,9 @@
 /*
  * bench_microburst.c -- ns per analytic microburst query (wind + 9
  * gradients + dW/dt through ws_wind_sample_at), median of 15 runs over
- * 4096 fixed pseudo-random points.  Figures go in doc/performance.md.
+ * 4096 fixed pseudo-random points: within 3 km of a single cell's centre
+ * (every query a full evaluation), or over the whole JAWS box for the
+ * 13-cell SYNTHETIC JAWS-like field (deterministic exp; far cells skipped).  Figures go in doc/performance.md.
  *
  *   make bench   (or build/bench/bench_microburst)
  */
@@ -29,7 +31,9 @@ static int cmp(const void *a, const void *b)
     return (x > y) - (x < y);
 }
 
-static double pts[NPTS][4];
+static double box[NPTS][4];   /* the JAWS box */
+static double near[NPTS][4];  /* within 3 km of the cell centre */
+static double (*pts)[4] = box;
 
 static double bench(const char *label, const ws_wind *w)
 {
@@ -62,14 +66,19 @@ int main(void)
     for (k = 0; k < NPTS; k++) {
         for (m = 0; m < 4; m++) {
             s = s * UINT64_C(6364136223846793005) + UINT64_C(1442695040888963407);
-            pts[k][m] = (double)(s >> 11) / 9007199254740992.0;
+            box[k][m] = (double)(s >> 11) / 9007199254740992.0;
         }
         /* the JAWS box: N -12..0 km, E 0..12 km, 0..2 km up; t in 1845-1852 */
-        pts[k][0] = -12000.0 * pts[k][0];
-        pts[k][1] = 12000.0 * pts[k][1];
-        pts[k][2] = -2000.0 * pts[k][2];
-        pts[k][3] = 67500.0 + 420.0 * pts[k][3];
+        near[k][0] = -5850.0 + 6000.0 * (box[k][0] - 0.5);
+        near[k][1] = 5250.0 + 6000.0 * (box[k][1] - 0.5);
+        near[k][2] = -2000.0 * box[k][2];
+        near[k][3] = 67500.0 + 420.0 * box[k][3];
+        box[k][0] = -12000.0 * box[k][0];
+        box[k][1] = 12000.0 * box[k][1];
+        box[k][2] = -2000.0 * box[k][2];
+        box[k][3] = near[k][3];
     }
+    pts = near; /* every query a full evaluation (no far-field cut-off) */
     for (m = WS_MB_OSEGUERA_BOWLES; m <= WS_MB_VICROY; m++) {
         ws_microburst_cell_init(&c[0], m);
         c[0].center_ned_m[0] = -5850.0;
@@ -84,6 +93,7 @@ int main(void)
         c[0].stretch_minor = 1 / 1.35;
         c[0].axis_azimuth_rad = 2.356;
         c[0].drift_ned_mps[0] = 0.5;
+        c[0].t_ref_s = 67620; /* centre at its place at 18:47 */
         c[0].t_start_s = 67260;
         c[0].t_peak_s = 67620;
         c[0].t_decay_s = 67800;
@@ -94,6 +104,7 @@ int main(void)
                      : "Vicroy, 1 cell, all extensions", w);
         ws_wind_free(w);
     }
+    pts = box;
     if (ws_jaws_wind_create_analytic(&w, NULL) != WS_OK)
         return 1;
     bench("SYNTHETIC JAWS-like analytic field (13 cells)", w);
