@@ -431,7 +431,10 @@ WS_API ws_status ws_microburst_envelope(const ws_microburst_cell *cell,
  * The JAWS 5 Aug 1982 multi-Doppler grids are not available; these grids
  * are SYNTHETIC, sampled from documented analytic cells built to show the
  * dissertation's figures.  Grid: 81 x 81 x 9 nodes, 150 x 150 x 250 m,
- * z = 0..2000 m, Q16 storage, name "SYNTHETIC JAWS-like 5AU18xx".
+ * z = 0..2000 m, Q16 storage, name "SYNTHETIC JAWS-like 5AU18xx".  The
+ * z = 0 level carries the near-surface outflow with w = 0; the downdraft
+ * aloft follows from continuity.  The committed data/ files are exactly
+ * what this returns (data/README.md).
  *
  * Frames.  The dissertation measures (x0, y0) from the data set's
  * north-west corner, x east and y SOUTH (the origin is (-7.05, -18.05) km
@@ -453,7 +456,10 @@ WS_API ws_status ws_jaws_synth(const char *snapshot, ws_grid **out,
  * 1852); NaN for other k. */
 WS_API double ws_jaws_snapshot_time(int32_t k);
 /* The analytic field the grids sample (time-varying; its cells are
- * evaluated with the same arithmetic as the synthesis). */
+ * evaluated with the same deterministic arithmetic as the synthesis, about
+ * 0.5-1.5 us per query).  Its ground is Z_E = 0 (w = 0 there, as in radar
+ * syntheses; below it WS_E_BELOW_GROUND); it is defined everywhere above,
+ * also outside the 12 km box. */
 WS_API ws_status ws_jaws_wind_create_analytic(ws_wind **out, ws_error *err);
 /* Convert the dissertation's (x0, y0) [m from the NW corner, y south] to
  * F_E (X_E, Y_E), and a heading theta (rad from +x toward +y) to the F_E
