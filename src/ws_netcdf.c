@@ -72,6 +72,22 @@ static int att_text(int ncid, int varid, const char *name, char *buf,
     buf[0] = '\0';
     if (nc_inq_att(ncid, varid, name, &type, &len) != NC_NOERR)
         return 0;
+    if (type == NC_STRING && len == 1) {
+        /* NetCDF-4 writers (netCDF4-python, some xarray paths) may store
+         * text attributes as one variable-length string. */
+        char *str = NULL;
+        if (nc_get_att_string(ncid, varid, name, &str) != NC_NOERR)
+            return -1;
+        len = str ? strlen(str) : 0;
+        all = malloc(len + 1);
+        if (all && len)
+            memcpy(all, str, len);
+        nc_free_string(1, &str);
+        if (!all)
+            return -1;
+        all[len] = '\0';
+        goto trim;
+    }
     if (type != NC_CHAR)
         return -1;
     all = malloc(len + 1); /* nc_get_att_text writes the whole value */
@@ -82,6 +98,7 @@ static int att_text(int ncid, int varid, const char *name, char *buf,
         return -1;
     }
     all[len] = '\0';
+trim:
     /* Some writers count a trailing NUL in the length. */
     while (len > 0 && (isspace((unsigned char)all[len - 1]) ||
                        all[len - 1] == '\0'))

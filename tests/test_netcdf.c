@@ -21,7 +21,8 @@
 #define FIXTURE "tests/data/pydda_like.cdl"
 
 static char g_dir[128];
-static char *g_cdl; /* fixture text */
+static char *g_cdl;                /* fixture text */
+static const char *g_ncgen_kind = ""; /* "-4": NetCDF-4 (HDF5) output */
 
 /* ---- the fixture's fields (site ENU m, t s; see pydda_like.cdl) ------ */
 static double lin_u(double x, double y, double z, double t)
@@ -134,7 +135,8 @@ static const char *make_nc(char *buf, size_t cap, const char *name, ...)
     snprintf(buf, cap, "%s/%s.nc", g_dir, name);
     write_text(cdl, text);
     free(text);
-    snprintf(cmd, sizeof cmd, "ncgen -o '%s' '%s'", buf, cdl);
+    snprintf(cmd, sizeof cmd, "ncgen %s -o '%s' '%s'", g_ncgen_kind, buf,
+             cdl);
     if (system(cmd) != 0)
         fail_msg("ncgen failed on %s", cdl);
     return buf;
@@ -321,6 +323,31 @@ static void test_import_decreasing_axis_reversed(void **state)
     ws_assert_ok(ws_grid_import_netcdf(p, &g, NULL));
     check_desc(g); /* origin is still the smallest y, spacing > 0 */
     check_nodes(g, 1, 1.0);
+    ws_grid_free(g);
+}
+
+/* xarray and netCDF4-python write NetCDF-4 (HDF5) files by default, and
+ * may store text attributes as NC_STRING. */
+static void test_import_netcdf4_string_attributes(void **state)
+{
+    char p[256];
+    ws_grid *g = NULL;
+    (void)state;
+    NEED_NCGEN();
+    g_ncgen_kind = "-4";
+    make_nc(p, sizeof p, "nc4", "\t\tu:units = \"meters_per_second\" ;",
+            "\t\tstring u:units = \"meters_per_second\" ;",
+            "\t\tx:units = \"m\" ;", "\t\tstring x:units = \"m\" ;",
+            ":title = \"pydda-like", "string :title = \"pydda-like", NULL);
+    g_ncgen_kind = "";
+    ws_assert_ok(ws_grid_import_netcdf(p, &g, NULL));
+    check_desc(g);
+    check_nodes(g, 0, 1.0);
+    {
+        ws_grid_desc d;
+        ws_assert_ok(ws_grid_get_desc(g, &d));
+        assert_string_equal(d.name, "pydda-like synthetic test grid");
+    }
     ws_grid_free(g);
 }
 
@@ -653,6 +680,7 @@ int main(void)
         cmocka_unit_test(test_import_mapping_between_nodes),
         cmocka_unit_test(test_import_units_converted),
         cmocka_unit_test(test_import_decreasing_axis_reversed),
+        cmocka_unit_test(test_import_netcdf4_string_attributes),
         cmocka_unit_test(test_import_missing_reflectivity_floor),
         cmocka_unit_test(test_import_3d),
         cmocka_unit_test(test_import_errors),
