@@ -389,7 +389,6 @@ static void test_synth(void **state)
 {
     char args[600];
     (void)state;
-#ifdef WS_JAWS_NSNAP
     snprintf(args, sizeof args, "synth 5AU1845 '%s/s.wsg'", g_dir);
     expect_run(args, 0, NULL);
     snprintf(args, sizeof args, "info '%s/s.wsg'", g_dir);
@@ -405,10 +404,6 @@ static void test_synth(void **state)
     assert_string_equal(info_field("storage"), "f32");
     snprintf(args, sizeof args, "synth 5AU9999 '%s/bad.wsg'", g_dir);
     expect_run(args, 1, "5AU9999");
-#else
-    snprintf(args, sizeof args, "synth 5AU1845 '%s/s.wsg'", g_dir);
-    expect_run(args, 1, "no JAWS-like synthesis");
-#endif
     expect_run("synth 5AU1845", 2, "synth needs SNAPSHOT and OUT.wsg");
 }
 

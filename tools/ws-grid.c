@@ -242,7 +242,6 @@ static int cmd_synth(int argc, char **argv)
     }
     if (!snap || !out)
         return usage_error("synth needs SNAPSHOT and OUT.wsg%s", "");
-#ifdef WS_JAWS_NSNAP
     {
         ws_grid *g = NULL;
         ws_error e;
@@ -257,12 +256,6 @@ static int cmd_synth(int argc, char **argv)
         ws_grid_free(g);
         return rc;
     }
-#else
-    (void)rc;
-    fprintf(stderr, "ws-grid: synth: this build has no JAWS-like synthesis "
-                    "(ws_jaws_synth)\n");
-    return EXIT_FAILURE;
-#endif
 }
 
 static int cmd_convert(int argc, char **argv)
