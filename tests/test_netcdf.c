@@ -512,6 +512,48 @@ static int file_contains(const char *cmd, const char *part)
     return found;
 }
 
+/* The numbers ncdump prints for variable name (" name = v, v, ... ;"),
+ * up to cap; returns how many. */
+static int ncdump_values(const char *cmd, const char *name, double *v,
+                         int cap)
+{
+    FILE *f = popen(cmd, "r");
+    char line[4096], head[64];
+    int n = 0, in_data = 0, done = 0;
+    assert_non_null(f);
+    snprintf(head, sizeof head, " %s =", name);
+    while (fgets(line, sizeof line, f)) {
+        char *p = line;
+        if (done)
+            continue;
+        if (!in_data) {
+            if (strncmp(line, head, strlen(head)) != 0)
+                continue;
+            in_data = 1;
+            p = line + strlen(head);
+        }
+        for (;;) {
+            char *end;
+            double x;
+            while (*p == ' ' || *p == ',' || *p == '\t' || *p == '\n')
+                p++;
+            if (*p == ';' || *p == '\0') {
+                done = *p == ';';
+                break;
+            }
+            x = strtod(p, &end);
+            if (end == p)
+                break;
+            if (n < cap)
+                v[n] = x;
+            n++;
+            p = end;
+        }
+    }
+    pclose(f);
+    return n;
+}
+
 static void test_export_round_trip(void **state)
 {
     char p[256], q[256], cmd[600];
@@ -552,6 +594,28 @@ static void test_export_round_trip(void **state)
         snprintf(cmd, sizeof cmd, "ncdump -h '%s'", q);
         if (!file_contains(cmd, attrs[i]))
             fail_msg("ncdump -h %s lacks %s", q, attrs[i]);
+    }
+    /* The data as another reader sees them: ncdump's values of u and x,
+     * in file order (time, z, y, x), against the formula. */
+    {
+        double vals[NT * NPTS], xs[NX];
+        int ix, iy, iz;
+        snprintf(cmd, sizeof cmd, "ncdump -v u '%s'", q);
+        assert_int_equal(ncdump_values(cmd, "u", vals, NT * NPTS),
+                         NT * NPTS);
+        snprintf(cmd, sizeof cmd, "ncdump -v x '%s'", q);
+        assert_int_equal(ncdump_values(cmd, "x", xs, NX), NX);
+        for (ix = 0; ix < NX; ix++)
+            ws_assert_near(xs[ix], X0 + ix * DX, 0, 0);
+        for (it = 0; it < NT; it++)
+            for (iz = 0; iz < NZ; iz++)
+                for (iy = 0; iy < NY; iy++)
+                    for (ix = 0; ix < NX; ix++)
+                        ws_assert_near(
+                            vals[ix + NX * (iy + NY * (iz + NZ * it))],
+                            lin_u(X0 + ix * DX, Y0 + iy * DY, Z0 + iz * DZ,
+                                  it * T1),
+                            2e-6, 1e-6);
     }
     ws_grid_free(a);
     ws_grid_free(b);
