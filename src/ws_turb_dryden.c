@@ -196,14 +196,13 @@ static void turb_eval(const turb_mil *m, double xi, double g[6], double d[3])
 {
     double s = xi * m->inv_dx;
     double fl = floor(s), f = s - fl;
-    double nn = (double)m->n;
-    double im = fl - nn * floor(fl / nn); /* 0 <= im < n, exact */
-    size_t i0 = (size_t)im, i1;
+    size_t i0, i1;
     const double *a, *b;
     double h00, h10, h01, h11, e00, e10, e11;
     int c;
-    if (i0 >= m->n) /* rounding guard */
-        i0 = 0;
+    /* n is a power of two: the periodic index is the low bits of the
+     * two's-complement integer (|s| < 2^62 for any sane xi) */
+    i0 = (size_t)((uint64_t)(int64_t)fl & (uint64_t)(m->n - 1));
     i1 = (i0 + 1) & (m->n - 1);
     a = m->node + i0 * N_VAL;
     b = m->node + i1 * N_VAL;
@@ -229,8 +228,10 @@ static ws_status turb_mil_sample(const void *impl, double t,
                                  const double pos[3], ws_wind_sample *out)
 {
     const turb_mil *m = impl;
-    double g[6], d[3], G[9], R[9], T[9];
-    int i, j, k;
+    double g[6], d[3], G[9];
+    double c = m->cpsi, sn = m->spsi, *E = out->grad_ned_ps;
+    double h00, h01, h10, h11;
+    int i;
     memset(out, 0, sizeof *out);
     if (m->zero)
         return WS_OK;
@@ -246,25 +247,25 @@ static ws_status turb_mil_sample(const void *impl, double t,
     G[6] = d[2];
     G[7] = g[3];
     G[8] = -d[0];
-    /* R: columns are the path axes in F_E */
-    R[0] = m->cpsi; R[1] = -m->spsi; R[2] = 0.0;
-    R[3] = m->spsi; R[4] = m->cpsi;  R[5] = 0.0;
-    R[6] = 0.0;     R[7] = 0.0;      R[8] = 1.0;
-    ws__mat3_vec(R, g, out->wind_ned_mps);
-    for (i = 0; i < 3; i++) /* T = R G */
-        for (j = 0; j < 3; j++) {
-            double acc = 0.0;
-            for (k = 0; k < 3; k++)
-                acc += R[i * 3 + k] * G[k * 3 + j];
-            T[i * 3 + j] = acc;
-        }
-    for (i = 0; i < 3; i++) /* G_E = T R^T */
-        for (j = 0; j < 3; j++) {
-            double acc = 0.0;
-            for (k = 0; k < 3; k++)
-                acc += T[i * 3 + k] * R[j * 3 + k];
-            out->grad_ned_ps[i * 3 + j] = acc;
-        }
+    /* F_E = R * path with R = [c -s 0; s c 0; 0 0 1] (heading psi):
+     * W_E = R W_P, grad_E = R G R^T, written out for the 2x2 block */
+    out->wind_ned_mps[0] = c * g[0] - sn * g[1];
+    out->wind_ned_mps[1] = sn * g[0] + c * g[1];
+    out->wind_ned_mps[2] = g[2];
+    /* horizontal block: R2 H R2^T via T = R2 H first */
+    h00 = c * G[0] - sn * G[3];
+    h01 = c * G[1] - sn * G[4];
+    h10 = sn * G[0] + c * G[3];
+    h11 = sn * G[1] + c * G[4];
+    E[0] = h00 * c - h01 * sn;
+    E[1] = h00 * sn + h01 * c;
+    E[3] = h10 * c - h11 * sn;
+    E[4] = h10 * sn + h11 * c;
+    E[2] = c * G[2] - sn * G[5];
+    E[5] = sn * G[2] + c * G[5];
+    E[6] = G[6] * c - G[7] * sn;
+    E[7] = G[6] * sn + G[7] * c;
+    E[8] = G[8];
     if (m->clock == WS_TURB_CLOCK_TRACK) {
         /* frozen field carried by advect: dW/dt = -(grad W) advect */
         double v[3];

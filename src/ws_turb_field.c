@@ -37,28 +37,69 @@ static double u01(uint64_t seed, uint64_t stream, uint64_t index)
     return ((double)(h >> 11) + 1.0) * (1.0 / 9007199254740992.0);
 }
 
-/* Mode n: wavevector k (rad/m), amplitude vector c = 2 A s (m/s, c.k = 0)
- * and phase psi. */
-typedef struct turb_mode {
-    double k[3];
-    double c[3];
-    double psi;
-} turb_mode;
+/* Modes in blocks of 4 (structure of arrays) so the compiler can keep the
+ * four phases of a block in vector registers.  Mode j of block b:
+ * wavevector k (rad/m), amplitude vector c = 2 A s (m/s, c.k = 0), phase
+ * psi.  Padding modes have c = 0. */
+#define BLK 4
+typedef struct turb_block {
+    double kx[BLK], ky[BLK], kz[BLK];
+    double cx[BLK], cy[BLK], cz[BLK];
+    double psi[BLK];
+} turb_block;
 
 typedef struct turb_field {
-    int32_t n;
+    int32_t n;                  /* modes */
+    int32_t nblk;               /* blocks */
     int32_t zero;
     double advect[3], t0;
     ws_turb_field_info info;
-    turb_mode *mode;
+    turb_block *blk;
 } turb_field;
 
 static void turb_field_destroy(void *impl)
 {
     turb_field *f = impl;
     if (f) {
-        free(f->mode);
+        free(f->blk);
         free(f);
+    }
+}
+
+/* sin and cos of th for |th| < 1e5 rad: reduction by n pi/2 (fdlibm's
+ * two-part pi/2, exact n * PIO2_HI for |n| < 2^20) and the fdlibm kernel
+ * polynomials on [-pi/4, pi/4] (error ~1 ulp).  Branch-free so a block of
+ * four vectorises; libm's sin/cos are 3-4 times slower here and this loop
+ * is the whole cost of the field (bench/bench_turb.c). */
+#define PIO2_HI 1.57079632673412561417e+00
+#define PIO2_LO 6.07710050650619224932e-11
+#define TWO_OVER_PI 6.36619772367581382433e-01
+#define ROUND_MAGIC 6755399441055744.0 /* 1.5 * 2^52 */
+static void sincos4(const double th[BLK], double s[BLK], double c[BLK])
+{
+    int j;
+    for (j = 0; j < BLK; j++) {
+        double fn = (th[j] * TWO_OVER_PI + ROUND_MAGIC) - ROUND_MAGIC;
+        double x = (th[j] - fn * PIO2_HI) - fn * PIO2_LO;
+        double z = x * x;
+        double ps = x + x * z * (-1.66666666666666324348e-01 +
+                    z * (8.33333333332248946124e-03 +
+                    z * (-1.98412698298579493134e-04 +
+                    z * (2.75573137070700676789e-06 +
+                    z * (-2.50507602534068634195e-08 +
+                    z * 1.58969099521155010221e-10)))));
+        double pc = 1.0 - 0.5 * z + z * z * (4.16666666666666019037e-02 +
+                    z * (-1.38888888888741095749e-03 +
+                    z * (2.48015872894767294178e-05 +
+                    z * (-2.75573143513906633035e-07 +
+                    z * (2.08757232129817482790e-09 +
+                    z * -1.13596475577881948265e-11)))));
+        long long q = (long long)fn;
+        double odd = (double)(q & 1);          /* swap sin and cos */
+        double ss = (q & 2) ? -1.0 : 1.0;       /* sign of sin */
+        double sc = ((q + 1) & 2) ? -1.0 : 1.0; /* sign of cos */
+        s[j] = ss * (ps + odd * (pc - ps));
+        c[j] = sc * (pc + odd * (ps - pc));
     }
 }
 
@@ -66,45 +107,66 @@ static ws_status turb_field_sample(const void *impl, double t,
                                    const double pos[3], ws_wind_sample *out)
 {
     const turb_field *f = impl;
-    double x0, x1, x2, w0 = 0, w1 = 0, w2 = 0;
-    double g[9] = {0, 0, 0, 0, 0, 0, 0, 0, 0};
+    double x0, x1, x2;
+    double w0[BLK] = {0}, w1[BLK] = {0}, w2[BLK] = {0};
+    double g[9][BLK];
     double dt = t - f->t0;
-    int32_t n;
-    int i;
+    int32_t b;
+    int i, j;
     memset(out, 0, sizeof *out);
     if (f->zero)
         return WS_OK;
+    memset(g, 0, sizeof g);
     x0 = pos[0] - f->advect[0] * dt;
     x1 = pos[1] - f->advect[1] * dt;
     x2 = pos[2] - f->advect[2] * dt;
-    for (n = 0; n < f->n; n++) {
-        const turb_mode *m = &f->mode[n];
-        double th = m->k[0] * x0 + m->k[1] * x1 + m->k[2] * x2 + m->psi;
-        double cth = cos(th), sth = sin(th);
-        double a0 = m->c[0] * sth, a1 = m->c[1] * sth, a2 = m->c[2] * sth;
-        w0 += m->c[0] * cth;
-        w1 += m->c[1] * cth;
-        w2 += m->c[2] * cth;
-        /* d/dx_j of c_i cos(k.x + psi) = -c_i sin() k_j */
-        g[0] -= a0 * m->k[0];
-        g[1] -= a0 * m->k[1];
-        g[2] -= a0 * m->k[2];
-        g[3] -= a1 * m->k[0];
-        g[4] -= a1 * m->k[1];
-        g[5] -= a1 * m->k[2];
-        g[6] -= a2 * m->k[0];
-        g[7] -= a2 * m->k[1];
-        g[8] -= a2 * m->k[2];
+    for (b = 0; b < f->nblk; b++) {
+        const turb_block *m = &f->blk[b];
+        double th[BLK], sn[BLK], cs[BLK];
+        int big = 0;
+        for (j = 0; j < BLK; j++) {
+            th[j] = m->kx[j] * x0 + m->ky[j] * x1 + m->kz[j] * x2 + m->psi[j];
+            big |= !(fabs(th[j]) < 1e5);
+        }
+        if (big) { /* far from the origin: libm's full range reduction */
+            for (j = 0; j < BLK; j++) {
+                sn[j] = sin(th[j]);
+                cs[j] = cos(th[j]);
+            }
+        } else {
+            sincos4(th, sn, cs);
+        }
+        for (j = 0; j < BLK; j++) {
+            /* W = sum c cos(th); dW_i/dx_j = -c_i sin(th) k_j */
+            double a0 = m->cx[j] * sn[j], a1 = m->cy[j] * sn[j];
+            double a2 = m->cz[j] * sn[j];
+            w0[j] += m->cx[j] * cs[j];
+            w1[j] += m->cy[j] * cs[j];
+            w2[j] += m->cz[j] * cs[j];
+            g[0][j] -= a0 * m->kx[j];
+            g[1][j] -= a0 * m->ky[j];
+            g[2][j] -= a0 * m->kz[j];
+            g[3][j] -= a1 * m->kx[j];
+            g[4][j] -= a1 * m->ky[j];
+            g[5][j] -= a1 * m->kz[j];
+            g[6][j] -= a2 * m->kx[j];
+            g[7][j] -= a2 * m->ky[j];
+            g[8][j] -= a2 * m->kz[j];
+        }
     }
-    out->wind_ned_mps[0] = w0;
-    out->wind_ned_mps[1] = w1;
-    out->wind_ned_mps[2] = w2;
-    memcpy(out->grad_ned_ps, g, sizeof g);
+    for (j = 0; j < BLK; j++) {
+        out->wind_ned_mps[0] += w0[j];
+        out->wind_ned_mps[1] += w1[j];
+        out->wind_ned_mps[2] += w2[j];
+        for (i = 0; i < 9; i++)
+            out->grad_ned_ps[i] += g[i][j];
+    }
     /* frozen field carried by advect: dW/dt = -(grad W) advect */
-    for (i = 0; i < 3; i++)
+    for (i = 0; i < 3; i++) {
+        const double *G = out->grad_ned_ps + 3 * i;
         out->dwdt_ned_mps2[i] =
-            -(g[i * 3] * f->advect[0] + g[i * 3 + 1] * f->advect[1] +
-              g[i * 3 + 2] * f->advect[2]);
+            -(G[0] * f->advect[0] + G[1] * f->advect[1] + G[2] * f->advect[2]);
+    }
     return WS_OK;
 }
 
@@ -186,8 +248,9 @@ ws_status ws_wind_create_turb_field(const ws_turb_field_params *p,
     f = calloc(1, sizeof *f);
     if (!f)
         return ws__error(err, WS_E_NOMEM, "out of memory");
-    f->mode = calloc((size_t)N, sizeof *f->mode);
-    if (!f->mode) {
+    f->nblk = (N + BLK - 1) / BLK;
+    f->blk = calloc((size_t)f->nblk, sizeof *f->blk);
+    if (!f->blk) {
         turb_field_destroy(f);
         return ws__error(err, WS_E_NOMEM, "out of memory for %d modes",
                          (int)N);
@@ -208,7 +271,9 @@ ws_status ws_wind_create_turb_field(const ws_turb_field_params *p,
      * component; A_n^2 = gain E_shape(k_n) dk_n */
     gain = sumE > 0.0 ? 1.5 * p->sigma_mps * p->sigma_mps / sumE : 0.0;
     for (n = 0; n < N; n++) {
-        turb_mode *m = &f->mode[n];
+        turb_block *m = &f->blk[n / BLK];
+        int jj = n % BLK;
+        double kv[3], cv[3];
         double kn = kmin * exp(((double)n + 0.5) * dlk);
         double A = sqrt(gain * vk_shape(p->scale_m, kn) * kn * dlk);
         double ct = 2.0 * u01(p->seed, (uint64_t)n, 0) - 1.0; /* cos theta */
@@ -233,19 +298,24 @@ ws_status ws_wind_create_turb_field(const ws_turb_field_params *p,
             e1[i] /= dot;
         ws__cross(kh, e1, e2);
         for (i = 0; i < 3; i++) {
-            m->k[i] = kn * kh[i];
-            m->c[i] = 2.0 * A * (cos(al) * e1[i] + sin(al) * e2[i]);
+            kv[i] = kn * kh[i];
+            cv[i] = 2.0 * A * (cos(al) * e1[i] + sin(al) * e2[i]);
         }
         /* remove the rounding residue of c.k so div W is zero to the
          * rounding of the sample sums */
-        dot = (m->c[0] * m->k[0] + m->c[1] * m->k[1] + m->c[2] * m->k[2]) /
-              (kn * kn);
+        dot = (cv[0] * kv[0] + cv[1] * kv[1] + cv[2] * kv[2]) / (kn * kn);
         for (i = 0; i < 3; i++)
-            m->c[i] -= dot * m->k[i];
-        m->psi = 2.0 * WS_PI * u01(p->seed, (uint64_t)n, 3);
+            cv[i] -= dot * kv[i];
+        m->kx[jj] = kv[0];
+        m->ky[jj] = kv[1];
+        m->kz[jj] = kv[2];
+        m->cx[jj] = cv[0];
+        m->cy[jj] = cv[1];
+        m->cz[jj] = cv[2];
+        m->psi[jj] = 2.0 * WS_PI * u01(p->seed, (uint64_t)n, 3);
         /* mean over space of |grad|_F^2 of this mode: |c|^2 |k|^2 / 2 */
-        gsum += 0.5 * (m->c[0] * m->c[0] + m->c[1] * m->c[1] +
-                       m->c[2] * m->c[2]) * kn * kn;
+        gsum += 0.5 * (cv[0] * cv[0] + cv[1] * cv[1] + cv[2] * cv[2]) * kn *
+                kn;
     }
     f->zero = p->sigma_mps == 0.0;
     f->info.sigma_mps = p->sigma_mps;

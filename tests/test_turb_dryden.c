@@ -525,6 +525,144 @@ static void test_heading(void **st)
     ws_wind_free(w);
 }
 
+
+/* ---- through the simulator ------------------------------------------ */
+static void fly(const ws_wind *w, int nstep, ws_state *out)
+{
+    ws_sim_config cfg;
+    ws_aircraft ac;
+    ws_sim *sim;
+    ws_state x0;
+    ws_controls u;
+    int i;
+    ws_sim_config_init(&cfg);
+    ws_aircraft_generic(&ac);
+    ws_assert_ok(ws_sim_create(&cfg, &ac, w, &sim, NULL));
+    memset(&x0, 0, sizeof x0);
+    x0.vel_air_body_mps[0] = 70.0;
+    x0.vel_air_body_mps[2] = 5.0;
+    x0.euler_rad[1] = 0.03;
+    x0.euler_rad[2] = 0.7; /* along the turbulence track */
+    x0.pos_ned_m[2] = -300.0;
+    x0.thrust_N = 50000.0;
+    memset(&u, 0, sizeof u);
+    u.thrust_cmd = 50000.0;
+    ws_assert_ok(ws_sim_set_state(sim, &x0));
+    for (i = 0; i < nstep; i++) {
+        ws_status rc = ws_step(sim, 0.05, &u);
+        if (rc != WS_OK)
+            fail_msg("ws_step %d: %s", i, ws_sim_errmsg(sim));
+    }
+    ws_assert_ok(ws_sim_get_state(sim, out));
+    ws_sim_free(sim);
+}
+
+static void test_flights(void **st)
+{
+    ws_turb_params p;
+    double mean[3] = {-6.0, 2.5, 0.8};
+    ws_wind *c, *t0, *ta, *tb, *tc, *s0, *sa, *sb, *sc;
+    const ws_wind *parts[2];
+    ws_state x_ref, x0, xa, xb, xc;
+    (void)st;
+    ws_assert_ok(ws_wind_create_constant(mean, &c, NULL));
+    base_params(&p, WS_TURB_VON_KARMAN, 77);
+    p.clock = WS_TURB_CLOCK_TRACK;
+    ws_assert_ok(ws_wind_create_turb_mil(&p, &ta, NULL));
+    ws_assert_ok(ws_wind_create_turb_mil(&p, &tb, NULL));
+    p.seed = 78;
+    ws_assert_ok(ws_wind_create_turb_mil(&p, &tc, NULL));
+    p.intensity_scale = 0.0;
+    ws_assert_ok(ws_wind_create_turb_mil(&p, &t0, NULL));
+    parts[0] = c;
+    parts[1] = t0;
+    ws_assert_ok(ws_wind_create_sum(parts, 2, &s0, NULL));
+    parts[1] = ta;
+    ws_assert_ok(ws_wind_create_sum(parts, 2, &sa, NULL));
+    parts[1] = tb;
+    ws_assert_ok(ws_wind_create_sum(parts, 2, &sb, NULL));
+    parts[1] = tc;
+    ws_assert_ok(ws_wind_create_sum(parts, 2, &sc, NULL));
+    fly(c, 200, &x_ref);
+    fly(s0, 200, &x0);
+    fly(sa, 200, &xa);
+    fly(sb, 200, &xb);
+    fly(sc, 200, &xc);
+    /* zero intensity changes nothing, bit for bit */
+    assert_memory_equal(&x_ref, &x0, sizeof x0);
+    /* same seed, same flight; another seed, another flight */
+    assert_memory_equal(&xa, &xb, sizeof xa);
+    assert_true(memcmp(&xa, &xc, sizeof xa) != 0);
+    assert_true(memcmp(&xa, &x_ref, sizeof xa) != 0);
+    ws_wind_free(sa);
+    ws_wind_free(sb);
+    ws_wind_free(sc);
+    ws_wind_free(s0);
+    ws_wind_free(ta);
+    ws_wind_free(tb);
+    ws_wind_free(tc);
+    ws_wind_free(t0);
+    ws_wind_free(c);
+}
+
+/* The gust rates reach the aerodynamics as the air-mass rotation of
+ * Eq. 2.17: omega_rel = omega - L_BE R_P (p_g, -q_g, -r_g). */
+static void test_rates_in_air_data(void **st)
+{
+    ws_turb_params p;
+    ws_wind *w;
+    ws_sim_config cfg;
+    ws_aircraft ac;
+    ws_sim *sim;
+    ws_state x;
+    ws_controls u;
+    ws_air_data ad;
+    double g[6], omP[3], omE[3], L[9], omB[3];
+    double psi = 0.7;
+    int k;
+    (void)st;
+    base_params(&p, WS_TURB_DRYDEN, 5);
+    p.clock = WS_TURB_CLOCK_TRACK;
+    p.intensity_scale = 3.0; /* large rates, so the check is sharp */
+    ws_assert_ok(ws_wind_create_turb_mil(&p, &w, NULL));
+    ws_sim_config_init(&cfg);
+    ws_aircraft_generic(&ac);
+    ws_assert_ok(ws_sim_create(&cfg, &ac, w, &sim, NULL));
+    memset(&x, 0, sizeof x);
+    x.vel_air_body_mps[0] = 70.0;
+    x.omega_body_radps[0] = 0.01;
+    x.omega_body_radps[1] = -0.02;
+    x.omega_body_radps[2] = 0.005;
+    x.euler_rad[0] = 0.1;
+    x.euler_rad[1] = 0.05;
+    x.euler_rad[2] = 0.4;
+    x.pos_ned_m[0] = 500.0;
+    x.pos_ned_m[1] = 200.0;
+    x.pos_ned_m[2] = -300.0;
+    x.thrust_N = 50000.0;
+    memset(&u, 0, sizeof u);
+    ws_assert_ok(ws_sim_set_state(sim, &x));
+    ws_assert_ok(ws_sim_air_data(sim, &u, &ad));
+    ws_assert_ok(ws_turb_gusts_at(w, 0.0, x.pos_ned_m, g));
+    omP[0] = g[3];
+    omP[1] = -g[4];
+    omP[2] = -g[5];
+    omE[0] = cos(psi) * omP[0] - sin(psi) * omP[1];
+    omE[1] = sin(psi) * omP[0] + cos(psi) * omP[1];
+    omE[2] = omP[2];
+    ws_dcm_body_from_ned(x.euler_rad, L);
+    for (k = 0; k < 3; k++)
+        omB[k] = L[3 * k] * omE[0] + L[3 * k + 1] * omE[1] + L[3 * k + 2] * omE[2];
+    assert_true(fabs(omB[0]) + fabs(omB[1]) + fabs(omB[2]) > 1e-4);
+    for (k = 0; k < 3; k++) {
+        ws_assert_near(ad.omega_wind_body_radps[k], omB[k], 1e-14, 1e-12);
+        ws_assert_near(ad.omega_rel_body_radps[k],
+                       x.omega_body_radps[k] - omB[k], 1e-14, 1e-12);
+    }
+    ws_sim_free(sim);
+    ws_wind_free(w);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -537,6 +675,8 @@ int main(void)
         cmocka_unit_test(test_heading),
         cmocka_unit_test(test_spectra_dryden),
         cmocka_unit_test(test_spectra_von_karman),
+        cmocka_unit_test(test_flights),
+        cmocka_unit_test(test_rates_in_air_data),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -290,6 +290,68 @@ static void test_sum(void **st)
     ws_wind_free(w);
 }
 
+
+/* Through the simulator: a zero-intensity field summed onto a wind changes
+ * the flight not at all (bit for bit); a seeded field gives the same
+ * flight twice. */
+static void fly(const ws_wind *w, ws_state *out)
+{
+    ws_sim_config cfg;
+    ws_aircraft ac;
+    ws_sim *sim;
+    ws_state x0;
+    ws_controls u;
+    int i;
+    ws_sim_config_init(&cfg);
+    ws_aircraft_generic(&ac);
+    ws_assert_ok(ws_sim_create(&cfg, &ac, w, &sim, NULL));
+    memset(&x0, 0, sizeof x0);
+    x0.vel_air_body_mps[0] = 70.0;
+    x0.vel_air_body_mps[2] = 5.0;
+    x0.euler_rad[1] = 0.03;
+    x0.pos_ned_m[2] = -300.0;
+    x0.thrust_N = 50000.0;
+    memset(&u, 0, sizeof u);
+    u.thrust_cmd = 50000.0;
+    ws_assert_ok(ws_sim_set_state(sim, &x0));
+    for (i = 0; i < 100; i++)
+        ws_assert_ok(ws_step(sim, 0.05, &u));
+    ws_assert_ok(ws_sim_get_state(sim, out));
+    ws_sim_free(sim);
+}
+
+static void test_flights(void **st)
+{
+    ws_turb_field_params p;
+    double mean[3] = {-6.0, 2.5, 0.8};
+    ws_wind *c, *f0, *fa, *s0, *sa;
+    const ws_wind *parts[2];
+    ws_state xr, x0, xa, xb;
+    (void)st;
+    ws_assert_ok(ws_wind_create_constant(mean, &c, NULL));
+    params(&p, 31, 16);
+    ws_assert_ok(ws_wind_create_turb_field(&p, &fa, NULL));
+    p.sigma_mps = 0.0;
+    ws_assert_ok(ws_wind_create_turb_field(&p, &f0, NULL));
+    parts[0] = c;
+    parts[1] = f0;
+    ws_assert_ok(ws_wind_create_sum(parts, 2, &s0, NULL));
+    parts[1] = fa;
+    ws_assert_ok(ws_wind_create_sum(parts, 2, &sa, NULL));
+    fly(c, &xr);
+    fly(s0, &x0);
+    fly(sa, &xa);
+    fly(sa, &xb);
+    assert_memory_equal(&xr, &x0, sizeof xr);
+    assert_memory_equal(&xa, &xb, sizeof xa);
+    assert_true(memcmp(&xa, &xr, sizeof xa) != 0);
+    ws_wind_free(sa);
+    ws_wind_free(s0);
+    ws_wind_free(fa);
+    ws_wind_free(f0);
+    ws_wind_free(c);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -299,6 +361,7 @@ int main(void)
         cmocka_unit_test(test_statistics),
         cmocka_unit_test(test_info),
         cmocka_unit_test(test_sum),
+        cmocka_unit_test(test_flights),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
