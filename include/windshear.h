@@ -651,7 +651,7 @@ typedef struct ws_turb_params {
     double t0_s;                /* time origin                          */
     double period_m;            /* realisation period along xi (65536) */
     double spacing_m;           /* node spacing; 0 = automatic
-                                   (min(L_u, L_v, L_w, 3b/pi) / 64)     */
+                                   (min(L_u, L_v, L_w, 3b/pi) / 16)     */
 } ws_turb_params;
 
 /* Defaults: Dryden, TRACK clock, seed 1, height 300 m (984 ft, the

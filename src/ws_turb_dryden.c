@@ -195,14 +195,22 @@ static double turb_xi(const turb_mil *m, double t, const double pos[3])
 static void turb_eval(const turb_mil *m, double xi, double g[6], double d[3])
 {
     double s = xi * m->inv_dx;
-    double fl = floor(s), f = s - fl;
+    int64_t is;
+    if (!(fabs(s) < 4.0e18)) /* keep the integer conversion defined */
+        s = fmod(s, (double)m->n);
+    is = (int64_t)s; /* floor without a libm call */
+    double fl, f;
     size_t i0, i1;
     const double *a, *b;
     double h00, h10, h01, h11, e00, e10, e11;
     int c;
     /* n is a power of two: the periodic index is the low bits of the
      * two's-complement integer (|s| < 2^62 for any sane xi) */
-    i0 = (size_t)((uint64_t)(int64_t)fl & (uint64_t)(m->n - 1));
+    if ((double)is > s)
+        is -= 1;
+    fl = (double)is;
+    f = s - fl;
+    i0 = (size_t)((uint64_t)is & (uint64_t)(m->n - 1));
     i1 = (i0 + 1) & (m->n - 1);
     a = m->node + i0 * N_VAL;
     b = m->node + i1 * N_VAL;
@@ -398,7 +406,7 @@ ws_status ws_wind_create_turb_mil(const ws_turb_params *p, ws_wind **out,
         if (sc.scale_m[c] < lmin)
             lmin = sc.scale_m[c];
     P = p->period_m;
-    dx = p->spacing_m > 0.0 ? p->spacing_m : lmin / 64.0;
+    dx = p->spacing_m > 0.0 ? p->spacing_m : lmin / 16.0;
     for (log2n = 4; log2n <= MAX_LOG2_NODES; log2n++)
         if (ldexp(1.0, log2n) * dx >= P)
             break;

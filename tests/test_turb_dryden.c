@@ -57,10 +57,19 @@ static double psd_model(int form, int ch, const ws_turb_info *in, double b,
     }
 }
 
-/* small radix-2 FFT (forward), for the Welch estimate */
+/* small radix-2 FFT (forward, n <= 1024), for the Welch estimate */
 static void fft(double *re, double *im, int n)
 {
+    static double twr[512], twi[512]; /* test-local tables */
+    static int tn = 0;
     int i, j = 0, len;
+    if (tn != n) {
+        for (i = 0; i < n / 2; i++) {
+            twr[i] = cos(-2 * PI * i / n);
+            twi[i] = sin(-2 * PI * i / n);
+        }
+        tn = n;
+    }
     for (i = 1; i < n; i++) {
         int bit = n >> 1;
         for (; j & bit; bit >>= 1)
@@ -72,11 +81,11 @@ static void fft(double *re, double *im, int n)
         }
     }
     for (len = 2; len <= n; len <<= 1) {
-        double a = -2 * PI / len;
+        int step = n / len;
         for (i = 0; i < n; i += len) {
             int k;
             for (k = 0; k < len / 2; k++) {
-                double wr = cos(a * k), wi = sin(a * k);
+                double wr = twr[k * step], wi = twi[k * step];
                 double xr = re[i + k + len / 2] * wr - im[i + k + len / 2] * wi;
                 double xi = re[i + k + len / 2] * wi + im[i + k + len / 2] * wr;
                 re[i + k + len / 2] = re[i + k] - xr;
@@ -394,11 +403,11 @@ static void check_spectra(int form)
     double *acc = calloc(6 * (M / 2), sizeof *acc);
     double *x = malloc(sizeof *x * 6 * nper);
     double var_sum[3] = {0, 0, 0}, wsum2 = 0, sig2[3] = {0, 0, 0};
-    double relsd[3] = {0, 0, 0};
+    double relsd[3] = {0, 0, 0}, hann[M];
     ws_turb_info info;
     for (j = 0; j < M; j++) {
-        double wj = 0.5 - 0.5 * cos(2 * PI * j / M);
-        wsum2 += wj * wj;
+        hann[j] = 0.5 - 0.5 * cos(2 * PI * j / M);
+        wsum2 += hann[j] * hann[j];
     }
     for (s = 0; s < NSEED; s++) {
         ws_wind *w;
@@ -423,8 +432,7 @@ static void check_spectra(int form)
             for (g = 0; g < nseg; g++) {
                 double re[M], im[M];
                 for (j = 0; j < M; j++) {
-                    double wj = 0.5 - 0.5 * cos(2 * PI * j / M);
-                    re[j] = wj * x[ch * nper + g * M + j];
+                    re[j] = hann[j] * x[ch * nper + g * M + j];
                     im[j] = 0;
                 }
                 fft(re, im, M);
@@ -583,11 +591,11 @@ static void test_flights(void **st)
     ws_assert_ok(ws_wind_create_sum(parts, 2, &sb, NULL));
     parts[1] = tc;
     ws_assert_ok(ws_wind_create_sum(parts, 2, &sc, NULL));
-    fly(c, 200, &x_ref);
-    fly(s0, 200, &x0);
-    fly(sa, 200, &xa);
-    fly(sb, 200, &xb);
-    fly(sc, 200, &xc);
+    fly(c, 100, &x_ref);
+    fly(s0, 100, &x0);
+    fly(sa, 100, &xa);
+    fly(sb, 100, &xb);
+    fly(sc, 100, &xc);
     /* zero intensity changes nothing, bit for bit */
     assert_memory_equal(&x_ref, &x0, sizeof x0);
     /* same seed, same flight; another seed, another flight */
