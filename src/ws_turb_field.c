@@ -17,9 +17,11 @@
 #define FT 0.3048
 #define VK_A 1.339
 #define MAX_MODES 65536
-/* (55/9) Gamma(5/6) / (sqrt(pi) Gamma(1/3)) * 1.339: integral of
- * E = VK_C sigma^2 L shape(k) over k is (3/2) sigma^2 */
-#define VK_C 1.94525
+/* E = VK_C sigma^2 L shape(k) integrates to (3/2) sigma^2 with a = 1.339:
+ * VK_C = 1.5 / int shape(x) dx = 1.94548 (numerical quadrature; the closed
+ * form (55/9) Gamma(5/6) / (sqrt(pi) Gamma(1/3)) a = 1.94525 holds for the
+ * exact a = sqrt(pi) Gamma(5/6) / Gamma(1/3) = 1.33899) */
+#define VK_C 1.94548
 
 /* splitmix64-based counter generator (same construction as
  * ws_turb_dryden.c; kept static so each file stays self-contained). */

@@ -257,6 +257,28 @@ static void test_info(void **st)
          vk_moment(300, in.k_min_radpm, in.k_max_radpm, 0);
     ws_assert_near(in.grad_rms_ps, sqrt(2 * K2 / 9), 0, 0.02);
     ws_wind_free(w);
+    /* Spectrum shape: spectrum_gain is (3/2 sigma^2) / (energy of the
+     * band under the full von Karman E), so 1/gain is the band's share of
+     * the total energy, which the test integrates itself.  Bands around
+     * and far from the peak (E peaks near k L = 1.1). */
+    {
+        double bands[3][2] = {{0.5 * 300, 2 * 300},     /* lambda, m */
+                              {2 * 300, 20 * 300},
+                              {10.0, 100.0}};
+        int b;
+        double total = vk_moment(300, 1e-7, 1e3, 0);
+        for (b = 0; b < 3; b++) {
+            double k0 = 2 * PI / bands[b][1], k1 = 2 * PI / bands[b][0];
+            double share = vk_moment(300, k0, k1, 0) / total;
+            p.wavelength_min_m = bands[b][0];
+            p.wavelength_max_m = bands[b][1];
+            ws_assert_ok(ws_wind_create_turb_field(&p, &w, NULL));
+            ws_assert_ok(ws_turb_field_get_info(w, &in));
+            /* 256 log shells: the midpoint rule is good to < 0.1 % */
+            ws_assert_near(1.0 / in.spectrum_gain, share, 0, 2e-3);
+            ws_wind_free(w);
+        }
+    }
 }
 
 /* Superposition: summed onto a constant wind, the field's spatial mean
