@@ -185,74 +185,135 @@ WS_API void ws_wind_free(ws_wind *wind);        /* NULL is a no-op */
  * east-north-up, x east, y north, z up, w positive UP, m/s; reflectivity in
  * dBZ.  The site frame shares its origin with F_E: a grid node at site
  * (x, y, z) is at F_E (X_E, Y_E, Z_E) = (y, x, -z), and the wind becomes
- * (W_XE, W_YE, W_ZE) = (v, u, -w) at the wind-field boundary.
+ * (W_XE, W_YE, W_ZE) = (v, u, -w) at the wind-field boundary.  The ground
+ * is the site plane z = 0 (h = -Z_E = 0).
  * Array layout everywhere: x fastest, then y, then z:
  *   index = ix + nx * (iy + ny * iz).
- * A grid is immutable once a wind is made from it; the wind borrows it.
- * The file format is specified in doc/file-format.md.
+ * Node (ix, iy, iz) is at site (origin_m[0] + ix dx, origin_m[1] + iy dy,
+ * origin_m[2] + iz dz).  In memory values are float32.
+ * A grid must not be modified (set_var) while a wind made from it exists;
+ * the wind borrows it.  The file format is specified in doc/file-format.md.
+ * Interpolation and boundary policies: doc/theory-grid.md.
  * ---------------------------------------------------------------------- */
 typedef struct ws_grid ws_grid;
 
+/* How ws_grid_save writes the values (in memory they are always float32):
+ *   F32  IEEE binary32, bit-exact round trip.
+ *   Q16  value = offset + scale * q, q uint16 0..65535, offset and scale
+ *        (float64) per variable per snapshot, chosen by the writer so that
+ *        q = 0 is the minimum and q = 65535 the maximum; round-trip error
+ *        <= scale/2 + 2^-24 max|value| (doc/file-format.md). */
 enum ws_grid_storage { WS_STORE_F32 = 0, WS_STORE_Q16 = 1 };
+/* Variables: u east, v north, w UP (m/s, site ENU); DBZ reflectivity (dBZ). */
 enum ws_grid_var { WS_VAR_U = 0, WS_VAR_V = 1, WS_VAR_W = 2, WS_VAR_DBZ = 3 };
 
 typedef struct ws_grid_desc {
-    uint32_t struct_size;       /* set by ws_grid_desc_init             */
-    int32_t nx, ny, nz, nt;     /* nodes per axis (>= 2 each), snapshots */
-    double origin_m[3];         /* site ENU position of node (0, 0, 0)   */
-    double spacing_m[3];        /* dx, dy, dz > 0                        */
-    int32_t has_reflectivity;   /* 1 if WS_VAR_DBZ is stored             */
-    int32_t storage;            /* enum ws_grid_storage (for saving)     */
-    char name[64];              /* label, NUL-terminated                 */
+    uint32_t struct_size;       /* set by ws_grid_desc_init; must equal
+                                   sizeof(ws_grid_desc) (else WS_E_VERSION) */
+    int32_t nx, ny, nz;         /* nodes along site x (east), y (north),
+                                   z (up); each >= 2                     */
+    int32_t nt;                 /* snapshots, >= 1 (1 = steady field)    */
+    double origin_m[3];         /* site ENU position (x east, y north,
+                                   z up) of node (0, 0, 0), m; finite    */
+    double spacing_m[3];        /* dx, dy, dz between nodes, m, > 0      */
+    int32_t has_reflectivity;   /* 1 if WS_VAR_DBZ is stored, else 0     */
+    int32_t storage;            /* enum ws_grid_storage used by
+                                   ws_grid_save / ws_grid_save_buffer;
+                                   a loaded grid reports the file's      */
+    char name[64];              /* free label, NUL-terminated (stored in
+                                   the file)                             */
 } ws_grid_desc;
 
+/* Zero everything, set struct_size, storage = WS_STORE_F32.  The caller
+ * must then set nx, ny, nz, nt, spacing_m (and origin_m, name, ...). */
 WS_API void ws_grid_desc_init(ws_grid_desc *d);
-/* A zero-filled grid; times_s[nt] strictly increasing (s, any epoch). */
+/* A zero-filled grid.  times_s[nt]: snapshot times, strictly increasing,
+ * finite (s, any epoch; the wind maps sim time t to t + time_offset_s).
+ * Errors: WS_E_NULL, WS_E_VERSION (struct_size), WS_E_RANGE (a dimension
+ * < 2, nt < 1, spacing <= 0, times not increasing, size overflow),
+ * WS_E_NONFINITE, WS_E_OPTION (storage, has_reflectivity), WS_E_INVALID
+ * (name not terminated), WS_E_NOMEM. */
 WS_API ws_status ws_grid_create(const ws_grid_desc *d, const double *times_s,
                                 ws_grid **out, ws_error *err);
-/* Copy one variable of snapshot it in (values: nx*ny*nz floats). */
+/* Copy one variable of snapshot it (0..nt-1) in or out; values has
+ * nx*ny*nz floats in the layout above (site ENU, w up).  set_var rejects
+ * non-finite values (WS_E_NONFINITE, nothing changed).  Errors: WS_E_NULL,
+ * WS_E_OPTION (unknown var), WS_E_INVALID (DBZ on a grid without it),
+ * WS_E_RANGE (it). */
 WS_API ws_status ws_grid_set_var(ws_grid *g, int32_t var, int32_t it,
                                  const float *values);
 WS_API ws_status ws_grid_get_var(const ws_grid *g, int32_t var, int32_t it,
                                  float *out_values);
+/* Full copy of the descriptor (out need not be initialised). */
 WS_API ws_status ws_grid_get_desc(const ws_grid *g, ws_grid_desc *out);
+/* Time of snapshot it, s (WS_E_RANGE if it is not in 0..nt-1). */
 WS_API ws_status ws_grid_get_time(const ws_grid *g, int32_t it,
                                   double *out_time_s);
-/* Load from a file or a memory buffer; one precise error per defect. */
+/* Choose how ws_grid_save writes (WS_E_OPTION for an unknown storage);
+ * the in-memory values are not changed. */
+WS_API ws_status ws_grid_set_storage(ws_grid *g, int32_t storage);
+/* Load from a file or a memory buffer (the buffer is not kept).  One
+ * precise error per defect, with a message in err (doc/file-format.md,
+ * "Loader errors"): WS_E_FORMAT (short file, bad magic, length disagreeing
+ * with the header or the dimensions, unknown flags/storage, name not
+ * terminated), WS_E_VERSION, WS_E_CHECKSUM, WS_E_RANGE (a dimension < 2,
+ * size overflow, spacing <= 0, times not strictly increasing, bad Q16
+ * scale), WS_E_NONFINITE (header, times, scale/offset or values),
+ * WS_E_IO, WS_E_NOMEM. */
 WS_API ws_status ws_grid_load(const char *path, ws_grid **out, ws_error *err);
 WS_API ws_status ws_grid_load_buffer(const void *data, size_t size,
                                      ws_grid **out, ws_error *err);
+/* Write g in the format of doc/file-format.md with the descriptor's
+ * storage.  ws_grid_save_buffer encodes into buf[cap]: *out_size is always
+ * set to the file size; buf == NULL only queries it; cap too small is
+ * WS_E_RANGE. */
 WS_API ws_status ws_grid_save(const ws_grid *g, const char *path,
                               ws_error *err);
+WS_API ws_status ws_grid_save_buffer(const ws_grid *g, void *buf, size_t cap,
+                                     size_t *out_size, ws_error *err);
 WS_API void ws_grid_free(ws_grid *g);           /* NULL is a no-op */
 
 enum ws_interp_kind {
     WS_INTERP_TRILINEAR = 0, /* Eq. 4.1-4.3: C0 winds, gradients constant
                                 per cell (exact derivative of the interpolant) */
-    WS_INTERP_TRICUBIC = 1   /* C1 winds, continuous gradients           */
+    WS_INTERP_TRICUBIC = 1   /* Catmull-Rom per axis (interpolates the
+                                nodes, reproduces quadratics): C1 winds,
+                                continuous gradients; ~64-node stencil   */
 };
 enum ws_outside_policy {
     WS_OUTSIDE_ERROR = 0,    /* WS_E_OUTSIDE outside the box             */
-    WS_OUTSIDE_CLAMP = 1,    /* the nearest point of the box             */
-    WS_OUTSIDE_AMBIENT = 2   /* blend to ambient_ned_mps over blend_m    */
+    WS_OUTSIDE_CLAMP = 1,    /* the wind at the nearest point of the box;
+                                gradient along clamped axes is 0         */
+    WS_OUTSIDE_AMBIENT = 2   /* blend from the clamped wind (at the box
+                                faces) to ambient_ned_mps at distance
+                                blend_m with a C1 smoothstep of the
+                                distance to the box; gradients are the
+                                exact derivative of the blend            */
 };
 
 typedef struct ws_grid_wind_opts {
-    uint32_t struct_size;       /* set by ws_grid_wind_opts_init        */
-    int32_t interp;             /* enum ws_interp_kind                   */
-    int32_t outside;            /* enum ws_outside_policy (horizontal and
-                                   above the top; below z = 0 is always
-                                   WS_E_BELOW_GROUND)                   */
+    uint32_t struct_size;       /* set by ws_grid_wind_opts_init; must equal
+                                   sizeof (else WS_E_VERSION)            */
+    int32_t interp;             /* enum ws_interp_kind (default TRILINEAR) */
+    int32_t outside;            /* enum ws_outside_policy (horizontal, above
+                                   the top, and between the ground and a
+                                   box bottom above it; below z = 0 is
+                                   always WS_E_BELOW_GROUND). Default ERROR */
     int32_t time_clamp;         /* 1: hold the first/last snapshot outside
-                                   the time span; 0: WS_E_RANGE          */
-    double ambient_ned_mps[3];  /* F_E wind far outside the box          */
-    double blend_m;             /* blend distance outside the box (> 0)  */
+                                   the time span (dW/dt = 0); 0 (default):
+                                   WS_E_RANGE.  Ignored when nt = 1.     */
+    double ambient_ned_mps[3];  /* F_E wind far outside the box, m/s
+                                   (W_ZE down); default 0                */
+    double blend_m;             /* blend distance outside the box, m, > 0
+                                   (default 1000)                        */
     double time_offset_s;       /* grid time = t + time_offset_s (T_i of
-                                   Eq. 4.4)                              */
+                                   Eq. 4.4), s; default 0                */
 } ws_grid_wind_opts;
 
 WS_API void ws_grid_wind_opts_init(ws_grid_wind_opts *o);
-/* A wind field over g (borrowed: g must outlive the wind). */
+/* A wind field over g (borrowed: g must outlive the wind and not change).
+ * opts may be NULL (defaults).  Sampling errors: WS_E_OUTSIDE,
+ * WS_E_BELOW_GROUND, WS_E_RANGE (time outside the span, no time_clamp). */
 WS_API ws_status ws_wind_create_grid(const ws_grid *g,
                                      const ws_grid_wind_opts *opts,
                                      ws_wind **out, ws_error *err);
@@ -267,6 +328,204 @@ WS_API ws_status ws_grid_export_netcdf(const ws_grid *g, const char *path,
 
 /* ==== BEGIN ANALYTIC SECTION (analytic microbursts, JAWS-like synthesis,
  *      along-path diagnostics) ========================================= */
+/* ------------------------------------------------------------------------
+ * Analytic microbursts (doc/theory-wind-models.md).
+ *
+ * Each cell is an axisymmetric, steady, incompressible downburst written
+ * with a Stokes stream function psi = F(r) G(z) (so div W = 0 exactly):
+ *   WS_MB_OSEGUERA_BOWLES  Oseguera & Bowles 1988, NASA TM-100632:
+ *     u_r = lambda R^2/(2r) (1 - e^{-(r/R)^2}) (e^{-z/z*} - e^{-z/eps})
+ *     w   = -lambda e^{-(r/R)^2} [z*(1 - e^{-z/z*}) - eps(1 - e^{-z/eps})]
+ *   WS_MB_VICROY  Vicroy 1991, NASA TM-104053:
+ *     u_r = (lambda r/2)(e^{c1 z/zm} - e^{c2 z/zm}) e^{(2 - (r/rp)^{2a})/(2a)}
+ *     w   = -lambda [(zm/c1)(e^{c1 z/zm} - 1) - (zm/c2)(e^{c2 z/zm} - 1)]
+ *           (1 - (r/rp)^{2a}/2) e^{(2 - (r/rp)^{2a})/(2a)}
+ * (r, z): distance from the axis and height above the CELL's ground plane,
+ * u_r outward, w positive UP in these formulas; the wind handed out is in
+ * F_E with W_ZE = -w (down positive).
+ *
+ * Project extensions, all of which keep div W = 0 exactly (they act on psi
+ * or are coordinate maps):
+ *   - altitude taper: G(z) -> G(z) exp(-(z/taper_height_m)^2) (0 = off);
+ *     bounds the downdraft aloft, which both published models let grow.
+ *   - elliptical stretch: u' = a u(x/a, y/b, z), v' = b v(x/a, y/b, z),
+ *     w' = w(x/a, y/b, z) in axes along/across axis_azimuth_rad, with
+ *     a = stretch_major, b = stretch_minor (1, 1 = axisymmetric).  Along the
+ *     major axis the outflow peak moves out by a and grows by a.
+ *   - time: the whole cell is multiplied by an envelope A(t) (growth,
+ *     plateau, decay; below) and its centre drifts at drift_ned_mps.
+ *   - superposition of cells plus a constant ambient wind.
+ *
+ * Envelope A(t) (dissertation Fig. 1.1: peak about 5 min after the first
+ * outflow reaches the surface, peak winds lasting 2-5 min).  If
+ * t_end_s > t_start_s:  A = 0 for t <= t_start_s; A = S((t - t_start_s) /
+ * (t_peak_s - t_start_s)) up to t_peak_s; A = 1 up to t_decay_s;
+ * A = 1 - S((t - t_decay_s)/(t_end_s - t_decay_s)) up to t_end_s; 0 after;
+ * S(p) = 3p^2 - 2p^3 (C1).  Required t_start <= t_peak <= t_decay <= t_end.
+ * Otherwise (default: all zero) A = 1 at all times.
+ * ---------------------------------------------------------------------- */
+enum ws_microburst_model {
+    WS_MB_OSEGUERA_BOWLES = 1,
+    WS_MB_VICROY = 2
+};
+
+typedef struct ws_microburst_cell {
+    uint32_t struct_size;     /* set by ws_microburst_cell_init           */
+    int32_t model;            /* enum ws_microburst_model                  */
+    double center_ned_m[3];   /* F_E point of the axis on the cell's ground
+                                 plane at t = t_ref_s; [2] is the Z_E of that
+                                 plane (0: the F_E origin's level; > 0 puts
+                                 the model ground below it).  Model height
+                                 z = center_ned_m[2] - Z_E; z < 0 is
+                                 WS_E_BELOW_GROUND.                        */
+    double peak_outflow_mps;  /* != 0.  Strength: the peak radial outflow of
+                                 the published (untapered, unstretched)
+                                 model.  OB: lambda = u / (0.319086 R g(z_m));
+                                 Vicroy: lambda from TM-104053 eq. A1.
+                                 < 0 reverses the flow (an updraft cell with
+                                 inflow; still divergence-free).         */
+    double radius_m;          /* > 0.  OB: R, downdraft column radius (the
+                                 outflow peaks at r = 1.1209 R); Vicroy: rp,
+                                 radius of the peak outflow.              */
+    double ob_zstar_m;        /* OB z*: depth scale of the outflow, > eps  */
+    double ob_eps_m;          /* OB eps: boundary-layer depth scale, > 0   */
+    double vic_zm_m;          /* Vicroy zm: height of peak outflow, > 0    */
+    double vic_alpha;         /* Vicroy radial shape exponent, 1..10       */
+    double vic_c1, vic_c2;    /* Vicroy vertical shaping constants, < 0,
+                                 c1 != c2 (default -0.15, -3.2175)        */
+    double taper_height_m;    /* >= 0; 0 = no altitude taper (published)   */
+    double axis_azimuth_rad;  /* F_E azimuth of the stretch's major axis
+                                 (from north toward east)                  */
+    double stretch_major;     /* a > 0 (1 = none)                          */
+    double stretch_minor;     /* b > 0 (1 = none)                          */
+    double drift_ned_mps[2];  /* horizontal motion of the centre, F_E      */
+    double t_ref_s;           /* time at which the centre is center_ned_m  */
+    double t_start_s, t_peak_s, t_decay_s, t_end_s; /* envelope, s        */
+} ws_microburst_cell;
+
+/* Defaults: the given model at the F_E origin, steady, axisymmetric,
+ * untapered.  OB: R = 1000 m, z* = 200 m, eps = 30 m; Vicroy: rp = 1000 m,
+ * zm = 100 m, alpha = 2, c1 = -0.15, c2 = -3.2175; peak outflow 10 m/s.
+ * An unknown model leaves model = 0 (rejected by create). */
+WS_API void ws_microburst_cell_init(ws_microburst_cell *cell, int32_t model);
+
+/* A wind field made of n cells (1..64, copied) plus a constant ambient
+ * wind (F_E, m/s; NULL = calm).  Gradients and dW/dt are analytic. */
+WS_API ws_status ws_wind_create_microburst(const ws_microburst_cell *cells,
+                                           int32_t n,
+                                           const double ambient_ned_mps[3],
+                                           ws_wind **out, ws_error *err);
+
+/* The scale factor lambda (1/s) that peak_outflow_mps gives a cell, and the
+ * envelope A(t), dA/dt; for documentation and tests.  Any out may be NULL. */
+WS_API ws_status ws_microburst_cell_lambda(const ws_microburst_cell *cell,
+                                           double *out_lambda_ps,
+                                           ws_error *err);
+WS_API ws_status ws_microburst_envelope(const ws_microburst_cell *cell,
+                                        double t_s, double *out_a,
+                                        double *out_dadt_ps);
+
+/* ------------------------------------------------------------------------
+ * SYNTHETIC JAWS-like data set (doc/theory-wind-models.md, data/README.md).
+ *
+ * The JAWS 5 Aug 1982 multi-Doppler grids are not available; these grids
+ * are SYNTHETIC, sampled from documented analytic cells built to show the
+ * dissertation's figures.  Grid: 81 x 81 x 9 nodes, 150 x 150 x 250 m,
+ * z = 0..2000 m, Q16 storage, name "SYNTHETIC JAWS-like 5AU18xx".
+ *
+ * Frames.  The dissertation measures (x0, y0) from the data set's
+ * north-west corner, x east and y SOUTH (the origin is (-7.05, -18.05) km
+ * from CP-2 and the centre (-1.8, -23.9) km = (5250, 5850) m; Ch. III,
+ * V-1), and path headings theta from +x toward +y, i.e. clockwise seen
+ * from above.  Here the site-frame (and F_E) origin IS that corner:
+ *   site ENU (x_e, y_n, z) = (x, -y, z);   F_E (X_E, Y_E) = (-y, x);
+ *   F_E azimuth of a path  psi = 90 deg + theta.
+ * So the grid's node (0, 0, 0) is the south-west corner at site ENU
+ * (0, -12000, 0) and the microburst centre is F_E (-5850, 5250).
+ * Times are seconds after local midnight MDT (18:45 = 67500 s).
+ * ---------------------------------------------------------------------- */
+#define WS_JAWS_NSNAP 4
+/* snapshot: "5AU1845", "5AU1847", "5AU1850", "5AU1852" (nt = 1) or "ALL"
+ * (nt = 4, all four times, for time interpolation, Eq. 4.4-4.5). */
+WS_API ws_status ws_jaws_synth(const char *snapshot, ws_grid **out,
+                               ws_error *err);
+/* Time (s after midnight MDT) of snapshot k = 0..3 (1845, 1847, 1850,
+ * 1852); NaN for other k. */
+WS_API double ws_jaws_snapshot_time(int32_t k);
+/* The analytic field the grids sample (time-varying; its cells are
+ * evaluated with the same arithmetic as the synthesis). */
+WS_API ws_status ws_jaws_wind_create_analytic(ws_wind **out, ws_error *err);
+/* Convert the dissertation's (x0, y0) [m from the NW corner, y south] to
+ * F_E (X_E, Y_E), and a heading theta (rad from +x toward +y) to the F_E
+ * azimuth psi (rad from north toward east). */
+WS_API void ws_jaws_ned_from_dissertation(double x_m, double y_m,
+                                          double out_ned_m[2]);
+WS_API double ws_jaws_azimuth_from_theta(double theta_rad);
+
+/* The intended paths of Tables 5.1-5.2 ("AB", "YZ", "CD", "GH", "IJ",
+ * "KL"): the reference point (x0, y0) in F_E, the heading, and z0 of the
+ * approach (Table 5.1) and takeoff (Table 5.2) entries (NaN where the
+ * table has no entry). */
+typedef struct ws_jaws_path {
+    char name[4];
+    double ref_ned_m[2];      /* F_E (X_E, Y_E) of (x0, y0)            */
+    double theta_rad;         /* dissertation heading, from +x to +y   */
+    double azimuth_rad;       /* F_E track azimuth = pi/2 + theta      */
+    double z0_approach_m;     /* Table 5.1 (NaN if none)               */
+    double z0_takeoff_m;      /* Table 5.2 (NaN if none)               */
+} ws_jaws_path;
+WS_API ws_status ws_jaws_path_get(const char *name, ws_jaws_path *out);
+
+/* ------------------------------------------------------------------------
+ * Along-path diagnostics.  Points k = 0..n-1 lie on a straight path from
+ * start_ned_m (F_E) with track azimuth heading_rad (from north toward
+ * east) and flight-path angle gamma_rad (+ climbing): the point at
+ * horizontal distance s_k = k ds_m is start + s_k (cos psi, sin psi,
+ * -tan gamma).  The aircraft is taken to move along the path at speed
+ * airspeed_mps, reaching point k at t_k = t_s + s_k / (V cos gamma).
+ * With h = (cos psi, sin psi, 0) the horizontal track direction and
+ * e = (cos g cos psi, cos g sin psi, -sin g) the path direction:
+ *   tailwind   W_x = h . W                    (+ tailwind)
+ *   dWx/dX     = h . G h   (horizontal along-track derivative, frozen)
+ *   dWx/dt     = h . dW/dt + V h . G e   (rate seen moving along the path)
+ *   w_h        = -W_ZE                        (+ up)
+ *   N_S        = (W_ZE / h_agl)(dWx/dX)       Chang Ch. V-2, h_agl = -Z_E
+ *                (NaN where h_agl <= 0); > 0 for downdraft over an
+ *                increasing tailwind.
+ *   F          = (dWx/dt)/g - w_h/V           Bowles' F-factor, g = 9.80665;
+ *                F > 0 is performance-decreasing (increasing tailwind or
+ *                downdraft).
+ *   F_1km      = mean of F over the points with |s - s_k| <= 500 m
+ *                (trapezoidal in s, clipped at the path's ends and at
+ *                failed points; f_factor_1km_span_m gives the length used).
+ * A point where the wind query fails gets status < 0 and NaN values; the
+ * call itself fails only for bad arguments (then out is untouched).
+ * ---------------------------------------------------------------------- */
+typedef struct ws_path_point {
+    double s_m;                 /* horizontal distance from start        */
+    double t_s;                 /* time at the point                     */
+    double pos_ned_m[3];        /* F_E                                   */
+    ws_wind_sample wind;        /* W, 9 gradients, dW/dt (F_E)           */
+    double tailwind_mps;        /* W_x (+ tailwind; headwind = -W_x)     */
+    double crosswind_mps;       /* W . (-sin psi, cos psi, 0), + from the
+                                   left (toward the right wing)          */
+    double updraft_mps;         /* w_h = -W_ZE (+ up)                    */
+    double dwx_dx_ps;           /* h . G h                               */
+    double dwx_dt_mps2;         /* along-path rate                       */
+    double ns_ps2;              /* N_S                                   */
+    double f_factor;            /* F                                     */
+    double f_factor_1km;        /* 1 km centred running mean of F        */
+    double f_factor_1km_span_m; /* path length the mean covers           */
+    int32_t status;             /* WS_OK, or the wind query's error      */
+    int32_t reserved_;
+} ws_path_point;
+
+WS_API ws_status ws_path_diagnostics(const ws_wind *wind, double t_s,
+                                     const double start_ned_m[3],
+                                     double heading_rad, double gamma_rad,
+                                     double airspeed_mps, double ds_m,
+                                     int32_t n, ws_path_point *out,
+                                     ws_error *err);
 /* ==== END ANALYTIC SECTION ============================================ */
 
 /* ------------------------------------------------------------------------
@@ -752,7 +1011,413 @@ WS_API ws_status ws_turb_field_get_info(const ws_wind *wind,
  * ==== END AIRCRAFT-DATA SECTION ======================================= */
 
 /* ==== BEGIN SCENARIO SECTION (control laws, go-around, takeoff,
- *      approach/takeoff scenarios, CAT II window) ====================== */
+ *      approach/takeoff scenarios, CAT II window) ======================
+ * Three layers, each usable alone (derivations in doc/theory-control.md,
+ * usage in doc/scenarios.md):
+ *   1. ws_autopilot: the automatic control laws of Chang Eq. 4.6-4.11 with
+ *      the Table 4.2 gains (SI), engine lag and surface/thrust limits.  A
+ *      host computes the guidance inputs (ws_control_input) each frame.
+ *   2. ws_path: where a flight goes relative to the microburst centre
+ *      (Fig. 5.1, 5.4; Tables 5.1-5.2 presets).
+ *   3. ws_scenario: an approach (with the go-around logic and the severity
+ *      classification of Ch. V-1) or a takeoff, flown at a fixed host frame
+ *      dt with ws_step through any ws_wind; results include the CAT II
+ *      window (Fig. 5.8-5.11), N_S time ratios, F-factor and standard
+ *      deviations inside the microburst cell (Fig. 5.24-5.25).
+ * All structs are plain (no pointers except where stated), start with
+ * struct_size and have a *_init function; no callbacks are required.
+ * ---------------------------------------------------------------------- */
+
+/* Flight phase: selects the Table 4.2 column and the scenario kind. */
+enum ws_phase { WS_PHASE_APPROACH = 0, WS_PHASE_TAKEOFF = 1 };
+
+/* Gains of Eq. 4.6-4.9, SI.  Table 4.2 prints English units; the
+ * conversions are in doc/theory-control.md:
+ *   rad/(ft/s) -> rad/(m/s): divide by 0.3048;
+ *   thrust gain: Table 4.2's "lbf/ft s^-1" is read as a thrust RATE per
+ *   unit airspeed error, (lbf/s)/(ft/s) -> (N/s)/(m/s): x 4.4482216/0.3048.
+ * Sign convention: the Table 4.2 signs are kept.  They assume elevator
+ * +TE down with Cm_de < 0, and aileron/rudder deflections whose positive
+ * sense gives a positive rolling/yawing moment; ws_autopilot_init reads
+ * the aircraft's Cm_de, Cl_da, Cn_dr and flips the sense of a surface
+ * whose data use the opposite convention (sense_* fields). */
+typedef struct ws_control_gains {
+    uint32_t struct_size;     /* set by ws_control_gains_init            */
+    int32_t reserved_;
+    double kE_zdot;           /* d(delta_E)/d(Zdot), rad per m/s (Zdot down +) */
+    double kE_theta;          /* d(delta_E)/d(theta), rad/rad            */
+    double kR_ydot;           /* d(delta_R)/d(Ydot), rad per m/s (Ydot right +) */
+    double kR_psi;            /* d(delta_R)/d(psi), rad/rad              */
+    double kA_ydot;           /* d(delta_A)/d(Ydot), rad per m/s         */
+    double kA_phi;            /* d(delta_A)/d(phi), rad/rad              */
+    double kT_xdot;           /* d(delta_T)/d(Xdot), (N/s) per (m/s)     */
+} ws_control_gains;
+
+/* PA landing column of Table 4.2 (converted). */
+WS_API void ws_control_gains_init(ws_control_gains *g);
+/* Table 4.2 column for an aircraft: "PA", "EJ", "STOL" (landing) or "PA"
+ * (takeoff, phase WS_PHASE_TAKEOFF).  Matching is on the name's prefix,
+ * case-insensitive ("PA-TO" -> PA; "generic" -> PA).  WS_E_OPTION for a
+ * name or phase without a column (e.g. EJ takeoff), *out unchanged. */
+WS_API ws_status ws_control_gains_table42(const char *aircraft_name,
+                                          int32_t phase,
+                                          ws_control_gains *out);
+
+/* Pitch/thrust modes of the autopilot. */
+enum ws_pitch_mode {
+    WS_PITCH_PATH = 0,      /* Eq. 4.6: sink-rate and pitch terms        */
+    WS_PITCH_ATTITUDE = 1   /* Eq. 4.6 without the sink-rate term: holds
+                               theta_cmd (go-around, takeoff climb)     */
+};
+enum ws_thrust_mode {
+    WS_THRUST_LAW = 0,      /* Eq. 4.9: rate command from airspeed error */
+    WS_THRUST_HOLD = 1,     /* delta_T = 0: thrust held (takeoff > 65 kt) */
+    WS_THRUST_FULL = 2      /* go to thrust_max_N (go-around)           */
+};
+
+/* Control-law state and configuration.  Fill with ws_autopilot_init, then
+ * set trim/reference fields (the scenario does this from the trim). */
+typedef struct ws_autopilot {
+    uint32_t struct_size;     /* set by ws_autopilot_init                */
+    int32_t pitch_mode;       /* enum ws_pitch_mode                      */
+    int32_t thrust_mode;      /* enum ws_thrust_mode                     */
+    int32_t engine_mode;      /* enum ws_engine_mode, from the aircraft   */
+    ws_control_gains gains;
+    /* trim values delta_EN, delta_AN, delta_RN and i_T (held fixed); the
+     * trim's thrust_cmd is ignored (delta_TN = 0 in rate mode). */
+    ws_controls trim;
+    double theta_ref_rad;     /* theta_N (Eq. 4.6)                        */
+    double phi_ref_rad;       /* phi_N (Eq. 4.8)                          */
+    double psi_ref_rad;       /* psi_N (Eq. 4.7); psi errors wrap to +-pi */
+    double airspeed_ref_mps;  /* Xdot_N, the trimmed airspeed (Eq. 4.9)   */
+    double theta_cmd_rad;     /* WS_PITCH_ATTITUDE target                 */
+    double theta_cmd_rate_radps; /* > 0: the pitch target moves toward
+                                    theta_cmd at this rate (3 deg/s)     */
+    double elevator_min_rad, elevator_max_rad; /* surface limits         */
+    double aileron_max_rad;   /* |delta_A| limit                          */
+    double rudder_max_rad;    /* |delta_R| limit                          */
+    double thrust_min_N, thrust_max_N; /* from the aircraft              */
+    double engine_tau_s;      /* t_c of Eq. 4.9-4.10, from the aircraft   */
+    double sense_elevator;    /* +1 or -1 (see ws_control_gains)          */
+    double sense_aileron;
+    double sense_rudder;
+    /* internal state (reset by ws_autopilot_reset) */
+    double theta_target_rad;  /* current (rate-limited) pitch target      */
+    double thrust_level_cmd_N;/* WS_ENGINE_LEVEL: integrated delta_T     */
+    int32_t started;          /* 0 until the first update                 */
+    int32_t target_mode;      /* pitch mode the target was last set for   */
+} ws_autopilot;
+
+/* Guidance inputs for one frame.  "Path frame": x along the intended
+ * track, y to its right, z down; inertial (ground-referenced) rates. */
+typedef struct ws_control_input {
+    uint32_t struct_size;     /* set by ws_control_input_init            */
+    int32_t reserved_;
+    double sink_rate_mps;     /* Zdot: inertial, down positive           */
+    double sink_rate_ref_mps; /* Zdot_R (ws_reference_rates)             */
+    double side_speed_mps;    /* Ydot: inertial, to the right of track   */
+    double side_speed_ref_mps;/* Ydot_R                                  */
+    double euler_rad[3];      /* phi, theta, psi of the state            */
+    double airspeed_mps;      /* Xdot of Eq. 4.9: V relative to the air  */
+    double airspeed_dot_mps2; /* Xddot: dV/dt                            */
+    double thrust_N;          /* state F_T                               */
+    double thrust_rate_Nps;   /* state dF_T/dt                           */
+} ws_control_input;
+
+WS_API void ws_control_input_init(ws_control_input *in);
+/* Gains from gains (NULL: Table 4.2 for the aircraft's name, approach),
+ * limits and engine data from the aircraft, trim and references zero,
+ * modes PATH/LAW.  Surface limits: elevator -20..+15 deg, aileron 20 deg,
+ * rudder 25 deg (doc/theory-control.md).  WS_E_OPTION if gains is NULL
+ * and the name has no Table 4.2 column. */
+WS_API ws_status ws_autopilot_init(ws_autopilot *ap, const ws_aircraft *ac,
+                                   const ws_control_gains *gains,
+                                   ws_error *err);
+/* Forget the internal state (pitch target, integrated thrust command). */
+WS_API void ws_autopilot_reset(ws_autopilot *ap);
+/* One frame of Eq. 4.6-4.9: fills *out (held over the next ws_step of
+ * dt_s).  Surfaces are clipped to their limits; the thrust command is
+ * bounded so that the lagged engine (Eq. 4.10-4.11) approaches, but does
+ * not overshoot, thrust_min_N/thrust_max_N.  Updates the internal state. */
+WS_API ws_status ws_autopilot_update(ws_autopilot *ap,
+                                     const ws_control_input *in, double dt_s,
+                                     ws_controls *out);
+
+/* Reference sink and side speeds toward the touchdown (or, for takeoff,
+ * the reference) point: the rates that carry the aircraft from where it is
+ * to the point at its present ground speed:
+ *   Zdot_R = h V_g / d,  Ydot_R = -y V_g / d,  d = max(dist_to_go, d_min)
+ * h height above the point (m), y lateral offset (m, right +), dist_to_go
+ * along-track distance still to fly (m), V_g along-track ground speed
+ * (m/s), d_min > 0 (m) keeps the rates bounded at the point. */
+WS_API void ws_reference_rates(double height_m, double lateral_m,
+                               double dist_to_go_m, double ground_speed_mps,
+                               double d_min_m, double *out_zdot_ref_mps,
+                               double *out_ydot_ref_mps);
+
+/* ---- go-around and severity (Ch. IV-4, V-1) ------------------------ */
+/* 1 if the point is outside the cone of half-angle cone_rad about the
+ * beam (glide slope gamma_rad down to the touchdown point, localizer along
+ * the track) and above min_height_m; 0 otherwise.  Vertical and lateral
+ * angles are seen from the touchdown point. */
+WS_API int32_t ws_outside_cone(double height_m, double lateral_m,
+                               double dist_to_go_m, double gamma_rad,
+                               double cone_rad, double min_height_m);
+
+enum ws_outcome {
+    WS_OUTCOME_NONE = 0,          /* not flown                            */
+    WS_OUTCOME_TOUCHDOWN = 1,     /* on the runway, sink rate acceptable  */
+    WS_OUTCOME_GROUND_CONTACT = 2,/* ground short/off the runway, hard, or
+                                     during a go-around or climb-out     */
+    WS_OUTCOME_GO_AROUND = 3,     /* go-around reached the success height */
+    WS_OUTCOME_CLIMB_OUT = 4,     /* takeoff reached the end height       */
+    WS_OUTCOME_LEFT_FIELD = 5,    /* wind field reported the aircraft out */
+    WS_OUTCOME_TIME_LIMIT = 6,
+    WS_OUTCOME_NO_LIFTOFF = 7,    /* takeoff ran off the runway end       */
+    WS_OUTCOME_FAILED = 8         /* integrator/field error (see message) */
+};
+WS_API const char *ws_outcome_name(int32_t outcome); /* static */
+
+enum ws_severity {
+    WS_SEVERITY_NONE = 0,         /* not classified (takeoff, or no run)  */
+    WS_SEVERITY_LIGHT = 1,        /* never left the 0.7 deg cone          */
+    WS_SEVERITY_MODERATE = 2,     /* the 15 deg go-around succeeded       */
+    WS_SEVERITY_MODERATE_20 = 3,  /* only the 20 deg re-run succeeded (the
+                                     text leaves this case open; reported
+                                     apart so hosts can choose)          */
+    WS_SEVERITY_SEVERE = 4        /* both go-arounds ended on the ground  */
+};
+WS_API const char *ws_severity_name(int32_t severity); /* static */
+/* Classification from the three facts.  ga15/ga20: enum ws_outcome of the
+ * go-around flights (NONE if not flown).  A go-around succeeds unless it
+ * ends in WS_OUTCOME_GROUND_CONTACT or WS_OUTCOME_FAILED. */
+WS_API int32_t ws_severity_classify(int32_t left_cone, int32_t ga15_outcome,
+                                    int32_t ga20_outcome);
+
+/* ---- paths (Fig. 5.1, 5.4; Tables 5.1-5.2) ------------------------- */
+/* The point (x0, y0) is where the intended path meets the microburst
+ * centre, in the DISSERTATION's horizontal frame (Fig. 5.1, Ch. III):
+ * metres from the F_E origin, x EAST and y SOUTH; for the bundled
+ * 5AU18xx data that origin is the data set's north-west corner (the
+ * convention of the analytic section, ws_jaws_ned_from_dissertation):
+ *   F_E (X_E, Y_E) = (-y0, x0).
+ * heading: the dissertation's theta, direction of flight measured from +x
+ * toward +y (clockwise seen from above); F_E track azimuth
+ *   psi = pi/2 + theta (from north toward east).
+ * Approach: z0 is the height at which the glide slope passes (x0, y0);
+ * the touchdown point is z0/tan(gamma) beyond it.  Takeoff: z0 is the
+ * height of the 10 deg reference climb (after a 5000 ft reference ground
+ * run) at (x0, y0); negative z0 puts the centre |z0|/tan(10 deg) before
+ * the reference liftoff point (Fig. 5.4). */
+typedef struct ws_path {
+    uint32_t struct_size;     /* set by ws_path_init                     */
+    int32_t reserved_;
+    double x0_m, y0_m;        /* m, x east, y south (see above)          */
+    double z0_m;              /* m, see above                            */
+    double heading_rad;       /* theta, from +x toward +y (clockwise)    */
+} ws_path;
+
+WS_API void ws_path_init(ws_path *p);   /* AB approach preset */
+/* Named preset "AB", "CD", "GH", "YZ", "IJ", "KL" (case-insensitive):
+ * x0, y0, heading from Tables 5.1-5.2 (ws_jaws_path_get); z0 from the
+ * table of the phase, 0 where that table does not list the path.
+ * WS_E_OPTION for other names. */
+WS_API ws_status ws_path_preset(const char *name, int32_t phase,
+                                ws_path *out);
+
+/* ---- scenarios ------------------------------------------------------ */
+/* Ground/gear model for the takeoff roll (and approach touchdown test):
+ * two gear legs (nose and main, the main leg standing for both main gears)
+ * as spring-dampers normal to the runway, rolling friction along the
+ * wheel's heading, a saturating cornering force across it. */
+typedef struct ws_gear {
+    uint32_t struct_size;     /* set by ws_gear_init                     */
+    int32_t reserved_;
+    double nose_x_m;          /* body x of the nose wheel (+ ahead of cg) */
+    double main_x_m;          /* body x of the main wheels (- behind)     */
+    double strut_z_m;         /* body z of the wheel contact at zero
+                                 compression (+ below cg)                 */
+    double stiffness_Npm;     /* total vertical stiffness, N/m            */
+    double damping_Nspm;      /* total vertical damping, N s/m            */
+    double mu_roll;           /* rolling friction coefficient             */
+    double mu_side;           /* cornering force limit / normal force     */
+    double side_speed_ref_mps;/* lateral slip speed giving tanh(1) of it  */
+} ws_gear;
+/* B727-sized defaults (doc/theory-control.md); stiffness/damping scale
+ * with mass_kg so that the static compression is 0.25 m at zeta 0.7. */
+WS_API void ws_gear_init(ws_gear *g, double mass_kg);
+
+typedef struct ws_scenario_spec {
+    uint32_t struct_size;     /* set by ws_scenario_spec_init            */
+    int32_t phase;            /* enum ws_phase                           */
+    ws_path path;
+    ws_sim_config sim;        /* integrator, Case A-E, density, ...       */
+    double dt_s;              /* host frame (0.05 s)                      */
+    double time_limit_s;      /* 0: automatic (from the path length)      */
+    int32_t gains_from_table; /* 1: Table 4.2 by aircraft name; 0: gains  */
+    int32_t trim_surface;     /* WS_TRIM_STABILIZER or WS_TRIM_ELEVATOR;
+                                 -1: from the aircraft (stabilizer if
+                                 Cm_iT != 0, else elevator)               */
+    ws_control_gains gains;
+    /* approach */
+    double glide_slope_rad;   /* 3 deg                                    */
+    double start_height_m;    /* 600 m (1968 ft), trimmed there          */
+    double airspeed_mps;      /* trim airspeed (136 kt for PA)           */
+    double touchdown_height_m;/* cg height that counts as ground (0)     */
+    double runway_length_m;   /* beyond the threshold (3200 m)           */
+    double runway_half_width_m; /* 22.5 m                                 */
+    double touchdown_short_m; /* touching down up to this far before the
+                                 threshold still counts (60 m; no flare
+                                 is modelled)                            */
+    double max_touchdown_sink_mps; /* harder is ground contact (3.05)    */
+    int32_t classify;         /* 1: fly the go-around re-runs (severity) */
+    int32_t go_around;        /* 1: the primary flight also goes around  */
+    double cone_rad;          /* 0.7 deg                                  */
+    double cone_min_height_m; /* 100 ft                                   */
+    double ga_pitch1_rad;     /* 15 deg                                   */
+    double ga_pitch2_rad;     /* 20 deg                                   */
+    double ga_pitch_rate_radps;  /* 3 deg/s toward the go-around pitch    */
+    double ga_success_height_m;  /* 1000 ft: go-around has succeeded      */
+    double window_height_m;   /* 100 ft decision height                   */
+    double window_half_height_m; /* 12 ft                                 */
+    double window_half_width_m;  /* 75 ft                                 */
+    double ns_threshold1_ps2; /* 5e-5 s^-2                                */
+    double ns_threshold2_ps2; /* 1e-4 s^-2                                */
+    double cell_radius_m;     /* 18000 ft: the "microburst cell" for SDs  */
+    double ref_dmin_m;        /* d_min of ws_reference_rates (150 m)      */
+    /* takeoff */
+    ws_gear gear;             /* ws_gear_init with the aircraft's mass if
+                                 struct_size == 0 at create time         */
+    double ref_ground_run_m;  /* 5000 ft (Fig. 5.4 reference)             */
+    double ref_climb_rad;     /* 10 deg (Fig. 5.4 reference)              */
+    double initial_speed_mps; /* ground speed at brake release (> 0: the
+                                 equations need V > 0) (1 m/s)            */
+    double thrust_law_speed_mps; /* thrust law to this airspeed, then held
+                                    (65 kt)                              */
+    double rotate_speed_mps;  /* rotation starts (airspeed, 130 kt)       */
+    double rotate_pitch_rad;  /* 10 deg                                   */
+    double rotate_rate_radps; /* 3 deg/s                                  */
+    double end_height_m;      /* climb-out ends here (1500 ft)            */
+    double takeoff_runway_m;  /* runway available from brake release;
+                                 beyond it without liftoff: NO_LIFTOFF
+                                 (3500 m)                                 */
+} ws_scenario_spec;
+
+WS_API void ws_scenario_spec_init(ws_scenario_spec *s, int32_t phase);
+
+/* Standard deviations "from trim" (root mean square of the departure from
+ * the trimmed value) over the frames within cell_radius_m of (x0, y0),
+ * Fig. 5.24-5.25.  Angles rad, speeds m/s, gradients 1/s in the path
+ * frame (x along track, z down). */
+typedef struct ws_cell_sd {
+    int32_t n_frames;
+    int32_t reserved_;
+    double theta_rad, phi_rad, psi_rad, beta_rad, alpha_rad;
+    double thrust_ratio;      /* (F_T - F_trim) / F_trim                  */
+    double sink_rate_mps;     /* Zdot - Zdot_trim                         */
+    double dWx_dx_ps, dWx_dz_ps, dWz_dx_ps, dWz_dz_ps;
+} ws_cell_sd;
+
+typedef struct ws_scenario_results {
+    uint32_t struct_size;     /* caller sets sizeof; checked             */
+    int32_t phase;
+    int32_t outcome;          /* primary flight, enum ws_outcome          */
+    int32_t severity;         /* enum ws_severity (approach, classify=1)  */
+    int32_t left_cone;        /* primary flight left the cone above 100 ft */
+    int32_t ga15_outcome, ga20_outcome; /* go-around re-runs (or NONE)   */
+    int32_t window_reached;   /* primary flight crossed the window plane  */
+    int32_t window_met;       /* |dZ100| <= 12 ft and |dY100| <= 75 ft    */
+    int32_t n_flights;        /* trajectories stored (1..3)               */
+    int32_t reserved_;
+    /* trim at the start (approach) or the climb reference (takeoff) */
+    double trim_airspeed_mps, trim_alpha_rad, trim_theta_rad, trim_thrust_N;
+    double trim_stabilizer_rad, trim_elevator_rad, trim_residual;
+    /* CAT II window (Fig. 5.10-5.11, Tables 5.4-5.5), primary flight:
+     * dZ height above the glide slope, dU airspeed minus trim airspeed,
+     * dY right of the localizer, dV = dY/dt; at the along-track station
+     * where the glide slope is at window_height_m (NaN if not reached). */
+    double dZ100_m, dU100_mps, dY100_m, dV100_mps;
+    double ga_time_s;         /* primary flight's cone exit (NaN if none) */
+    double ga_height_m;
+    /* N_S = (W_Z/Z) dW_X/dX along the primary flight, from the start to
+     * the window (to the end if the window is not reached) */
+    double ns_time_ratio1, ns_time_ratio2; /* shares of frames, 0..1      */
+    double ns_max_abs_ps2;
+    /* F-factor F = Wdot_X/g + W_ZE/V (along-track, W_ZE down +) */
+    double ffactor_peak;
+    double ffactor_1km_peak;  /* largest mean of F over 1 km of track     */
+    ws_cell_sd cell;
+    /* end of the primary flight */
+    double end_time_s, end_x_m, end_y_m; /* x from the touchdown (approach)
+                                            or brake-release point, path
+                                            frame */
+    double end_height_m, end_sink_rate_mps, min_height_m;
+    double max_dz_m;          /* largest |height - glide slope| above the
+                                 window (approach)                        */
+    /* takeoff */
+    double liftoff_distance_m, liftoff_airspeed_mps, liftoff_time_s;
+    double thrust_ratio_hold; /* F_T / thrust_max_N when the thrust law
+                                 stops (65 kt)                             */
+    double climb_angle_rad;   /* inertial flight-path angle, mean of the
+                                 last 20 s                                 */
+    double climb_rate_mps, climb_airspeed_mps, climb_theta_rad;
+} ws_scenario_results;
+
+typedef struct ws_scenario ws_scenario;
+
+/* Copies spec and aircraft; wind is borrowed (NULL = still air) and must
+ * outlive the scenario.  Trims the aircraft (approach: at the start point
+ * in the wind sampled there; takeoff: the climb-out reference) and checks
+ * the spec.  Errors: WS_E_NULL, WS_E_VERSION (struct_size), WS_E_RANGE,
+ * WS_E_OPTION, the trim's and the wind's errors. */
+WS_API ws_status ws_scenario_create(const ws_scenario_spec *spec,
+                                    const ws_aircraft *aircraft,
+                                    const ws_wind *wind, ws_scenario **out,
+                                    ws_error *err);
+WS_API void ws_scenario_free(ws_scenario *sc);   /* NULL is a no-op */
+/* Fly: the primary flight and, for an approach with classify = 1 that
+ * left the cone, the 15 deg and (if that ends on the ground) 20 deg
+ * go-around re-runs.  WS_OK when the flights ran to an outcome (whatever
+ * it is); errors only for misuse or memory.  May be called again (runs
+ * afresh). */
+WS_API ws_status ws_scenario_run(ws_scenario *sc);
+WS_API ws_status ws_scenario_get_results(const ws_scenario *sc,
+                                         ws_scenario_results *out);
+/* Trajectory of flight i (0 primary, 1 go-around 15 deg, 2 20 deg):
+ * row-major table of *n_rows x WS_TRAJ_NCOLS doubles, owned by the
+ * scenario, valid until the next run or free.  NULL if not flown. */
+enum ws_traj_col {
+    WS_TRAJ_T = 0, WS_TRAJ_X_NED, WS_TRAJ_Y_NED, WS_TRAJ_Z_NED,
+    WS_TRAJ_X_PATH,           /* along track from TD / brake release, m   */
+    WS_TRAJ_Y_PATH,           /* right of track, m                        */
+    WS_TRAJ_HEIGHT,           /* m                                        */
+    WS_TRAJ_DZ,               /* height above the reference path, m       */
+    WS_TRAJ_AIRSPEED, WS_TRAJ_GROUNDSPEED, WS_TRAJ_SINK_RATE,
+    WS_TRAJ_ALPHA, WS_TRAJ_BETA, WS_TRAJ_PHI, WS_TRAJ_THETA, WS_TRAJ_PSI,
+    WS_TRAJ_P, WS_TRAJ_Q, WS_TRAJ_R,
+    WS_TRAJ_ELEVATOR, WS_TRAJ_AILERON, WS_TRAJ_RUDDER, WS_TRAJ_STABILIZER,
+    WS_TRAJ_THRUST, WS_TRAJ_THRUST_CMD,
+    WS_TRAJ_WIND_X, WS_TRAJ_WIND_Y, WS_TRAJ_WIND_Z, /* path frame, m/s:
+                                    x tailwind +, z down +                */
+    WS_TRAJ_FFACTOR, WS_TRAJ_NS,
+    WS_TRAJ_MODE,             /* 0 approach/roll, 1 go-around, 2 rotation
+                                 or climb, 3 on ground after touchdown    */
+    WS_TRAJ_NCOLS
+};
+WS_API const double *ws_scenario_trajectory(const ws_scenario *sc,
+                                            int32_t flight,
+                                            int32_t *n_rows);
+/* Column name (static; "" if out of range), SI units in doc/scenarios.md */
+WS_API const char *ws_traj_column_name(int32_t col);
+/* Write flight i as CSV (header line of column names).  NetCDF needs a
+ * WITH_NETCDF build (WS_E_UNSUPPORTED otherwise). */
+WS_API ws_status ws_scenario_write_csv(const ws_scenario *sc, int32_t flight,
+                                       const char *path, ws_error *err);
+WS_API ws_status ws_scenario_write_netcdf(const ws_scenario *sc,
+                                          int32_t flight, const char *path,
+                                          ws_error *err);
+/* Message for the last failure on this scenario ("" if none). */
+WS_API const char *ws_scenario_errmsg(const ws_scenario *sc);
 /* ==== END SCENARIO SECTION ============================================ */
 
 /* ==== BEGIN STUDY SECTION (Chapter V studies, parallel sweeps) ========
