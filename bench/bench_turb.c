@@ -10,7 +10,8 @@
  *   valgrind --tool=callgrind --callgrind-out-file=/dev/null \
  *       build/bench/bench_turb steps KIND N
  * runs N RK4 steps of one configuration and nothing else; KIND is one of
- * constant, constant+zero, constant+mil, constant+field16/32/64/128.
+ * constant or grid (the synthetic JAWS-like 1850 grid, trilinear), alone
+ * or followed by +zero, +mil, +field16/32/64/128 (e.g. grid+mil).
  * (Ir(N2) - Ir(N1)) / (N2 - N1) is the instruction count per step.
  */
 #define _POSIX_C_SOURCE 199309L
@@ -89,6 +90,8 @@ static ws_sim *make_sim(const ws_wind *w, ws_state *x0, ws_controls *u)
     x0->vel_air_body_mps[0] = 70.0;
     x0->vel_air_body_mps[2] = 8.0;
     x0->euler_rad[1] = 0.05;
+    x0->pos_ned_m[0] = -5850.0; /* the synthetic JAWS-like centre (grid) */
+    x0->pos_ned_m[1] = 5250.0;
     x0->pos_ned_m[2] = -300.0;
     x0->thrust_N = 60000.0;
     memset(u, 0, sizeof *u);
@@ -190,6 +193,21 @@ static void print_presets(void)
     }
 }
 
+/* The synthetic JAWS-like 1850 grid as a trilinear, clamped wind. */
+static ws_wind *make_grid_wind(ws_grid **g)
+{
+    ws_grid_wind_opts o;
+    ws_wind *w = NULL;
+    if (ws_jaws_synth("5AU1850", g, NULL) != WS_OK)
+        return NULL;
+    ws_grid_wind_opts_init(&o);
+    o.outside = WS_OUTSIDE_CLAMP;
+    o.time_clamp = 1;
+    if (ws_wind_create_grid(*g, &o, &w, NULL) != WS_OK)
+        return NULL;
+    return w;
+}
+
 static int steps_only(const char *kind, int N)
 {
     double mean[3] = {-5.0, 2.0, 0.0}, nothing[3] = {0.0, 0.0, 0.0};
@@ -200,17 +218,29 @@ static int steps_only(const char *kind, int N)
     ws_sim *sim;
     ws_turb_params tp;
     ws_turb_field_params fp;
-    ws_wind_create_constant(mean, &cst, NULL);
-    if (strcmp(kind, "constant+zero") == 0) {
+    ws_grid *g = NULL;
+    if (strncmp(kind, "grid", 4) == 0) {
+        cst = make_grid_wind(&g);
+        if (!cst)
+            return 3;
+        kind += 4; /* "grid+mil" -> "+mil" handled as "constant+mil" */
+    } else if (strncmp(kind, "constant", 8) == 0) {
+        ws_wind_create_constant(mean, &cst, NULL);
+        kind += 8;
+    } else {
+        fprintf(stderr, "unknown kind %s\n", kind);
+        return 2;
+    }
+    if (strcmp(kind, "+zero") == 0) {
         ws_wind_create_constant(nothing, &extra, NULL);
-    } else if (strcmp(kind, "constant+mil") == 0) {
+    } else if (strcmp(kind, "+mil") == 0) {
         ws_turb_params_init(&tp);
         ws_wind_create_turb_mil(&tp, &extra, NULL);
-    } else if (strncmp(kind, "constant+field", 14) == 0) {
+    } else if (strncmp(kind, "+field", 6) == 0) {
         ws_turb_field_params_init(&fp);
-        fp.n_modes = atoi(kind + 14);
+        fp.n_modes = atoi(kind + 6);
         ws_wind_create_turb_field(&fp, &extra, NULL);
-    } else if (strcmp(kind, "constant") != 0) {
+    } else if (kind[0] != '\0') {
         fprintf(stderr, "unknown kind %s\n", kind);
         return 2;
     }
@@ -225,6 +255,7 @@ static int steps_only(const char *kind, int N)
     ws_wind_free(sum);
     ws_wind_free(extra);
     ws_wind_free(cst);
+    ws_grid_free(g);
     return 0;
 }
 
@@ -232,13 +263,14 @@ int main(int argc, char **argv)
 {
     int N = getenv("WS_BENCH_N") ? atoi(getenv("WS_BENCH_N")) : 20000;
     double zero[3] = {-5.0, 2.0, 0.0};
-    ws_wind *cst, *ana, *dry, *vk, *fld[5], *sum, *zc;
+    ws_wind *cst, *ana, *grd, *dry, *vk, *fld[5], *sum, *zc;
+    ws_grid *grid = NULL;
     double nothing[3] = {0.0, 0.0, 0.0};
     const ws_wind *parts[2];
     ws_turb_params tp;
     ws_turb_field_params fp;
     int modes[5] = {16, 32, 64, 128, 256}, i, b;
-    double base[2], with;
+    double base[3], with;
 
     if (argc == 4 && strcmp(argv[1], "steps") == 0)
         return steps_only(argv[2], atoi(argv[3]));
@@ -246,6 +278,7 @@ int main(int argc, char **argv)
     ws_wind_create_constant(zero, &cst, NULL);
     ws_wind_create_callback(wavy, NULL, &ana, NULL);
     ws_wind_create_constant(nothing, &zc, NULL); /* sum overhead only */
+    grd = make_grid_wind(&grid);
     ws_turb_params_init(&tp); /* moderate, 300 m, Dryden, TRACK clock */
     ws_wind_create_turb_mil(&tp, &dry, NULL);
     tp.form = WS_TURB_VON_KARMAN;
@@ -269,9 +302,11 @@ int main(int argc, char **argv)
     printf("bench_turb: ns per RK4 ws_step (1 substep = 4 wind samples), "
            "base and base + turbulence timed alternately; median (min) of "
            "%d runs; 'adds' from the medians (from the minima)\n", RUNS);
-    for (b = 0; b < 2; b++) {
-        const ws_wind *mean = b == 0 ? cst : ana;
-        const char *name = b == 0 ? "constant" : "analytic";
+    for (b = 0; b < 3; b++) {
+        const ws_wind *mean = b == 0 ? cst : b == 1 ? ana : grd;
+        const char *name = b == 0 ? "constant" : b == 1 ? "analytic" : "grid";
+        if (!mean)
+            continue;
         parts[0] = mean;
         for (i = -2; i < 5; i++) {
             double mb, mw;
@@ -300,5 +335,7 @@ int main(int argc, char **argv)
     ws_wind_free(ana);
     ws_wind_free(cst);
     ws_wind_free(zc);
+    ws_wind_free(grd);
+    ws_grid_free(grid);
     return sink == 12345.0;
 }
