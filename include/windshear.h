@@ -550,7 +550,124 @@ WS_API void ws_dcm_body_from_ned(const double euler_rad[3], double out[9]);
  * ==== END TURBULENCE SECTION ========================================== */
 
 /* ==== BEGIN AIRCRAFT-DATA SECTION (aircraft files, trim, modes) ========
- * ==== END AIRCRAFT-DATA SECTION ======================================= */
+ * Aircraft files are plain text, one `key = value unit  # comment` a line,
+ * every key of ws_aircraft required exactly once, units converted to SI
+ * (format: doc/aircraft-format.md; the bundled data and their sources:
+ * doc/aircraft.md).  Errors: WS_E_IO (open/read), WS_E_FORMAT (syntax,
+ * unknown, duplicate or missing key, bad or missing unit), WS_E_NONFINITE,
+ * WS_E_RANGE, WS_E_OPTION (bad engine_mode/moment_axes), WS_E_VERSION
+ * (format line); err->message is "origin:line: what".  *out is written
+ * only on success.
+ * ---------------------------------------------------------------------- */
+/* Load a plain-text aircraft file (format in doc/aircraft-format.md). */
+WS_API ws_status ws_aircraft_load(const char *path, ws_aircraft *out,
+                                  ws_error *err);
+/* The same from memory (len bytes, need not be NUL-terminated). */
+WS_API ws_status ws_aircraft_parse(const char *text, size_t len,
+                                   ws_aircraft *out, ws_error *err);
+/* Built-in copies of data/aircraft/<name>.txt, compiled in: "PA" (B727-200
+ * landing, flaps 30), "PA-TO" (takeoff and climb-out), "EJ" (JetStar,
+ * flaps 50), "STOL" (Twin Otter, flaps 40).  Identical to the files (the
+ * embedded text is the file's; a test checks).  Unknown name: WS_E_OPTION.
+ * Sign conventions of the bundled data: elevator and stabilizer + trailing
+ * edge down (Cm_de < 0); aileron + gives + rolling moment (right wing
+ * down); rudder + trailing edge left (Cn_dr < 0). */
+WS_API ws_status ws_aircraft_builtin(const char *name, ws_aircraft *out,
+                                     ws_error *err);
+
+/* Trim: steady, straight, wings-level flight with zero sideslip relative
+ * to the air (crabbed in a crosswind) on a given inertial flight path, in
+ * zero or constant wind, solved by Newton's method on the full nonlinear
+ * equations (ws_derivatives of a sim made with cfg and a constant wind).
+ * Unknowns: alpha, bank about the air-relative velocity, thrust, the trim
+ * surface, aileron, rudder; residuals: udot vdot wdot pdot qdot rdot.
+ * The air-relative path is found from the inertial one: V_E = s d,
+ * |V_E - W| = V, d the unit vector of (gamma, track).  Body rates are zero. */
+enum ws_trim_surface { WS_TRIM_STABILIZER = 0, WS_TRIM_ELEVATOR = 1 };
+
+typedef struct ws_trim_spec {
+    uint32_t struct_size;      /* set by ws_trim_spec_init              */
+    double airspeed_mps;       /* V relative to the air, > 0            */
+    double gamma_rad;          /* flight-path angle of the INERTIAL
+                                  velocity, + climb (glide slope -3 deg =
+                                  -0.05236); |gamma| < 60 deg            */
+    double track_rad;          /* heading of the ground track, from north
+                                  toward east (= psi in still air)      */
+    double pos_ned_m[3];       /* F_E position of the cg (density via the
+                                  sim config; ISA uses -Z_E)            */
+    double wind_ned_mps[3];    /* constant wind during trim, F_E, + down */
+    int32_t trim_surface;      /* enum ws_trim_surface: the one solved;
+                                  the other is held at fixed_surface_rad */
+    double fixed_surface_rad;  /* default 0                             */
+    int32_t max_iter;          /* Newton iterations (default 50)        */
+    double tol;                /* on residual_norm (default 1e-10)      */
+} ws_trim_spec;
+
+/* Defaults: 70 m/s, gamma -3 deg, track 0, origin, still air,
+ * WS_TRIM_STABILIZER, fixed surface 0, max_iter 50, tol 1e-10. */
+WS_API void ws_trim_spec_init(ws_trim_spec *s);
+
+typedef struct ws_trim_result {
+    ws_state state;            /* trimmed state at t = 0 (thrust_rate 0) */
+    ws_controls controls;      /* trimmed controls; thrust_cmd consistent
+                                  with engine_mode: 0 N/s for RATE, the
+                                  thrust (N) for LEVEL                  */
+    double alpha_rad, theta_rad, thrust_N;
+    double residual[6];        /* udot vdot wdot (m/s^2), pdot qdot rdot
+                                  (rad/s^2) at the solution             */
+    double residual_norm;      /* sqrt(sum residual^2) (mixed units, as
+                                  the Newton solver sees them)          */
+    int32_t iterations;        /* Newton iterations used                */
+    int32_t reserved_;
+    /* appended fields */
+    double path_residual_mps;  /* |Xdot_E - V_E,spec| from ws_derivatives:
+                                  the kinematics reproduce the path      */
+    double bank_rad;           /* phi of the solution (0 for a symmetric
+                                  aircraft)                             */
+    double psi_rad;            /* heading (crab angle = psi - track)     */
+    double air_gamma_rad;      /* air-relative flight-path angle         */
+    double rho_kgpm3;          /* density at the trim point             */
+    double CL, CD;             /* stability-axis lift and drag
+                                  coefficients at the solution           */
+    double wind_ned_mps[3];    /* the spec's constant wind (F_E), used by
+                                  ws_linear_modes                        */
+} ws_trim_result;
+
+/* WS_OK with *out filled; WS_E_NOCONVERGE if the residual stays above
+ * tol after max_iter iterations (err says how far); WS_E_INVALID/RANGE
+ * for a bad spec (e.g. a wind stronger than V along the path).  *out is
+ * written only on success. */
+WS_API ws_status ws_trim(const ws_aircraft *ac, const ws_sim_config *cfg,
+                         const ws_trim_spec *spec, ws_trim_result *out,
+                         ws_error *err);
+
+/* Linearized modes from a numerical (central-difference) Jacobian of
+ * ws_derivatives about a trim, controls fixed and thrust held (the engine
+ * states are left out).  States: u w q theta (longitudinal) and v p r phi
+ * (lateral), the two 4x4 blocks of the 8x8 Jacobian (coupling between
+ * them is zero for a symmetric trim).  Eigenvalues by Hessenberg QR.
+ * One ws_mode per real root and per complex pair (im > 0 reported),
+ * longitudinal first.  Names: "short period", "phugoid" (complex pairs,
+ * larger |lambda| is the short period; "short period 1/2" or
+ * "phugoid 1/2" when a pair splits into real roots), "dutch roll",
+ * "roll", "spiral" (lateral: the complex pair and the faster and slower
+ * real roots; "lateral pair" if roll and spiral couple).
+ * period_s = 2 pi/im (0 for a real root); t_half_s = ln 2 / (-re):
+ * time to half amplitude, NEGATIVE for an unstable mode (|t| is the time
+ * to double), INFINITY if re = 0; damping_ratio = -re/|lambda|.
+ * cap is the capacity of modes[]; *n_out the number written (at most 8).
+ * WS_E_RANGE if cap is too small for all of them. */
+typedef struct ws_mode {
+    char name[24];
+    double re, im;             /* eigenvalue, 1/s                       */
+    double period_s, t_half_s, damping_ratio;
+} ws_mode;
+
+WS_API ws_status ws_linear_modes(const ws_aircraft *ac,
+                                 const ws_sim_config *cfg,
+                                 const ws_trim_result *trim, ws_mode *modes,
+                                 int32_t cap, int32_t *n_out, ws_error *err);
+/* ==== END AIRCRAFT-DATA SECTION ======================================= */
 
 /* ==== BEGIN SCENARIO SECTION (control laws, go-around, takeoff,
  *      approach/takeoff scenarios, CAT II window) ====================== */

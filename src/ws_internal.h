@@ -64,4 +64,25 @@ WS_HIDDEN void ws__mat3t_vec(const double m[9], const double v[3],
 WS_HIDDEN void ws__cross(const double a[3], const double b[3],
                          double out[3]);
 
+
+/* ---- aircraft files, trim, modes (helper A: ws_aircraft_file.c,
+ *      ws_aircraft_builtin.c, ws_trim.c, ws_modes.c) ------------------- */
+/* Line source for the aircraft-file parser: sets *line and *len (the line may
+ * end in '\n') and returns 1, or returns 0 at the end. */
+typedef int (*ws__line_fn)(void *ctx, const char **line, size_t *len);
+/* Parse an aircraft file given line by line; origin names it in messages.
+ * *out is written only on success. */
+WS_HIDDEN ws_status ws__aircraft_parse_iter(ws__line_fn next, void *ctx,
+                                            const char *origin,
+                                            ws_aircraft *out, ws_error *err);
+/* The embedded text of a built-in aircraft (lines with their '\n'), or
+ * NULL for an unknown name. */
+WS_HIDDEN const char *const *ws__aircraft_builtin_lines(const char *name,
+                                                        size_t *n_lines);
+/* Eigenvalues of a real n x n matrix (row-major, n <= WS__EIG_NMAX; a is
+ * overwritten) by balancing, Hessenberg reduction and shifted QR.
+ * Returns 0, or -1 if n is out of range or QR did not converge. */
+#define WS__EIG_NMAX 16
+WS_HIDDEN int ws__eig_real(int n, double *a, double *wr, double *wi);
+
 #endif /* WS_INTERNAL_H */
