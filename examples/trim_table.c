@@ -116,5 +116,57 @@ int main(int argc, char **argv)
                        sp.airspeed_mps / g * tr.CL / tr.CD, tr.CL / tr.CD,
                        -1.0 / m[j].re);
     }
+
+    /* Lanchester limit: constant CD and (ideally) constant alpha.  A PA
+     * airframe with CL0 0.2, CLa 60, CD 0.05 in level flight at 100 m/s;
+     * the pitch stiffness decides how constant alpha stays. */
+    printf("\n# Lanchester limit (PA mass/geometry, CLa 60, CD 0.05, level, "
+           "100 m/s)\n");
+    printf("%8s %8s | %9s %9s | %9s %9s\n", "Cma", "Cmq", "|lam| 1/s",
+           "sqrt2 g/V", "1/e s", "(V/g)L/D");
+    {
+        static const double CMA[3] = {-30.0, -300.0, -1000.0};
+        for (i = 0; i < 3; i++) {
+            ws_aircraft ac;
+            ws_trim_spec sp;
+            ws_trim_result tr;
+            ws_mode m[8];
+            int32_t n = 0;
+            ws_error err;
+            ws_aircraft_builtin("PA", &ac, &err);
+            ac.thrust_incidence_rad = 0.0;
+            {
+                ws_aero_coeffs z = {0};
+                ac.aero = z;
+            }
+            ac.aero.CL0 = 0.2;
+            ac.aero.CLa = 60.0;
+            ac.aero.CD0 = 0.05;
+            ac.aero.Cma = CMA[i];
+            ac.aero.Cmq = -20.0;
+            ac.aero.Cmit = -3.0;
+            ac.aero.CYb = -1.0;
+            ac.aero.Clp = -0.5;
+            ac.aero.Cnb = 0.1;
+            ac.aero.Cnr = -0.2;
+            ac.aero.Clda = 0.1;
+            ac.aero.Cndr = -0.1;
+            ac.aero.moment_axes = WS_AXES_BODY;
+            ws_trim_spec_init(&sp);
+            sp.airspeed_mps = 100.0;
+            sp.gamma_rad = 0.0;
+            if (ws_trim(&ac, &cfg, &sp, &tr, &err) != WS_OK
+                || ws_linear_modes(&ac, &cfg, &tr, m, 8, &n, &err) != WS_OK) {
+                fprintf(stderr, "lanchester: %s\n", err.message);
+                return 1;
+            }
+            for (j = 0; j < n; j++)
+                if (m[j].name[0] == 'p' && m[j].im > 0.0)
+                    printf("%8.0f %8.0f | %9.5f %9.5f | %9.1f %9.1f\n",
+                           CMA[i], -20.0, hypot(m[j].re, m[j].im),
+                           sqrt(2.0) * g / 100.0, -1.0 / m[j].re,
+                           100.0 / g * tr.CL / tr.CD);
+        }
+    }
     return 0;
 }

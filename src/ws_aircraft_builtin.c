@@ -148,7 +148,7 @@ static const char *const ac_pa_to[] = {
     "engine_mode = rate             # Chang Eq. 4.10-4.11 (command = thrust rate)\n",
     "\n",
     "# ---- lift --------------------------------------------------------------\n",
-    "CL0 = 0.833190                 # CALIBRATED: [Miele] landing C0 0.7125 + 0.120690: CL 1.218 at alpha 3.62 deg [F4.8]\n",
+    "CL0 = 0.895000                 # CALIBRATED: [Miele] landing C0 0.7125 + 0.182500: CL 1.218 at alpha 3.62 deg [F4.8]\n",
     "CLa = 6.087677 /rad            # [Miele] landing C1 (same wing; take-off set not verified)\n",
     "CLa2 = -9.027717 /rad^2        # [Miele] C2, lift break above alpha_star\n",
     "alpha_star = 12 deg            # [Miele]\n",

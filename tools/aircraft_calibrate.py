@@ -110,10 +110,14 @@ def pa_takeoff():
     # constants are calibrated to the climb-out
     C0, C1 = 0.7125, 6.087677
     B0, B1, B2 = 0.155233, 0.123691, 2.420265
-    dCL0 = CL - (C0 + C1 * a)
+    # the stabilizer is not targeted: it is whatever trims the pitching
+    # moment with the landing Cm0 (PA.txt), and its lift counts in CL
+    CLit, Cma, Cmit, Cm0 = 0.82, -1.2, -3.3, -0.172892
+    iT = (Cm - Cm0 - Cma * a) / Cmit
+    dCL0 = CL - (C0 + C1 * a + CLit * iT)
     dCD0 = CD - (B0 + B1 * a + B2 * a * a)
     print(f"   V = {V:.4f} m/s  gamma = {gam:.4f} deg  alpha = {a_deg:.4f} deg  T = {T:.0f} lbf")
-    print(f"   required CL = {CL:.6f}  CD = {CD:.6f}  (stabilizer/elevator not targeted)")
+    print(f"   required CL = {CL:.6f}  CD = {CD:.6f}; stabilizer then {math.degrees(iT):.3f} deg")
     print(f"   CALIBRATED dCL0 = {dCL0:+.6f} -> CL0 = {C0 + dCL0:.6f}")
     print(f"   CALIBRATED dCD0 = {dCD0:+.6f} -> CD0 = {B0 + dCD0:.6f}")
 

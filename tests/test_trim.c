@@ -1,0 +1,318 @@
+/*
+ * test_trim.c -- ws_trim (src/ws_trim.c): Table 4.1 of Chang (1985)
+ * reproduced by the solver for the three built-in aircraft, residuals, the
+ * trim being an equilibrium of ws_step, constant-wind trims (headwind,
+ * crosswind), the PA takeoff climb-out of Fig. 4.8, and error paths.
+ */
+#include "test_util.h"
+
+#define FT 0.3048
+#define DEG (3.14159265358979323846 / 180.0)
+#define LBF 4.4482216152605
+
+static void sl_config(ws_sim_config *cfg)
+{
+    ws_sim_config_init(cfg);
+    cfg->density_mode = WS_DENSITY_CONSTANT;   /* doc/aircraft.md "Density" */
+    cfg->density_kgpm3 = 1.225;
+}
+
+static ws_status trim_named(const char *name, double V, double gamma,
+                            int surface, ws_trim_result *tr)
+{
+    ws_aircraft ac;
+    ws_sim_config cfg;
+    ws_trim_spec sp;
+    ws_error err;
+    ws_assert_ok(ws_aircraft_builtin(name, &ac, &err));
+    sl_config(&cfg);
+    ws_trim_spec_init(&sp);
+    sp.airspeed_mps = V;
+    sp.gamma_rad = gamma;
+    sp.trim_surface = surface;
+    return ws_trim(&ac, &cfg, &sp, tr, &err);
+}
+
+/* Table 4.1: alpha within 0.1 deg, thrust within 2 %, the trim surface
+ * within 0.1 deg, with the appendix airspeeds. */
+static void test_table_4_1(void **state)
+{
+    static const struct {
+        const char *name;
+        double V_fts, gam, alpha, surf, T;
+        int which;
+    } T41[] = {
+        {"PA", 230.0, -3.00, 7.20, -5.62, 13762.0, WS_TRIM_STABILIZER},
+        {"STOL", 118.0, -3.00, 5.61, -5.49, 2343.0, WS_TRIM_ELEVATOR},
+        {"EJ", 248.0, -2.96, 8.28, -6.20, 5147.0, WS_TRIM_STABILIZER},
+    };
+    size_t i;
+    int j;
+    (void)state;
+    for (i = 0; i < sizeof T41 / sizeof T41[0]; i++) {
+        ws_trim_result tr;
+        double surf;
+        ws_assert_ok(trim_named(T41[i].name, T41[i].V_fts * FT,
+                                T41[i].gam * DEG, T41[i].which, &tr));
+        surf = T41[i].which == WS_TRIM_STABILIZER ? tr.controls.stabilizer_rad
+                                                   : tr.controls.elevator_rad;
+        ws_assert_near(tr.alpha_rad / DEG, T41[i].alpha, 0.1, 0);
+        ws_assert_near(surf / DEG, T41[i].surf, 0.1, 0);
+        ws_assert_near(tr.thrust_N / LBF, T41[i].T, 0, 0.02);
+        /* steady straight glide: theta = alpha + gamma, wings level */
+        ws_assert_near(tr.theta_rad, tr.alpha_rad + T41[i].gam * DEG, 1e-12, 0);
+        ws_assert_near(tr.bank_rad, 0.0, 1e-9, 0);
+        assert_true(tr.residual_norm <= 1e-10);
+        for (j = 0; j < 6; j++)
+            assert_true(fabs(tr.residual[j]) <= 1e-10);
+        assert_true(tr.path_residual_mps <= 1e-9);
+        assert_true(tr.iterations >= 1 && tr.iterations < 20);
+        /* RATE engines: no thrust-rate command, no thrust rate */
+        ws_assert_near(tr.controls.thrust_cmd, 0.0, 0, 0);
+        ws_assert_near(tr.state.thrust_rate_Nps, 0.0, 0, 0);
+    }
+}
+
+/* The solution is an equilibrium of the integrator, not only of the
+ * solver's residual: 20 s of RK4 leave the state where it was. */
+static void test_trim_is_equilibrium(void **state)
+{
+    ws_aircraft ac;
+    ws_sim_config cfg;
+    ws_trim_spec sp;
+    ws_trim_result tr;
+    ws_sim *sim;
+    ws_state x, xd;
+    ws_error err;
+    int k;
+    (void)state;
+    ws_assert_ok(ws_aircraft_builtin("PA", &ac, &err));
+    sl_config(&cfg);
+    ws_trim_spec_init(&sp);
+    sp.airspeed_mps = 230.0 * FT;
+    sp.pos_ned_m[2] = -600.0;
+    ws_assert_ok(ws_trim(&ac, &cfg, &sp, &tr, &err));
+    ws_assert_ok(ws_sim_create(&cfg, &ac, NULL, &sim, &err));
+    ws_assert_ok(ws_derivatives(sim, &tr.state, &tr.controls, &xd, NULL));
+    for (k = 0; k < 3; k++) {
+        assert_true(fabs(xd.vel_air_body_mps[k]) < 1e-9);
+        assert_true(fabs(xd.omega_body_radps[k]) < 1e-9);
+    }
+    /* sink rate = V sin 3 deg */
+    ws_assert_near(xd.pos_ned_m[2], 230.0 * FT * sin(3.0 * DEG), 1e-9, 0);
+    ws_assert_ok(ws_sim_set_state(sim, &tr.state));
+    for (k = 0; k < 200; k++)
+        ws_assert_ok(ws_step(sim, 0.1, &tr.controls));
+    ws_assert_ok(ws_sim_get_state(sim, &x));
+    ws_assert_near(atan2(x.vel_air_body_mps[2], x.vel_air_body_mps[0]),
+                   tr.alpha_rad, 1e-6, 0);
+    ws_assert_near(x.euler_rad[1], tr.theta_rad, 1e-6, 0);
+    ws_assert_near(x.vel_air_body_mps[0], tr.state.vel_air_body_mps[0], 1e-5, 0);
+    ws_assert_near(x.pos_ned_m[0], 20.0 * 230.0 * FT * cos(3.0 * DEG), 1e-3, 0);
+    ws_sim_free(sim);
+}
+
+/* A steady uniform wind changes only the path geometry: the trim for an
+ * inertial -3 deg path in a headwind equals the still-air trim on the
+ * air-relative path angle it implies, and a crosswind gives a crab with
+ * wings level and the same alpha. */
+static void test_constant_wind(void **state)
+{
+    ws_aircraft ac;
+    ws_sim_config cfg;
+    ws_trim_spec sp;
+    ws_trim_result hw, still, xw;
+    ws_error err;
+    double V = 230.0 * FT, g3 = -3.0 * DEG, Wh = 10.0, Ve, ga, vx, vy, crab;
+    double L[9], ve[3];
+    int i;
+    (void)state;
+    ws_assert_ok(ws_aircraft_builtin("PA", &ac, &err));
+    sl_config(&cfg);
+
+    /* headwind: track north, wind blowing south */
+    ws_trim_spec_init(&sp);
+    sp.airspeed_mps = V;
+    sp.gamma_rad = g3;
+    sp.wind_ned_mps[0] = -Wh;
+    ws_assert_ok(ws_trim(&ac, &cfg, &sp, &hw, &err));
+    /* by hand: V_E = s (cos g, 0, -sin g), |V_E - W| = V */
+    {
+        double a = 1.0, b = -2.0 * (-Wh * cos(g3)), c = Wh * Wh - V * V;
+        Ve = (-b + sqrt(b * b - 4 * a * c)) / 2.0;
+    }
+    ga = asin(Ve * sin(g3) / V);
+    ws_assert_near(hw.air_gamma_rad, ga, 1e-12, 0);
+    ws_trim_spec_init(&sp);
+    sp.airspeed_mps = V;
+    sp.gamma_rad = ga;
+    ws_assert_ok(ws_trim(&ac, &cfg, &sp, &still, &err));
+    ws_assert_near(hw.alpha_rad, still.alpha_rad, 1e-9, 0);
+    ws_assert_near(hw.thrust_N, still.thrust_N, 1e-6, 1e-9);
+    ws_assert_near(hw.controls.stabilizer_rad, still.controls.stabilizer_rad,
+                   1e-9, 0);
+    /* the headwind lowers the ground speed and so the sink rate: the air
+     * path is shallower than 3 deg and needs more thrust than still air */
+    assert_true(ga > g3 + 0.1 * DEG);
+    {
+        ws_trim_result s3;
+        ws_trim_spec_init(&sp);
+        sp.airspeed_mps = V;
+        sp.gamma_rad = g3;
+        ws_assert_ok(ws_trim(&ac, &cfg, &sp, &s3, &err));
+        assert_true(hw.thrust_N > s3.thrust_N + 100.0);
+    }
+
+    /* crosswind: track north, 10 m/s wind toward the west */
+    ws_trim_spec_init(&sp);
+    sp.airspeed_mps = V;
+    sp.gamma_rad = g3;
+    sp.wind_ned_mps[1] = -Wh;
+    ws_assert_ok(ws_trim(&ac, &cfg, &sp, &xw, &err));
+    /* air-relative velocity has a +east component of 10 m/s */
+    vy = Wh;
+    vx = sqrt(V * V * cos(xw.air_gamma_rad) * cos(xw.air_gamma_rad) - vy * vy);
+    crab = atan2(vy, vx);
+    ws_assert_near(xw.psi_rad, crab, 1e-9, 0);
+    ws_assert_near(xw.bank_rad, 0.0, 1e-6, 0);
+    assert_true(xw.path_residual_mps < 1e-9);
+    /* inertial velocity from the state points north */
+    ws_dcm_body_from_ned(xw.state.euler_rad, L);
+    for (i = 0; i < 3; i++)
+        ve[i] = L[0 + i] * xw.state.vel_air_body_mps[0]
+                + L[3 + i] * xw.state.vel_air_body_mps[1]
+                + L[6 + i] * xw.state.vel_air_body_mps[2] + sp.wind_ned_mps[i];
+    ws_assert_near(ve[1], 0.0, 1e-9, 0);
+    ws_assert_near(atan2(-ve[2], ve[0]), g3, 1e-9, 0);
+    /* and the air-relative trim is the still-air one on that air path */
+    ws_trim_spec_init(&sp);
+    sp.airspeed_mps = V;
+    sp.gamma_rad = xw.air_gamma_rad;
+    ws_assert_ok(ws_trim(&ac, &cfg, &sp, &still, &err));
+    ws_assert_near(xw.alpha_rad, still.alpha_rad, 1e-9, 0);
+    ws_assert_near(xw.thrust_N, still.thrust_N, 1e-6, 1e-9);
+}
+
+/* Trimming the elevator with the stabilizer held at its own trim value
+ * finds a zero elevator and the same alpha. */
+static void test_surface_choice(void **state)
+{
+    ws_aircraft ac;
+    ws_sim_config cfg;
+    ws_trim_spec sp;
+    ws_trim_result a, b;
+    ws_error err;
+    (void)state;
+    ws_assert_ok(ws_aircraft_builtin("PA", &ac, &err));
+    sl_config(&cfg);
+    ws_trim_spec_init(&sp);
+    sp.airspeed_mps = 230.0 * FT;
+    ws_assert_ok(ws_trim(&ac, &cfg, &sp, &a, &err));
+    sp.trim_surface = WS_TRIM_ELEVATOR;
+    sp.fixed_surface_rad = a.controls.stabilizer_rad;
+    ws_assert_ok(ws_trim(&ac, &cfg, &sp, &b, &err));
+    ws_assert_near(b.controls.elevator_rad, 0.0, 1e-9, 0);
+    ws_assert_near(b.controls.stabilizer_rad, a.controls.stabilizer_rad, 0, 0);
+    ws_assert_near(b.alpha_rad, a.alpha_rad, 1e-9, 0);
+}
+
+/* PA-TO: the Fig. 4.8 climb-out (160 kt, 1800 fpm, pitch 10 deg) needs
+ * about 75 % of the maximum thrust (Ch. IV-3). */
+static void test_takeoff_climb(void **state)
+{
+    ws_aircraft ac;
+    ws_trim_result tr;
+    ws_error err;
+    double V = 160.0 * 1852.0 / 3600.0, g = asin(1800.0 * FT / 60.0 / V);
+    (void)state;
+    ws_assert_ok(trim_named("PA-TO", V, g, WS_TRIM_STABILIZER, &tr));
+    ws_assert_ok(ws_aircraft_builtin("PA-TO", &ac, &err));
+    ws_assert_near(tr.theta_rad / DEG, 10.0, 0.1, 0);
+    ws_assert_near(tr.thrust_N / ac.thrust_max_N, 0.75, 0.015, 0);
+    ws_assert_near(g / DEG, 6.4, 0.05, 0);
+}
+
+/* ISA at sea level is 1.225 kg/m^3: the same trim as the constant
+ * density; at the Denver field elevation the thinner air needs a larger
+ * alpha. */
+static void test_density(void **state)
+{
+    ws_aircraft ac;
+    ws_sim_config cfg;
+    ws_trim_spec sp;
+    ws_trim_result sl, isa, den;
+    ws_error err;
+    (void)state;
+    ws_assert_ok(ws_aircraft_builtin("PA", &ac, &err));
+    sl_config(&cfg);
+    ws_trim_spec_init(&sp);
+    sp.airspeed_mps = 230.0 * FT;
+    ws_assert_ok(ws_trim(&ac, &cfg, &sp, &sl, &err));
+    ws_sim_config_init(&cfg);
+    cfg.density_mode = WS_DENSITY_ISA;
+    ws_assert_ok(ws_trim(&ac, &cfg, &sp, &isa, &err));
+    ws_assert_near(isa.rho_kgpm3, 1.225, 1e-3, 0);
+    ws_assert_near(isa.alpha_rad, sl.alpha_rad, 1e-4, 0);
+    cfg.field_elevation_m = 1609.0;
+    ws_assert_ok(ws_trim(&ac, &cfg, &sp, &den, &err));
+    assert_true(den.rho_kgpm3 < 1.06 && den.rho_kgpm3 > 1.03);
+    assert_true(den.alpha_rad > sl.alpha_rad + 1.0 * DEG);
+}
+
+static void test_errors(void **state)
+{
+    ws_aircraft ac;
+    ws_sim_config cfg;
+    ws_trim_spec sp;
+    ws_trim_result tr, before;
+    ws_error err;
+    (void)state;
+    ws_assert_ok(ws_aircraft_builtin("STOL", &ac, &err));
+    sl_config(&cfg);
+    memset(&tr, 0x77, sizeof tr);
+    before = tr;
+    ws_trim_spec_init(&sp);
+    sp.airspeed_mps = 118.0 * FT;
+    /* STOL has no movable stabilizer: singular Jacobian */
+    assert_int_equal(ws_trim(&ac, &cfg, &sp, &tr, &err), WS_E_NOCONVERGE);
+    assert_non_null(strstr(err.message, "trim surface"));
+    sp.trim_surface = 7;
+    assert_int_equal(ws_trim(&ac, &cfg, &sp, &tr, &err), WS_E_OPTION);
+    sp.trim_surface = WS_TRIM_ELEVATOR;
+    sp.airspeed_mps = -1.0;
+    assert_int_equal(ws_trim(&ac, &cfg, &sp, &tr, &err), WS_E_RANGE);
+    sp.airspeed_mps = 36.0;
+    sp.wind_ned_mps[1] = 40.0;    /* a 40 m/s crosswind at 36 m/s airspeed */
+    assert_int_equal(ws_trim(&ac, &cfg, &sp, &tr, &err), WS_E_RANGE);
+    assert_non_null(strstr(err.message, "too strong"));
+    sp.wind_ned_mps[1] = 0.0;
+    sp.gamma_rad = NAN;
+    assert_int_equal(ws_trim(&ac, &cfg, &sp, &tr, &err), WS_E_NONFINITE);
+    sp.gamma_rad = -0.05;
+    sp.max_iter = 1;
+    sp.tol = 1e-300;
+    assert_int_equal(ws_trim(&ac, &cfg, &sp, &tr, &err), WS_E_NOCONVERGE);
+    assert_non_null(strstr(err.message, "after 1 iterations"));
+    ws_trim_spec_init(&sp);
+    sp.struct_size = 3;
+    assert_int_equal(ws_trim(&ac, &cfg, &sp, &tr, &err), WS_E_VERSION);
+    assert_int_equal(ws_trim(NULL, &cfg, &sp, &tr, &err), WS_E_NULL);
+    ac.mass_kg = -1.0;
+    ws_trim_spec_init(&sp);
+    assert_int_equal(ws_trim(&ac, &cfg, &sp, &tr, &err), WS_E_RANGE);
+    assert_memory_equal(&tr, &before, sizeof tr);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_table_4_1),
+        cmocka_unit_test(test_trim_is_equilibrium),
+        cmocka_unit_test(test_constant_wind),
+        cmocka_unit_test(test_surface_choice),
+        cmocka_unit_test(test_takeoff_climb),
+        cmocka_unit_test(test_density),
+        cmocka_unit_test(test_errors),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
