@@ -280,7 +280,7 @@ static ws_status newton(trim_ctx *c, double x[NX_], double r[NX_],
 {
     const ws_trim_spec *s = c->spec;
     double J[NX_ * NX_], dx[NX_], xt[NX_], rp[NX_], rm[NX_], rt[NX_];
-    double h[NX_], nr, nt, lam;
+    double h[NX_], nr, nt = 0.0, lam;
     double Tscale = c->ac->mass_kg * 9.80665;
     int it, j, i, piv;
     ws_status rc;
