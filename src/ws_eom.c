@@ -139,7 +139,7 @@ ws_status ws__eom_eval(const ws__eom *e, double t, const ws_state *x,
     double m = ac->mass_kg;
     int i;
 
-    memset(&ad, 0, sizeof ad);
+    /* every field of ad is assigned below (no memset: hot path) */
     ws_dcm_body_from_ned(x->euler_rad, L);
 
     rc = ws__wind_effective(e->wind, cfg, t, x->pos_ned_m, &ad.wind, err);
@@ -179,7 +179,8 @@ ws_status ws__eom_eval(const ws__eom *e, double t, const ws_state *x,
         return ws__error(err, WS_E_RANGE,
                          "airspeed %.3g m/s too small for alpha and beta", Vt);
     ad.airspeed_mps = Vt;
-    ad.alpha_rad = atan2(V[2], V[0]);
+    /* atan(w/u) is atan2(w, u) for u > 0 and about half the cost */
+    ad.alpha_rad = V[0] > 0.0 ? atan(V[2] / V[0]) : atan2(V[2], V[0]);
     ad.beta_rad = asin(V[1] / Vt);
     ad.height_m = -x->pos_ned_m[2];
     ad.rho_kgpm3 = air_density(cfg, ad.height_m, &rc);
@@ -299,10 +300,12 @@ ws_status ws__eom_eval(const ws__eom *e, double t, const ws_state *x,
         xdot->omega_body_radps[2] = (Izx * rhs[0] + Ixx * rhs[2]) / det;
     }
 
-    /* Eq. 2.8: Euler kinematics (3-2-1). */
+    /* Eq. 2.8: Euler kinematics (3-2-1).  The sines and cosines are read
+     * back from L_BE (L[2] = -s(th), L[5] = s(ph)c(th), L[8] = c(ph)c(th))
+     * rather than recomputed: this is the hot path. */
     {
-        double sph = sin(x->euler_rad[0]), cph = cos(x->euler_rad[0]);
-        double cth = cos(x->euler_rad[1]), tth = tan(x->euler_rad[1]);
+        double cth = sqrt(L[5] * L[5] + L[8] * L[8]);
+        double sph = L[5] / cth, cph = L[8] / cth, tth = -L[2] / cth;
         double qr = om[1] * sph + om[2] * cph;
         xdot->euler_rad[0] = om[0] + qr * tth;
         xdot->euler_rad[1] = om[1] * cph - om[2] * sph;

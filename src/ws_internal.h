@@ -31,7 +31,16 @@ WS_HIDDEN ws_status ws__error(ws_error *err, ws_status code, const char *fmt,
                               ...) WS_PRINTF(3, 4);
 WS_HIDDEN ws_status ws__verror(ws_error *err, ws_status code, const char *fmt,
                                va_list ap);
-WS_HIDDEN int ws__all_finite(const double *v, int n);
+/* 1 if all n values are finite.  x * 0 is 0 for finite x and NaN for
+ * NaN or Inf, so one sum tells; inline because it guards the hot path. */
+static inline int ws__all_finite(const double *v, int n)
+{
+    double acc = 0.0;
+    int i;
+    for (i = 0; i < n; i++)
+        acc += v[i] * 0.0;
+    return acc == acc;
+}
 
 /* ---- wind fields (ws_wind.c) ---------------------------------------- */
 /* A wind kind supplies a sample function and a destructor for its private
@@ -64,6 +73,83 @@ WS_HIDDEN void ws__mat3t_vec(const double m[9], const double v[3],
 WS_HIDDEN void ws__cross(const double a[3], const double b[3],
                          double out[3]);
 
+/* ---- gridded winds (ws_grid.c, ws_grid_io.c, ws_grid_interp.c) ------ */
+/* In memory every snapshot is float32 (Q16 files are dequantised on load).
+ * u, v, w are interleaved per node so that one interpolation touches few
+ * cache lines: uvw[((size_t)it * nnode + node) * 3 + c], c = 0 u, 1 v, 2 w
+ * (site ENU, w up, m/s), node = ix + nx * (iy + ny * iz).  dbz is
+ * [it * nnode + node] or NULL when the grid has no reflectivity. */
+struct ws_grid {
+    ws_grid_desc desc;
+    size_t nnode;  /* nx * ny * nz */
+    double *times; /* nt snapshot times, s, strictly increasing */
+    float *uvw;    /* nt * nnode * 3 */
+    float *dbz;    /* nt * nnode, or NULL */
+};
+
+/* Validate a descriptor (struct_size, dims >= 2, nt >= 1, finite origin,
+ * spacing > 0, name NUL-terminated, enums) and compute nnode with overflow
+ * checks.  Used by ws_grid_create and the loader. */
+WS_HIDDEN ws_status ws__grid_check_desc(const ws_grid_desc *d, size_t *nnode,
+                                        ws_error *err);
+/* Allocate a zero-filled grid for a checked descriptor and times (times
+ * are validated: finite, strictly increasing). */
+WS_HIDDEN ws_status ws__grid_alloc(const ws_grid_desc *d,
+                                   const double *times_s, ws_grid **out,
+                                   ws_error *err);
+/* CRC-32 (IEEE 802.3, reflected, polynomial 0xEDB88320, init and final
+ * xor 0xFFFFFFFF) of n bytes: the grid file checksum. */
+WS_HIDDEN uint32_t ws__crc32(const void *data, size_t n);
+
+/* ---- analytic microbursts (ws_microburst.c; used by ws_jaws.c) -------
+ * A prepared cell: everything derived from a ws_microburst_cell once.
+ * det != 0 selects the deterministic exp/log below instead of libm, so the
+ * synthetic data set is bit-for-bit reproducible on any IEEE-754 machine
+ * (basic operations only, round to nearest, no x87 excess precision). */
+typedef struct ws__mb_cell {
+    int32_t model;
+    double cn, ce, zg;          /* centre N, E at t_ref; ground Z_E      */
+    double vn, ve, t_ref;       /* drift, F_E m/s                        */
+    double ca, sa;              /* major axis unit vector (N, E)         */
+    double sa_, sb_;            /* stretch a, b                          */
+    double lambda;              /* 1/s                                   */
+    double r2inv;               /* 1 / R^2 (OB) or 1 / rp^2 (Vicroy)     */
+    double zs, eps;             /* OB z*, eps                            */
+    double zm, alpha, c1, c2;   /* Vicroy                                */
+    double zt2inv;              /* 1 / taper^2, 0 = no taper             */
+    int32_t has_env;
+    double t0, t1, t2, t3;      /* envelope times                        */
+} ws__mb_cell;
+
+WS_HIDDEN ws_status ws__mb_prepare(const ws_microburst_cell *c, int det,
+                                   ws__mb_cell *out, ws_error *err);
+/* Add the cell's wind, gradient and dW/dt at (t, pos) to *acc.  Returns
+ * WS_OK or WS_E_BELOW_GROUND (acc untouched). */
+WS_HIDDEN ws_status ws__mb_add(const ws__mb_cell *c, int det, double t_s,
+                               const double pos_ned_m[3],
+                               ws_wind_sample *acc);
+WS_HIDDEN double ws__det_exp(double x);
+WS_HIDDEN double ws__det_log(double x);
+/* A microburst wind over prepared cells (copied). */
+WS_HIDDEN ws_status ws__mb_wind_new(const ws__mb_cell *cells, int32_t n,
+                                    const double ambient_ned_mps[3], int det,
+                                    ws_wind **out, ws_error *err);
+
+/* ---- NetCDF tables (ws_netcdf.c; ws_netcdf_stub.c without NetCDF) ---
+ * Write a table of nrows x ncols doubles (row-major: data[r * ncols + c])
+ * as a NetCDF file: one unlimited dimension "row", one double variable
+ * per column named names[c] (a valid NetCDF name; duplicates are
+ * WS_E_INVALID) with a "units" attribute units[c] (units, or any units[c],
+ * may be NULL), global attributes Conventions, title (if not NULL) and
+ * source.  Written to "<path>.tmp" and renamed, so a failed write leaves
+ * path untouched.  WS_E_UNSUPPORTED in a build without NetCDF.  For
+ * trajectory output of the scenarios. */
+WS_HIDDEN ws_status ws__netcdf_write_table(const char *path, int32_t ncols,
+                                           const char *const *names,
+                                           const char *const *units,
+                                           const double *data /* row-major nrows x ncols */,
+                                           int32_t nrows, const char *title,
+                                           ws_error *err);
 
 /* ---- aircraft files, trim, modes (helper A: ws_aircraft_file.c,
  *      ws_aircraft_builtin.c, ws_trim.c, ws_modes.c) ------------------- */
