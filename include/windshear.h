@@ -1092,8 +1092,11 @@ typedef struct ws_trim_result {
 } ws_trim_result;
 
 /* WS_OK with *out filled; WS_E_NOCONVERGE if the residual stays above
- * tol after max_iter iterations (err says how far); WS_E_INVALID/RANGE
- * for a bad spec (e.g. a wind stronger than V along the path).  *out is
+ * tol after max_iter iterations (err says how far) or the Jacobian is
+ * singular (e.g. trimming a surface with no pitch power); WS_E_RANGE for
+ * a path that cannot be flown (a wind stronger than V across the path, a
+ * descent needing negative thrust) or a bad spec value; WS_E_VERSION for
+ * a wrong struct_size.  cfg NULL = ws_sim_config_init defaults.  *out is
  * written only on success. */
 WS_API ws_status ws_trim(const ws_aircraft *ac, const ws_sim_config *cfg,
                          const ws_trim_spec *spec, ws_trim_result *out,

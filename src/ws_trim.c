@@ -394,8 +394,14 @@ ws_status ws_trim(const ws_aircraft *ac, const ws_sim_config *cfg,
         goto done;
     }
     initial_guess(&c, air.rho_kgpm3, g > 0.0 ? g : WS_G0, x);
-    if ((rc = newton(&c, x, r, &iters, err)) != WS_OK)
+    if ((rc = newton(&c, x, r, &iters, err)) != WS_OK) {
+        /* Stuck at zero thrust: the path is too steep for the drag. */
+        if (rc == WS_E_NOCONVERGE && x[2] <= 1e-3 * ac->mass_kg * WS_G0)
+            rc = ws__error(err, WS_E_RANGE, "no trim: the path needs "
+                           "negative thrust (descent too steep for the drag "
+                           "at %.3g m/s)", spec->airspeed_mps);
         goto done;
+    }
 
     /* Result, with the kinematics checked against the requested path. */
     memset(&res, 0, sizeof res);

@@ -259,6 +259,68 @@ static void test_density(void **state)
     assert_true(den.alpha_rad > sl.alpha_rad + 1.0 * DEG);
 }
 
+/* The solver converges over the approach and climb envelope of each
+ * aircraft, and the thrust needed grows with the path angle and, on the
+ * back side of the drag curve at fixed path, as the speed drops. */
+static void test_envelope(void **state)
+{
+    static const struct {
+        const char *name;
+        double v0, v1;      /* m/s */
+        int g0, g1;         /* path angles g0..g1 in 2-deg steps */
+        int surf;
+    } A[] = {
+        {"PA", 62.0, 90.0, -3, 3, WS_TRIM_STABILIZER},
+        {"PA-TO", 75.0, 110.0, 0, 4, WS_TRIM_STABILIZER},
+        {"EJ", 68.0, 100.0, -3, 3, WS_TRIM_STABILIZER},
+        {"STOL", 32.0, 50.0, -3, 3, WS_TRIM_ELEVATOR},
+    };
+    size_t i;
+    int iv, ig;
+    (void)state;
+    for (i = 0; i < sizeof A / sizeof A[0]; i++) {
+        for (iv = 0; iv <= 4; iv++) {
+            double V = A[i].v0 + (A[i].v1 - A[i].v0) * iv / 4.0, Tprev = -1.0;
+            for (ig = A[i].g0; ig <= A[i].g1; ig++) {
+                ws_trim_result tr;
+                ws_status rc = trim_named(A[i].name, V, 2.0 * ig * DEG,
+                                          A[i].surf, &tr);
+                if (rc != WS_OK)
+                    fail_msg("%s V %.1f gamma %d deg: %s", A[i].name, V,
+                             2 * ig, ws_strerror(rc));
+                assert_true(tr.residual_norm <= 1e-10);
+                assert_true(tr.thrust_N > Tprev);
+                Tprev = tr.thrust_N;
+            }
+        }
+    }
+}
+
+/* WS_ENGINE_LEVEL: the command is the thrust itself. */
+static void test_level_engine(void **state)
+{
+    ws_aircraft ac;
+    ws_sim_config cfg;
+    ws_trim_spec sp;
+    ws_trim_result tr;
+    ws_sim *sim;
+    ws_state xd;
+    ws_error err;
+    (void)state;
+    ws_aircraft_generic(&ac);
+    assert_int_equal(ac.engine_mode, WS_ENGINE_LEVEL);
+    sl_config(&cfg);
+    ws_trim_spec_init(&sp);
+    sp.airspeed_mps = 72.0;
+    ws_assert_ok(ws_trim(&ac, &cfg, &sp, &tr, &err));
+    ws_assert_near(tr.controls.thrust_cmd, tr.thrust_N, 0, 0);
+    ws_assert_ok(ws_sim_create(&cfg, &ac, NULL, &sim, &err));
+    ws_assert_ok(ws_derivatives(sim, &tr.state, &tr.controls, &xd, NULL));
+    ws_assert_near(xd.thrust_N, 0.0, 1e-9, 0);
+    ws_assert_near(xd.thrust_rate_Nps, 0.0, 1e-9, 0);
+    ws_sim_free(sim);
+}
+
 static void test_errors(void **state)
 {
     ws_aircraft ac;
@@ -293,6 +355,12 @@ static void test_errors(void **state)
     sp.tol = 1e-300;
     assert_int_equal(ws_trim(&ac, &cfg, &sp, &tr, &err), WS_E_NOCONVERGE);
     assert_non_null(strstr(err.message, "after 1 iterations"));
+    /* PA-TO (low drag) cannot descend 6 deg at 75 m/s with thrust >= 0 */
+    {
+        ws_trim_result t6;
+        assert_int_equal(trim_named("PA-TO", 75.0, -6.0 * DEG,
+                                    WS_TRIM_STABILIZER, &t6), WS_E_RANGE);
+    }
     ws_trim_spec_init(&sp);
     sp.struct_size = 3;
     assert_int_equal(ws_trim(&ac, &cfg, &sp, &tr, &err), WS_E_VERSION);
@@ -312,6 +380,8 @@ int main(void)
         cmocka_unit_test(test_surface_choice),
         cmocka_unit_test(test_takeoff_climb),
         cmocka_unit_test(test_density),
+        cmocka_unit_test(test_envelope),
+        cmocka_unit_test(test_level_engine),
         cmocka_unit_test(test_errors),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
