@@ -321,6 +321,34 @@ static void test_level_engine(void **state)
     ws_sim_free(sim);
 }
 
+/* In a uniform wind the five modelling cases of Table 5.3 agree. */
+static void test_model_cases(void **state)
+{
+    ws_aircraft ac;
+    ws_sim_config cfg;
+    ws_trim_spec sp;
+    ws_trim_result ref, tr;
+    ws_error err;
+    const char *c;
+    (void)state;
+    ws_assert_ok(ws_aircraft_builtin("EJ", &ac, &err));
+    ws_trim_spec_init(&sp);
+    sp.airspeed_mps = 248.0 * FT;
+    sp.gamma_rad = -2.96 * DEG;
+    sp.wind_ned_mps[0] = -7.0;
+    sp.wind_ned_mps[1] = 4.0;
+    sl_config(&cfg);
+    ws_assert_ok(ws_trim(&ac, &cfg, &sp, &ref, &err));
+    for (c = "ABCDE"; *c; c++) {
+        sl_config(&cfg);
+        ws_assert_ok(ws_sim_config_case(&cfg, *c));
+        ws_assert_ok(ws_trim(&ac, &cfg, &sp, &tr, &err));
+        ws_assert_near(tr.alpha_rad, ref.alpha_rad, 1e-10, 0);
+        ws_assert_near(tr.thrust_N, ref.thrust_N, 1e-6, 1e-10);
+        ws_assert_near(tr.psi_rad, ref.psi_rad, 1e-10, 0);
+    }
+}
+
 static void test_errors(void **state)
 {
     ws_aircraft ac;
@@ -382,6 +410,7 @@ int main(void)
         cmocka_unit_test(test_density),
         cmocka_unit_test(test_envelope),
         cmocka_unit_test(test_level_engine),
+        cmocka_unit_test(test_model_cases),
         cmocka_unit_test(test_errors),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
