@@ -1037,6 +1037,9 @@ typedef struct ws_scenario_spec {
     double rotate_speed_mps;  /* rotation starts (airspeed, 130 kt)       */
     double rotate_pitch_rad;  /* 10 deg                                   */
     double rotate_rate_radps; /* 3 deg/s                                  */
+    double climb_speed_ref_mps; /* the stabilizer is trimmed for a steady
+                                   climb at rotate_pitch and this airspeed
+                                   (160 kt, Fig. 4.8)                    */
     double end_height_m;      /* climb-out ends here (1500 ft)            */
     double takeoff_runway_m;  /* runway available from brake release;
                                  beyond it without liftoff: NO_LIFTOFF

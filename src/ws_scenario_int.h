@@ -1,0 +1,77 @@
+/*
+ * ws_scenario_int.h -- the scenario handle, shared by ws_scenario.c
+ * (approach, results, output) and ws_takeoff.c (takeoff, gear model).
+ * Not installed.
+ */
+#ifndef WS_SCENARIO_INT_H
+#define WS_SCENARIO_INT_H
+
+#include "ws_internal.h"
+
+#define WS__NFLIGHT 3
+
+typedef struct ws__traj {
+    double *rows;             /* n x WS_TRAJ_NCOLS, row-major */
+    int32_t n, cap;
+} ws__traj;
+
+/* What one frame's state means in the path frame. */
+typedef struct ws__frame {
+    double VE[3];             /* inertial velocity, F_E */
+    double s, y, h, d;        /* along track from origin, right, height,
+                                 distance to go to the origin (approach) */
+    double vg, zdot, ydot;    /* along-track ground speed, sink, side rate */
+    double V, Vdot;           /* airspeed and its rate */
+    double wind_path[3];      /* tailwind +, from the left +, down + */
+    double F, ns;             /* F-factor, N_S */
+    double dwx_dx, dwx_dz, dwz_dx, dwz_dz; /* path frame, z down */
+    double rcenter;           /* horizontal distance from (x0, y0) */
+} ws__frame;
+
+struct ws_scenario {
+    ws_scenario_spec spec;
+    ws_aircraft ac;
+    const ws_wind *wind;
+    ws_control_gains gains;
+    ws_trim_result trim;
+    int32_t trim_surface;
+    /* geometry in F_E */
+    double e[2], nrm[2];      /* along-track and right unit vectors */
+    double psi_track;
+    double origin[2];         /* touchdown point / brake-release point */
+    double center[2];         /* (x0, y0) */
+    double start[3];          /* approach start point */
+    double zdot_trim;         /* inertial sink rate of the trim */
+    double time_limit_s;
+    ws__traj traj[WS__NFLIGHT];
+    int32_t outcome[WS__NFLIGHT];
+    ws_scenario_results res;
+    int32_t have_results;
+    char errmsg[WS_ERRMSG_CAP];
+};
+
+/* ws_scenario.c */
+WS_HIDDEN void ws__scn_frame(const ws_scenario *sc, const ws_state *x,
+                             const ws_state *xdot, const ws_air_data *air,
+                             double g, ws__frame *f);
+WS_HIDDEN ws_status ws__scn_push(ws__traj *t, const double *row);
+WS_HIDDEN void ws__scn_fill_row(const ws_state *x, const ws_air_data *air,
+                                const ws__frame *f, const ws_controls *u,
+                                double dz, int mode, double *row);
+WS_HIDDEN void ws__scn_fail(ws_scenario *sc, const char *fmt, ...)
+    WS_PRINTF(2, 3);
+WS_HIDDEN void ws__scn_ffactor_1km(const ws__traj *t, double *out_peak);
+
+/* ws_takeoff.c */
+WS_HIDDEN ws_status ws__takeoff_prepare(ws_scenario *sc, ws_error *err);
+WS_HIDDEN ws_status ws__takeoff_fly(ws_scenario *sc);
+/* Gear forces (spring-damper legs, friction) added to the built-in model;
+ * user_data is a const ws_gear *. */
+WS_HIDDEN int ws__gear_force(void *user_data, const ws_force_in *in,
+                             ws_force_out *out);
+/* Normal force of the two legs at a state (N, >= 0), for liftoff tests. */
+WS_HIDDEN void ws__gear_loads(const ws_gear *g, const ws_state *x,
+                              const double wind_ned_mps[3], double *nose_N,
+                              double *main_N);
+
+#endif

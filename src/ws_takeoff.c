@@ -1,0 +1,429 @@
+/*
+ * ws_takeoff.c -- the takeoff scenario of Chang (1985) Ch. IV-3 and V-1
+ * (Fig. 4.8, 5.4-5.7): ground roll on a two-leg gear model with rolling
+ * friction, the thrust law of Eq. 4.9 up to 65 kt and the thrust held
+ * after that, rotation to 10 deg at 3 deg/s, climb-out at that attitude.
+ * The gear acts through a force callback wrapping ws_force_builtin.
+ * Choices the text leaves open are derived in doc/theory-control.md.
+ */
+#include "ws_scenario_int.h"
+
+#include <string.h>
+
+#define FT 0.3048
+#define DEG (WS_PI / 180.0)
+
+/* ---- gear ------------------------------------------------------------ */
+typedef struct leg_out {
+    double normal_N;          /* >= 0 */
+    double force_body_N[3];
+    double moment_body_Nm[3];
+} leg_out;
+
+/* One leg at body point r = (x, 0, strut_z) with stiffness k, damping c.
+ * The runway is the plane Z_E = 0.  VE: inertial velocity of the cg. */
+static void leg_force(const ws_gear *g, double x_leg, double k, double c,
+                      const ws_state *st, const double L[9],
+                      const double VE[3], leg_out *o)
+{
+    double r[3], rE[3], wr[3], vP[3], pz, comp, N, hx[2], hl, lat[2];
+    double vroll, vside, FE[3], FB[3];
+    memset(o, 0, sizeof *o);
+    r[0] = x_leg;
+    r[1] = 0.0;
+    r[2] = g->strut_z_m;
+    ws__mat3t_vec(L, r, rE);
+    pz = st->pos_ned_m[2] + rE[2];
+    comp = pz; /* below the runway plane = compressed */
+    if (comp <= 0.0)
+        return;
+    ws__cross(st->omega_body_radps, r, wr);
+    ws__mat3t_vec(L, wr, vP);
+    vP[0] += VE[0];
+    vP[1] += VE[1];
+    vP[2] += VE[2];
+    N = k * comp + c * vP[2];
+    if (N <= 0.0)
+        return;
+    /* wheel heading: the body x axis projected on the runway (row 0 of
+     * L_BE holds its F_E components) */
+    hx[0] = L[0];
+    hx[1] = L[1];
+    hl = sqrt(hx[0] * hx[0] + hx[1] * hx[1]);
+    if (hl < 1e-9)
+        return;
+    hx[0] /= hl;
+    hx[1] /= hl;
+    lat[0] = -hx[1];
+    lat[1] = hx[0];
+    vroll = vP[0] * hx[0] + vP[1] * hx[1];
+    vside = vP[0] * lat[0] + vP[1] * lat[1];
+    /* smooth signs keep the right-hand side continuous at rest */
+    {
+        double fr = -g->mu_roll * N * tanh(vroll / 0.5);
+        double fs = -g->mu_side * N *
+                    tanh(vside / (g->side_speed_ref_mps > 0.0
+                                      ? g->side_speed_ref_mps
+                                      : 0.3));
+        FE[0] = fr * hx[0] + fs * lat[0];
+        FE[1] = fr * hx[1] + fs * lat[1];
+        FE[2] = -N;
+    }
+    ws__mat3_vec(L, FE, FB);
+    o->normal_N = N;
+    memcpy(o->force_body_N, FB, sizeof FB);
+    ws__cross(r, FB, o->moment_body_Nm);
+}
+
+/* Split the total stiffness and damping so that the legs share the weight
+ * in moment balance about the cg at zero pitch: k_n x_n + k_m x_m = 0. */
+static void leg_shares(const ws_gear *g, double *kn, double *km, double *cn,
+                       double *cm)
+{
+    double wb = g->nose_x_m - g->main_x_m;
+    double fn = wb > 0.0 ? -g->main_x_m / wb : 0.5;
+    *kn = g->stiffness_Npm * fn;
+    *km = g->stiffness_Npm * (1.0 - fn);
+    *cn = g->damping_Nspm * fn;
+    *cm = g->damping_Nspm * (1.0 - fn);
+}
+
+static void gear_both(const ws_gear *g, const ws_state *st,
+                      const double W[3], leg_out *nose, leg_out *mainl)
+{
+    double L[9], VE[3], kn, km, cn, cm;
+    ws_dcm_body_from_ned(st->euler_rad, L);
+    ws__mat3t_vec(L, st->vel_air_body_mps, VE);
+    VE[0] += W[0];
+    VE[1] += W[1];
+    VE[2] += W[2];
+    leg_shares(g, &kn, &km, &cn, &cm);
+    leg_force(g, g->nose_x_m, kn, cn, st, L, VE, nose);
+    leg_force(g, g->main_x_m, km, cm, st, L, VE, mainl);
+}
+
+int ws__gear_force(void *user_data, const ws_force_in *in,
+                   ws_force_out *out)
+{
+    const ws_gear *g = user_data;
+    leg_out a, b;
+    int rc, i;
+    rc = ws_force_builtin(NULL, in, out);
+    if (rc != 0)
+        return rc;
+    gear_both(g, in->state, in->air->wind.wind_ned_mps, &a, &b);
+    for (i = 0; i < 3; i++) {
+        out->force_body_N[i] += a.force_body_N[i] + b.force_body_N[i];
+        out->moment_body_Nm[i] += a.moment_body_Nm[i] + b.moment_body_Nm[i];
+    }
+    return 0;
+}
+
+void ws__gear_loads(const ws_gear *g, const ws_state *x,
+                    const double wind_ned_mps[3], double *nose_N,
+                    double *main_N)
+{
+    leg_out a, b;
+    gear_both(g, x, wind_ned_mps, &a, &b);
+    if (nose_N)
+        *nose_N = a.normal_N;
+    if (main_N)
+        *main_N = b.normal_N;
+}
+
+/* ---- preparation ------------------------------------------------------ */
+ws_status ws__takeoff_prepare(ws_scenario *sc, ws_error *err)
+{
+    ws_scenario_spec *p = &sc->spec;
+    double dl, g0, g1, th0, th1, target = p->rotate_pitch_rad;
+    ws_trim_spec ts;
+    ws_trim_result tr;
+    ws_status rc;
+    int it;
+    /* Fig. 5.4: the reference liftoff point is z0/tan(10 deg) before the
+     * centre, the brake-release point a reference ground run before it */
+    dl = p->path.z0_m / tan(p->ref_climb_rad);
+    sc->origin[0] = sc->center[0] - sc->e[0] * (dl + p->ref_ground_run_m);
+    sc->origin[1] = sc->center[1] - sc->e[1] * (dl + p->ref_ground_run_m);
+    sc->start[0] = sc->origin[0];
+    sc->start[1] = sc->origin[1];
+    sc->start[2] = 0.0;
+    if (p->gear.struct_size == 0)
+        ws_gear_init(&p->gear, sc->ac.mass_kg);
+    if (!(p->gear.stiffness_Npm > 0.0) || !(p->gear.damping_Nspm >= 0.0) ||
+        !(p->gear.nose_x_m > p->gear.main_x_m) ||
+        !(p->gear.strut_z_m > 0.0) || !(p->gear.mu_roll >= 0.0) ||
+        !(p->gear.mu_side >= 0.0))
+        return ws__error(err, WS_E_RANGE, "gear parameters out of range");
+
+    /* The stabilizer: trimmed for the climb-out reference, a steady climb
+     * at rotate_pitch and climb_speed_ref in still air.  theta(gamma) is
+     * monotonic near the solution; a secant on gamma finds it. */
+    ws_trim_spec_init(&ts);
+    ts.airspeed_mps = p->climb_speed_ref_mps;
+    ts.track_rad = sc->psi_track;
+    ts.pos_ned_m[0] = sc->origin[0];
+    ts.pos_ned_m[1] = sc->origin[1];
+    ts.pos_ned_m[2] = -150.0;
+    ts.trim_surface = sc->trim_surface;
+    g0 = 4.0 * DEG;
+    g1 = 7.0 * DEG;
+    ts.gamma_rad = g0;
+    if ((rc = ws_trim(&sc->ac, &p->sim, &ts, &tr, err)) != WS_OK)
+        return rc;
+    th0 = tr.theta_rad - target;
+    for (it = 0; it < 30; it++) {
+        ts.gamma_rad = g1;
+        if ((rc = ws_trim(&sc->ac, &p->sim, &ts, &tr, err)) != WS_OK)
+            return rc;
+        th1 = tr.theta_rad - target;
+        if (fabs(th1) < 1e-7)
+            break;
+        if (th1 == th0)
+            break;
+        {
+            double gn = g1 - th1 * (g1 - g0) / (th1 - th0);
+            g0 = g1;
+            th0 = th1;
+            g1 = gn;
+        }
+        if (fabs(g1) > 30.0 * DEG)
+            return ws__error(err, WS_E_NOCONVERGE,
+                             "no steady climb at %.1f deg pitch and %.1f m/s",
+                             target / DEG, p->climb_speed_ref_mps);
+    }
+    if (fabs(tr.theta_rad - target) > 1e-4)
+        return ws__error(err, WS_E_NOCONVERGE,
+                         "climb-out reference trim did not converge");
+    sc->trim = tr;
+    sc->zdot_trim = 0.0;
+    sc->time_limit_s = p->time_limit_s > 0.0 ? p->time_limit_s : 300.0;
+    return WS_OK;
+}
+
+/* ---- the flight ------------------------------------------------------- */
+ws_status ws__takeoff_fly(ws_scenario *sc)
+{
+    const ws_scenario_spec *p = &sc->spec;
+    const ws_gear *gear = &p->gear;
+    const double g = p->sim.gravity_mps2 > 0.0 ? p->sim.gravity_mps2 : WS_G0;
+    const double tref = tan(p->ref_climb_rad);
+    ws_scenario_results *r = &sc->res;
+    ws__traj *traj = &sc->traj[0];
+    ws_sim *sim = NULL;
+    ws_autopilot ap;
+    ws_controls u;
+    ws_state x, xd;
+    ws_air_data air;
+    ws_control_input in;
+    ws__frame f;
+    ws_error err;
+    ws_status rc;
+    double row[WS_TRAJ_NCOLS], W[3] = {0.0, 0.0, 0.0}, L[9], VA[3];
+    double h_static, liftoff_h = 0.0;
+    int rotating = 0, airborne = 0, held = 0, mode = 0;
+    int32_t outcome = WS_OUTCOME_FAILED;
+
+    rc = ws_sim_create(&p->sim, &sc->ac, sc->wind, &sim, &err);
+    if (rc != WS_OK) {
+        ws__scn_fail(sc, "sim: %s", err.message);
+        return rc;
+    }
+    if ((rc = ws_sim_set_force_model(sim, ws__gear_force,
+                                     (void *)gear)) != WS_OK) {
+        ws_sim_free(sim);
+        return rc;
+    }
+    /* at rest on the gear: static compression m g / k */
+    h_static = gear->strut_z_m - sc->ac.mass_kg * g / gear->stiffness_Npm;
+    memset(&x, 0, sizeof x);
+    x.pos_ned_m[0] = sc->origin[0];
+    x.pos_ned_m[1] = sc->origin[1];
+    x.pos_ned_m[2] = -h_static;
+    x.euler_rad[2] = sc->psi_track;
+    if (sc->wind) {
+        ws_wind_sample ws;
+        rc = ws_wind_sample_at(sc->wind, 0.0, x.pos_ned_m, &ws);
+        if (rc != WS_OK) {
+            ws__scn_fail(sc, "wind at brake release: %s", ws_strerror(rc));
+            ws_sim_free(sim);
+            return rc;
+        }
+        memcpy(W, ws.wind_ned_mps, sizeof W);
+    }
+    {
+        double VAE[3];
+        VAE[0] = sc->e[0] * p->initial_speed_mps - W[0];
+        VAE[1] = sc->e[1] * p->initial_speed_mps - W[1];
+        VAE[2] = 0.0 - W[2];
+        ws_dcm_body_from_ned(x.euler_rad, L);
+        ws__mat3_vec(L, VAE, VA);
+        memcpy(x.vel_air_body_mps, VA, sizeof VA);
+    }
+    x.thrust_N = sc->ac.thrust_min_N;
+    if ((rc = ws_sim_set_state(sim, &x)) != WS_OK) {
+        ws__scn_fail(sc, "initial state: %s", ws_sim_errmsg(sim));
+        ws_sim_free(sim);
+        return rc;
+    }
+    if ((rc = ws_autopilot_init(&ap, &sc->ac, &sc->gains, &err)) != WS_OK) {
+        ws__scn_fail(sc, "autopilot: %s", err.message);
+        ws_sim_free(sim);
+        return rc;
+    }
+    ap.trim = sc->trim.controls;
+    ap.trim.elevator_rad = sc->trim.controls.elevator_rad;
+    ap.theta_ref_rad = p->rotate_pitch_rad;
+    ap.phi_ref_rad = 0.0;
+    ap.psi_ref_rad = sc->psi_track;
+    /* Ch. IV-3: the thrust law drives the airspeed toward 65 kt, then the
+     * thrust is held */
+    ap.airspeed_ref_mps = p->thrust_law_speed_mps;
+    ap.pitch_mode = WS_PITCH_ATTITUDE;
+    ap.theta_cmd_rad = 0.0;
+    ap.theta_cmd_rate_radps = 0.0;
+    ap.thrust_mode = WS_THRUST_LAW;
+    u = ap.trim;
+    u.thrust_cmd = 0.0;
+    ws_control_input_init(&in);
+
+    for (;;) {
+        double zr, yr, nose_N, main_N, dz, d_lift;
+        if ((rc = ws_sim_get_state(sim, &x)) != WS_OK)
+            break;
+        rc = ws_derivatives(sim, &x, &u, &xd, &air);
+        if (rc != WS_OK) {
+            outcome = rc == WS_E_OUTSIDE ? WS_OUTCOME_LEFT_FIELD
+                                         : WS_OUTCOME_FAILED;
+            if (outcome == WS_OUTCOME_FAILED)
+                ws__scn_fail(sc, "t = %.2f s: %s", x.time_s,
+                             ws_sim_errmsg(sim));
+            rc = WS_OK;
+            break;
+        }
+        ws__scn_frame(sc, &x, &xd, &air, g, &f);
+        ws__gear_loads(gear, &x, air.wind.wind_ned_mps, &nose_N, &main_N);
+
+        /* ---- phase logic -------------------------------------------- */
+        if (!held && f.V >= p->thrust_law_speed_mps) {
+            held = 1;
+            ap.thrust_mode = WS_THRUST_HOLD;
+            r->thrust_ratio_hold = x.thrust_N / sc->ac.thrust_max_N;
+        }
+        if (!rotating && f.V >= p->rotate_speed_mps) {
+            rotating = 1;
+            mode = 2;
+            ap.theta_cmd_rad = p->rotate_pitch_rad;
+            ap.theta_cmd_rate_radps = p->rotate_rate_radps;
+        }
+        if (!airborne && rotating && nose_N == 0.0 && main_N == 0.0) {
+            airborne = 1;
+            liftoff_h = f.h;
+            r->liftoff_distance_m = f.s;
+            r->liftoff_airspeed_mps = f.V;
+            r->liftoff_time_s = x.time_s;
+        }
+        d_lift = p->ref_ground_run_m - f.s;
+        ws_reference_rates(0.0, f.y, d_lift, f.vg, p->ref_dmin_m, &zr, &yr);
+        in.sink_rate_mps = f.zdot;
+        in.sink_rate_ref_mps = f.zdot; /* attitude hold: no path term */
+        in.side_speed_mps = f.ydot;
+        in.side_speed_ref_mps = yr;
+        memcpy(in.euler_rad, x.euler_rad, sizeof in.euler_rad);
+        in.airspeed_mps = f.V;
+        in.airspeed_dot_mps2 = f.Vdot;
+        in.thrust_N = x.thrust_N;
+        in.thrust_rate_Nps = x.thrust_rate_Nps;
+        if ((rc = ws_autopilot_update(&ap, &in, p->dt_s, &u)) != WS_OK) {
+            ws__scn_fail(sc, "autopilot update failed at t = %.2f s",
+                         x.time_s);
+            break;
+        }
+        dz = f.h - h_static -
+             (f.s > p->ref_ground_run_m ? (f.s - p->ref_ground_run_m) * tref
+                                        : 0.0);
+        ws__scn_fill_row(&x, &air, &f, &u, dz, mode, row);
+        if ((rc = ws__scn_push(traj, row)) != WS_OK) {
+            ws__scn_fail(sc, "out of memory for the trajectory");
+            break;
+        }
+        if (f.h < r->min_height_m || traj->n == 1)
+            r->min_height_m = f.h;
+        if (isnan(r->ffactor_peak) || f.F > r->ffactor_peak)
+            r->ffactor_peak = f.F;
+
+        /* ---- end conditions ----------------------------------------- */
+        if (airborne && main_N > 0.0 && f.h < liftoff_h) {
+            outcome = WS_OUTCOME_GROUND_CONTACT;
+            break;
+        }
+        if (f.h - h_static >= p->end_height_m) {
+            outcome = WS_OUTCOME_CLIMB_OUT;
+            break;
+        }
+        if (!airborne && f.s > p->takeoff_runway_m) {
+            outcome = WS_OUTCOME_NO_LIFTOFF;
+            break;
+        }
+        if (x.time_s >= sc->time_limit_s) {
+            outcome = WS_OUTCOME_TIME_LIMIT;
+            break;
+        }
+        rc = ws_step(sim, p->dt_s, &u);
+        if (rc == WS_OK)
+            continue;
+        if (rc == WS_EVENT_GROUND || rc == WS_E_BELOW_GROUND) {
+            outcome = WS_OUTCOME_GROUND_CONTACT;
+            rc = WS_OK;
+            break;
+        }
+        if (rc == WS_EVENT_LEFT_FIELD || rc == WS_E_OUTSIDE) {
+            outcome = WS_OUTCOME_LEFT_FIELD;
+            rc = WS_OK;
+            break;
+        }
+        ws__scn_fail(sc, "ws_step at t = %.2f s: %s", x.time_s,
+                     ws_sim_errmsg(sim));
+        outcome = WS_OUTCOME_FAILED;
+        rc = WS_OK;
+        break;
+    }
+    ws_sim_free(sim);
+    if (rc != WS_OK)
+        return rc;
+
+    sc->outcome[0] = outcome;
+    r->outcome = outcome;
+    r->n_flights = 1;
+    r->severity = WS_SEVERITY_NONE;
+    r->end_time_s = x.time_s;
+    r->end_x_m = f.s;
+    r->end_y_m = f.y;
+    r->end_height_m = f.h - h_static;
+    r->end_sink_rate_mps = f.zdot;
+    ws__scn_ffactor_1km(traj, &r->ffactor_1km_peak);
+    /* climb-out figures: means over the last 20 s of airborne frames */
+    if (airborne && traj->n > 1) {
+        double tend = traj->rows[(size_t)(traj->n - 1) * WS_TRAJ_NCOLS];
+        double sg = 0.0, sr = 0.0, sv = 0.0, st = 0.0;
+        int32_t k, n = 0;
+        for (k = traj->n - 1; k >= 0; k--) {
+            const double *rw = traj->rows + (size_t)k * WS_TRAJ_NCOLS;
+            if (rw[WS_TRAJ_T] < tend - 20.0 ||
+                rw[WS_TRAJ_T] < r->liftoff_time_s)
+                break;
+            sg += atan2(-rw[WS_TRAJ_SINK_RATE], rw[WS_TRAJ_GROUNDSPEED]);
+            sr += -rw[WS_TRAJ_SINK_RATE];
+            sv += rw[WS_TRAJ_AIRSPEED];
+            st += rw[WS_TRAJ_THETA];
+            n++;
+        }
+        if (n > 0) {
+            r->climb_angle_rad = sg / n;
+            r->climb_rate_mps = sr / n;
+            r->climb_airspeed_mps = sv / n;
+            r->climb_theta_rad = st / n;
+        }
+    }
+    return WS_OK;
+}
