@@ -1343,15 +1343,17 @@ WS_API ws_status ws_path_preset(const char *name, int32_t phase,
                                 ws_path *out);
 
 /* ---- scenarios ------------------------------------------------------ */
-/* Ground/gear model for the takeoff roll (and approach touchdown test):
- * two gear legs (nose and main, the main leg standing for both main gears)
- * as spring-dampers normal to the runway, rolling friction along the
- * wheel's heading, a saturating cornering force across it. */
+/* Ground/gear model for the takeoff roll: three legs (nose on the
+ * centreline, two mains) as spring-dampers normal to the runway plane
+ * Z_E = 0, rolling friction along the wheel's heading, a saturating
+ * cornering force across it. */
 typedef struct ws_gear {
     uint32_t struct_size;     /* set by ws_gear_init                     */
     int32_t reserved_;
     double nose_x_m;          /* body x of the nose wheel (+ ahead of cg) */
     double main_x_m;          /* body x of the main wheels (- behind)     */
+    double main_track_m;      /* distance between the two main legs, m
+                                 (they stand at body y = +-track/2)      */
     double strut_z_m;         /* body z of the wheel contact at zero
                                  compression (+ below cg)                 */
     double stiffness_Npm;     /* total vertical stiffness, N/m            */
@@ -1368,7 +1370,11 @@ typedef struct ws_scenario_spec {
     uint32_t struct_size;     /* set by ws_scenario_spec_init            */
     int32_t phase;            /* enum ws_phase                           */
     ws_path path;
-    ws_sim_config sim;        /* integrator, Case A-E, density, ...       */
+    ws_sim_config sim;        /* integrator, Case A-E, density, ...
+                                 spec_init sets WS_DENSITY_CONSTANT at the
+                                 ISA density of field_elevation_m, so that
+                                 the 1968 ft trim holds down the glide
+                                 slope (doc/theory-control.md)           */
     double dt_s;              /* host frame (0.05 s)                      */
     double time_limit_s;      /* 0: automatic (from the path length)      */
     int32_t gains_from_table; /* 1: Table 4.2 by aircraft name; 0: gains  */
@@ -1376,6 +1382,13 @@ typedef struct ws_scenario_spec {
                                  -1: from the aircraft (stabilizer if
                                  Cm_iT != 0, else elevator)               */
     ws_control_gains gains;
+    double rudder_ydot_scale; /* multiplies kR_ydot.  < 0: automatic, 0.1
+                                 for the PA columns, 1 otherwise.  CAL: the
+                                 Table 4.2 PA value (-0.03 rad per ft/s,
+                                 a heading gain of ~7 rad/rad at 230 ft/s)
+                                 makes the Dutch roll loop unstable with
+                                 the bundled GUESS-quality PA lateral data
+                                 (doc/theory-control.md)                 */
     /* approach */
     double glide_slope_rad;   /* 3 deg                                    */
     double start_height_m;    /* 600 m (1968 ft), trimmed there          */
@@ -1386,7 +1399,9 @@ typedef struct ws_scenario_spec {
     double touchdown_short_m; /* touching down up to this far before the
                                  threshold still counts (60 m; no flare
                                  is modelled)                            */
-    double max_touchdown_sink_mps; /* harder is ground contact (3.05)    */
+    double max_touchdown_sink_mps; /* harder is ground contact (20 ft/s:
+                                      no flare is modelled, the glide
+                                      slope itself sinks at ~12 ft/s)    */
     int32_t classify;         /* 1: fly the go-around re-runs (severity) */
     int32_t go_around;        /* 1: the primary flight also goes around  */
     double cone_rad;          /* 0.7 deg                                  */
@@ -1411,9 +1426,20 @@ typedef struct ws_scenario_spec {
                                  equations need V > 0) (1 m/s)            */
     double thrust_law_speed_mps; /* thrust law to this airspeed, then held
                                     (65 kt)                              */
-    double rotate_speed_mps;  /* rotation starts (airspeed, 130 kt)       */
+    double rotate_speed_mps;  /* rotation starts (airspeed, 115 kt; CAL:
+                                 puts the still-air liftoff near the
+                                 5000 ft of Ch. IV-3)                    */
     double rotate_pitch_rad;  /* 10 deg                                   */
     double rotate_rate_radps; /* 3 deg/s                                  */
+    double rotate_pitch_gain; /* d(delta_E)/d(theta) while a wheel is on the
+                                 ground (2.0; project choice: Table 4.2's
+                                 0.1 cannot lift the nose of a transport
+                                 on its gear; airborne the table gain is
+                                 used)                                   */
+    double takeoff_thrust_max_ratio; /* thrust limit of the takeoff roll as
+                                 a fraction of thrust_max_N (0.75: Ch.
+                                 IV-3 "about 75 percent"; the Table 4.2
+                                 rate law alone reaches ~100 % by 65 kt) */
     double climb_speed_ref_mps; /* the stabilizer is trimmed for a steady
                                    climb at rotate_pitch and this airspeed
                                    (160 kt, Fig. 4.8)                    */

@@ -60,6 +60,7 @@ void ws_gear_init(ws_gear *g, double mass_kg)
      * wheelbase about 16.2 m (53 ft), mains about 1.5 m aft of the cg. */
     g->nose_x_m = 14.7;
     g->main_x_m = -1.5;
+    g->main_track_m = 5.72;     /* B727 main gear track, 18.8 ft */
     g->strut_z_m = 3.0;
     m = mass_kg > 0.0 ? mass_kg : 76658.0;
     /* static compression 0.25 m: k = m g / 0.25; zeta 0.7 */
@@ -83,11 +84,19 @@ void ws_scenario_spec_init(ws_scenario_spec *s, int32_t phase)
     if (phase == WS_PHASE_TAKEOFF)
         (void)ws_path_preset("AB", WS_PHASE_TAKEOFF, &s->path);
     ws_sim_config_init(&s->sim);
+    /* The laws of Eq. 4.6-4.9 are proportional in pitch: with ISA density
+     * the 1968 ft trim drifts (about +60 ft at the window in still air),
+     * so the scenarios fly at one density, as the trim table does. */
+    s->sim.density_mode = WS_DENSITY_CONSTANT;
+    if (ws_atmosphere_isa(s->sim.field_elevation_m, &s->sim.density_kgpm3,
+                          NULL, NULL, NULL) != WS_OK)
+        s->sim.density_kgpm3 = 1.225;
     s->dt_s = 0.05;
     s->time_limit_s = 0.0;
     s->gains_from_table = 1;
     s->trim_surface = -1;
     ws_control_gains_init(&s->gains);
+    s->rudder_ydot_scale = -1.0;
     s->glide_slope_rad = 3.0 * DEG;
     s->start_height_m = 600.0;          /* 1968 ft */
     s->airspeed_mps = 136.0 * KT;       /* Table 4.1, PA */
@@ -95,7 +104,7 @@ void ws_scenario_spec_init(ws_scenario_spec *s, int32_t phase)
     s->runway_length_m = 3200.0;
     s->runway_half_width_m = 22.5;
     s->touchdown_short_m = 60.0;
-    s->max_touchdown_sink_mps = 10.0 * FT;
+    s->max_touchdown_sink_mps = 20.0 * FT;
     s->classify = 1;
     s->go_around = 0;
     s->cone_rad = 0.7 * DEG;
@@ -116,10 +125,12 @@ void ws_scenario_spec_init(ws_scenario_spec *s, int32_t phase)
     s->ref_climb_rad = 10.0 * DEG;
     s->initial_speed_mps = 1.0;
     s->thrust_law_speed_mps = 65.0 * KT;
-    s->rotate_speed_mps = 130.0 * KT;
+    s->rotate_speed_mps = 115.0 * KT;
     s->rotate_pitch_rad = 10.0 * DEG;
     s->rotate_rate_radps = 3.0 * DEG;
     s->climb_speed_ref_mps = 160.0 * KT;
+    s->rotate_pitch_gain = 2.0;
+    s->takeoff_thrust_max_ratio = 0.75;
     s->end_height_m = 1500.0 * FT;
     s->takeoff_runway_m = 3500.0;
 }
@@ -339,6 +350,8 @@ static ws_status check_spec(const ws_scenario_spec *s, ws_error *err)
     if (!(s->dt_s > 0.0 && s->dt_s <= 1.0))
         return ws__error(err, WS_E_RANGE, "dt_s = %g outside (0, 1] s",
                          s->dt_s);
+    if (!isfinite(s->rudder_ydot_scale))
+        return ws__error(err, WS_E_NONFINITE, "rudder_ydot_scale");
     if (!(s->time_limit_s >= 0.0) || !isfinite(s->time_limit_s))
         return ws__error(err, WS_E_RANGE, "time_limit_s must be >= 0");
     if (s->phase == WS_PHASE_APPROACH) {
@@ -375,6 +388,9 @@ static ws_status check_spec(const ws_scenario_spec *s, ws_error *err)
             !(s->rotate_pitch_rad > 0.0 && s->rotate_pitch_rad < 30.0 * DEG) ||
             !(s->rotate_rate_radps > 0.0) || !(s->end_height_m > 0.0) ||
             !(s->climb_speed_ref_mps > 0.0) ||
+            !(s->rotate_pitch_gain >= 0.0) ||
+            !(s->takeoff_thrust_max_ratio > 0.0 &&
+              s->takeoff_thrust_max_ratio <= 1.0) ||
             !(s->takeoff_runway_m > 0.0))
             return ws__error(err, WS_E_RANGE,
                              "takeoff parameters out of range");
@@ -480,6 +496,16 @@ ws_status ws_scenario_create(const ws_scenario_spec *spec,
                              "(ws_control_gains_init) or non-finite");
         }
         sc->gains = spec->gains;
+    }
+    {
+        double k = spec->rudder_ydot_scale;
+        if (k < 0.0)
+            k = (spec->gains_from_table &&
+                 (strncmp(aircraft->name, "PA", 2) == 0 ||
+                  strncmp(aircraft->name, "generic", 7) == 0))
+                    ? 0.1
+                    : 1.0;
+        sc->gains.kR_ydot *= k;
     }
     if (spec->trim_surface == -1)
         sc->trim_surface = aircraft->aero.Cmit != 0.0 ? WS_TRIM_STABILIZER
@@ -1042,7 +1068,10 @@ ws_status ws_scenario_write_netcdf(const ws_scenario *sc, int32_t flight,
     ws_status rc = check_flight(sc, flight, path, err);
     if (rc != WS_OK)
         return rc;
-    (void)UNITS;
-    return ws__error(err, WS_E_UNSUPPORTED,
-                     "NetCDF trajectory output is not wired in this build");
+    return ws__netcdf_write_table(path, WS_TRAJ_NCOLS, COLS, UNITS,
+                                  sc->traj[flight].rows, sc->traj[flight].n,
+                                  sc->spec.phase == WS_PHASE_APPROACH
+                                      ? "libwindshear approach trajectory"
+                                      : "libwindshear takeoff trajectory",
+                                  err);
 }

@@ -20,17 +20,17 @@ typedef struct leg_out {
     double moment_body_Nm[3];
 } leg_out;
 
-/* One leg at body point r = (x, 0, strut_z) with stiffness k, damping c.
+/* One leg at body point r = (x, y, strut_z) with stiffness k, damping c.
  * The runway is the plane Z_E = 0.  VE: inertial velocity of the cg. */
-static void leg_force(const ws_gear *g, double x_leg, double k, double c,
-                      const ws_state *st, const double L[9],
+static void leg_force(const ws_gear *g, double x_leg, double y_leg, double k,
+                      double c, const ws_state *st, const double L[9],
                       const double VE[3], leg_out *o)
 {
     double r[3], rE[3], wr[3], vP[3], pz, comp, N, hx[2], hl, lat[2];
     double vroll, vside, FE[3], FB[3];
     memset(o, 0, sizeof *o);
     r[0] = x_leg;
-    r[1] = 0.0;
+    r[1] = y_leg;
     r[2] = g->strut_z_m;
     ws__mat3t_vec(L, r, rE);
     pz = st->pos_ned_m[2] + rE[2];
@@ -76,46 +76,47 @@ static void leg_force(const ws_gear *g, double x_leg, double k, double c,
 }
 
 /* Split the total stiffness and damping so that the legs share the weight
- * in moment balance about the cg at zero pitch: k_n x_n + k_m x_m = 0. */
-static void leg_shares(const ws_gear *g, double *kn, double *km, double *cn,
-                       double *cm)
+ * in moment balance about the cg at zero pitch: k_n x_n + k_m x_m = 0
+ * (k_m for both mains together, half each). */
+static double nose_share(const ws_gear *g)
 {
     double wb = g->nose_x_m - g->main_x_m;
-    double fn = wb > 0.0 ? -g->main_x_m / wb : 0.5;
-    *kn = g->stiffness_Npm * fn;
-    *km = g->stiffness_Npm * (1.0 - fn);
-    *cn = g->damping_Nspm * fn;
-    *cm = g->damping_Nspm * (1.0 - fn);
+    return wb > 0.0 ? -g->main_x_m / wb : 0.5;
 }
 
-static void gear_both(const ws_gear *g, const ws_state *st,
-                      const double W[3], leg_out *nose, leg_out *mainl)
+/* legs: 0 nose, 1 left main, 2 right main */
+static void gear_all(const ws_gear *g, const ws_state *st, const double W[3],
+                     leg_out legs[3])
 {
-    double L[9], VE[3], kn, km, cn, cm;
+    double L[9], VE[3], fn = nose_share(g), ht = 0.5 * g->main_track_m;
     ws_dcm_body_from_ned(st->euler_rad, L);
     ws__mat3t_vec(L, st->vel_air_body_mps, VE);
     VE[0] += W[0];
     VE[1] += W[1];
     VE[2] += W[2];
-    leg_shares(g, &kn, &km, &cn, &cm);
-    leg_force(g, g->nose_x_m, kn, cn, st, L, VE, nose);
-    leg_force(g, g->main_x_m, km, cm, st, L, VE, mainl);
+    leg_force(g, g->nose_x_m, 0.0, g->stiffness_Npm * fn,
+              g->damping_Nspm * fn, st, L, VE, &legs[0]);
+    leg_force(g, g->main_x_m, -ht, 0.5 * g->stiffness_Npm * (1.0 - fn),
+              0.5 * g->damping_Nspm * (1.0 - fn), st, L, VE, &legs[1]);
+    leg_force(g, g->main_x_m, ht, 0.5 * g->stiffness_Npm * (1.0 - fn),
+              0.5 * g->damping_Nspm * (1.0 - fn), st, L, VE, &legs[2]);
 }
 
 int ws__gear_force(void *user_data, const ws_force_in *in,
                    ws_force_out *out)
 {
     const ws_gear *g = user_data;
-    leg_out a, b;
-    int rc, i;
+    leg_out legs[3];
+    int rc, i, j;
     rc = ws_force_builtin(NULL, in, out);
     if (rc != 0)
         return rc;
-    gear_both(g, in->state, in->air->wind.wind_ned_mps, &a, &b);
-    for (i = 0; i < 3; i++) {
-        out->force_body_N[i] += a.force_body_N[i] + b.force_body_N[i];
-        out->moment_body_Nm[i] += a.moment_body_Nm[i] + b.moment_body_Nm[i];
-    }
+    gear_all(g, in->state, in->air->wind.wind_ned_mps, legs);
+    for (j = 0; j < 3; j++)
+        for (i = 0; i < 3; i++) {
+            out->force_body_N[i] += legs[j].force_body_N[i];
+            out->moment_body_Nm[i] += legs[j].moment_body_Nm[i];
+        }
     return 0;
 }
 
@@ -123,12 +124,12 @@ void ws__gear_loads(const ws_gear *g, const ws_state *x,
                     const double wind_ned_mps[3], double *nose_N,
                     double *main_N)
 {
-    leg_out a, b;
-    gear_both(g, x, wind_ned_mps, &a, &b);
+    leg_out legs[3];
+    gear_all(g, x, wind_ned_mps, legs);
     if (nose_N)
-        *nose_N = a.normal_N;
+        *nose_N = legs[0].normal_N;
     if (main_N)
-        *main_N = b.normal_N;
+        *main_N = legs[1].normal_N + legs[2].normal_N;
 }
 
 /* ---- preparation ------------------------------------------------------ */
@@ -153,6 +154,7 @@ ws_status ws__takeoff_prepare(ws_scenario *sc, ws_error *err)
     if (!(p->gear.stiffness_Npm > 0.0) || !(p->gear.damping_Nspm >= 0.0) ||
         !(p->gear.nose_x_m > p->gear.main_x_m) ||
         !(p->gear.strut_z_m > 0.0) || !(p->gear.mu_roll >= 0.0) ||
+        !(p->gear.main_track_m >= 0.0) ||
         !(p->gear.mu_side >= 0.0))
         return ws__error(err, WS_E_RANGE, "gear parameters out of range");
 
@@ -283,6 +285,11 @@ ws_status ws__takeoff_fly(ws_scenario *sc)
     ap.theta_cmd_rad = 0.0;
     ap.theta_cmd_rate_radps = 0.0;
     ap.thrust_mode = WS_THRUST_LAW;
+    /* Ch. IV-3: "about 75 percent of maximum thrust" during the roll */
+    ap.thrust_max_N = sc->ac.thrust_min_N +
+                      p->takeoff_thrust_max_ratio *
+                          (sc->ac.thrust_max_N - sc->ac.thrust_min_N);
+    ap.gains.kE_theta = p->rotate_pitch_gain;
     u = ap.trim;
     u.thrust_cmd = 0.0;
     ws_control_input_init(&in);
@@ -318,15 +325,28 @@ ws_status ws__takeoff_fly(ws_scenario *sc)
         }
         if (!airborne && rotating && nose_N == 0.0 && main_N == 0.0) {
             airborne = 1;
+            /* airborne: Eq. 4.6 with the Table 4.2 takeoff gains, theta_N
+             * the 10 deg attitude and Zdot_R the climb of the climb-out
+             * reference trim (its sink-rate term damps the phugoid) */
+            ap.gains.kE_theta = sc->gains.kE_theta;
+            ap.pitch_mode = WS_PITCH_PATH;
+            ap.theta_ref_rad = p->rotate_pitch_rad;
             liftoff_h = f.h;
             r->liftoff_distance_m = f.s;
             r->liftoff_airspeed_mps = f.V;
             r->liftoff_time_s = x.time_s;
         }
+        /* lateral reference: back to the centreline over at least 1 km on
+         * the ground; airborne, hold the track (as in a go-around) */
         d_lift = p->ref_ground_run_m - f.s;
-        ws_reference_rates(0.0, f.y, d_lift, f.vg, p->ref_dmin_m, &zr, &yr);
+        ws_reference_rates(0.0, f.y, d_lift > 1000.0 ? d_lift : 1000.0, f.vg,
+                           p->ref_dmin_m, &zr, &yr);
+        if (airborne)
+            yr = 0.0;
         in.sink_rate_mps = f.zdot;
-        in.sink_rate_ref_mps = f.zdot; /* attitude hold: no path term */
+        in.sink_rate_ref_mps =
+            airborne ? -f.vg * tan(sc->trim.theta_rad - sc->trim.alpha_rad)
+                     : f.zdot; /* on the ground: attitude only */
         in.side_speed_mps = f.ydot;
         in.side_speed_ref_mps = yr;
         memcpy(in.euler_rad, x.euler_rad, sizeof in.euler_rad);
