@@ -1,91 +1,110 @@
 /*
- * demo.c -- `make demo`: fly the generic transport for 60 s through a
- * headwind-to-tailwind shear with a downdraft, with and without the
- * wind-gradient terms, and print a summary.  Needs only the C library.
+ * demo.c -- `make demo`: the approach of Chang (1985) Fig. 5.2.  The PA
+ * (B727-200 type) is trimmed at 1968 ft on a 3 deg glide slope along path
+ * AB, placed so that the glide slope passes the microburst centre at
+ * z0 = 300 ft, and flown by the control laws of Eq. 4.6-4.11 through the
+ * bundled 5AU1847 grid; the go-around re-runs classify the shear.
+ *
+ * The grid is SYNTHETIC (JAWS-like, built from documented analytic cells;
+ * see data/README.md): the results match the dissertation's in kind, not
+ * digit for digit.  Needs only a C compiler and make: RK4, no CVODE, no
+ * NetCDF.  Run from the repository root.
  */
-#include <math.h>
 #include <stdio.h>
-#include <string.h>
 
 #include "windshear.h"
 
+#define FT 0.3048
+#define KT (1852.0 / 3600.0)
 #define DEG (3.14159265358979323846 / 180.0)
-
-/* 15 m/s headwind turning into a 15 m/s tailwind over 3 km (heading
- * north), with a 6 m/s downdraft in the middle: a microburst's profile. */
-static int shear(void *ud, double t, const double X[3], ws_wind_sample *o)
-{
-    double s = (X[0] - 2500.0) / 1500.0, c = cosh(s);
-    (void)ud; (void)t;
-    memset(o, 0, sizeof *o);
-    o->wind_ned_mps[0] = 15.0 * tanh(s);
-    o->grad_ned_ps[0] = 15.0 / 1500.0 / (c * c);
-    o->wind_ned_mps[2] = 6.0 / (c * c);
-    o->grad_ned_ps[6] = -12.0 * tanh(s) / (c * c) / 1500.0;
-    return 0;
-}
-
-static int fly(int gradients, double *hmin, double *vmin)
-{
-    ws_sim_config cfg;
-    ws_aircraft ac;
-    ws_wind *w = NULL;
-    ws_sim *sim = NULL;
-    ws_state x;
-    ws_controls u;
-    ws_error err;
-    int n, rc;
-    ws_sim_config_init(&cfg);
-    if (!gradients)
-        ws_sim_config_case(&cfg, 'E');
-    cfg.field_elevation_m = 1600.0;   /* Denver, the JAWS site */
-    ws_aircraft_generic(&ac);
-    rc = ws_wind_create_callback(shear, NULL, &w, &err);
-    if (rc == WS_OK)
-        rc = ws_sim_create(&cfg, &ac, w, &sim, &err);
-    if (rc != WS_OK) {
-        fprintf(stderr, "demo: %s\n", err.message);
-        ws_wind_free(w);
-        return 1;
-    }
-    memset(&x, 0, sizeof x);
-    x.vel_air_body_mps[0] = 70.0;
-    x.vel_air_body_mps[2] = 70.0 * tan(7.2 * DEG);
-    x.euler_rad[1] = 4.2 * DEG;
-    x.pos_ned_m[2] = -600.0;
-    x.thrust_N = 70000.0;
-    memset(&u, 0, sizeof u);
-    u.thrust_cmd = x.thrust_N;
-    ws_sim_set_state(sim, &x);
-    *hmin = 600.0;
-    *vmin = 70.0;
-    for (n = 0; n < 3000; n++) {
-        ws_air_data ad;
-        rc = ws_step(sim, 0.02, &u);
-        if (rc != WS_OK)
-            break;
-        ws_sim_get_state(sim, &x);
-        ws_sim_air_data(sim, &u, &ad);
-        if (-x.pos_ned_m[2] < *hmin) *hmin = -x.pos_ned_m[2];
-        if (ad.airspeed_mps < *vmin) *vmin = ad.airspeed_mps;
-    }
-    ws_sim_free(sim);
-    ws_wind_free(w);
-    if (rc < 0) {
-        fprintf(stderr, "demo: step failed\n");
-        return 1;
-    }
-    return 0;
-}
 
 int main(void)
 {
-    double h1, v1, h2, v2;
-    printf("libwindshear %s demo: generic transport, 60 s through a shear\n",
-           ws_version_string());
-    if (fly(1, &h1, &v1) || fly(0, &h2, &v2))
+    const char *grid_path = "data/5AU1847.wsg";
+    ws_scenario_spec spec;
+    ws_scenario_results r;
+    ws_grid_wind_opts go;
+    ws_aircraft ac;
+    ws_error err;
+    ws_grid *grid = NULL;
+    ws_wind *wind = NULL;
+    ws_scenario *sc = NULL;
+    double t0 = 0.0;
+    int ret = 1;
+
+    err.message[0] = '\0';
+    if (ws_aircraft_builtin("PA", &ac, &err) != WS_OK ||
+        ws_grid_load(grid_path, &grid, &err) != WS_OK) {
+        fprintf(stderr, "demo: %s\n", err.message);
         return 1;
-    printf("  with the wind-shear terms (Case A): min height %6.1f m, min airspeed %5.1f m/s\n", h1, v1);
-    printf("  uncorrected equations   (Case E): min height %6.1f m, min airspeed %5.1f m/s\n", h2, v2);
-    return 0;
+    }
+    /* The approach starts 11.4 km before touchdown, outside the 12 km
+     * box: hold the edge values there. */
+    ws_grid_wind_opts_init(&go);
+    go.outside = WS_OUTSIDE_CLAMP;
+    go.time_clamp = 1;
+    if (ws_grid_get_time(grid, 0, &t0) == WS_OK)
+        go.time_offset_s = t0;
+    if (ws_wind_create_grid(grid, &go, &wind, &err) != WS_OK)
+        goto fail;
+
+    ws_scenario_spec_init(&spec, WS_PHASE_APPROACH);
+    if (ws_path_preset("AB", WS_PHASE_APPROACH, &spec.path) != WS_OK)
+        goto fail;
+    spec.path.z0_m = 300.0 * FT; /* Table 5.1 */
+    if (ws_scenario_create(&spec, &ac, wind, &sc, &err) != WS_OK ||
+        ws_scenario_run(sc) != WS_OK)
+        goto fail;
+    r.struct_size = sizeof r;
+    if (ws_scenario_get_results(sc, &r) != WS_OK)
+        goto fail;
+
+    printf("libwindshear %s demo: PA approach along AB, z0 = 300 ft, "
+           "through %s\n(SYNTHETIC JAWS-like grid: compare with Fig. 5.2 "
+           "and Table 5.1 in kind only)\n\n",
+           ws_version_string(), grid_path);
+    printf("trim at 1968 ft      %.0f kt, alpha %.2f deg, i_T %.2f deg, "
+           "thrust %.0f lbf\n",
+           r.trim_airspeed_mps / KT, r.trim_alpha_rad / DEG,
+           r.trim_stabilizer_rad / DEG, r.trim_thrust_N / 4.4482216152605);
+    printf("approach outcome     %s (%.0f ft from the threshold, sink "
+           "%.1f ft/s)\n",
+           ws_outcome_name(r.outcome), r.end_x_m / FT,
+           r.end_sink_rate_mps / FT);
+    printf("largest deviation    %.0f ft from the glide slope above 100 "
+           "ft\n",
+           r.max_dz_m / FT);
+    if (r.window_reached)
+        printf("CAT II window        dZ100 %+.1f ft  dU100 %+.1f kt  dY100 "
+               "%+.1f ft  dV100 %+.1f kt  -> %s\n",
+               r.dZ100_m / FT, r.dU100_mps / KT, r.dY100_m / FT,
+               r.dV100_mps / KT, r.window_met ? "met" : "missed");
+    else
+        printf("CAT II window        not reached (ground contact first)\n");
+    if (r.left_cone)
+        printf("go-around            cone left at %.0f ft; 15 deg: %s, "
+               "20 deg: %s\n",
+               r.ga_height_m / FT, ws_outcome_name(r.ga15_outcome),
+               ws_outcome_name(r.ga20_outcome));
+    printf("severity             %s (dissertation, measured JAWS data: "
+           "severe)\n",
+           ws_severity_name(r.severity));
+    printf("N_S time ratios      %.2f (|N_S| > 5e-5), %.2f (> 1e-4)\n",
+           r.ns_time_ratio1, r.ns_time_ratio2);
+    printf("F-factor             peak %.3f, 1 km mean %.3f\n",
+           r.ffactor_peak, r.ffactor_1km_peak);
+    printf("SD inside the cell   pitch %.2f deg, alpha %.2f deg, roll %.2f "
+           "deg, sink %.1f ft/s\n",
+           r.cell.theta_rad / DEG, r.cell.alpha_rad / DEG,
+           r.cell.phi_rad / DEG, r.cell.sink_rate_mps / FT);
+    ret = 0;
+    goto done;
+fail:
+    fprintf(stderr, "demo: %s%s\n", err.message,
+            sc ? ws_scenario_errmsg(sc) : "");
+done:
+    ws_scenario_free(sc);
+    ws_wind_free(wind);
+    ws_grid_free(grid);
+    return ret;
 }

@@ -1183,8 +1183,13 @@ WS_API ws_status ws_control_gains_table42(const char *aircraft_name,
 /* Pitch/thrust modes of the autopilot. */
 enum ws_pitch_mode {
     WS_PITCH_PATH = 0,      /* Eq. 4.6: sink-rate and pitch terms        */
-    WS_PITCH_ATTITUDE = 1   /* Eq. 4.6 without the sink-rate term: holds
-                               theta_cmd (go-around, takeoff climb)     */
+    WS_PITCH_ATTITUDE = 1,  /* Eq. 4.6 without the sink-rate term: the
+                               pitch reference moves from the present
+                               theta toward theta_cmd (takeoff rotation) */
+    WS_PITCH_GO_AROUND = 2  /* Eq. 4.6 with both terms, the pitch reference
+                               moving from theta_N toward theta_cmd (the
+                               15/20 deg go-around); the host passes the
+                               go-around's Zdot_R (0: stop the descent) */
 };
 enum ws_thrust_mode {
     WS_THRUST_LAW = 0,      /* Eq. 4.9: rate command from airspeed error */
@@ -1207,7 +1212,7 @@ typedef struct ws_autopilot {
     double phi_ref_rad;       /* phi_N (Eq. 4.8)                          */
     double psi_ref_rad;       /* psi_N (Eq. 4.7); psi errors wrap to +-pi */
     double airspeed_ref_mps;  /* Xdot_N, the trimmed airspeed (Eq. 4.9)   */
-    double theta_cmd_rad;     /* WS_PITCH_ATTITUDE target                 */
+    double theta_cmd_rad;     /* ATTITUDE / GO_AROUND target              */
     double theta_cmd_rate_radps; /* > 0: the pitch target moves toward
                                     theta_cmd at this rate (3 deg/s)     */
     double elevator_min_rad, elevator_max_rad; /* surface limits         */

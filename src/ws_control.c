@@ -190,7 +190,7 @@ ws_status ws_autopilot_update(ws_autopilot *ap, const ws_control_input *in,
         return WS_E_RANGE;
     if (!ws__all_finite(&in->sink_rate_mps, 11))
         return WS_E_NONFINITE;
-    if (ap->pitch_mode != WS_PITCH_PATH && ap->pitch_mode != WS_PITCH_ATTITUDE)
+    if (ap->pitch_mode < WS_PITCH_PATH || ap->pitch_mode > WS_PITCH_GO_AROUND)
         return WS_E_OPTION;
     if (ap->thrust_mode < WS_THRUST_LAW || ap->thrust_mode > WS_THRUST_FULL)
         return WS_E_OPTION;
@@ -210,12 +210,15 @@ ws_status ws_autopilot_update(ws_autopilot *ap, const ws_control_input *in,
         de = ap->gains.kE_zdot * zerr +
              ap->gains.kE_theta * (theta - ap->theta_ref_rad);
     } else {
-        /* Attitude hold (go-around, takeoff): the sink-rate term is
-         * dropped and theta_N is replaced by a target that moves toward
-         * theta_cmd at theta_cmd_rate (the 3 deg/s of Ch. IV-3). */
-        if (ap->target_mode != WS_PITCH_ATTITUDE) {
-            ap->theta_target_rad = theta;
-            ap->target_mode = WS_PITCH_ATTITUDE;
+        /* Attitude hold (takeoff rotation) drops the sink-rate term; the
+         * go-around keeps it.  theta_N is replaced by a target that moves
+         * toward theta_cmd at theta_cmd_rate (3 deg/s in Ch. IV-3), from
+         * the present attitude (rotation) or from theta_N (go-around). */
+        if (ap->target_mode != ap->pitch_mode) {
+            ap->theta_target_rad = ap->pitch_mode == WS_PITCH_ATTITUDE
+                                       ? theta
+                                       : ap->theta_ref_rad;
+            ap->target_mode = ap->pitch_mode;
         }
         if (ap->theta_cmd_rate_radps > 0.0) {
             double step = ap->theta_cmd_rate_radps * dt_s;
@@ -225,6 +228,9 @@ ws_status ws_autopilot_update(ws_autopilot *ap, const ws_control_input *in,
             ap->theta_target_rad = ap->theta_cmd_rad;
         }
         de = ap->gains.kE_theta * (theta - ap->theta_target_rad);
+        if (ap->pitch_mode == WS_PITCH_GO_AROUND)
+            de += ap->gains.kE_zdot *
+                  (in->sink_rate_mps - in->sink_rate_ref_mps);
     }
     de = ap->trim.elevator_rad + ap->sense_elevator * de;
     out->elevator_rad = clampd(de, ap->elevator_min_rad, ap->elevator_max_rad);

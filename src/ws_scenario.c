@@ -678,7 +678,7 @@ static ws_status fly_approach(ws_scenario *sc, int flight, approach_run *ar)
             if (ar->ga_pitch > 0.0) {
                 /* Ch. IV-4: full thrust and the go-around pitch */
                 ga_mode = 1;
-                ap.pitch_mode = WS_PITCH_ATTITUDE;
+                ap.pitch_mode = WS_PITCH_GO_AROUND;
                 ap.theta_cmd_rad = ar->ga_pitch;
                 ap.theta_cmd_rate_radps = p->ga_pitch_rate_radps;
                 ap.thrust_mode = WS_THRUST_FULL;
@@ -687,7 +687,7 @@ static ws_status fly_approach(ws_scenario *sc, int flight, approach_run *ar)
         if (!ga_mode)
             ws_reference_rates(f.h, f.y, f.d, f.vg, p->ref_dmin_m, &zr, &yr);
         else {
-            zr = f.zdot;
+            zr = 0.0; /* go around: stop the descent */
             yr = 0.0; /* hold the track */
         }
         in.sink_rate_mps = f.zdot;
@@ -727,7 +727,7 @@ static ws_status fly_approach(ws_scenario *sc, int flight, approach_run *ar)
                     ar->dY = fprev.y + a * (f.y - fprev.y);
                     ar->dV = fprev.ydot + a * (f.ydot - fprev.ydot);
                     window_done = 1;
-                } else {
+                } else if (f.h >= p->window_height_m) {
                     ar->ns_n++;
                     if (fabs(f.ns) > p->ns_threshold1_ps2)
                         ar->ns_n1++;

@@ -1,0 +1,403 @@
+/*
+ * ws-fly -- fly the approach or takeoff scenario of Chang (1985) Ch. V
+ * through a wind field and print the results (CAT II window, severity,
+ * N_S time ratios, F-factor, cell standard deviations; takeoff figures).
+ *
+ *   ws-fly approach --aircraft PA --wind data/5AU1847.wsg --path AB \
+ *          --z0 300ft --csv ab.csv
+ *   ws-fly takeoff --aircraft PA-TO --path AB --z0 66ft
+ *
+ * Values take a unit suffix: m, ft (lengths), kt, mps, fpm (speeds),
+ * deg, rad (angles); lengths default to m, speeds to m/s, angles to deg.
+ * Exit status: 0 if the flights ran (whatever the outcome), 1 on errors,
+ * 2 on usage errors.
+ */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "windshear.h"
+
+#define FT 0.3048
+#define KT (1852.0 / 3600.0)
+#define DEG (3.14159265358979323846 / 180.0)
+
+static void usage(FILE *f)
+{
+    fputs(
+        "usage: ws-fly approach|takeoff [options]\n"
+        "  --aircraft NAME      built-in aircraft: PA (default approach), "
+        "PA-TO (default\n"
+        "                       takeoff), EJ, STOL\n"
+        "  --aircraft-file F    plain-text aircraft file instead\n"
+        "  --wind F.wsg         gridded wind (default: still air)\n"
+        "  --analytic           the analytic field behind the SYNTHETIC "
+        "JAWS-like grids\n"
+        "  --const N,E,D        constant wind, m/s, F_E (down +)\n"
+        "  --outside P          grid outside policy: clamp (default), "
+        "ambient, error\n"
+        "  --path NAME          preset AB CD GH YZ IJ KL (Tables 5.1-5.2; "
+        "default AB)\n"
+        "  --x0 L --y0 L        path centre point (dissertation frame: x "
+        "east, y south)\n"
+        "  --heading A          path heading theta (from +x toward +y)\n"
+        "  --z0 L               height of the reference path at the "
+        "centre\n"
+        "  --airspeed V         approach trim airspeed (default 136kt)\n"
+        "  --glide A            glide slope (default 3deg)\n"
+        "  --dt S               host frame, s (default 0.05)\n"
+        "  --time-limit S       s (default: automatic)\n"
+        "  --case A..E          equations case (Table 5.3; default A)\n"
+        "  --gradient-scale K   multiply the wind-gradient terms "
+        "(Fig. 5.22)\n"
+        "  --no-classify        do not fly the go-around re-runs\n"
+        "  --go-around          the primary flight also goes around\n"
+        "  --csv F              trajectory CSV (go-around re-runs: F with "
+        "_ga15/_ga20)\n"
+        "  --netcdf F           trajectory NetCDF (WITH_NETCDF builds)\n",
+        f);
+}
+
+/* value with optional unit suffix; kind 'L' length, 'V' speed, 'A' angle */
+static int parse_value(const char *s, int kind, double *out)
+{
+    char *end;
+    double v = strtod(s, &end);
+    if (end == s || !isfinite(v))
+        return -1;
+    if (*end == '\0') {
+        *out = kind == 'A' ? v * DEG : v;
+        return 0;
+    }
+    if (kind == 'L' && !strcmp(end, "m"))
+        *out = v;
+    else if (kind == 'L' && !strcmp(end, "ft"))
+        *out = v * FT;
+    else if (kind == 'L' && !strcmp(end, "km"))
+        *out = v * 1000.0;
+    else if (kind == 'V' && !strcmp(end, "kt"))
+        *out = v * KT;
+    else if (kind == 'V' && (!strcmp(end, "mps") || !strcmp(end, "m/s")))
+        *out = v;
+    else if (kind == 'V' && !strcmp(end, "fpm"))
+        *out = v * FT / 60.0;
+    else if (kind == 'A' && !strcmp(end, "deg"))
+        *out = v * DEG;
+    else if (kind == 'A' && !strcmp(end, "rad"))
+        *out = v;
+    else
+        return -1;
+    return 0;
+}
+
+static void suffixed(const char *path, const char *suffix, char *out,
+                     size_t cap)
+{
+    const char *dot = strrchr(path, '.');
+    const char *slash = strrchr(path, '/');
+    if (dot && (!slash || dot > slash))
+        snprintf(out, cap, "%.*s%s%s", (int)(dot - path), path, suffix, dot);
+    else
+        snprintf(out, cap, "%s%s", path, suffix);
+}
+
+static void print_results(const ws_scenario_results *r,
+                          const ws_scenario_spec *sp, const char *acname,
+                          const char *windname)
+{
+    printf("scenario   %s, aircraft %s, wind %s\n",
+           r->phase == WS_PHASE_APPROACH ? "approach" : "takeoff", acname,
+           windname);
+    printf("path       x0 %.0f m, y0 %.0f m, heading %.1f deg, z0 %.0f ft\n",
+           sp->path.x0_m, sp->path.y0_m, sp->path.heading_rad / DEG,
+           sp->path.z0_m / FT);
+    printf("trim       V %.1f kt, alpha %.2f deg, theta %.2f deg, thrust "
+           "%.0f lbf, i_T %.2f deg, delta_E %.2f deg (residual %.1e)\n",
+           r->trim_airspeed_mps / KT, r->trim_alpha_rad / DEG,
+           r->trim_theta_rad / DEG, r->trim_thrust_N / 4.4482216152605,
+           r->trim_stabilizer_rad / DEG, r->trim_elevator_rad / DEG,
+           r->trim_residual);
+    printf("outcome    %s at t = %.1f s, x = %.0f ft, y = %.0f ft, height "
+           "%.0f ft, sink %.1f ft/s\n",
+           ws_outcome_name(r->outcome), r->end_time_s, r->end_x_m / FT,
+           r->end_y_m / FT, r->end_height_m / FT,
+           r->end_sink_rate_mps / FT);
+    if (r->phase == WS_PHASE_APPROACH) {
+        if (r->window_reached)
+            printf("CAT II     dZ100 %+.1f ft, dU100 %+.1f kt, dY100 %+.1f "
+                   "ft, dV100 %+.1f kt: window %s\n",
+                   r->dZ100_m / FT, r->dU100_mps / KT, r->dY100_m / FT,
+                   r->dV100_mps / KT, r->window_met ? "MET" : "MISSED");
+        else
+            printf("CAT II     window not reached\n");
+        printf("max |dz|   %.0f ft above the window; min height %.0f ft\n",
+               r->max_dz_m / FT, r->min_height_m / FT);
+        if (r->left_cone)
+            printf("cone       left the 0.7 deg cone at t = %.1f s, "
+                   "height %.0f ft\n",
+                   r->ga_time_s, r->ga_height_m / FT);
+        else
+            printf("cone       stayed inside the 0.7 deg cone\n");
+        printf("go-around  15 deg: %s; 20 deg: %s\n",
+               ws_outcome_name(r->ga15_outcome),
+               ws_outcome_name(r->ga20_outcome));
+        printf("severity   %s\n", ws_severity_name(r->severity));
+        printf("N_S        time ratio |N_S| > 5e-5: %.3f, > 1e-4: %.3f; "
+               "max %.2e s^-2\n",
+               r->ns_time_ratio1, r->ns_time_ratio2, r->ns_max_abs_ps2);
+    } else {
+        printf("liftoff    %.0f ft from brake release at %.1f kt (t = "
+               "%.1f s); thrust held at %.0f %% of max\n",
+               r->liftoff_distance_m / FT, r->liftoff_airspeed_mps / KT,
+               r->liftoff_time_s, 100.0 * r->thrust_ratio_hold);
+        printf("climb-out  %.2f deg, %.0f fpm, %.1f kt, pitch %.2f deg "
+               "(last 20 s)\n",
+               r->climb_angle_rad / DEG, r->climb_rate_mps / FT * 60.0,
+               r->climb_airspeed_mps / KT, r->climb_theta_rad / DEG);
+        printf("min height %.0f ft\n", r->min_height_m / FT);
+    }
+    printf("F-factor   peak %.3f, 1 km mean peak %.3f\n", r->ffactor_peak,
+           r->ffactor_1km_peak);
+    if (r->cell.n_frames > 0)
+        printf("cell SD    (%d frames) theta %.2f, phi %.2f, psi %.2f, beta "
+               "%.2f, alpha %.2f deg; thrust ratio %.3f; sink %.1f ft/s; "
+               "dWx/dx %.4f, dWx/dz %.4f, dWz/dx %.4f, dWz/dz %.4f 1/s\n",
+               r->cell.n_frames, r->cell.theta_rad / DEG,
+               r->cell.phi_rad / DEG, r->cell.psi_rad / DEG,
+               r->cell.beta_rad / DEG, r->cell.alpha_rad / DEG,
+               r->cell.thrust_ratio, r->cell.sink_rate_mps / FT,
+               r->cell.dWx_dx_ps, r->cell.dWx_dz_ps, r->cell.dWz_dx_ps,
+               r->cell.dWz_dz_ps);
+}
+
+int main(int argc, char **argv)
+{
+    ws_scenario_spec sp;
+    ws_scenario_results r;
+    ws_aircraft ac;
+    ws_error err;
+    ws_grid *grid = NULL;
+    ws_wind *wind = NULL;
+    ws_scenario *sc = NULL;
+    const char *acname = NULL, *acfile = NULL, *windfile = NULL;
+    const char *csv = NULL, *nc = NULL, *pathname = "AB";
+    const char *windname = "still air";
+    int phase, i, analytic = 0, have_const = 0, outside = WS_OUTSIDE_CLAMP;
+    int have_x0 = 0, have_y0 = 0, have_heading = 0, have_z0 = 0, ret = 1;
+    double cw[3] = {0, 0, 0}, x0 = 0, y0 = 0, heading = 0, z0 = 0, v;
+    ws_status rc;
+
+    if (argc < 2 || !strcmp(argv[1], "-h") || !strcmp(argv[1], "--help")) {
+        usage(argc < 2 ? stderr : stdout);
+        return argc < 2 ? 2 : 0;
+    }
+    if (!strcmp(argv[1], "approach"))
+        phase = WS_PHASE_APPROACH;
+    else if (!strcmp(argv[1], "takeoff"))
+        phase = WS_PHASE_TAKEOFF;
+    else {
+        fprintf(stderr, "ws-fly: unknown scenario '%s'\n", argv[1]);
+        usage(stderr);
+        return 2;
+    }
+    ws_scenario_spec_init(&sp, phase);
+    for (i = 2; i < argc; i++) {
+        const char *o = argv[i];
+        const char *a = i + 1 < argc ? argv[i + 1] : NULL;
+#define NEED()                                                               \
+    do {                                                                     \
+        if (!a) {                                                            \
+            fprintf(stderr, "ws-fly: %s needs a value\n", o);                \
+            return 2;                                                        \
+        }                                                                    \
+        i++;                                                                 \
+    } while (0)
+#define VAL(kind, dst)                                                       \
+    do {                                                                     \
+        NEED();                                                              \
+        if (parse_value(a, kind, &(dst)) != 0) {                             \
+            fprintf(stderr, "ws-fly: bad value '%s' for %s\n", a, o);        \
+            return 2;                                                        \
+        }                                                                    \
+    } while (0)
+        if (!strcmp(o, "--aircraft")) {
+            NEED();
+            acname = a;
+        } else if (!strcmp(o, "--aircraft-file")) {
+            NEED();
+            acfile = a;
+        } else if (!strcmp(o, "--wind")) {
+            NEED();
+            windfile = a;
+        } else if (!strcmp(o, "--analytic")) {
+            analytic = 1;
+        } else if (!strcmp(o, "--const")) {
+            NEED();
+            if (sscanf(a, "%lf,%lf,%lf", &cw[0], &cw[1], &cw[2]) != 3) {
+                fprintf(stderr, "ws-fly: --const wants N,E,D\n");
+                return 2;
+            }
+            have_const = 1;
+        } else if (!strcmp(o, "--outside")) {
+            NEED();
+            if (!strcmp(a, "clamp"))
+                outside = WS_OUTSIDE_CLAMP;
+            else if (!strcmp(a, "ambient"))
+                outside = WS_OUTSIDE_AMBIENT;
+            else if (!strcmp(a, "error"))
+                outside = WS_OUTSIDE_ERROR;
+            else {
+                fprintf(stderr, "ws-fly: unknown outside policy '%s'\n", a);
+                return 2;
+            }
+        } else if (!strcmp(o, "--path")) {
+            NEED();
+            pathname = a;
+        } else if (!strcmp(o, "--x0")) {
+            VAL('L', x0);
+            have_x0 = 1;
+        } else if (!strcmp(o, "--y0")) {
+            VAL('L', y0);
+            have_y0 = 1;
+        } else if (!strcmp(o, "--heading")) {
+            VAL('A', heading);
+            have_heading = 1;
+        } else if (!strcmp(o, "--z0")) {
+            VAL('L', z0);
+            have_z0 = 1;
+        } else if (!strcmp(o, "--airspeed")) {
+            VAL('V', sp.airspeed_mps);
+        } else if (!strcmp(o, "--glide")) {
+            VAL('A', sp.glide_slope_rad);
+        } else if (!strcmp(o, "--dt")) {
+            NEED();
+            sp.dt_s = atof(a);
+        } else if (!strcmp(o, "--time-limit")) {
+            NEED();
+            sp.time_limit_s = atof(a);
+        } else if (!strcmp(o, "--case")) {
+            NEED();
+            if (ws_sim_config_case(&sp.sim, a[0]) != WS_OK || a[1]) {
+                fprintf(stderr, "ws-fly: case must be A..E\n");
+                return 2;
+            }
+        } else if (!strcmp(o, "--gradient-scale")) {
+            NEED();
+            sp.sim.gradient_scale = atof(a);
+        } else if (!strcmp(o, "--no-classify")) {
+            sp.classify = 0;
+        } else if (!strcmp(o, "--go-around")) {
+            sp.go_around = 1;
+        } else if (!strcmp(o, "--csv")) {
+            NEED();
+            csv = a;
+        } else if (!strcmp(o, "--netcdf")) {
+            NEED();
+            nc = a;
+        } else {
+            fprintf(stderr, "ws-fly: unknown option '%s'\n", o);
+            usage(stderr);
+            return 2;
+        }
+#undef VAL
+#undef NEED
+    }
+    (void)v;
+
+    if (ws_path_preset(pathname, phase, &sp.path) != WS_OK) {
+        fprintf(stderr, "ws-fly: unknown path '%s'\n", pathname);
+        return 2;
+    }
+    if (have_x0)
+        sp.path.x0_m = x0;
+    if (have_y0)
+        sp.path.y0_m = y0;
+    if (have_heading)
+        sp.path.heading_rad = heading;
+    if (have_z0)
+        sp.path.z0_m = z0;
+
+    if (!acname)
+        acname = phase == WS_PHASE_TAKEOFF ? "PA-TO" : "PA";
+    rc = acfile ? ws_aircraft_load(acfile, &ac, &err)
+                : ws_aircraft_builtin(acname, &ac, &err);
+    if (rc != WS_OK) {
+        fprintf(stderr, "ws-fly: aircraft: %s\n", err.message);
+        return 1;
+    }
+    if (windfile) {
+        ws_grid_wind_opts go;
+        double t0 = 0.0;
+        if ((rc = ws_grid_load(windfile, &grid, &err)) != WS_OK) {
+            fprintf(stderr, "ws-fly: %s\n", err.message);
+            return 1;
+        }
+        ws_grid_wind_opts_init(&go);
+        go.outside = outside;
+        go.time_clamp = 1;
+        if (ws_grid_get_time(grid, 0, &t0) == WS_OK)
+            go.time_offset_s = t0; /* sim t = 0 is the first snapshot */
+        if ((rc = ws_wind_create_grid(grid, &go, &wind, &err)) != WS_OK) {
+            fprintf(stderr, "ws-fly: %s\n", err.message);
+            goto done;
+        }
+        windname = windfile;
+    } else if (analytic) {
+        if ((rc = ws_jaws_wind_create_analytic(&wind, &err)) != WS_OK) {
+            fprintf(stderr, "ws-fly: %s\n", err.message);
+            return 1;
+        }
+        windname = "analytic JAWS-like field (SYNTHETIC)";
+    } else if (have_const) {
+        if ((rc = ws_wind_create_constant(cw, &wind, &err)) != WS_OK) {
+            fprintf(stderr, "ws-fly: %s\n", err.message);
+            return 1;
+        }
+        windname = "constant";
+    }
+    if ((rc = ws_scenario_create(&sp, &ac, wind, &sc, &err)) != WS_OK) {
+        fprintf(stderr, "ws-fly: %s\n", err.message);
+        goto done;
+    }
+    if ((rc = ws_scenario_run(sc)) != WS_OK) {
+        fprintf(stderr, "ws-fly: run: %s\n", ws_scenario_errmsg(sc));
+        goto done;
+    }
+    r.struct_size = sizeof r;
+    if ((rc = ws_scenario_get_results(sc, &r)) != WS_OK) {
+        fprintf(stderr, "ws-fly: results: %s\n", ws_strerror(rc));
+        goto done;
+    }
+    print_results(&r, &sp, ac.name, windname);
+    if (ws_scenario_errmsg(sc)[0])
+        printf("note       %s\n", ws_scenario_errmsg(sc));
+    ret = 0;
+    for (i = 0; i < r.n_flights && (csv || nc); i++) {
+        static const char *const sfx[3] = {"", "_ga15", "_ga20"};
+        char path[1024];
+        if (!ws_scenario_trajectory(sc, i, NULL))
+            continue;
+        if (csv) {
+            suffixed(csv, sfx[i], path, sizeof path);
+            if (ws_scenario_write_csv(sc, i, path, &err) != WS_OK) {
+                fprintf(stderr, "ws-fly: %s\n", err.message);
+                ret = 1;
+            } else
+                printf("wrote      %s\n", path);
+        }
+        if (nc) {
+            suffixed(nc, sfx[i], path, sizeof path);
+            if (ws_scenario_write_netcdf(sc, i, path, &err) != WS_OK) {
+                fprintf(stderr, "ws-fly: %s\n", err.message);
+                ret = 1;
+            } else
+                printf("wrote      %s\n", path);
+        }
+    }
+done:
+    ws_scenario_free(sc);
+    ws_wind_free(wind);
+    ws_grid_free(grid);
+    return ret;
+}
