@@ -1387,13 +1387,14 @@ typedef struct ws_scenario_spec {
                                  -1: from the aircraft (stabilizer if
                                  Cm_iT != 0, else elevator)               */
     ws_control_gains gains;
-    double rudder_ydot_scale; /* multiplies kR_ydot.  < 0: automatic, 0.1
-                                 for the PA columns, 1 otherwise.  CAL: the
-                                 Table 4.2 PA value (-0.03 rad per ft/s,
-                                 a heading gain of ~7 rad/rad at 230 ft/s)
-                                 makes the Dutch roll loop unstable with
-                                 the bundled GUESS-quality PA lateral data
-                                 (doc/theory-control.md)                 */
+    double rudder_ydot_scale; /* multiplies kR_ydot.  < 0: automatic, 0.05
+                                 for the PA columns (-0.0015 rad per ft/s,
+                                 near the EJ column's -0.002), 1 otherwise.
+                                 CAL: the Table 4.2 PA value (-0.03 rad per
+                                 ft/s, a heading gain of ~7 rad/rad at 230
+                                 ft/s) drives the lightly damped Dutch roll
+                                 of the bundled GUESS-quality PA lateral
+                                 data unstable (doc/theory-control.md)   */
     /* approach */
     double glide_slope_rad;   /* 3 deg                                    */
     double start_height_m;    /* 600 m (1968 ft), trimmed there          */

@@ -10,6 +10,7 @@
  */
 #include "ws_scenario_int.h"
 
+#include <ctype.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -36,8 +37,14 @@ ws_status ws_path_preset(const char *name, int32_t phase, ws_path *out)
         return WS_E_NULL;
     if (phase != WS_PHASE_APPROACH && phase != WS_PHASE_TAKEOFF)
         return WS_E_OPTION;
-    if (ws_jaws_path_get(name, &jp) != WS_OK)
-        return WS_E_OPTION;
+    {
+        char up[4] = {0, 0, 0, 0};
+        size_t i;
+        for (i = 0; i < 3 && name[i]; i++)
+            up[i] = (char)toupper((unsigned char)name[i]);
+        if (name[i] != '\0' || ws_jaws_path_get(up, &jp) != WS_OK)
+            return WS_E_OPTION;
+    }
     memset(out, 0, sizeof *out);
     out->struct_size = (uint32_t)sizeof *out;
     /* back from F_E (X_E, Y_E) = (-y, x) to the dissertation's frame */
@@ -503,7 +510,7 @@ ws_status ws_scenario_create(const ws_scenario_spec *spec,
             k = (spec->gains_from_table &&
                  (strncmp(aircraft->name, "PA", 2) == 0 ||
                   strncmp(aircraft->name, "generic", 7) == 0))
-                    ? 0.1
+                    ? 0.05
                     : 1.0;
         sc->gains.kR_ydot *= k;
     }
@@ -716,7 +723,7 @@ static ws_status fly_approach(ws_scenario *sc, int flight, approach_run *ar)
         if (isnan(ar->F_peak) || f.F > ar->F_peak)
             ar->F_peak = f.F;
         if (ar->primary) {
-            if (!window_done) {
+            if (!window_done && !ga_mode) {
                 if (have_prev && fprev.s < s_window && f.s >= s_window) {
                     /* interpolate to the window plane */
                     double a = (s_window - fprev.s) / (f.s - fprev.s);

@@ -1,0 +1,430 @@
+/*
+ * test_control.c -- the control laws of Eq. 4.6-4.11 (ws_control.c):
+ * Table 4.2 conversions, the sense of every term, limits, the engine-lag
+ * limiter, reference rates, the go-around cone and the severity classes.
+ */
+#include "test_util.h"
+
+#define FT 0.3048
+#define LBF 4.4482216152605
+#define DEG (3.14159265358979323846 / 180.0)
+
+static void ap_for(const char *name, ws_autopilot *ap, ws_aircraft *ac)
+{
+    ws_error err;
+    ws_assert_ok(ws_aircraft_builtin(name, ac, &err));
+    ws_assert_ok(ws_autopilot_init(ap, ac, NULL, &err));
+}
+
+static ws_control_input trimmed_input(const ws_autopilot *ap)
+{
+    ws_control_input in;
+    ws_control_input_init(&in);
+    in.sink_rate_mps = 3.6;
+    in.sink_rate_ref_mps = 3.6;
+    in.euler_rad[0] = ap->phi_ref_rad;
+    in.euler_rad[1] = ap->theta_ref_rad;
+    in.euler_rad[2] = ap->psi_ref_rad;
+    in.airspeed_mps = ap->airspeed_ref_mps;
+    in.thrust_N = 60000.0;
+    return in;
+}
+
+/* Table 4.2 in English units -> SI by independent arithmetic. */
+static void test_table42_conversion(void **state)
+{
+    ws_control_gains g;
+    (void)state;
+    ws_assert_ok(ws_control_gains_table42("PA", WS_PHASE_APPROACH, &g));
+    assert_int_equal(g.struct_size, sizeof g);
+    /* -0.003 rad per ft/s: 1 m/s is 3.2808 ft/s */
+    ws_assert_near(g.kE_zdot, -0.003 * (1.0 / FT), 1e-12, 0);
+    ws_assert_near(g.kE_theta, 0.1, 1e-15, 0);
+    ws_assert_near(g.kR_ydot, -0.03 / FT, 1e-12, 0);
+    ws_assert_near(g.kR_psi, -0.1, 1e-15, 0);
+    ws_assert_near(g.kA_ydot, -0.00003 / FT, 1e-15, 0);
+    ws_assert_near(g.kA_phi, -0.06, 1e-15, 0);
+    /* -68.5 (lbf/s)/(ft/s) is about -1000 (N/s)/(m/s) */
+    ws_assert_near(g.kT_xdot, -68.5 * LBF / FT, 1e-9, 0);
+    ws_assert_near(g.kT_xdot, -999.7, 0.1, 0);
+    ws_assert_ok(ws_control_gains_table42("stol", WS_PHASE_APPROACH, &g));
+    ws_assert_near(g.kE_theta, 0.2, 1e-15, 0);
+    ws_assert_near(g.kT_xdot, ws_to_si(-17.1, WS_UNIT_LBF) /
+                                  ws_to_si(1.0, WS_UNIT_FT_S), 1e-9, 0);
+    ws_assert_ok(ws_control_gains_table42("EJ", WS_PHASE_APPROACH, &g));
+    ws_assert_near(g.kR_psi, -0.006, 1e-15, 0);
+    ws_assert_ok(ws_control_gains_table42("PA-TO", WS_PHASE_TAKEOFF, &g));
+    ws_assert_near(g.kT_xdot, -30.8 * LBF / FT, 1e-9, 0);
+    /* the default is the PA landing column */
+    {
+        ws_control_gains d;
+        ws_control_gains_init(&d);
+        ws_assert_ok(ws_control_gains_table42("PA", WS_PHASE_APPROACH, &g));
+        assert_memory_equal(&d, &g, sizeof g);
+    }
+}
+
+static void test_table42_errors(void **state)
+{
+    ws_control_gains g;
+    (void)state;
+    memset(&g, 0x5a, sizeof g);
+    assert_int_equal(ws_control_gains_table42("EJ", WS_PHASE_TAKEOFF, &g),
+                     WS_E_OPTION);
+    assert_int_equal(ws_control_gains_table42("B747", WS_PHASE_APPROACH, &g),
+                     WS_E_OPTION);
+    assert_int_equal(ws_control_gains_table42("PA", 7, &g), WS_E_OPTION);
+    assert_int_equal(ws_control_gains_table42(NULL, 0, &g), WS_E_NULL);
+    assert_int_equal(g.struct_size, 0x5a5a5a5au); /* unchanged */
+}
+
+/* At the references every term vanishes: the trim controls come out. */
+static void test_trim_is_fixed_point(void **state)
+{
+    ws_autopilot ap;
+    ws_aircraft ac;
+    ws_control_input in;
+    ws_controls u;
+    (void)state;
+    ap_for("PA", &ap, &ac);
+    ap.trim.elevator_rad = 0.01;
+    ap.trim.stabilizer_rad = -5.6 * DEG;
+    ap.theta_ref_rad = 4.0 * DEG;
+    ap.psi_ref_rad = 0.3;
+    ap.airspeed_ref_mps = 70.0;
+    in = trimmed_input(&ap);
+    ws_assert_ok(ws_autopilot_update(&ap, &in, 0.05, &u));
+    ws_assert_near(u.elevator_rad, 0.01, 1e-15, 0);
+    ws_assert_near(u.aileron_rad, 0.0, 1e-15, 0);
+    ws_assert_near(u.rudder_rad, 0.0, 1e-15, 0);
+    ws_assert_near(u.stabilizer_rad, -5.6 * DEG, 1e-15, 0);
+    ws_assert_near(u.thrust_cmd, 0.0, 1e-9, 0); /* delta_TN = 0 */
+}
+
+/* Each term pushes the way the physics needs (bundled PA: Cm_de < 0,
+ * Cl_da > 0, Cn_dr < 0). */
+static void test_senses(void **state)
+{
+    ws_autopilot ap;
+    ws_aircraft ac;
+    ws_control_input in;
+    ws_controls u;
+    (void)state;
+    ap_for("PA", &ap, &ac);
+    ap.airspeed_ref_mps = 70.0;
+    assert_true(ac.aero.Cmde < 0.0 && ac.aero.Clda > 0.0 &&
+                ac.aero.Cndr < 0.0);
+
+    /* sinking 1 m/s too fast: nose-up elevator, Cm_de * de > 0 */
+    in = trimmed_input(&ap);
+    in.sink_rate_mps += 1.0;
+    ws_assert_ok(ws_autopilot_update(&ap, &in, 0.05, &u));
+    assert_true(ac.aero.Cmde * u.elevator_rad > 0.0);
+    ws_assert_near(u.elevator_rad, -0.003 / FT, 1e-12, 0);
+
+    /* pitched 1 deg above theta_N: nose-down */
+    in = trimmed_input(&ap);
+    in.euler_rad[1] += 1.0 * DEG;
+    ws_assert_ok(ws_autopilot_update(&ap, &in, 0.05, &u));
+    assert_true(ac.aero.Cmde * u.elevator_rad < 0.0);
+
+    /* drifting right: roll left (Cl < 0) and yaw left (Cn < 0) */
+    in = trimmed_input(&ap);
+    in.side_speed_mps = 1.0;
+    ws_assert_ok(ws_autopilot_update(&ap, &in, 0.05, &u));
+    assert_true(ac.aero.Clda * u.aileron_rad < 0.0);
+    assert_true(ac.aero.Cndr * u.rudder_rad < 0.0);
+
+    /* banked right: roll back left */
+    in = trimmed_input(&ap);
+    in.euler_rad[0] = 5.0 * DEG;
+    ws_assert_ok(ws_autopilot_update(&ap, &in, 0.05, &u));
+    assert_true(ac.aero.Clda * u.aileron_rad < 0.0);
+    ws_assert_near(fabs(u.aileron_rad), 0.06 * 5.0 * DEG, 1e-12, 0);
+
+    /* heading right of psi_N (across +-pi): yaw back left */
+    in = trimmed_input(&ap);
+    ap.psi_ref_rad = 3.1;
+    in.euler_rad[2] = -3.1; /* 0.083 rad to the right of 3.1 */
+    ws_assert_ok(ws_autopilot_update(&ap, &in, 0.05, &u));
+    assert_true(ac.aero.Cndr * u.rudder_rad < 0.0);
+    ws_assert_near(fabs(u.rudder_rad), 0.1 * (2.0 * 3.14159265358979 - 6.2),
+                   1e-9, 0);
+
+    /* slow by 1 m/s: thrust rate up by |kT| (N/s) */
+    in = trimmed_input(&ap);
+    in.airspeed_mps -= 1.0;
+    ws_assert_ok(ws_autopilot_update(&ap, &in, 0.05, &u));
+    ws_assert_near(u.thrust_cmd, 68.5 * LBF / FT, 1e-6, 0);
+    /* the lead term t_c * Xddot of Eq. 4.9 */
+    in = trimmed_input(&ap);
+    in.airspeed_dot_mps2 = 0.5;
+    ws_assert_ok(ws_autopilot_update(&ap, &in, 0.05, &u));
+    ws_assert_near(u.thrust_cmd, -68.5 * LBF / FT * ac.engine_tau_s * 0.5,
+                   1e-6, 0);
+}
+
+/* A surface convention opposite to Table 4.2's flips the command. */
+static void test_sense_flip(void **state)
+{
+    ws_autopilot a, b;
+    ws_aircraft ac, ac2;
+    ws_control_input in;
+    ws_controls ua, ub;
+    (void)state;
+    ap_for("PA", &a, &ac);
+    ac2 = ac;
+    ac2.aero.Cmde = -ac.aero.Cmde;
+    ac2.aero.Clda = -ac.aero.Clda;
+    ac2.aero.Cndr = -ac.aero.Cndr;
+    ws_assert_ok(ws_autopilot_init(&b, &ac2, NULL, NULL));
+    in = trimmed_input(&a);
+    in.sink_rate_mps += 0.7;
+    in.side_speed_mps = 0.4;
+    in.euler_rad[0] = 0.02;
+    ws_assert_ok(ws_autopilot_update(&a, &in, 0.05, &ua));
+    ws_assert_ok(ws_autopilot_update(&b, &in, 0.05, &ub));
+    ws_assert_near(ub.elevator_rad, -ua.elevator_rad, 1e-15, 0);
+    ws_assert_near(ub.aileron_rad, -ua.aileron_rad, 1e-15, 0);
+    ws_assert_near(ub.rudder_rad, -ua.rudder_rad, 1e-15, 0);
+}
+
+static void test_surface_limits(void **state)
+{
+    ws_autopilot ap;
+    ws_aircraft ac;
+    ws_control_input in;
+    ws_controls u;
+    (void)state;
+    ap_for("PA", &ap, &ac);
+    in = trimmed_input(&ap);
+    in.sink_rate_mps = 200.0;
+    in.side_speed_mps = 500.0;
+    ws_assert_ok(ws_autopilot_update(&ap, &in, 0.05, &u));
+    ws_assert_near(u.elevator_rad, ap.elevator_min_rad, 0, 0);
+    ws_assert_near(fabs(u.rudder_rad), ap.rudder_max_rad, 0, 0);
+    in.sink_rate_mps = -200.0;
+    in.side_speed_mps = -5000.0;
+    ws_assert_ok(ws_autopilot_update(&ap, &in, 0.05, &u));
+    ws_assert_near(u.elevator_rad, ap.elevator_max_rad, 0, 0);
+    ws_assert_near(fabs(u.aileron_rad), ap.aileron_max_rad, 0, 0);
+}
+
+/* Integrate the engine of Eq. 4.10-4.11 with the full-thrust command: it
+ * must approach thrust_max from below without overshoot (double root of
+ * tc^2 s^2 + 2 tc s + 1), and the law must never push past the limit. */
+static void test_full_thrust_no_overshoot(void **state)
+{
+    ws_autopilot ap;
+    ws_aircraft ac;
+    ws_control_input in;
+    ws_controls u;
+    double F = 60000.0, Fd = 0.0, dt = 0.01, tc, Fmax, peak = 0.0;
+    int k;
+    (void)state;
+    ap_for("PA", &ap, &ac);
+    assert_int_equal(ac.engine_mode, WS_ENGINE_RATE);
+    tc = ac.engine_tau_s;
+    Fmax = ac.thrust_max_N;
+    ap.thrust_mode = WS_THRUST_FULL;
+    in = trimmed_input(&ap);
+    for (k = 0; k < (int)(12.0 * tc / dt); k++) {
+        in.thrust_N = F;
+        in.thrust_rate_Nps = Fd;
+        ws_assert_ok(ws_autopilot_update(&ap, &in, dt, &u));
+        /* exact step of Fdot' = (cmd - Fdot)/tc with cmd held, then F */
+        {
+            double e = exp(-dt / tc), Fd1 = u.thrust_cmd + (Fd - u.thrust_cmd) * e;
+            F += u.thrust_cmd * dt + (Fd - u.thrust_cmd) * tc * (1.0 - e);
+            Fd = Fd1;
+        }
+        if (F > peak)
+            peak = F;
+    }
+    assert_true(peak <= Fmax * (1.0 + 1e-3));
+    ws_assert_near(F, Fmax, 0.0, 0.01); /* within 1 % after 12 tc */
+    /* and the speed law, asked for far more, is held back the same way */
+    ap.thrust_mode = WS_THRUST_LAW;
+    in.airspeed_mps = 0.0;
+    in.thrust_N = Fmax;
+    in.thrust_rate_Nps = 0.0;
+    ws_assert_ok(ws_autopilot_update(&ap, &in, dt, &u));
+    ws_assert_near(u.thrust_cmd, 0.0, 1e-9, 0);
+}
+
+/* Level-mode engines get the integral of the rate law. */
+static void test_level_engine(void **state)
+{
+    ws_autopilot ap;
+    ws_aircraft ac;
+    ws_control_input in;
+    ws_controls u;
+    (void)state;
+    ws_aircraft_generic(&ac);
+    assert_int_equal(ac.engine_mode, WS_ENGINE_LEVEL);
+    ws_assert_ok(ws_autopilot_init(&ap, &ac, NULL, NULL));
+    ap.airspeed_ref_mps = 70.0;
+    in = trimmed_input(&ap);
+    in.thrust_N = 50000.0;
+    in.airspeed_mps = 69.0; /* 1 m/s slow */
+    ws_assert_ok(ws_autopilot_update(&ap, &in, 0.1, &u));
+    ws_assert_near(u.thrust_cmd, 50000.0 + 0.1 * 68.5 * LBF / FT, 1e-6, 0);
+    ap.thrust_mode = WS_THRUST_FULL;
+    ws_assert_ok(ws_autopilot_update(&ap, &in, 0.1, &u));
+    ws_assert_near(u.thrust_cmd, ac.thrust_max_N, 0, 0);
+}
+
+/* The go-around pitch reference ramps from theta_N at the set rate. */
+static void test_pitch_ramp(void **state)
+{
+    ws_autopilot ap;
+    ws_aircraft ac;
+    ws_control_input in;
+    ws_controls u;
+    int k;
+    (void)state;
+    ap_for("PA", &ap, &ac);
+    ap.theta_ref_rad = 4.0 * DEG;
+    in = trimmed_input(&ap);
+    ap.pitch_mode = WS_PITCH_GO_AROUND;
+    ap.theta_cmd_rad = 15.0 * DEG;
+    ap.theta_cmd_rate_radps = 3.0 * DEG;
+    for (k = 0; k < 20; k++) /* 2 s */
+        ws_assert_ok(ws_autopilot_update(&ap, &in, 0.1, &u));
+    ws_assert_near(ap.theta_target_rad, 10.0 * DEG, 1e-12, 0);
+    for (k = 0; k < 40; k++)
+        ws_assert_ok(ws_autopilot_update(&ap, &in, 0.1, &u));
+    ws_assert_near(ap.theta_target_rad, 15.0 * DEG, 1e-12, 0);
+    /* theta 11 deg below the target: nose-up, and sinking adds to it */
+    {
+        double de0 = u.elevator_rad;
+        in.sink_rate_mps += 2.0;
+        ws_assert_ok(ws_autopilot_update(&ap, &in, 0.1, &u));
+        assert_true(ac.aero.Cmde * de0 > 0.0);
+        assert_true(u.elevator_rad < de0);
+    }
+}
+
+static void test_autopilot_errors(void **state)
+{
+    ws_autopilot ap;
+    ws_aircraft ac;
+    ws_control_input in;
+    ws_controls u;
+    ws_control_gains g;
+    ws_error err;
+    (void)state;
+    ap_for("PA", &ap, &ac);
+    in = trimmed_input(&ap);
+    assert_int_equal(ws_autopilot_update(&ap, &in, 0.0, &u), WS_E_RANGE);
+    assert_int_equal(ws_autopilot_update(NULL, &in, 0.1, &u), WS_E_NULL);
+    in.airspeed_mps = NAN;
+    assert_int_equal(ws_autopilot_update(&ap, &in, 0.1, &u), WS_E_NONFINITE);
+    in = trimmed_input(&ap);
+    ap.pitch_mode = 9;
+    assert_int_equal(ws_autopilot_update(&ap, &in, 0.1, &u), WS_E_OPTION);
+    in.struct_size = 3;
+    assert_int_equal(ws_autopilot_update(&ap, &in, 0.1, &u), WS_E_VERSION);
+    strcpy(ac.name, "B747");
+    assert_int_equal(ws_autopilot_init(&ap, &ac, NULL, &err), WS_E_OPTION);
+    assert_non_null(strstr(err.message, "B747"));
+    ws_control_gains_init(&g);
+    g.struct_size = 1;
+    assert_int_equal(ws_autopilot_init(&ap, &ac, &g, &err), WS_E_VERSION);
+    ws_control_gains_init(&g);
+    ac.engine_tau_s = 0.0;
+    assert_int_equal(ws_autopilot_init(&ap, &ac, &g, &err), WS_E_RANGE);
+}
+
+/* On the beam the reference sink is the glide slope's; off it, the rate
+ * that reaches the touchdown point. */
+static void test_reference_rates(void **state)
+{
+    double zr, yr, d = 3000.0, vg = 65.0, g = 3.0 * DEG;
+    (void)state;
+    ws_reference_rates(d * tan(g), 0.0, d, vg, 150.0, &zr, &yr);
+    ws_assert_near(zr, vg * tan(g), 1e-12, 0);
+    ws_assert_near(yr, 0.0, 0, 0);
+    /* 40 m right of the centreline: come back left, arriving at TD */
+    ws_reference_rates(100.0, 40.0, d, vg, 150.0, &zr, &yr);
+    ws_assert_near(yr * (d / vg), -40.0, 1e-9, 0);
+    ws_assert_near(zr * (d / vg), 100.0, 1e-9, 0);
+    /* bounded at and past the point */
+    ws_reference_rates(10.0, 5.0, -20.0, vg, 150.0, &zr, &yr);
+    ws_assert_near(zr, 10.0 * vg / 150.0, 1e-12, 0);
+    ws_assert_near(yr, -5.0 * vg / 150.0, 1e-12, 0);
+}
+
+static void test_cone(void **state)
+{
+    const double g = 3.0 * DEG, c = 0.7 * DEG, hmin = 100.0 * FT;
+    double d = 2000.0, hb = d * tan(g);
+    (void)state;
+    assert_int_equal(ws_outside_cone(hb, 0.0, d, g, c, hmin), 0);
+    /* 0.69 deg above / below: inside; 0.71 deg: outside */
+    assert_int_equal(ws_outside_cone(d * tan(g + 0.69 * DEG), 0, d, g, c,
+                                     hmin), 0);
+    assert_int_equal(ws_outside_cone(d * tan(g + 0.71 * DEG), 0, d, g, c,
+                                     hmin), 1);
+    assert_int_equal(ws_outside_cone(d * tan(g - 0.71 * DEG), 0, d, g, c,
+                                     hmin), 1);
+    /* localizer */
+    assert_int_equal(ws_outside_cone(hb, d * tan(0.69 * DEG), d, g, c, hmin),
+                     0);
+    assert_int_equal(ws_outside_cone(hb, -d * tan(0.71 * DEG), d, g, c,
+                                     hmin), 1);
+    /* below 100 ft the criterion is not applied */
+    assert_int_equal(ws_outside_cone(25.0, 200.0, 500.0, g, c, hmin), 0);
+    /* airborne above 100 ft past the touchdown point */
+    assert_int_equal(ws_outside_cone(60.0, 0.0, -10.0, g, c, hmin), 1);
+}
+
+static void test_severity(void **state)
+{
+    (void)state;
+    assert_int_equal(ws_severity_classify(0, WS_OUTCOME_NONE,
+                                          WS_OUTCOME_NONE),
+                     WS_SEVERITY_LIGHT);
+    assert_int_equal(ws_severity_classify(1, WS_OUTCOME_GO_AROUND,
+                                          WS_OUTCOME_NONE),
+                     WS_SEVERITY_MODERATE);
+    assert_int_equal(ws_severity_classify(1, WS_OUTCOME_TIME_LIMIT,
+                                          WS_OUTCOME_NONE),
+                     WS_SEVERITY_MODERATE);
+    assert_int_equal(ws_severity_classify(1, WS_OUTCOME_GROUND_CONTACT,
+                                          WS_OUTCOME_GO_AROUND),
+                     WS_SEVERITY_MODERATE_20);
+    assert_int_equal(ws_severity_classify(1, WS_OUTCOME_GROUND_CONTACT,
+                                          WS_OUTCOME_GROUND_CONTACT),
+                     WS_SEVERITY_SEVERE);
+    /* landing instead of going around is not a go-around */
+    assert_int_equal(ws_severity_classify(1, WS_OUTCOME_TOUCHDOWN,
+                                          WS_OUTCOME_FAILED),
+                     WS_SEVERITY_SEVERE);
+    assert_int_equal(ws_severity_classify(1, WS_OUTCOME_NONE,
+                                          WS_OUTCOME_NONE),
+                     WS_SEVERITY_NONE);
+    assert_string_equal(ws_severity_name(WS_SEVERITY_SEVERE), "severe");
+    assert_string_equal(ws_outcome_name(WS_OUTCOME_TOUCHDOWN), "touchdown");
+    assert_string_equal(ws_outcome_name(99), "unknown");
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_table42_conversion),
+        cmocka_unit_test(test_table42_errors),
+        cmocka_unit_test(test_trim_is_fixed_point),
+        cmocka_unit_test(test_senses),
+        cmocka_unit_test(test_sense_flip),
+        cmocka_unit_test(test_surface_limits),
+        cmocka_unit_test(test_full_thrust_no_overshoot),
+        cmocka_unit_test(test_level_engine),
+        cmocka_unit_test(test_pitch_ramp),
+        cmocka_unit_test(test_autopilot_errors),
+        cmocka_unit_test(test_reference_rates),
+        cmocka_unit_test(test_cone),
+        cmocka_unit_test(test_severity),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}

@@ -1,0 +1,482 @@
+/*
+ * test_scenario.c -- the approach scenario (ws_scenario.c): still air meets
+ * the CAT II window, a constant headwind changes the ground speed and not
+ * the air-relative approach, step gusts (Fig. 4.10-4.11) settle, a
+ * stronger analytic microburst never deviates less, the go-around logic
+ * and severity classes, diagnostics, output and error paths.
+ */
+#include "test_util.h"
+
+#include <stdlib.h>
+
+#define FT 0.3048
+#define KT (1852.0 / 3600.0)
+#define DEG (3.14159265358979323846 / 180.0)
+
+static ws_aircraft pa(void)
+{
+    ws_aircraft ac;
+    ws_error err;
+    ws_assert_ok(ws_aircraft_builtin("PA", &ac, &err));
+    return ac;
+}
+
+/* A path through the F_E origin heading east (theta = 0). */
+static void spec_east(ws_scenario_spec *s, double z0_m)
+{
+    ws_scenario_spec_init(s, WS_PHASE_APPROACH);
+    s->path.x0_m = 0.0;
+    s->path.y0_m = 0.0;
+    s->path.heading_rad = 0.0;
+    s->path.z0_m = z0_m;
+}
+
+static ws_scenario_results fly(const ws_scenario_spec *s,
+                               const ws_wind *w, ws_scenario **keep)
+{
+    ws_aircraft ac = pa();
+    ws_scenario *sc = NULL;
+    ws_scenario_results r;
+    ws_error err;
+    ws_status rc = ws_scenario_create(s, &ac, w, &sc, &err);
+    if (rc != WS_OK)
+        fail_msg("create: %s", err.message);
+    ws_assert_ok(ws_scenario_run(sc));
+    r.struct_size = sizeof r;
+    ws_assert_ok(ws_scenario_get_results(sc, &r));
+    if (keep)
+        *keep = sc;
+    else
+        ws_scenario_free(sc);
+    return r;
+}
+
+static double col(const double *t, int32_t row, int c)
+{
+    return t[(size_t)row * WS_TRAJ_NCOLS + c];
+}
+
+/* Still air from 1968 ft: on the beam at the window, touchdown at the
+ * threshold, light, no go-around; diagnostics all zero. */
+static void test_still_air(void **state)
+{
+    ws_scenario_spec s;
+    ws_scenario_results r;
+    ws_scenario *sc;
+    const double *t;
+    int32_t n;
+    (void)state;
+    spec_east(&s, 0.0);
+    r = fly(&s, NULL, &sc);
+    assert_int_equal(r.outcome, WS_OUTCOME_TOUCHDOWN);
+    assert_int_equal(r.window_reached, 1);
+    assert_int_equal(r.window_met, 1);
+    ws_assert_near(r.dZ100_m, 0.0, 0.3, 0); /* < 1 ft */
+    ws_assert_near(r.dU100_mps, 0.0, 0.25, 0);
+    ws_assert_near(r.dY100_m, 0.0, 0.3, 0);
+    ws_assert_near(r.dV100_mps, 0.0, 0.05, 0);
+    assert_int_equal(r.left_cone, 0);
+    assert_int_equal(r.severity, WS_SEVERITY_LIGHT);
+    assert_int_equal(r.n_flights, 1);
+    ws_assert_near(r.end_x_m, 0.0, 10.0, 0);   /* at the threshold */
+    ws_assert_near(r.ns_time_ratio1, 0.0, 0, 0);
+    ws_assert_near(r.ffactor_peak, 0.0, 1e-12, 0);
+    ws_assert_near(r.trim_airspeed_mps, 136.0 * KT, 1e-9, 0);
+    /* the flight starts at 1968 ft on the glide slope */
+    t = ws_scenario_trajectory(sc, 0, &n);
+    assert_non_null(t);
+    ws_assert_near(col(t, 0, WS_TRAJ_HEIGHT), 600.0, 1e-9, 0);
+    ws_assert_near(col(t, 0, WS_TRAJ_X_PATH), -600.0 / tan(3.0 * DEG), 1e-6,
+                   0);
+    /* time to touchdown = distance / ground speed (V cos gamma) */
+    ws_assert_near(r.end_time_s,
+                   600.0 / tan(3.0 * DEG) / (136.0 * KT * cos(3.0 * DEG)),
+                   0.0, 0.005);
+    assert_null(ws_scenario_trajectory(sc, 1, &n));
+    assert_int_equal(n, 0);
+    ws_scenario_free(sc);
+}
+
+/* A constant 20 kt headwind: the ground speed drops by 20 kt, the airspeed,
+ * attitude and thrust stay those of the trim, and the window is met. */
+static void test_constant_headwind(void **state)
+{
+    ws_scenario_spec s;
+    ws_scenario_results r0, r1;
+    ws_scenario *sc0, *sc1;
+    ws_wind *w;
+    const double *t0, *t1;
+    int32_t n0, n1, k;
+    double W[3] = {0.0, -20.0 * KT, 0.0}; /* from the east: headwind */
+    double Vh, gs_max = 0.0, gs_min = 1e9;
+    (void)state;
+    ws_assert_ok(ws_wind_create_constant(W, &w, NULL));
+    spec_east(&s, 0.0);
+    s.start_height_m = 300.0;
+    r0 = fly(&s, NULL, &sc0);
+    r1 = fly(&s, w, &sc1);
+    assert_int_equal(r1.window_met, 1);
+    ws_assert_near(r1.dZ100_m, 0.0, 0.3, 0);
+    ws_assert_near(r1.dU100_mps, 0.0, 0.25, 0);
+    assert_int_equal(r1.outcome, WS_OUTCOME_TOUCHDOWN);
+    t0 = ws_scenario_trajectory(sc0, 0, &n0);
+    t1 = ws_scenario_trajectory(sc1, 0, &n1);
+    /* slower over the ground: it takes longer */
+    assert_true(r1.end_time_s > r0.end_time_s * 1.1);
+    for (k = 0; k < n1; k++) {
+        double gs = col(t1, k, WS_TRAJ_GROUNDSPEED);
+        ws_assert_near(col(t1, k, WS_TRAJ_AIRSPEED), 136.0 * KT, 0.15, 0);
+        if (gs > gs_max)
+            gs_max = gs;
+        if (gs < gs_min)
+            gs_min = gs;
+    }
+    /* horizontal air-relative speed minus the headwind, from the trim */
+    Vh = col(t1, 0, WS_TRAJ_GROUNDSPEED) + 20.0 * KT;
+    assert_true(Vh > 136.0 * KT * 0.99 && Vh < 136.0 * KT);
+    assert_true(gs_max - gs_min < 0.3);
+    ws_assert_near(col(t0, 0, WS_TRAJ_GROUNDSPEED) - gs_min, 20.0 * KT, 0.3,
+                   0);
+    /* the inertial path is the same 3 deg glide slope */
+    ws_assert_near(col(t1, n1 / 2, WS_TRAJ_SINK_RATE) /
+                       col(t1, n1 / 2, WS_TRAJ_GROUNDSPEED),
+                   tan(3.0 * DEG), 0.002, 0);
+    ws_scenario_free(sc0);
+    ws_scenario_free(sc1);
+    ws_wind_free(w);
+}
+
+/* Step gusts (Fig. 4.10-4.11): a wind that rises over 0.5 s at t = 20 s
+ * and stays (uniform in space; dW/dt reported consistently). */
+typedef struct gust {
+    double dir_ned[3];
+    double amp_mps;
+} gust;
+
+static int gust_fn(void *ud, double t, const double pos[3],
+                   ws_wind_sample *o)
+{
+    const gust *g = ud;
+    double a = (t - 20.0) / 0.5, f = a <= 0 ? 0 : (a >= 1 ? 1 : a);
+    int i;
+    (void)pos;
+    memset(o, 0, sizeof *o);
+    for (i = 0; i < 3; i++) {
+        o->wind_ned_mps[i] = g->amp_mps * f * g->dir_ned[i];
+        o->dwdt_ned_mps2[i] =
+            (a > 0 && a < 1) ? g->amp_mps / 0.5 * g->dir_ned[i] : 0.0;
+    }
+    return 0;
+}
+
+static void check_gust(const gust *g, int lateral)
+{
+    ws_scenario_spec s;
+    ws_scenario_results r;
+    ws_scenario *sc;
+    ws_wind *w;
+    const double *t;
+    int32_t n, k;
+    double dz_max = 0, y_max = 0, phi_max = 0, dv_late = 0, dz_late = 0;
+    double phi_late = 0, phi_early = 0;
+    ws_assert_ok(ws_wind_create_callback(gust_fn, (void *)g, &w, NULL));
+    spec_east(&s, 0.0);
+    s.classify = 0;
+    r = fly(&s, w, &sc);
+    t = ws_scenario_trajectory(sc, 0, &n);
+    for (k = 0; k < n; k++) {
+        double tt = col(t, k, WS_TRAJ_T), h = col(t, k, WS_TRAJ_HEIGHT);
+        if (h < 100.0 * FT)
+            break;
+        if (fabs(col(t, k, WS_TRAJ_DZ)) > dz_max)
+            dz_max = fabs(col(t, k, WS_TRAJ_DZ));
+        if (fabs(col(t, k, WS_TRAJ_Y_PATH)) > y_max)
+            y_max = fabs(col(t, k, WS_TRAJ_Y_PATH));
+        if (fabs(col(t, k, WS_TRAJ_PHI)) > phi_max)
+            phi_max = fabs(col(t, k, WS_TRAJ_PHI));
+        if (tt >= 20.0 && tt < 40.0 &&
+            fabs(col(t, k, WS_TRAJ_PHI)) > phi_early)
+            phi_early = fabs(col(t, k, WS_TRAJ_PHI));
+        if (tt >= 40.0 && tt < 100.0 &&
+            fabs(col(t, k, WS_TRAJ_PHI)) > phi_late)
+            phi_late = fabs(col(t, k, WS_TRAJ_PHI));
+        if (tt > 100.0) { /* 80 s after the step */
+            double dv = fabs(col(t, k, WS_TRAJ_AIRSPEED) - 136.0 * KT);
+            if (dv > dv_late)
+                dv_late = dv;
+            if (fabs(col(t, k, WS_TRAJ_DZ)) > dz_late)
+                dz_late = fabs(col(t, k, WS_TRAJ_DZ));
+        }
+    }
+    /* bounded, and settled: back on speed and near the beam */
+    assert_true(dz_max < 40.0);
+    assert_true(dv_late < 1.0 * KT);
+    /* the reference aims at the touchdown point from where the aircraft
+     * is, so an offset left by the gust shrinks to zero at touchdown */
+    assert_true(dz_late <= dz_max);
+    assert_true(fabs(r.dZ100_m) < 6.0);
+    if (lateral) {
+        /* the PA's lateral loop (Table 4.2 gains, rudder Ydot gain CAL) is
+         * slow: bounded, the bank transient of the step decays (above
+         * 100 ft; near touchdown Ydot_R = -y V_g / d asks for more) */
+        assert_true(y_max < 150.0);
+        assert_true(phi_max < 15.0 * DEG);
+        assert_true(phi_late < phi_early);
+    } else {
+        assert_true(y_max < 1.0);
+        assert_int_equal(r.outcome, WS_OUTCOME_TOUCHDOWN);
+    }
+    ws_scenario_free(sc);
+    ws_wind_free(w);
+}
+
+static void test_step_gust_longitudinal(void **state)
+{
+    gust g = {{0.0, -1.0, 0.0}, 20.0 * KT}; /* 20 kt headwind step */
+    gust h = {{0.0, 1.0, 0.0}, 20.0 * KT};  /* and a tailwind step */
+    (void)state;
+    check_gust(&g, 0);
+    check_gust(&h, 0);
+}
+
+static void test_step_gust_lateral(void **state)
+{
+    gust g = {{1.0, 0.0, 0.0}, 12.0 * KT}; /* 12 kt from the south */
+    (void)state;
+    check_gust(&g, 1);
+}
+
+/* An Oseguera-Bowles cell on the path centre; peak outflow scales it. */
+static ws_wind *cell(double peak)
+{
+    ws_microburst_cell c;
+    ws_wind *w;
+    ws_error err;
+    ws_microburst_cell_init(&c, WS_MB_OSEGUERA_BOWLES);
+    c.peak_outflow_mps = peak;
+    c.radius_m = 800.0;
+    if (ws_wind_create_microburst(&c, 1, NULL, &w, &err) != WS_OK)
+        fail_msg("microburst: %s", err.message);
+    return w;
+}
+
+/* A stronger microburst never gives a smaller deviation on the same path,
+ * and the strong one triggers the go-around logic. */
+static void test_microburst_monotone(void **state)
+{
+    static const double peaks[] = {1.0, 5.0, 9.0, 14.0};
+    double prev_dz = -1.0, prev_F = -1.0;
+    int i, left_strong = 0;
+    (void)state;
+    for (i = 0; i < 4; i++) {
+        ws_scenario_spec s;
+        ws_scenario_results r;
+        ws_wind *w = cell(peaks[i]);
+        spec_east(&s, 150.0);
+        s.start_height_m = 400.0;
+        s.classify = 0;
+        r = fly(&s, w, NULL);
+        assert_true(r.max_dz_m >= prev_dz);
+        assert_true(r.ffactor_peak > prev_F);
+        assert_true(r.ns_time_ratio1 >= r.ns_time_ratio2);
+        assert_true(r.ffactor_1km_peak <= r.ffactor_peak + 1e-12);
+        assert_true(r.cell.n_frames > 0);
+        if (i == 3)
+            left_strong = r.left_cone && r.ga_height_m > 300.0 * FT;
+        prev_dz = r.max_dz_m;
+        prev_F = r.ffactor_peak;
+        ws_wind_free(w);
+    }
+    assert_int_equal(left_strong, 1);
+}
+
+/* Leaving the cone runs the go-around re-run(s); the classes follow. */
+static void test_go_around_flow(void **state)
+{
+    ws_scenario_spec s;
+    ws_scenario_results r;
+    ws_scenario *sc;
+    ws_wind *w = cell(14.0);
+    const double *t;
+    int32_t n, k, first_ga = -1;
+    (void)state;
+    spec_east(&s, 150.0);
+    s.start_height_m = 400.0;
+    r = fly(&s, w, &sc);
+    assert_int_equal(r.left_cone, 1);
+    assert_true(r.ga_height_m > 100.0 * FT);
+    assert_true(r.n_flights >= 2);
+    assert_int_not_equal(r.ga15_outcome, WS_OUTCOME_NONE);
+    assert_int_equal(r.severity, ws_severity_classify(1, r.ga15_outcome,
+                                                      r.ga20_outcome));
+    assert_int_not_equal(r.severity, WS_SEVERITY_LIGHT);
+    /* the re-run is the primary flight up to the cone exit, then full
+     * thrust and a rising pitch reference */
+    t = ws_scenario_trajectory(sc, 1, &n);
+    assert_non_null(t);
+    for (k = 0; k < n; k++)
+        if (col(t, k, WS_TRAJ_MODE) == 1.0) {
+            first_ga = k;
+            break;
+        }
+    assert_true(first_ga > 0);
+    ws_assert_near(col(t, first_ga, WS_TRAJ_T), r.ga_time_s, 1e-9, 0);
+    {
+        int32_t n0;
+        const double *t0 = ws_scenario_trajectory(sc, 0, &n0);
+        ws_assert_near(col(t0, first_ga, WS_TRAJ_HEIGHT),
+                       col(t, first_ga, WS_TRAJ_HEIGHT), 1e-9, 0);
+    }
+    assert_true(col(t, first_ga + 100, WS_TRAJ_THRUST) >
+                col(t, first_ga, WS_TRAJ_THRUST));
+    if (r.ga15_outcome == WS_OUTCOME_GO_AROUND)
+        ws_assert_near(col(t, n - 1, WS_TRAJ_HEIGHT), 1000.0 * FT, 5.0, 0);
+    ws_scenario_free(sc);
+    /* with the go-around in the primary flight, no window is reached */
+    s.go_around = 1;
+    r = fly(&s, w, NULL);
+    assert_int_equal(r.window_reached, 0);
+    assert_true(isnan(r.dZ100_m));
+    ws_wind_free(w);
+}
+
+static void test_csv(void **state)
+{
+    ws_scenario_spec s;
+    ws_scenario *sc;
+    ws_error err;
+    char line[4096];
+    int32_t n, rows = 0;
+    FILE *f;
+    const char *path = "build/test_scenario_traj.csv";
+    (void)state;
+    spec_east(&s, 0.0);
+    s.start_height_m = 100.0;
+    (void)fly(&s, NULL, &sc);
+    assert_non_null(ws_scenario_trajectory(sc, 0, &n));
+    ws_assert_ok(ws_scenario_write_csv(sc, 0, path, &err));
+    f = fopen(path, "r");
+    assert_non_null(f);
+    assert_non_null(fgets(line, sizeof line, f));
+    assert_non_null(strstr(line, "t_s,x_ned_m"));
+    assert_non_null(strstr(line, ws_traj_column_name(WS_TRAJ_FFACTOR)));
+    while (fgets(line, sizeof line, f))
+        rows++;
+    fclose(f);
+    remove(path);
+    assert_int_equal(rows, n);
+    assert_int_equal(ws_scenario_write_csv(sc, 2, path, &err),
+                     WS_E_INVALID);
+    assert_int_equal(ws_scenario_write_csv(sc, 0, "/nonexistent/x.csv",
+                                           &err),
+                     WS_E_IO);
+    {
+        ws_status rc = ws_scenario_write_netcdf(sc, 0, path, &err);
+        if (ws_has_feature(WS_FEATURE_NETCDF)) {
+            ws_assert_ok(rc);
+            remove(path);
+        } else
+            assert_int_equal(rc, WS_E_UNSUPPORTED);
+    }
+    assert_string_equal(ws_traj_column_name(WS_TRAJ_NCOLS), "");
+    ws_scenario_free(sc);
+}
+
+static void test_errors(void **state)
+{
+    ws_scenario_spec s;
+    ws_scenario_results r;
+    ws_aircraft ac = pa();
+    ws_scenario *sc = NULL;
+    ws_error err;
+    (void)state;
+    spec_east(&s, 0.0);
+    s.struct_size = 12;
+    assert_int_equal(ws_scenario_create(&s, &ac, NULL, &sc, &err),
+                     WS_E_VERSION);
+    assert_null(sc);
+    spec_east(&s, 0.0);
+    s.dt_s = 0.0;
+    assert_int_equal(ws_scenario_create(&s, &ac, NULL, &sc, &err),
+                     WS_E_RANGE);
+    spec_east(&s, 0.0);
+    s.phase = 5;
+    assert_int_equal(ws_scenario_create(&s, &ac, NULL, &sc, &err),
+                     WS_E_OPTION);
+    spec_east(&s, 0.0);
+    s.path.z0_m = NAN;
+    assert_int_equal(ws_scenario_create(&s, &ac, NULL, &sc, &err),
+                     WS_E_NONFINITE);
+    spec_east(&s, 0.0);
+    strcpy(ac.name, "B747");
+    assert_int_equal(ws_scenario_create(&s, &ac, NULL, &sc, &err),
+                     WS_E_OPTION);
+    assert_non_null(strstr(err.message, "Table 4.2"));
+    ac = pa();
+    assert_int_equal(ws_scenario_create(NULL, &ac, NULL, &sc, &err),
+                     WS_E_NULL);
+    /* a grid wind that refuses the start point */
+    {
+        ws_grid *g;
+        ws_wind *w;
+        ws_grid_wind_opts o;
+        ws_assert_ok(ws_grid_load("data/5AU1847.wsg", &g, &err));
+        ws_grid_wind_opts_init(&o);
+        o.outside = WS_OUTSIDE_ERROR;
+        o.time_clamp = 1;
+        ws_assert_ok(ws_wind_create_grid(g, &o, &w, &err));
+        ws_assert_ok(ws_path_preset("AB", WS_PHASE_APPROACH, &s.path));
+        assert_int_equal(ws_scenario_create(&s, &ac, w, &sc, &err),
+                         WS_E_OUTSIDE);
+        assert_non_null(strstr(err.message, "start point"));
+        ws_wind_free(w);
+        ws_grid_free(g);
+    }
+    /* results before a run, wrong struct size */
+    spec_east(&s, 0.0);
+    ws_assert_ok(ws_scenario_create(&s, &ac, NULL, &sc, &err));
+    r.struct_size = sizeof r;
+    assert_int_equal(ws_scenario_get_results(sc, &r), WS_E_INVALID);
+    r.struct_size = 8;
+    assert_int_equal(ws_scenario_get_results(sc, &r), WS_E_VERSION);
+    ws_scenario_free(sc);
+    ws_scenario_free(NULL);
+}
+
+/* Presets follow Tables 5.1-5.2 in the dissertation's frame. */
+static void test_presets(void **state)
+{
+    ws_path p;
+    (void)state;
+    ws_assert_ok(ws_path_preset("ab", WS_PHASE_APPROACH, &p));
+    ws_assert_near(p.x0_m, 5250.0, 1e-9, 0);
+    ws_assert_near(p.y0_m, 5850.0, 1e-9, 0);
+    ws_assert_near(p.heading_rad, 52.7 * DEG, 1e-12, 0);
+    ws_assert_near(p.z0_m, 90.0, 1.5, 0); /* 300 ft [90 m] */
+    ws_assert_ok(ws_path_preset("AB", WS_PHASE_TAKEOFF, &p));
+    ws_assert_near(p.z0_m, 66.0 * FT, 0.5, 0);
+    ws_assert_ok(ws_path_preset("CD", WS_PHASE_APPROACH, &p));
+    ws_assert_near(p.heading_rad, 19.9 * DEG, 1e-12, 0);
+    ws_assert_ok(ws_path_preset("GH", WS_PHASE_APPROACH, &p));
+    ws_assert_near(p.x0_m, 4050.0, 1e-9, 0);
+    ws_assert_ok(ws_path_preset("IJ", WS_PHASE_APPROACH, &p));
+    ws_assert_near(p.z0_m, 0.0, 0, 0); /* not in Table 5.1 */
+    assert_int_equal(ws_path_preset("QQ", WS_PHASE_APPROACH, &p),
+                     WS_E_OPTION);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_still_air),
+        cmocka_unit_test(test_constant_headwind),
+        cmocka_unit_test(test_step_gust_longitudinal),
+        cmocka_unit_test(test_step_gust_lateral),
+        cmocka_unit_test(test_microburst_monotone),
+        cmocka_unit_test(test_go_around_flow),
+        cmocka_unit_test(test_csv),
+        cmocka_unit_test(test_errors),
+        cmocka_unit_test(test_presets),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
