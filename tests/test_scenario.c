@@ -25,6 +25,10 @@ static ws_aircraft pa(void)
 static void spec_east(ws_scenario_spec *s, double z0_m)
 {
     ws_scenario_spec_init(s, WS_PHASE_APPROACH);
+    /* 10 Hz frames and 0.05 s RK4 substeps keep valgrind runs short; the
+     * transport's fastest mode (roll, 1 s) is well resolved */
+    s->dt_s = 0.1;
+    s->sim.max_substep_s = 0.05;
     s->path.x0_m = 0.0;
     s->path.y0_m = 0.0;
     s->path.heading_rad = 0.0;
