@@ -76,6 +76,60 @@ WS_OUTSIDE_ERROR, WS_OUTSIDE_CLAMP, WS_OUTSIDE_AMBIENT = 0, 1, 2
 # analytic enums
 WS_MB_OSEGUERA_BOWLES, WS_MB_VICROY = 1, 2
 WS_JAWS_NSNAP = 4
+# scenario enums
+WS_PHASE_APPROACH = 0
+WS_PHASE_TAKEOFF = 1
+WS_PITCH_PATH = 0
+WS_PITCH_ATTITUDE = 1
+WS_THRUST_LAW = 0
+WS_THRUST_HOLD = 1
+WS_THRUST_FULL = 2
+WS_OUTCOME_NONE = 0
+WS_OUTCOME_TOUCHDOWN = 1
+WS_OUTCOME_GROUND_CONTACT = 2
+WS_OUTCOME_GO_AROUND = 3
+WS_OUTCOME_CLIMB_OUT = 4
+WS_OUTCOME_LEFT_FIELD = 5
+WS_OUTCOME_TIME_LIMIT = 6
+WS_OUTCOME_NO_LIFTOFF = 7
+WS_OUTCOME_FAILED = 8
+WS_SEVERITY_NONE = 0
+WS_SEVERITY_LIGHT = 1
+WS_SEVERITY_MODERATE = 2
+WS_SEVERITY_MODERATE_20 = 3
+WS_SEVERITY_SEVERE = 4
+WS_TRAJ_T = 0
+WS_TRAJ_X_NED = 1
+WS_TRAJ_Y_NED = 2
+WS_TRAJ_Z_NED = 3
+WS_TRAJ_X_PATH = 4
+WS_TRAJ_Y_PATH = 5
+WS_TRAJ_HEIGHT = 6
+WS_TRAJ_DZ = 7
+WS_TRAJ_AIRSPEED = 8
+WS_TRAJ_GROUNDSPEED = 9
+WS_TRAJ_SINK_RATE = 10
+WS_TRAJ_ALPHA = 11
+WS_TRAJ_BETA = 12
+WS_TRAJ_PHI = 13
+WS_TRAJ_THETA = 14
+WS_TRAJ_PSI = 15
+WS_TRAJ_P = 16
+WS_TRAJ_Q = 17
+WS_TRAJ_R = 18
+WS_TRAJ_ELEVATOR = 19
+WS_TRAJ_AILERON = 20
+WS_TRAJ_RUDDER = 21
+WS_TRAJ_STABILIZER = 22
+WS_TRAJ_THRUST = 23
+WS_TRAJ_THRUST_CMD = 24
+WS_TRAJ_WIND_X = 25
+WS_TRAJ_WIND_Y = 26
+WS_TRAJ_WIND_Z = 27
+WS_TRAJ_FFACTOR = 28
+WS_TRAJ_NS = 29
+WS_TRAJ_MODE = 30
+WS_TRAJ_NCOLS = 31
 # aircraft / sim enums
 WS_AXES_STABILITY, WS_AXES_BODY = 0, 1
 WS_ENGINE_RATE, WS_ENGINE_LEVEL = 0, 1
@@ -230,12 +284,201 @@ class ws_path_point(Structure):
                 ("reserved_", c_int32)]
 
 
+# ---- SCENARIO section
+class ws_control_gains(Structure):
+    _fields_ = [("struct_size", c_uint32),
+                ("reserved_", c_int32),
+                ("kE_zdot", c_double),
+                ("kE_theta", c_double),
+                ("kR_ydot", c_double),
+                ("kR_psi", c_double),
+                ("kA_ydot", c_double),
+                ("kA_phi", c_double),
+                ("kT_xdot", c_double)]
+
+
+class ws_autopilot(Structure):
+    _fields_ = [("struct_size", c_uint32),
+                ("pitch_mode", c_int32),
+                ("thrust_mode", c_int32),
+                ("engine_mode", c_int32),
+                ("gains", ws_control_gains),
+                ("trim", ws_controls),
+                ("theta_ref_rad", c_double),
+                ("phi_ref_rad", c_double),
+                ("psi_ref_rad", c_double),
+                ("airspeed_ref_mps", c_double),
+                ("theta_cmd_rad", c_double),
+                ("theta_cmd_rate_radps", c_double),
+                ("elevator_min_rad", c_double),
+                ("elevator_max_rad", c_double),
+                ("aileron_max_rad", c_double),
+                ("rudder_max_rad", c_double),
+                ("thrust_min_N", c_double),
+                ("thrust_max_N", c_double),
+                ("engine_tau_s", c_double),
+                ("sense_elevator", c_double),
+                ("sense_aileron", c_double),
+                ("sense_rudder", c_double),
+                ("theta_target_rad", c_double),
+                ("thrust_level_cmd_N", c_double),
+                ("started", c_int32),
+                ("target_mode", c_int32)]
+
+
+class ws_control_input(Structure):
+    _fields_ = [("struct_size", c_uint32),
+                ("reserved_", c_int32),
+                ("sink_rate_mps", c_double),
+                ("sink_rate_ref_mps", c_double),
+                ("side_speed_mps", c_double),
+                ("side_speed_ref_mps", c_double),
+                ("euler_rad", _d3),
+                ("airspeed_mps", c_double),
+                ("airspeed_dot_mps2", c_double),
+                ("thrust_N", c_double),
+                ("thrust_rate_Nps", c_double)]
+
+
+class ws_path(Structure):
+    _fields_ = [("struct_size", c_uint32),
+                ("reserved_", c_int32),
+                ("x0_m", c_double),
+                ("y0_m", c_double),
+                ("z0_m", c_double),
+                ("heading_rad", c_double)]
+
+
+class ws_gear(Structure):
+    _fields_ = [("struct_size", c_uint32),
+                ("reserved_", c_int32),
+                ("nose_x_m", c_double),
+                ("main_x_m", c_double),
+                ("strut_z_m", c_double),
+                ("stiffness_Npm", c_double),
+                ("damping_Nspm", c_double),
+                ("mu_roll", c_double),
+                ("mu_side", c_double),
+                ("side_speed_ref_mps", c_double)]
+
+
+class ws_scenario_spec(Structure):
+    _fields_ = [("struct_size", c_uint32),
+                ("phase", c_int32),
+                ("path", ws_path),
+                ("sim", ws_sim_config),
+                ("dt_s", c_double),
+                ("time_limit_s", c_double),
+                ("gains_from_table", c_int32),
+                ("trim_surface", c_int32),
+                ("gains", ws_control_gains),
+                ("glide_slope_rad", c_double),
+                ("start_height_m", c_double),
+                ("airspeed_mps", c_double),
+                ("touchdown_height_m", c_double),
+                ("runway_length_m", c_double),
+                ("runway_half_width_m", c_double),
+                ("touchdown_short_m", c_double),
+                ("max_touchdown_sink_mps", c_double),
+                ("classify", c_int32),
+                ("go_around", c_int32),
+                ("cone_rad", c_double),
+                ("cone_min_height_m", c_double),
+                ("ga_pitch1_rad", c_double),
+                ("ga_pitch2_rad", c_double),
+                ("ga_pitch_rate_radps", c_double),
+                ("ga_success_height_m", c_double),
+                ("window_height_m", c_double),
+                ("window_half_height_m", c_double),
+                ("window_half_width_m", c_double),
+                ("ns_threshold1_ps2", c_double),
+                ("ns_threshold2_ps2", c_double),
+                ("cell_radius_m", c_double),
+                ("ref_dmin_m", c_double),
+                ("gear", ws_gear),
+                ("ref_ground_run_m", c_double),
+                ("ref_climb_rad", c_double),
+                ("initial_speed_mps", c_double),
+                ("thrust_law_speed_mps", c_double),
+                ("rotate_speed_mps", c_double),
+                ("rotate_pitch_rad", c_double),
+                ("rotate_rate_radps", c_double),
+                ("end_height_m", c_double),
+                ("takeoff_runway_m", c_double)]
+
+
+class ws_cell_sd(Structure):
+    _fields_ = [("n_frames", c_int32),
+                ("reserved_", c_int32),
+                ("theta_rad", c_double),
+                ("phi_rad", c_double),
+                ("psi_rad", c_double),
+                ("beta_rad", c_double),
+                ("alpha_rad", c_double),
+                ("thrust_ratio", c_double),
+                ("sink_rate_mps", c_double),
+                ("dWx_dx_ps", c_double),
+                ("dWx_dz_ps", c_double),
+                ("dWz_dx_ps", c_double),
+                ("dWz_dz_ps", c_double)]
+
+
+class ws_scenario_results(Structure):
+    _fields_ = [("struct_size", c_uint32),
+                ("phase", c_int32),
+                ("outcome", c_int32),
+                ("severity", c_int32),
+                ("left_cone", c_int32),
+                ("ga15_outcome", c_int32),
+                ("ga20_outcome", c_int32),
+                ("window_reached", c_int32),
+                ("window_met", c_int32),
+                ("n_flights", c_int32),
+                ("reserved_", c_int32),
+                ("trim_airspeed_mps", c_double),
+                ("trim_alpha_rad", c_double),
+                ("trim_theta_rad", c_double),
+                ("trim_thrust_N", c_double),
+                ("trim_stabilizer_rad", c_double),
+                ("trim_elevator_rad", c_double),
+                ("trim_residual", c_double),
+                ("dZ100_m", c_double),
+                ("dU100_mps", c_double),
+                ("dY100_m", c_double),
+                ("dV100_mps", c_double),
+                ("ga_time_s", c_double),
+                ("ga_height_m", c_double),
+                ("ns_time_ratio1", c_double),
+                ("ns_time_ratio2", c_double),
+                ("ns_max_abs_ps2", c_double),
+                ("ffactor_peak", c_double),
+                ("ffactor_1km_peak", c_double),
+                ("cell", ws_cell_sd),
+                ("end_time_s", c_double),
+                ("end_x_m", c_double),
+                ("end_y_m", c_double),
+                ("end_height_m", c_double),
+                ("end_sink_rate_mps", c_double),
+                ("min_height_m", c_double),
+                ("max_dz_m", c_double),
+                ("liftoff_distance_m", c_double),
+                ("liftoff_airspeed_mps", c_double),
+                ("liftoff_time_s", c_double),
+                ("thrust_ratio_hold", c_double),
+                ("climb_angle_rad", c_double),
+                ("climb_rate_mps", c_double),
+                ("climb_airspeed_mps", c_double),
+                ("climb_theta_rad", c_double)]
+
+
 # Every mirror, by its C name (tests iterate over this).
 STRUCTS = {cls.__name__: cls for cls in (
     ws_error, ws_wind_sample, ws_grid_desc, ws_grid_wind_opts,
     ws_aero_coeffs, ws_aircraft, ws_state, ws_controls, ws_air_data,
     ws_force_in, ws_force_out, ws_sim_config, ws_shear_terms,
-    ws_microburst_cell, ws_jaws_path, ws_path_point)}
+    ws_microburst_cell, ws_jaws_path, ws_path_point,
+    ws_control_gains, ws_autopilot, ws_control_input, ws_path, ws_gear,
+    ws_scenario_spec, ws_cell_sd, ws_scenario_results)}
 
 # ------------------------------------------------------------- callbacks
 # typedef int (*ws_wind_fn)(void *, double, const double[3], ws_wind_sample *)
@@ -248,7 +491,7 @@ ws_force_fn = CFUNCTYPE(c_int, c_void_p, POINTER(ws_force_in),
 CALLBACKS = {"ws_wind_fn": ws_wind_fn, "ws_force_fn": ws_force_fn}
 
 # Opaque handle types (passed as void pointers).
-OPAQUE = ("ws_wind", "ws_grid", "ws_sim")
+OPAQUE = ("ws_wind", "ws_grid", "ws_sim", "ws_scenario")
 
 # --------------------------------------------------------- function table
 _pd = POINTER(c_double)
@@ -336,6 +579,31 @@ FUNCTIONS = {
                                     _pd, _pd, _pd, _pd,
                                     POINTER(ws_shear_terms)]),
     "ws_dcm_body_from_ned": (None, [_pd, _pd]),
+    # SCENARIO section: control laws, paths, gear, scenarios
+    "ws_control_gains_init": (None, [POINTER(ws_control_gains)]),
+    "ws_control_gains_table42": (c_int32, [c_char_p, c_int32, POINTER(ws_control_gains)]),
+    "ws_control_input_init": (None, [POINTER(ws_control_input)]),
+    "ws_autopilot_init": (c_int32, [POINTER(ws_autopilot), POINTER(ws_aircraft), POINTER(ws_control_gains), _perr]),
+    "ws_autopilot_reset": (None, [POINTER(ws_autopilot)]),
+    "ws_autopilot_update": (c_int32, [POINTER(ws_autopilot), POINTER(ws_control_input), c_double, POINTER(ws_controls)]),
+    "ws_reference_rates": (None, [c_double, c_double, c_double, c_double, c_double, _pd, _pd]),
+    "ws_outside_cone": (c_int32, [c_double, c_double, c_double, c_double, c_double, c_double]),
+    "ws_outcome_name": (c_char_p, [c_int32]),
+    "ws_severity_name": (c_char_p, [c_int32]),
+    "ws_severity_classify": (c_int32, [c_int32, c_int32, c_int32]),
+    "ws_path_init": (None, [POINTER(ws_path)]),
+    "ws_path_preset": (c_int32, [c_char_p, c_int32, POINTER(ws_path)]),
+    "ws_gear_init": (None, [POINTER(ws_gear), c_double]),
+    "ws_scenario_spec_init": (None, [POINTER(ws_scenario_spec), c_int32]),
+    "ws_scenario_create": (c_int32, [POINTER(ws_scenario_spec), POINTER(ws_aircraft), _h, _pp, _perr]),
+    "ws_scenario_free": (None, [_h]),
+    "ws_scenario_run": (c_int32, [_h]),
+    "ws_scenario_get_results": (c_int32, [_h, POINTER(ws_scenario_results)]),
+    "ws_scenario_trajectory": (_pd, [_h, c_int32, POINTER(c_int32)]),
+    "ws_traj_column_name": (c_char_p, [c_int32]),
+    "ws_scenario_write_csv": (c_int32, [_h, c_int32, c_char_p, _perr]),
+    "ws_scenario_write_netcdf": (c_int32, [_h, c_int32, c_char_p, _perr]),
+    "ws_scenario_errmsg": (c_char_p, [_h]),
 }
 
 

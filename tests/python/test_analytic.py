@@ -101,7 +101,7 @@ def test_bad_cell_raises_with_message():
 def test_path_diagnostics_follow_their_definitions():
     c = ws.MicroburstCell("ob", peak_outflow_mps=15.0, radius_m=1000.0)
     w = ws.Wind.microburst(c)
-    V, psi, gam = 70.0, math.radians(30.0), math.radians(-3.0)
+    V, psi, gam = 70.0, math.radians(30.0), math.radians(-2.0)
     start = np.array([-3000.0 * math.cos(psi), -3000.0 * math.sin(psi),
                       -300.0])
     d = ws.path_diagnostics(w, 0.0, start, psi, gam, V, 50.0, 121)
