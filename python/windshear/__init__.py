@@ -168,8 +168,14 @@ def struct_to_dict(s):
 
 
 def _dtype(cstruct):
-    """numpy dtype with ws_* struct layout (numpy reads ctypes structs)."""
-    return np.dtype(cstruct)
+    """numpy dtype with ws_* struct layout (numpy reads ctypes structs,
+    padding included; the library writes into arrays of it directly)."""
+    dt = np.dtype(cstruct)
+    if dt.itemsize != ctypes.sizeof(cstruct):
+        raise TypeError("numpy dtype of %s has itemsize %d != sizeof %d" %
+                        (cstruct.__name__, dt.itemsize,
+                         ctypes.sizeof(cstruct)))
+    return dt
 
 
 def isa(alt_msl_m):
@@ -1029,28 +1035,34 @@ class Sim(_Handle):
         adt = _dtype(ws_air_data)
         airs = np.zeros(n + 1, dtype=adt) if air else None
         L = _L()
-        s = ws_state()
-        a = ws_air_data()
-        self._check(L.ws_sim_get_state(self.handle, s), "ws_sim_get_state")
-        xs[0] = _from_cstate(s)
+        h = self.handle
+        step, get_state, get_air = L.ws_step, L.ws_sim_get_state, \
+            L.ws_sim_air_data
+        # The library writes straight into the numpy rows (same layout as
+        # the mirrors: ws_state is 15 doubles, airs has ws_air_data's dtype).
+        xbase, xsz = xs.ctypes.data, ctypes.sizeof(ws_state)
+        abase = airs.ctypes.data if air else 0
+        asz = ctypes.sizeof(ws_air_data)
+        self._check(get_state(h, ws_state.from_address(xbase)),
+                    "ws_sim_get_state")
         status = 0
         k = 0
-        u = get_u(0, xs[0, 0], xs[0])
+        dt = float(dt_s)
         if air:
-            self._check(L.ws_sim_air_data(self.handle, u, a),
+            u = get_u(0, xs[0, 0], xs[0])
+            self._check(get_air(h, u, ws_air_data.from_address(abase)),
                         "ws_sim_air_data")
-            airs[0] = np.frombuffer(bytes(a), dtype=adt)[0]
         while k < n:
             u = get_u(k, xs[k, 0], xs[k])
-            status = self._check(L.ws_step(self.handle, float(dt_s), u),
-                                 "ws_step")
+            status = step(h, dt, u)
+            if status < 0:
+                self._check(status, "ws_step")
             k += 1
-            L.ws_sim_get_state(self.handle, s)
-            xs[k] = _from_cstate(s)
+            get_state(h, ws_state.from_address(xbase + k * xsz))
             if air:
-                self._check(L.ws_sim_air_data(self.handle, u, a),
-                            "ws_sim_air_data")
-                airs[k] = np.frombuffer(bytes(a), dtype=adt)[0]
+                rc = get_air(h, u, ws_air_data.from_address(abase + k * asz))
+                if rc < 0:
+                    self._check(rc, "ws_sim_air_data")
             if status > 0 and stop_on_event:
                 break
         xs = xs[:k + 1]

@@ -350,3 +350,24 @@ def test_wind_can_be_replaced_and_is_kept_alive():
     sim.run(5, 0.02, CONTROLS)
     sim.set_wind(None)
     sim.step(0.02, CONTROLS)
+
+
+def test_run_equals_a_manual_step_loop():
+    # run() lets the library write into numpy rows directly; it must hold
+    # exactly what step + get_state + air_data give one call at a time.
+    wind = ws.Wind.callback(wavy)
+    _, tr = fly(wind, n=25)
+    sim = ws.Sim(ws.Aircraft.generic(), wind, None, start_state())
+    xs, alphas, grads = [sim.get_state()], [], []
+    ad = sim.air_data(CONTROLS)
+    alphas.append(ad["alpha_rad"])
+    grads.append(ad["wind"]["grad_ned_ps"])
+    for _ in range(25):
+        sim.step(0.02, CONTROLS)
+        xs.append(sim.get_state())
+        ad = sim.air_data(CONTROLS)
+        alphas.append(ad["alpha_rad"])
+        grads.append(ad["wind"]["grad_ned_ps"])
+    assert np.array_equal(np.array(xs), tr.x)
+    assert np.array_equal(np.array(alphas), tr.air["alpha_rad"])
+    assert np.array_equal(np.array(grads), tr.air["wind"]["grad_ned_ps"])
