@@ -37,7 +37,9 @@ __all__ = [
     "path_diagnostics", "builtin_force", "control_gains", "ControlInput",
     "Autopilot", "reference_rates", "outside_cone", "outcome_name",
     "severity_name", "severity_classify", "path_preset", "ScenarioSpec",
-    "Scenario", "traj_column_names", "make_state", "state_dict", "shear_terms", "STATE_NAMES",
+    "Scenario", "traj_column_names", "TrimResult", "trim", "linear_modes",
+    "turb_w20", "turb_mil_low_altitude", "TurbParams", "TurbFieldParams",
+    "make_state", "state_dict", "shear_terms", "STATE_NAMES",
     "STATE_INDEX", "STATUS", "UNITS", "struct_to_dict",
 ]
 
@@ -178,6 +180,44 @@ def _dtype(cstruct):
     return dt
 
 
+def _mirror_of(obj):
+    """The _lib mirror class an object's class derives from."""
+    for c in type(obj).__mro__:
+        if _lib.STRUCTS.get(c.__name__) is c:
+            return c
+    raise TypeError("%r is not a libwindshear struct" % type(obj))
+
+
+def _scratch_call(obj, fname, *args):
+    """Call fname(ptr, *args) where ptr points to a scratch buffer larger
+    than obj's mirror, check the struct_size the library wrote, copy the
+    result into obj.  If the library's struct grew (header newer than these
+    mirrors) it then cannot write past obj: the mismatch is raised as
+    WS_E_VERSION instead.  Returns the call's result."""
+    size = ctypes.sizeof(obj)
+    scratch = ctypes.create_string_buffer(size + 4096)
+    rc = getattr(_L(), fname)(ctypes.cast(scratch,
+                                          ctypes.POINTER(_mirror_of(obj))),
+                              *args)
+    if rc is None or rc >= 0:
+        got = ctypes.c_uint32.from_buffer(scratch).value
+        if got != size:
+            raise WindshearError(STATUS["WS_E_VERSION"],
+                                 "%s wrote struct_size %d but the Python "
+                                 "mirror %s has %d bytes: bindings and "
+                                 "library differ" % (fname, got,
+                                                     type(obj).__name__,
+                                                     size), fname)
+        ctypes.memmove(ctypes.addressof(obj), scratch, size)
+    return rc
+
+
+def _safe_init(obj, init_name, *args):
+    """A struct_size-writing *_init function through _scratch_call."""
+    _scratch_call(obj, init_name, *args)
+    return obj
+
+
 def isa(alt_msl_m):
     """1976 US Standard Atmosphere at geometric altitude (m MSL).
     Returns (rho kg/m^3, T K, p Pa, a m/s)."""
@@ -277,6 +317,35 @@ class Aircraft(_lib.ws_aircraft):
         _L().ws_aircraft_generic(ac)
         return ac
 
+    @classmethod
+    def _filled(cls, fname, *args):
+        ac = cls()
+        err = ws_error()
+        rc = getattr(_L(), fname)(*args, ac, ctypes.byref(err))
+        if rc < 0:
+            _raise_err(rc, err, fname)
+        return ac
+
+    @classmethod
+    def builtin(cls, name):
+        """A bundled aircraft: "PA", "PA-TO", "EJ", "STOL"."""
+        return cls._filled("ws_aircraft_builtin", name.encode())
+
+    @classmethod
+    def load(cls, path):
+        """An aircraft file (doc/aircraft-format.md)."""
+        return cls._filled("ws_aircraft_load", str(path).encode())
+
+    @classmethod
+    def parse(cls, text):
+        """Aircraft-file text (str or bytes)."""
+        b = text.encode() if isinstance(text, str) else bytes(text)
+        return cls._filled("ws_aircraft_parse", b, len(b))
+
+    def trim(self, config=None, **spec):
+        """ws_trim for this aircraft; see windshear.trim."""
+        return trim(self, config, **spec)
+
     def check(self):
         """Raise WindshearError if ws_aircraft_check rejects it."""
         err = ws_error()
@@ -287,7 +356,8 @@ class Aircraft(_lib.ws_aircraft):
 
     def copy(self):
         c = type(self)()
-        ctypes.pointer(c)[0] = self
+        ctypes.memmove(ctypes.addressof(c), ctypes.addressof(self),
+                       ctypes.sizeof(c))
         return c
 
     def to_dict(self):
@@ -306,7 +376,7 @@ class Config(_lib.ws_sim_config):
 
     def __init__(self, case=None, **fields):
         super().__init__()
-        _L().ws_sim_config_init(self)
+        _safe_init(self, "ws_sim_config_init")
         if case is not None:
             self.set_case(case)
         for k, v in fields.items():
@@ -578,8 +648,7 @@ class Grid(_Handle):
                spacing_m=(1, 1, 1), has_reflectivity=False, storage="f32",
                name=""):
         """A zero grid.  shape = (nx, ny, nz) node counts; times_s (nt,)."""
-        d = _lib.ws_grid_desc()
-        _L().ws_grid_desc_init(d)
+        d = _safe_init(_lib.ws_grid_desc(), "ws_grid_desc_init")
         d.nx, d.ny, d.nz = (int(n) for n in shape)
         times = np.atleast_1d(np.asarray(times_s, dtype=float))
         d.nt = times.size
@@ -619,8 +688,7 @@ class Grid(_Handle):
     @property
     def desc(self):
         """Descriptor as a dict (nx, ny, nz, nt, origin_m, spacing_m, ...)."""
-        d = _lib.ws_grid_desc()
-        _L().ws_grid_desc_init(d)
+        d = _safe_init(_lib.ws_grid_desc(), "ws_grid_desc_init")
         rc = _L().ws_grid_get_desc(self.handle, d)
         if rc < 0:
             raise WindshearError(rc, None, "ws_grid_get_desc")
@@ -726,8 +794,7 @@ class Grid(_Handle):
         None keep ws_grid_wind_opts_init's defaults (trilinear, error
         outside, no time clamp, calm ambient, 1000 m blend, no offset).
         interp 'trilinear'|'tricubic'; outside 'error'|'clamp'|'ambient'."""
-        o = _lib.ws_grid_wind_opts()
-        _L().ws_grid_wind_opts_init(o)
+        o = _safe_init(_lib.ws_grid_wind_opts(), "ws_grid_wind_opts_init")
         if interp is not None:
             o.interp = _enum(INTERP, interp, "interpolation")
         if outside is not None:
@@ -763,8 +830,8 @@ class MicroburstCell(_lib.ws_microburst_cell):
 
     def __init__(self, model="oseguera_bowles", **fields):
         super().__init__()
-        _L().ws_microburst_cell_init(self, _enum(MB_MODELS, model,
-                                                 "microburst model"))
+        _safe_init(self, "ws_microburst_cell_init",
+                   _enum(MB_MODELS, model, "microburst model"))
         for k, v in fields.items():
             if k not in dict(self._fields_):
                 raise AttributeError("ws_microburst_cell has no field %r" % k)
@@ -1107,6 +1174,179 @@ def builtin_force(fin, fout):
     return _L().ws_force_builtin(None, ctypes.byref(fin), ctypes.byref(fout))
 
 
+# ------------------------------------------------------------ trim, modes
+TRIM_SURFACES = {"stabilizer": _lib.WS_TRIM_STABILIZER,
+                 "elevator": _lib.WS_TRIM_ELEVATOR}
+
+
+class TrimResult(_lib.ws_trim_result):
+    """ws_trim_result; .x is the trimmed state as a 15-vector and .u the
+    trimmed Controls."""
+
+    @property
+    def x(self):
+        return _from_cstate(self.state)
+
+    @property
+    def u(self):
+        c = Controls()
+        ctypes.memmove(ctypes.addressof(c), ctypes.addressof(self.controls),
+                       ctypes.sizeof(c))
+        return c
+
+    def to_dict(self):
+        return struct_to_dict(self)
+
+
+def trim(aircraft, config=None, airspeed_mps=None, gamma_rad=None,
+         track_rad=None, pos_ned_m=None, wind_ned_mps=None,
+         trim_surface=None, fixed_surface_rad=None, max_iter=None, tol=None):
+    """Steady straight flight on an inertial path (ws_trim).  Arguments
+    left at None keep ws_trim_spec_init's defaults (70 m/s, -3 deg, track
+    0, origin, still air, stabilizer).  trim_surface 'stabilizer' or
+    'elevator'.  Returns a TrimResult; raises WS_E_NOCONVERGE etc."""
+    sp = _safe_init(_lib.ws_trim_spec(), "ws_trim_spec_init")
+    for k, v in (("airspeed_mps", airspeed_mps), ("gamma_rad", gamma_rad),
+                 ("track_rad", track_rad),
+                 ("fixed_surface_rad", fixed_surface_rad),
+                 ("max_iter", max_iter), ("tol", tol)):
+        if v is not None:
+            setattr(sp, k, v)
+    if pos_ned_m is not None:
+        sp.pos_ned_m[:] = [float(v) for v in pos_ned_m]
+    if wind_ned_mps is not None:
+        sp.wind_ned_mps[:] = [float(v) for v in wind_ned_mps]
+    if trim_surface is not None:
+        sp.trim_surface = _enum(TRIM_SURFACES, trim_surface, "trim surface")
+    cfg = config if config is not None else Config()
+    out = TrimResult()
+    err = ws_error()
+    rc = _L().ws_trim(aircraft, cfg, sp, out, ctypes.byref(err))
+    if rc < 0:
+        _raise_err(rc, err, "ws_trim")
+    return out
+
+
+def linear_modes(aircraft, trim_result, config=None):
+    """Modes of the linearised motion about a trim (ws_linear_modes): a
+    list of dicts (name, re, im, period_s, t_half_s, damping_ratio)."""
+    cap = 16
+    modes = (_lib.ws_mode * cap)()
+    n = ctypes.c_int32()
+    err = ws_error()
+    cfg = config if config is not None else Config()
+    rc = _L().ws_linear_modes(aircraft, cfg, trim_result, modes, cap,
+                              ctypes.byref(n), ctypes.byref(err))
+    if rc < 0:
+        _raise_err(rc, err, "ws_linear_modes")
+    return [struct_to_dict(modes[i]) for i in range(n.value)]
+
+
+# ------------------------------------------------------------ turbulence
+TURB_SEVERITY = {"none": _lib.WS_TURB_NONE, "light": _lib.WS_TURB_LIGHT,
+                 "moderate": _lib.WS_TURB_MODERATE,
+                 "severe": _lib.WS_TURB_SEVERE}
+TURB_FORMS = {"dryden": _lib.WS_TURB_DRYDEN,
+              "von_karman": _lib.WS_TURB_VON_KARMAN}
+TURB_CLOCKS = {"track": _lib.WS_TURB_CLOCK_TRACK,
+               "time": _lib.WS_TURB_CLOCK_TIME}
+
+
+def turb_w20(severity):
+    """W20 (m/s) of a MIL-F-8785C severity ('light', 'moderate', ...)."""
+    return _L().ws_turb_w20_mps(_enum(TURB_SEVERITY, severity, "severity"))
+
+
+def turb_mil_low_altitude(height_m, w20_mps):
+    """MIL-F-8785C low-altitude sigma (3,) and L (3,) as a dict."""
+    out = _lib.ws_turb_mil_scales()
+    rc = _L().ws_turb_mil_low_altitude(float(height_m), float(w20_mps), out)
+    if rc < 0:
+        raise WindshearError(rc, "height %g m, W20 %g m/s: %s" % (
+            height_m, w20_mps, strerror(rc)), "ws_turb_mil_low_altitude")
+    return struct_to_dict(out)
+
+
+class TurbParams(_lib.ws_turb_params):
+    """ws_turb_params (ws_turb_params_init) + keyword fields; form and
+    clock also accept 'dryden'/'von_karman' and 'track'/'time'."""
+
+    def __init__(self, **fields):
+        super().__init__()
+        _safe_init(self, "ws_turb_params_init")
+        if "form" in fields:
+            fields["form"] = _enum(TURB_FORMS, fields["form"], "form")
+        if "clock" in fields:
+            fields["clock"] = _enum(TURB_CLOCKS, fields["clock"], "clock")
+        _set_fields(self, fields, "ws_turb_params")
+
+
+class TurbFieldParams(_lib.ws_turb_field_params):
+    """ws_turb_field_params; severity+height_m apply ws_turb_field_preset
+    before the keyword fields."""
+
+    def __init__(self, severity=None, height_m=300.0, **fields):
+        super().__init__()
+        _safe_init(self, "ws_turb_field_params_init")
+        if severity is not None:
+            rc = _L().ws_turb_field_preset(
+                self, _enum(TURB_SEVERITY, severity, "severity"),
+                float(height_m))
+            if rc < 0:
+                raise WindshearError(rc, "turbulence preset %r at %g m: %s"
+                                     % (severity, height_m, strerror(rc)),
+                                     "ws_turb_field_preset")
+        _set_fields(self, fields, "ws_turb_field_params")
+
+
+def _turb_mil(cls, params=None, **fields):
+    """Wind.turbulence_mil(params=None, **fields): MIL-F-8785C
+    along-track turbulence (Dryden or von Karman)."""
+    p = params if params is not None else TurbParams(**fields)
+    w = cls._create("ws_wind_create_turb_mil", p)
+    w._turb = "mil"
+    return w
+
+
+def _turb_field(cls, params=None, **fields):
+    """Wind.turbulence_field(params=None, severity=None, height_m=300,
+    **fields): frozen divergence-free von Karman field."""
+    p = params if params is not None else TurbFieldParams(**fields)
+    w = cls._create("ws_wind_create_turb_field", p)
+    w._turb = "field"
+    return w
+
+
+def _turb_info(self):
+    """ws_turb_get_info / ws_turb_field_get_info as a dict."""
+    if getattr(self, "_turb", None) == "field":
+        out, fn = _lib.ws_turb_field_info(), "ws_turb_field_get_info"
+    else:
+        out, fn = _lib.ws_turb_info(), "ws_turb_get_info"
+    rc = getattr(_L(), fn)(self.handle, out)
+    if rc < 0:
+        raise WindshearError(rc, "%s wind has no turbulence info" %
+                             self.kind, fn)
+    return struct_to_dict(out)
+
+
+def _gusts_at(self, t_s, pos_ned_m):
+    """MIL turbulence gusts in path axes: (u_g, v_g, w_g, p_g, q_g, r_g)."""
+    out = (ctypes.c_double * 6)()
+    rc = _L().ws_turb_gusts_at(self.handle, float(t_s),
+                               _dvec(pos_ned_m, 3, "pos_ned_m"), out)
+    if rc < 0:
+        raise WindshearError(rc, "%s wind: %s" % (self.kind, strerror(rc)),
+                             "ws_turb_gusts_at")
+    return _arr(out)
+
+
+Wind.turbulence_mil = classmethod(_turb_mil)
+Wind.turbulence_field = classmethod(_turb_field)
+Wind.turb_info = _turb_info
+Wind.gusts_at = _gusts_at
+
+
 # ------------------------------------------------------ control, scenario
 PHASES = {"approach": _lib.WS_PHASE_APPROACH, "takeoff": _lib.WS_PHASE_TAKEOFF}
 OUTCOMES = {v: k for k, v in vars(_lib).items()
@@ -1134,9 +1374,8 @@ def control_gains(aircraft_name=None, phase="approach"):
     """Table 4.2 gains (SI) as a ws_control_gains: for an aircraft name
     ("PA", "EJ", "STOL"; prefix match) and phase, or the PA landing
     column when aircraft_name is None."""
-    g = _lib.ws_control_gains()
+    g = _safe_init(_lib.ws_control_gains(), "ws_control_gains_init")
     if aircraft_name is None:
-        _L().ws_control_gains_init(g)
         return g
     rc = _L().ws_control_gains_table42(aircraft_name.encode(),
                                        _enum(PHASES, phase, "phase"), g)
@@ -1152,7 +1391,7 @@ class ControlInput(_lib.ws_control_input):
 
     def __init__(self, **fields):
         super().__init__()
-        _L().ws_control_input_init(self)
+        _safe_init(self, "ws_control_input_init")
         _set_fields(self, fields, "ws_control_input")
 
 
@@ -1167,7 +1406,8 @@ class Autopilot(_lib.ws_autopilot):
         super().__init__()
         ac = aircraft if aircraft is not None else Aircraft.generic()
         err = ws_error()
-        rc = _L().ws_autopilot_init(self, ac, gains, ctypes.byref(err))
+        rc = _scratch_call(self, "ws_autopilot_init", ac, gains,
+                           ctypes.byref(err))
         if rc < 0:
             _raise_err(rc, err, "ws_autopilot_init")
         _set_fields(self, fields, "ws_autopilot")
@@ -1217,7 +1457,7 @@ def severity_classify(left_cone, ga15_outcome, ga20_outcome):
 
 def path_preset(name, phase="approach"):
     """ws_path of a Table 5.1-5.2 path ("AB", "CD", ...)."""
-    p = _lib.ws_path()
+    p = _safe_init(_lib.ws_path(), "ws_path_init")
     rc = _L().ws_path_preset(name.encode(), _enum(PHASES, phase, "phase"), p)
     if rc < 0:
         raise WindshearError(rc, "no path preset %r" % name,
@@ -1233,7 +1473,7 @@ class ScenarioSpec(_lib.ws_scenario_spec):
     def __init__(self, phase="approach", path=None, **fields):
         super().__init__()
         ph = _enum(PHASES, phase, "phase")
-        _L().ws_scenario_spec_init(self, ph)
+        _safe_init(self, "ws_scenario_spec_init", ph)
         if path is not None:
             self.path = path_preset(path, ph) if isinstance(path, str) \
                 else path

@@ -19,7 +19,7 @@ import ctypes.util
 import os
 from ctypes import (POINTER, CFUNCTYPE, Structure, c_char, c_char_p,
                     c_double, c_float, c_int, c_int32, c_size_t, c_uint32,
-                    c_void_p)
+                    c_uint64, c_void_p)
 
 _d3 = c_double * 3
 _d9 = c_double * 9
@@ -76,6 +76,17 @@ WS_OUTSIDE_ERROR, WS_OUTSIDE_CLAMP, WS_OUTSIDE_AMBIENT = 0, 1, 2
 # analytic enums
 WS_MB_OSEGUERA_BOWLES, WS_MB_VICROY = 1, 2
 WS_JAWS_NSNAP = 4
+# turbulence, trim enums
+WS_TURB_NONE = 0
+WS_TURB_LIGHT = 1
+WS_TURB_MODERATE = 2
+WS_TURB_SEVERE = 3
+WS_TURB_DRYDEN = 0
+WS_TURB_VON_KARMAN = 1
+WS_TURB_CLOCK_TRACK = 0
+WS_TURB_CLOCK_TIME = 1
+WS_TRIM_STABILIZER = 0
+WS_TRIM_ELEVATOR = 1
 # scenario enums
 WS_PHASE_APPROACH = 0
 WS_PHASE_TAKEOFF = 1
@@ -284,6 +295,112 @@ class ws_path_point(Structure):
                 ("reserved_", c_int32)]
 
 
+# ---- TURBULENCE section
+class ws_turb_mil_scales(Structure):
+    _fields_ = [("sigma_mps", _d3),
+                ("scale_m", _d3)]
+
+
+class ws_turb_params(Structure):
+    _fields_ = [("struct_size", c_uint32),
+                ("form", c_int32),
+                ("clock", c_int32),
+                ("use_custom", c_int32),
+                ("seed", c_uint64),
+                ("height_m", c_double),
+                ("w20_mps", c_double),
+                ("sigma_mps", _d3),
+                ("scale_m", _d3),
+                ("intensity_scale", c_double),
+                ("span_m", c_double),
+                ("track_heading_rad", c_double),
+                ("track_origin_ned_m", _d3),
+                ("advect_ned_mps", _d3),
+                ("airspeed_mps", c_double),
+                ("t0_s", c_double),
+                ("period_m", c_double),
+                ("spacing_m", c_double)]
+
+
+class ws_turb_info(Structure):
+    _fields_ = [("sigma_mps", _d3),
+                ("scale_m", _d3),
+                ("sigma_p_radps", c_double),
+                ("sigma_q_radps", c_double),
+                ("sigma_r_radps", c_double),
+                ("spacing_m", c_double),
+                ("period_m", c_double),
+                ("n_nodes", c_int32),
+                ("reserved_", c_int32),
+                ("band_gain", c_double * 4)]
+
+
+class ws_turb_field_params(Structure):
+    _fields_ = [("struct_size", c_uint32),
+                ("n_modes", c_int32),
+                ("seed", c_uint64),
+                ("sigma_mps", c_double),
+                ("scale_m", c_double),
+                ("wavelength_min_m", c_double),
+                ("wavelength_max_m", c_double),
+                ("advect_ned_mps", _d3),
+                ("t0_s", c_double)]
+
+
+class ws_turb_field_info(Structure):
+    _fields_ = [("sigma_mps", c_double),
+                ("scale_m", c_double),
+                ("k_min_radpm", c_double),
+                ("k_max_radpm", c_double),
+                ("n_modes", c_int32),
+                ("reserved_", c_int32),
+                ("spectrum_gain", c_double),
+                ("grad_rms_ps", c_double)]
+
+
+# ---- AIRCRAFT-DATA section
+class ws_trim_spec(Structure):
+    _fields_ = [("struct_size", c_uint32),
+                ("airspeed_mps", c_double),
+                ("gamma_rad", c_double),
+                ("track_rad", c_double),
+                ("pos_ned_m", _d3),
+                ("wind_ned_mps", _d3),
+                ("trim_surface", c_int32),
+                ("fixed_surface_rad", c_double),
+                ("max_iter", c_int32),
+                ("tol", c_double)]
+
+
+class ws_trim_result(Structure):
+    _fields_ = [("state", ws_state),
+                ("controls", ws_controls),
+                ("alpha_rad", c_double),
+                ("theta_rad", c_double),
+                ("thrust_N", c_double),
+                ("residual", c_double * 6),
+                ("residual_norm", c_double),
+                ("iterations", c_int32),
+                ("reserved_", c_int32),
+                ("path_residual_mps", c_double),
+                ("bank_rad", c_double),
+                ("psi_rad", c_double),
+                ("air_gamma_rad", c_double),
+                ("rho_kgpm3", c_double),
+                ("CL", c_double),
+                ("CD", c_double),
+                ("wind_ned_mps", _d3)]
+
+
+class ws_mode(Structure):
+    _fields_ = [("name", c_char * 24),
+                ("re", c_double),
+                ("im", c_double),
+                ("period_s", c_double),
+                ("t_half_s", c_double),
+                ("damping_ratio", c_double)]
+
+
 # ---- SCENARIO section
 class ws_control_gains(Structure):
     _fields_ = [("struct_size", c_uint32),
@@ -403,6 +520,7 @@ class ws_scenario_spec(Structure):
                 ("rotate_speed_mps", c_double),
                 ("rotate_pitch_rad", c_double),
                 ("rotate_rate_radps", c_double),
+                ("climb_speed_ref_mps", c_double),
                 ("end_height_m", c_double),
                 ("takeoff_runway_m", c_double)]
 
@@ -478,7 +596,9 @@ STRUCTS = {cls.__name__: cls for cls in (
     ws_force_in, ws_force_out, ws_sim_config, ws_shear_terms,
     ws_microburst_cell, ws_jaws_path, ws_path_point,
     ws_control_gains, ws_autopilot, ws_control_input, ws_path, ws_gear,
-    ws_scenario_spec, ws_cell_sd, ws_scenario_results)}
+    ws_scenario_spec, ws_cell_sd, ws_scenario_results,
+    ws_turb_mil_scales, ws_turb_params, ws_turb_info, ws_turb_field_params,
+    ws_turb_field_info, ws_trim_spec, ws_trim_result, ws_mode)}
 
 # ------------------------------------------------------------- callbacks
 # typedef int (*ws_wind_fn)(void *, double, const double[3], ws_wind_sample *)
@@ -579,6 +699,24 @@ FUNCTIONS = {
                                     _pd, _pd, _pd, _pd,
                                     POINTER(ws_shear_terms)]),
     "ws_dcm_body_from_ned": (None, [_pd, _pd]),
+    # TURBULENCE section
+    "ws_turb_w20_mps": (c_double, [c_int32]),
+    "ws_turb_mil_low_altitude": (c_int32, [c_double, c_double, POINTER(ws_turb_mil_scales)]),
+    "ws_turb_params_init": (None, [POINTER(ws_turb_params)]),
+    "ws_wind_create_turb_mil": (c_int32, [POINTER(ws_turb_params), _pp, _perr]),
+    "ws_turb_get_info": (c_int32, [_h, POINTER(ws_turb_info)]),
+    "ws_turb_gusts_at": (c_int32, [_h, c_double, _pd, _pd]),
+    "ws_turb_field_params_init": (None, [POINTER(ws_turb_field_params)]),
+    "ws_turb_field_preset": (c_int32, [POINTER(ws_turb_field_params), c_int32, c_double]),
+    "ws_wind_create_turb_field": (c_int32, [POINTER(ws_turb_field_params), _pp, _perr]),
+    "ws_turb_field_get_info": (c_int32, [_h, POINTER(ws_turb_field_info)]),
+    # AIRCRAFT-DATA section: aircraft files, trim, linear modes
+    "ws_aircraft_load": (c_int32, [c_char_p, POINTER(ws_aircraft), _perr]),
+    "ws_aircraft_parse": (c_int32, [c_char_p, c_size_t, POINTER(ws_aircraft), _perr]),
+    "ws_aircraft_builtin": (c_int32, [c_char_p, POINTER(ws_aircraft), _perr]),
+    "ws_trim_spec_init": (None, [POINTER(ws_trim_spec)]),
+    "ws_trim": (c_int32, [POINTER(ws_aircraft), POINTER(ws_sim_config), POINTER(ws_trim_spec), POINTER(ws_trim_result), _perr]),
+    "ws_linear_modes": (c_int32, [POINTER(ws_aircraft), POINTER(ws_sim_config), POINTER(ws_trim_result), POINTER(ws_mode), c_int32, POINTER(c_int32), _perr]),
     # SCENARIO section: control laws, paths, gear, scenarios
     "ws_control_gains_init": (None, [POINTER(ws_control_gains)]),
     "ws_control_gains_table42": (c_int32, [c_char_p, c_int32, POINTER(ws_control_gains)]),

@@ -211,3 +211,22 @@ def test_offsets_match_c_compiler(tmp_path):
     bad = [(k, n, e, int(g)) for (k, n, e), g in zip(expect, got)
            if int(g) != e]
     assert bad == [], "C layout differs from the ctypes mirrors"
+
+
+def test_grown_library_struct_is_caught_not_overrun(monkeypatch):
+    # A library whose struct is larger than the mirror (header newer than
+    # the bindings) must give WS_E_VERSION, not write past the mirror.
+    # Stand-in: ws_sim_config_init (a larger struct) writing into the
+    # scratch buffer for a ws_grid_desc mirror.
+    import windshear as ws
+    L = _lib.lib()
+    raw = L.cdll["ws_sim_config_init"]   # a new, unchecked function object
+    raw.argtypes = None
+    monkeypatch.setattr(L, "ws_sim_config_init", raw)
+    obj = _lib.ws_grid_desc()
+    assert ctypes.sizeof(_lib.ws_sim_config) != ctypes.sizeof(obj)
+    with pytest.raises(ws.WindshearError) as e:
+        ws._scratch_call(obj, "ws_sim_config_init")
+    assert e.value.code == ws.STATUS["WS_E_VERSION"]
+    assert "struct_size" in e.value.message
+    assert bytes(obj) == bytes(ctypes.sizeof(obj))   # untouched
