@@ -230,3 +230,32 @@ def test_grown_library_struct_is_caught_not_overrun(monkeypatch):
     assert e.value.code == ws.STATUS["WS_E_VERSION"]
     assert "struct_size" in e.value.message
     assert bytes(obj) == bytes(ctypes.sizeof(obj))   # untouched
+
+
+# Extra arguments for *_init functions that take more than the struct.
+INIT_EXTRA = {"ws_microburst_cell_init": (1,), "ws_scenario_spec_init": (0,),
+              "ws_gear_init": (60000.0,)}
+
+
+def _struct_size_inits():
+    out = []
+    for name, (ret, params) in header.functions().items():
+        if not name.endswith("_init") or not params:
+            continue
+        base = params[0][0].replace("const", "").replace("*", "").strip()
+        cls = _lib.STRUCTS.get(base)
+        if cls is not None and cls._fields_[0][0] == "struct_size" and \
+                len(params) == 1 + len(INIT_EXTRA.get(name, ())):
+            out.append((name, base))
+    return out
+
+
+@pytest.mark.parametrize("fname,sname", _struct_size_inits())
+def test_every_init_writes_its_mirror_size(fname, sname):
+    import windshear as ws
+    if fname in _lib.lib().missing:
+        pytest.skip(fname + " not exported by this build")
+    obj = _lib.STRUCTS[sname]()
+    # raises WS_E_VERSION if struct_size != sizeof(mirror)
+    ws._scratch_call(obj, fname, *INIT_EXTRA.get(fname, ()))
+    assert obj.struct_size == ctypes.sizeof(obj)
