@@ -7,6 +7,7 @@ test_layout.py (which compiles offsetof checks with the C compiler) judge
 the result.
 
     python3 tests/python/gen_bindings.py
+    python3 tests/python/gen_bindings.py ws_gear ws_scenario_spec   # redo these
 """
 import os
 import sys
@@ -52,12 +53,12 @@ def ctext(t, opaque):
     return "POINTER(POINTER(%s))" % base
 
 
-def main():
+def main(redo=()):
     opaque = header.opaque_types()
     macros = header.macros()
     out = []
     for name, fields in header.structs().items():
-        if name in _lib.STRUCTS:
+        if name in _lib.STRUCTS and name not in redo:
             continue
         out.append("class %s(Structure):" % name)
         parts = []
@@ -90,4 +91,4 @@ def main():
 
 
 if __name__ == "__main__":
-    main()
+    main(sys.argv[1:])

@@ -108,15 +108,6 @@ def test_path_presets():
         ws.path_preset("ZZ")
 
 
-# The scenario runner is work in progress on branch `scenario` (5f810f4
-# "WIP"): at this merge a still-air approach of PA or the generic aircraft
-# ends in ground contact ~4 km short.  Non-strict xfail so the check runs
-# and starts passing (XPASS) as soon as the runner is fixed.
-WIP = pytest.mark.xfail(strict=False, reason="scenario runner WIP: "
-                        "still-air approach ends in ground contact")
-
-
-@WIP
 @needs("ws_scenario_create", "ws_scenario_run", "ws_scenario_spec_init")
 def test_still_air_approach_lands_on_the_glide_slope():
     spec = ws.ScenarioSpec("approach", classify=0)
@@ -133,14 +124,28 @@ def test_still_air_approach_lands_on_the_glide_slope():
     assert sc.trajectory(1) is None
 
 
-@WIP
-@needs("ws_scenario_create", "ws_jaws_wind_create_analytic")
+@needs("ws_scenario_create", "ws_jaws_synth")
 def test_microburst_approach_results_and_csv(tmp_path):
+    # PA along AB through the SYNTHETIC JAWS-like 18:47 snapshot (steady;
+    # the analytic field is time-stamped after midnight, the scenario
+    # starts at t = 0).
+    wind = ws.Grid.jaws_synth("5AU1847").wind(outside="clamp")
     spec = ws.ScenarioSpec("approach", path="AB", classify=1)
-    sc = ws.Scenario(spec, ws.Aircraft.generic(), ws.Wind.jaws_analytic())
+    sc = ws.Scenario(spec, ws.Aircraft.builtin("PA"), wind)
     r = sc.run()
     assert r["outcome"] != _lib.WS_OUTCOME_FAILED, sc.errmsg
-    assert r["n_flights"] >= 1 and r["ffactor_peak"] > 0
+    assert r["ffactor_peak"] > 0          # the burst is met
+    S = {getattr(_lib, n): n for n in dir(_lib)
+         if n.startswith("WS_SEVERITY_")}
+    assert r["severity"] in S and r["severity"] != _lib.WS_SEVERITY_NONE
+    # flights flown follow the classification logic of Ch. V-1
+    expect = {_lib.WS_SEVERITY_LIGHT: 1, _lib.WS_SEVERITY_MODERATE: 2,
+              _lib.WS_SEVERITY_MODERATE_20: 3, _lib.WS_SEVERITY_SEVERE: 3}
+    assert r["n_flights"] == expect[r["severity"]]
+    assert r["severity"] == ws.severity_classify(
+        r["left_cone"], r["ga15_outcome"], r["ga20_outcome"])
+    for k in range(r["n_flights"]):
+        assert sc.trajectory(k).shape[1] == _lib.WS_TRAJ_NCOLS
     p = tmp_path / "ab.csv"
     sc.write_csv(p)
     head = p.read_text().splitlines()
