@@ -10,7 +10,7 @@ REPO = os.path.normpath(os.path.join(HERE, "..", ".."))
 sys.path.insert(0, os.path.join(REPO, "python"))
 sys.path.insert(0, HERE)
 
-import windshear  # noqa: E402
+import windshear  # noqa: E402,F401  (import check before any test)
 from windshear import _lib  # noqa: E402
 
 
