@@ -40,3 +40,18 @@ def test_legacy_port_matches_c_example():
     pattern = re.compile(r"x =\s*(-?\d+) m, h =\s*(-?\d+) m")
     assert pattern.search(line[0]).groups() == \
         pattern.search(py.stdout).groups()
+
+
+def test_python_approach_example(tmp_path):
+    pytest.importorskip("matplotlib")
+    from conftest import exported
+    if not exported("ws_scenario_create", "ws_jaws_synth"):
+        pytest.skip("scenario runner or JAWS-like set not in this build")
+    ex = os.path.join(header.REPO, "examples", "python_approach.py")
+    out = tmp_path / "ab.png"
+    r = subprocess.run([sys.executable, ex, "--out", str(out)],
+                       capture_output=True, text=True, timeout=120)
+    assert r.returncode == 0, r.stdout + r.stderr
+    assert "severity:" in r.stdout
+    assert out.stat().st_size > 10000
+    assert out.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
