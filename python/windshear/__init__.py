@@ -19,6 +19,7 @@ t, u, v, w, p, q, r, phi, theta, psi, x, y, z, thrust, thrust_rate
 (STATE_NAMES, STATE_INDEX).
 """
 import ctypes
+import weakref
 from collections import namedtuple
 
 import numpy as np
@@ -501,14 +502,15 @@ class Wind(_Handle):
                 o.dwdt_ned_mps2[:] = d.tolist()
                 return 0
             except BaseException as e:  # never unwind through C
-                w_obj = holder.get("wind")
+                ref = holder.get("wind")
+                w_obj = ref() if ref is not None else None
                 if w_obj is not None:
                     w_obj._cb_error = e
                 return 1
 
         cfn = _lib.ws_wind_fn(trampoline)
         w = cls._create("ws_wind_create_callback", cfn, None, keep=(cfn, fn))
-        holder["wind"] = w
+        holder["wind"] = weakref.ref(w)   # no reference cycle
         return w
 
     @classmethod
@@ -1036,12 +1038,16 @@ class Sim(_Handle):
             self._force = None
             return
 
+        me = weakref.ref(self)   # no Sim <-> callback reference cycle
+
         def trampoline(user, fin, fout):
             try:
                 r = fn(fin[0], fout[0])
                 return 0 if r is None else int(r)
             except BaseException as e:  # never unwind through C
-                self._force_error = e
+                sim = me()
+                if sim is not None:
+                    sim._force_error = e
                 return 1
 
         cfn = _lib.ws_force_fn(trampoline)
@@ -1080,7 +1086,11 @@ class Sim(_Handle):
         """n steps of dt_s.  controls: None, one set (Controls, dict, 5
         numbers), an (n, 5) schedule, or a function f(t, x) -> controls
         called before each step.  Returns a Trajectory of the n + 1
-        states (fewer if an event stopped the run)."""
+        states (fewer if an event stopped the run).  If a step fails
+        (e.g. WS_E_OUTSIDE when a grid wind is left), the WindshearError
+        has a .trajectory attribute with the states flown so far (its last
+        state is the sim's state; if only the air data failed there, that
+        row of .air is NaN)."""
         n = int(n)
         if callable(controls) and not isinstance(controls, ws_controls):
             get_u = lambda k, t, x: _to_ccontrols(controls(t, x))  # noqa
@@ -1119,17 +1129,30 @@ class Sim(_Handle):
             u = get_u(0, xs[0, 0], xs[0])
             self._check(get_air(h, u, ws_air_data.from_address(abase)),
                         "ws_sim_air_data")
+
+        def fail(rc, func):
+            # attach what was flown up to the failing step
+            try:
+                self._check(rc, func)
+            except WindshearError as e:
+                e.trajectory = Trajectory(xs[:k + 1, 0].copy(), xs[:k + 1],
+                                          airs[:k + 1] if air else None, rc)
+                raise
+
         while k < n:
             u = get_u(k, xs[k, 0], xs[k])
             status = step(h, dt, u)
             if status < 0:
-                self._check(status, "ws_step")
+                fail(status, "ws_step")
             k += 1
             get_state(h, ws_state.from_address(xbase + k * xsz))
             if air:
                 rc = get_air(h, u, ws_air_data.from_address(abase + k * asz))
                 if rc < 0:
-                    self._check(rc, "ws_sim_air_data")
+                    # the step succeeded (the sim is at state k) but the
+                    # air data there failed: keep the state, NaN its air
+                    airs[k:k + 1].view(np.float64)[:] = np.nan
+                    fail(rc, "ws_sim_air_data")
             if status > 0 and stop_on_event:
                 break
         xs = xs[:k + 1]

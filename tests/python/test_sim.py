@@ -371,3 +371,39 @@ def test_run_equals_a_manual_step_loop():
     assert np.array_equal(np.array(xs), tr.x)
     assert np.array_equal(np.array(alphas), tr.air["alpha_rad"])
     assert np.array_equal(np.array(grads), tr.air["wind"]["grad_ned_ps"])
+
+
+def test_run_error_keeps_the_flown_part():
+    # A grid wind that raises outside its box: the run stops with the
+    # library's error and hands back the states flown before it.
+    pytest.importorskip("ctypes")
+    if "ws_grid_create" in ws._lib.lib().missing:
+        pytest.skip("no grid API")
+    z = np.zeros((3, 3, 3))
+    g = ws.Grid.from_arrays(z, z, z, [0.0], origin_m=(-500, -500, 0),
+                            spacing_m=(500, 500, 400))   # +-500 m, 0..800 m
+    sim = ws.Sim(wind=g.wind(), state=start_state())     # leaves in ~7 s
+    with pytest.raises(ws.WindshearError) as e:
+        sim.run(2000, 0.05, CONTROLS)
+    assert e.value.code == ws.STATUS["WS_E_OUTSIDE"]
+    tr = e.value.trajectory
+    assert 1 < len(tr) < 2001
+    assert np.array_equal(tr.x[-1], sim.get_state())
+    assert tr.air.shape == (len(tr),)
+    assert np.isfinite(tr.air["airspeed_mps"][:-1]).all()
+    assert 6.0 < tr.t[-1] < 9.0          # 500 m at ~70 m/s, heading 0.3
+
+
+def test_callback_objects_are_freed_without_cycles():
+    import gc
+    import weakref
+    gc.disable()
+    try:
+        w = ws.Wind.callback(wavy)
+        sim = ws.Sim(wind=w, state=start_state())
+        sim.set_force_model(lambda fin, fout: ws.builtin_force(fin, fout))
+        rw, rs = weakref.ref(w), weakref.ref(sim)
+        del w, sim
+        assert rw() is None and rs() is None   # freed by refcount alone
+    finally:
+        gc.enable()
