@@ -39,7 +39,7 @@ __all__ = [
     "Autopilot", "reference_rates", "outside_cone", "outcome_name",
     "severity_name", "severity_classify", "path_preset", "ScenarioSpec",
     "Scenario", "traj_column_names", "TrimResult", "trim", "linear_modes",
-    "turb_w20", "turb_mil_low_altitude", "TurbParams", "TurbFieldParams",
+    "parallel_map", "turb_w20", "turb_mil_low_altitude", "TurbParams", "TurbFieldParams",
     "make_state", "state_dict", "shear_terms", "STATE_NAMES",
     "STATE_INDEX", "STATUS", "UNITS", "struct_to_dict",
 ]
@@ -1596,3 +1596,21 @@ class Scenario(_Handle):
                                            ctypes.byref(err))
         if rc < 0:
             _raise_err(rc, err, "ws_scenario_write_netcdf")
+
+
+# ------------------------------------------------------------- parallel
+def parallel_map(fn, items, workers=None):
+    """[fn(item) for item in items] on a thread pool (default: one thread
+    per core).  ctypes releases the GIL during library calls, so work that
+    is mostly inside the library (Sim.run on C winds, Scenario.run) runs
+    in parallel.  fn must build its own Sim/Scenario (one handle per
+    thread); Wind and Grid objects may be shared.  Results keep the order
+    of items; the first exception is re-raised."""
+    import os
+    from concurrent.futures import ThreadPoolExecutor
+    items = list(items)
+    workers = workers or os.cpu_count() or 1
+    if workers <= 1 or len(items) <= 1:
+        return [fn(it) for it in items]
+    with ThreadPoolExecutor(max_workers=min(workers, len(items))) as ex:
+        return list(ex.map(fn, items))

@@ -34,3 +34,35 @@ def test_threads_match_serial():
         t.join()
     for k in range(4):
         assert np.array_equal(out[k], serial[k])
+
+
+@needs("ws_scenario_create", "ws_jaws_synth")
+def test_parallel_map_scenarios_match_serial():
+    grid = ws.Grid.jaws_synth("5AU1847")
+    wind = grid.wind(outside="clamp")          # shared, immutable
+    pa = ws.Aircraft.builtin("PA")
+
+    def one(path):
+        sc = ws.Scenario(ws.ScenarioSpec("approach", path=path, classify=1),
+                         pa, wind)
+        r = sc.run()
+        return r["severity"], r["n_flights"], sc.trajectory(0)
+
+    paths = ["AB", "CD", "GH", "KL"]
+    serial = [one(p) for p in paths]
+    par = ws.parallel_map(one, paths, workers=4)
+    for a, b in zip(serial, par):
+        assert a[:2] == b[:2] and np.array_equal(a[2], b[2])
+
+
+def test_parallel_map_order_and_errors():
+    assert ws.parallel_map(lambda k: k * k, range(7), workers=3) == \
+        [k * k for k in range(7)]
+    import pytest
+
+    def bad(k):
+        if k == 2:
+            raise ValueError("item 2")
+        return k
+    with pytest.raises(ValueError):
+        ws.parallel_map(bad, range(4), workers=2)
