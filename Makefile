@@ -99,7 +99,15 @@ all: lib tools
 
 lib: $(STATIC) $(SHARED)
 
-$(BUILD)/obj/%.o: src/%.c
+# Objects depend on the flags they were built with: switching WITH_CVODE or
+# CFLAGS rebuilds them instead of linking stale objects.
+FLAGS_STAMP := $(BUILD)/.flags
+FLAGS_NOW   := $(CC) $(CFLAGS) $(WS_CFLAGS) $(FEATURE_CFLAGS)
+ifneq ($(FLAGS_NOW),$(shell cat $(FLAGS_STAMP) 2>/dev/null))
+  $(shell mkdir -p $(BUILD) && echo '$(FLAGS_NOW)' > $(FLAGS_STAMP))
+endif
+
+$(BUILD)/obj/%.o: src/%.c $(FLAGS_STAMP)
 	@mkdir -p $(dir $@)
 	$(CC) $(CFLAGS) $(WS_CFLAGS) $(FEATURE_CFLAGS) -MMD -MP -c $< -o $@
 
