@@ -117,6 +117,36 @@ int main(int argc, char **argv)
                        -1.0 / m[j].re);
     }
 
+    /* PA-TO: the steady climb-out of Fig. 4.8 (160 kt, 1800 fpm). */
+    {
+        ws_aircraft ac;
+        ws_trim_spec sp;
+        ws_trim_result tr;
+        ws_mode m[8];
+        int32_t n = 0;
+        ws_error err;
+        ws_aircraft_builtin("PA-TO", &ac, &err);
+        ws_trim_spec_init(&sp);
+        sp.airspeed_mps = 160.0 * 1852.0 / 3600.0;
+        sp.gamma_rad = asin(1800.0 * FT / 60.0 / sp.airspeed_mps);
+        if (ws_trim(&ac, &cfg, &sp, &tr, &err) != WS_OK
+            || ws_linear_modes(&ac, &cfg, &tr, m, 8, &n, &err) != WS_OK) {
+            fprintf(stderr, "PA-TO: %s\n", err.message);
+            return 1;
+        }
+        printf("\n# PA-TO climb-out (Fig. 4.8: 160 kt, 1800 fpm, pitch 10 "
+               "deg, ~75 %% thrust)\n");
+        printf("gamma %.3f deg  theta %.3f deg  alpha %.3f deg  stabilizer "
+               "%.3f deg  thrust %.1f lbf = %.4f of max  resid %.1e\n",
+               sp.gamma_rad / DEG, tr.theta_rad / DEG, tr.alpha_rad / DEG,
+               tr.controls.stabilizer_rad / DEG, tr.thrust_N / LBF,
+               tr.thrust_N / ac.thrust_max_N, tr.residual_norm);
+        for (j = 0; j < n; j++)
+            printf("%-5s %-15s %10.5f %10.5f %9.2f %9.2f %7.3f\n", "PA-TO",
+                   m[j].name, m[j].re, m[j].im, m[j].period_s, m[j].t_half_s,
+                   m[j].damping_ratio);
+    }
+
     /* Lanchester limit: constant CD and (ideally) constant alpha.  A PA
      * airframe with CL0 0.2, CLa 60, CD 0.05 in level flight at 100 m/s;
      * the pitch stiffness decides how constant alpha stays. */
