@@ -1112,7 +1112,8 @@ WS_API ws_status ws_trim(const ws_aircraft *ac, const ws_sim_config *cfg,
  * larger |lambda| is the short period; "short period 1/2" or
  * "phugoid 1/2" when a pair splits into real roots), "dutch roll",
  * "roll", "spiral" (lateral: the complex pair and the faster and slower
- * real roots; "lateral pair" if roll and spiral couple).
+ * real roots; "lateral pair" if roll and spiral couple; unusual splits
+ * are "longitudinal pair"/"longitudinal real 1", "dutch roll 1", ...).
  * period_s = 2 pi/im (0 for a real root); t_half_s = ln 2 / (-re):
  * time to half amplitude, NEGATIVE for an unstable mode (|t| is the time
  * to double), INFINITY if re = 0; damping_ratio = -re/|lambda|.

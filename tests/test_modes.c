@@ -284,6 +284,74 @@ static void test_modes_wind_invariant(void **state)
     }
 }
 
+/* The full 8x8 Jacobian of ws_derivatives at a symmetric trim decouples:
+ * the longitudinal-lateral cross terms vanish and its eigenvalues are
+ * those of the two blocks that ws_linear_modes uses. */
+static void test_full_jacobian_decouples(void **state)
+{
+    ws_aircraft ac;
+    ws_sim_config cfg;
+    ws_trim_result tr;
+    ws_mode m[8];
+    int32_t n = 0;
+    ws_sim *sim;
+    ws_error err;
+    double J[64], wr[8], wi[8], jmax = 0.0;
+    static const int lon[8] = {1, 0, 1, 0, 1, 0, 0, 1}; /* u v w p q r phi th */
+    int i, j, k;
+    (void)state;
+    ws_assert_ok(ws_aircraft_builtin("PA", &ac, &err));
+    modes_of(&ac, 230.0 * FT, -3.0 * DEG, WS_TRIM_STABILIZER, NULL, m, &n,
+             &tr);
+    sl_config(&cfg);
+    ws_assert_ok(ws_sim_create(&cfg, &ac, NULL, &sim, &err));
+    for (j = 0; j < 8; j++) {
+        ws_state xp = tr.state, xm = tr.state, dp, dm;
+        double *pp[8], *pm[8], h = j < 3 ? 1e-4 : 1e-6;
+        double fp[8], fm[8];
+        for (k = 0; k < 3; k++) {
+            pp[k] = &xp.vel_air_body_mps[k];
+            pm[k] = &xm.vel_air_body_mps[k];
+            pp[3 + k] = &xp.omega_body_radps[k];
+            pm[3 + k] = &xm.omega_body_radps[k];
+        }
+        pp[6] = &xp.euler_rad[0];
+        pm[6] = &xm.euler_rad[0];
+        pp[7] = &xp.euler_rad[1];
+        pm[7] = &xm.euler_rad[1];
+        *pp[j] += h;
+        *pm[j] -= h;
+        ws_assert_ok(ws_derivatives(sim, &xp, &tr.controls, &dp, NULL));
+        ws_assert_ok(ws_derivatives(sim, &xm, &tr.controls, &dm, NULL));
+        for (k = 0; k < 3; k++) {
+            fp[k] = dp.vel_air_body_mps[k];
+            fm[k] = dm.vel_air_body_mps[k];
+            fp[3 + k] = dp.omega_body_radps[k];
+            fm[3 + k] = dm.omega_body_radps[k];
+        }
+        fp[6] = dp.euler_rad[0];
+        fm[6] = dm.euler_rad[0];
+        fp[7] = dp.euler_rad[1];
+        fm[7] = dm.euler_rad[1];
+        for (i = 0; i < 8; i++) {
+            J[i * 8 + j] = (fp[i] - fm[i]) / (2.0 * h);
+            if (fabs(J[i * 8 + j]) > jmax)
+                jmax = fabs(J[i * 8 + j]);
+        }
+    }
+    ws_sim_free(sim);
+    for (i = 0; i < 8; i++)
+        for (j = 0; j < 8; j++)
+            if (lon[i] != lon[j] && !(fabs(J[i * 8 + j]) <= 1e-7 * jmax))
+                fail_msg("coupling J[%d][%d] = %g", i, j, J[i * 8 + j]);
+    assert_int_equal(ws__eig_real(8, J, wr, wi), 0);
+    for (k = 0; k < n; k++) {
+        assert_true(has_root(wr, wi, 8, m[k].re, m[k].im, 1e-6));
+        if (m[k].im > 0.0)
+            assert_true(has_root(wr, wi, 8, m[k].re, -m[k].im, 1e-6));
+    }
+}
+
 static void test_errors(void **state)
 {
     ws_aircraft ac;
@@ -318,6 +386,7 @@ int main(void)
         cmocka_unit_test(test_pa_modes_typical),
         cmocka_unit_test(test_table_5_6),
         cmocka_unit_test(test_modes_wind_invariant),
+        cmocka_unit_test(test_full_jacobian_decouples),
         cmocka_unit_test(test_errors),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
