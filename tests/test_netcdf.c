@@ -21,7 +21,8 @@
 #define FIXTURE "tests/data/pydda_like.cdl"
 
 static char g_dir[128];
-static char *g_cdl; /* fixture text */
+static char *g_cdl;                /* fixture text */
+static const char *g_ncgen_kind = ""; /* "-4": NetCDF-4 (HDF5) output */
 
 /* ---- the fixture's fields (site ENU m, t s; see pydda_like.cdl) ------ */
 static double lin_u(double x, double y, double z, double t)
@@ -134,7 +135,8 @@ static const char *make_nc(char *buf, size_t cap, const char *name, ...)
     snprintf(buf, cap, "%s/%s.nc", g_dir, name);
     write_text(cdl, text);
     free(text);
-    snprintf(cmd, sizeof cmd, "ncgen -o '%s' '%s'", buf, cdl);
+    snprintf(cmd, sizeof cmd, "ncgen %s -o '%s' '%s'", g_ncgen_kind, buf,
+             cdl);
     if (system(cmd) != 0)
         fail_msg("ncgen failed on %s", cdl);
     return buf;
@@ -324,6 +326,31 @@ static void test_import_decreasing_axis_reversed(void **state)
     ws_grid_free(g);
 }
 
+/* xarray and netCDF4-python write NetCDF-4 (HDF5) files by default, and
+ * may store text attributes as NC_STRING. */
+static void test_import_netcdf4_string_attributes(void **state)
+{
+    char p[256];
+    ws_grid *g = NULL;
+    (void)state;
+    NEED_NCGEN();
+    g_ncgen_kind = "-4";
+    make_nc(p, sizeof p, "nc4", "\t\tu:units = \"meters_per_second\" ;",
+            "\t\tstring u:units = \"meters_per_second\" ;",
+            "\t\tx:units = \"m\" ;", "\t\tstring x:units = \"m\" ;",
+            ":title = \"pydda-like", "string :title = \"pydda-like", NULL);
+    g_ncgen_kind = "";
+    ws_assert_ok(ws_grid_import_netcdf(p, &g, NULL));
+    check_desc(g);
+    check_nodes(g, 0, 1.0);
+    {
+        ws_grid_desc d;
+        ws_assert_ok(ws_grid_get_desc(g, &d));
+        assert_string_equal(d.name, "pydda-like synthetic test grid");
+    }
+    ws_grid_free(g);
+}
+
 /* Missing reflectivity means "no echo": the documented floor, -30 dBZ. */
 static void test_import_missing_reflectivity_floor(void **state)
 {
@@ -485,6 +512,48 @@ static int file_contains(const char *cmd, const char *part)
     return found;
 }
 
+/* The numbers ncdump prints for variable name (" name = v, v, ... ;"),
+ * up to cap; returns how many. */
+static int ncdump_values(const char *cmd, const char *name, double *v,
+                         int cap)
+{
+    FILE *f = popen(cmd, "r");
+    char line[4096], head[64];
+    int n = 0, in_data = 0, done = 0;
+    assert_non_null(f);
+    snprintf(head, sizeof head, " %s =", name);
+    while (fgets(line, sizeof line, f)) {
+        char *p = line;
+        if (done)
+            continue;
+        if (!in_data) {
+            if (strncmp(line, head, strlen(head)) != 0)
+                continue;
+            in_data = 1;
+            p = line + strlen(head);
+        }
+        for (;;) {
+            char *end;
+            double x;
+            while (*p == ' ' || *p == ',' || *p == '\t' || *p == '\n')
+                p++;
+            if (*p == ';' || *p == '\0') {
+                done = *p == ';';
+                break;
+            }
+            x = strtod(p, &end);
+            if (end == p)
+                break;
+            if (n < cap)
+                v[n] = x;
+            n++;
+            p = end;
+        }
+    }
+    pclose(f);
+    return n;
+}
+
 static void test_export_round_trip(void **state)
 {
     char p[256], q[256], cmd[600];
@@ -525,6 +594,28 @@ static void test_export_round_trip(void **state)
         snprintf(cmd, sizeof cmd, "ncdump -h '%s'", q);
         if (!file_contains(cmd, attrs[i]))
             fail_msg("ncdump -h %s lacks %s", q, attrs[i]);
+    }
+    /* The data as another reader sees them: ncdump's values of u and x,
+     * in file order (time, z, y, x), against the formula. */
+    {
+        double vals[NT * NPTS], xs[NX];
+        int ix, iy, iz;
+        snprintf(cmd, sizeof cmd, "ncdump -v u '%s'", q);
+        assert_int_equal(ncdump_values(cmd, "u", vals, NT * NPTS),
+                         NT * NPTS);
+        snprintf(cmd, sizeof cmd, "ncdump -v x '%s'", q);
+        assert_int_equal(ncdump_values(cmd, "x", xs, NX), NX);
+        for (ix = 0; ix < NX; ix++)
+            ws_assert_near(xs[ix], X0 + ix * DX, 0, 0);
+        for (it = 0; it < NT; it++)
+            for (iz = 0; iz < NZ; iz++)
+                for (iy = 0; iy < NY; iy++)
+                    for (ix = 0; ix < NX; ix++)
+                        ws_assert_near(
+                            vals[ix + NX * (iy + NY * (iz + NZ * it))],
+                            lin_u(X0 + ix * DX, Y0 + iy * DY, Z0 + iz * DZ,
+                                  it * T1),
+                            2e-6, 1e-6);
     }
     ws_grid_free(a);
     ws_grid_free(b);
@@ -653,6 +744,7 @@ int main(void)
         cmocka_unit_test(test_import_mapping_between_nodes),
         cmocka_unit_test(test_import_units_converted),
         cmocka_unit_test(test_import_decreasing_axis_reversed),
+        cmocka_unit_test(test_import_netcdf4_string_attributes),
         cmocka_unit_test(test_import_missing_reflectivity_floor),
         cmocka_unit_test(test_import_3d),
         cmocka_unit_test(test_import_errors),
