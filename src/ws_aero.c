@@ -4,12 +4,13 @@
  * The model and its axes are documented above ws_aero_coeffs in
  * windshear.h; the axis conversions are derived in doc/theory.md.
  */
-#include "ws_internal.h"
+#include "ws_sim.h"
 
 #include <string.h>
 
-int ws_force_builtin(void *user_data, const ws_force_in *in,
-                     ws_force_out *out)
+/* ce, se: cos and sin of the thrust incidence (precomputed by a sim). */
+static void builtin(const ws_force_in *in, ws_force_out *out, double ce,
+                    double se)
 {
     const ws_aircraft *ac = in->aircraft;
     const ws_aero_coeffs *k = &ac->aero;
@@ -25,7 +26,6 @@ int ws_force_builtin(void *user_data, const ws_force_in *in,
     /* cos(alpha), sin(alpha) from (u, w) directly: alpha = atan2(w, u) */
     double ca = Vb[0] / nuw, sa = Vb[2] / nuw, ex, CL, CD, CY, Cl, Cm, Cn;
     double L, D, Y, T, dL_dad;
-    (void)user_data;
 
     memset(out, 0, sizeof *out);
     ex = al - k->alpha_star_rad;
@@ -86,8 +86,24 @@ int ws_force_builtin(void *user_data, const ws_force_in *in,
     /* Thrust: in the body x-z plane, thrust_incidence above x, its line
      * at body z = thrust_z_m (below the cg is +, nose-up moment). */
     T = in->state->thrust_N;
-    out->force_body_N[0] += T * cos(ac->thrust_incidence_rad);
-    out->force_body_N[2] -= T * sin(ac->thrust_incidence_rad);
-    out->moment_body_Nm[1] += T * cos(ac->thrust_incidence_rad) * ac->thrust_z_m;
+    out->force_body_N[0] += T * ce;
+    out->force_body_N[2] -= T * se;
+    out->moment_body_Nm[1] += T * ce * ac->thrust_z_m;
+}
+
+int ws_force_builtin(void *user_data, const ws_force_in *in,
+                     ws_force_out *out)
+{
+    double e = in->aircraft->thrust_incidence_rad;
+    (void)user_data;
+    builtin(in, out, cos(e), sin(e));
+    return 0;
+}
+
+int ws__force_builtin_pre(void *thrust_dir, const ws_force_in *in,
+                          ws_force_out *out)
+{
+    const double *d = (const double *)thrust_dir;
+    builtin(in, out, d[0], d[1]);
     return 0;
 }

@@ -165,8 +165,10 @@ ws_status ws_sim_create(const ws_sim_config *cfg, const ws_aircraft *ac,
     s->ac.name[sizeof s->ac.name - 1] = '\0';
     bind_eom(s);
     s->eom.wind = wind;
-    s->eom.force = ws_force_builtin;
-    s->eom.force_ud = NULL;
+    s->eom.thrust_dir[0] = cos(s->ac.thrust_incidence_rad);
+    s->eom.thrust_dir[1] = sin(s->ac.thrust_incidence_rad);
+    s->eom.force = ws__force_builtin_pre;
+    s->eom.force_ud = s->eom.thrust_dir;
     if (cfg->integrator == WS_INTEG_CVODE) {
         rc = ws__cvode_new(s, &s->cv, err);
         if (rc != WS_OK) {
@@ -195,8 +197,8 @@ ws_status ws_sim_set_force_model(ws_sim *s, ws_force_fn fn, void *ud)
 {
     if (!s)
         return WS_E_NULL;
-    s->eom.force = fn ? fn : ws_force_builtin;
-    s->eom.force_ud = fn ? ud : NULL;
+    s->eom.force = fn ? fn : ws__force_builtin_pre;
+    s->eom.force_ud = fn ? ud : (void *)s->eom.thrust_dir;
     s->hist_valid = 0;
     if (s->cv)
         ws__cvode_reset(s->cv);

@@ -15,6 +15,7 @@ typedef struct ws__eom {
     const ws_wind *wind;          /* NULL = still air */
     ws_force_fn force;
     void *force_ud;
+    double thrust_dir[2];         /* cos, sin of the thrust incidence */
     /* Case B (WS_DERIV_BACKWARD): derivatives held over one host step. */
     double held_wbdot[3];         /* W_B-dot, body axes, m/s^2 */
     double held_alpha_dot, held_beta_dot;
@@ -33,6 +34,12 @@ WS_HIDDEN ws_status ws__wind_effective(const ws_wind *wind,
                                        const ws_sim_config *cfg, double t,
                                        const double pos_ned_m[3],
                                        ws_wind_sample *out, ws_error *err);
+
+/* ws_force_builtin with the thrust direction precomputed: user data is
+ * a double[2] {cos, sin} of the incidence (the sim's thrust_dir).  The
+ * hot path of a sim on the built-in model; results are identical. */
+WS_HIDDEN int ws__force_builtin_pre(void *thrust_dir, const ws_force_in *in,
+                                    ws_force_out *out);
 
 /* Pack/unpack the WS_NSTATE integrated scalars (time excluded). */
 WS_HIDDEN void ws__state_pack(const ws_state *x, double y[WS_NSTATE]);
