@@ -1503,7 +1503,11 @@ typedef struct ws_scenario_results {
     double end_time_s, end_x_m, end_y_m; /* x from the touchdown (approach)
                                             or brake-release point, path
                                             frame */
-    double end_height_m, end_sink_rate_mps, min_height_m;
+    double end_height_m, end_sink_rate_mps;
+    double min_height_m;      /* approach: lowest height of the flight;
+                                 takeoff: lowest height above the runway
+                                 (gear at rest) after first passing 50 ft
+                                 (NaN if never)                          */
     double max_dz_m;          /* largest |height - glide slope| above the
                                  window (approach)                        */
     /* takeoff */

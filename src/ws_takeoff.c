@@ -222,8 +222,9 @@ ws_status ws__takeoff_fly(ws_scenario *sc)
     ws_error err;
     ws_status rc;
     double row[WS_TRAJ_NCOLS], W[3] = {0.0, 0.0, 0.0}, L[9], VA[3];
+    r->min_height_m = NAN;
     double h_static, liftoff_h = 0.0;
-    int rotating = 0, airborne = 0, held = 0, mode = 0;
+    int rotating = 0, airborne = 0, held = 0, mode = 0, passed50 = 0;
     int32_t outcome = WS_OUTCOME_FAILED;
 
     rc = ws_sim_create(&p->sim, &sc->ac, sc->wind, &sim, &err);
@@ -367,8 +368,13 @@ ws_status ws__takeoff_fly(ws_scenario *sc)
             ws__scn_fail(sc, "out of memory for the trajectory");
             break;
         }
-        if (f.h < r->min_height_m || traj->n == 1)
-            r->min_height_m = f.h;
+        /* the lowest point after first passing 50 ft: a sink after
+         * liftoff (Fig. 5.5) */
+        if (f.h - h_static >= 50.0 * FT)
+            passed50 = 1;
+        if (passed50 && (isnan(r->min_height_m) ||
+                         f.h - h_static < r->min_height_m))
+            r->min_height_m = f.h - h_static;
         if (isnan(r->ffactor_peak) || f.F > r->ffactor_peak)
             r->ffactor_peak = f.F;
 

@@ -51,6 +51,13 @@ static void usage(FILE *f)
         "  --case A..E          equations case (Table 5.3; default A)\n"
         "  --gradient-scale K   multiply the wind-gradient terms "
         "(Fig. 5.22)\n"
+        "  --isa                ISA density (default: constant, the "
+        "field's)\n"
+        "  --rudder-ydot-scale K  multiply Table 4.2's rudder Ydot gain "
+        "(default auto)\n"
+        "  --roll-thrust R      takeoff roll thrust limit, fraction of max "
+        "(default 0.75)\n"
+        "  --rotate-speed V     takeoff rotation airspeed (default 115kt)\n"
         "  --no-classify        do not fly the go-around re-runs\n"
         "  --go-around          the primary flight also goes around\n"
         "  --csv F              trajectory CSV (go-around re-runs: F with "
@@ -155,7 +162,8 @@ static void print_results(const ws_scenario_results *r,
                "(last 20 s)\n",
                r->climb_angle_rad / DEG, r->climb_rate_mps / FT * 60.0,
                r->climb_airspeed_mps / KT, r->climb_theta_rad / DEG);
-        printf("min height %.0f ft\n", r->min_height_m / FT);
+        printf("min height %.0f ft after first passing 50 ft\n",
+               r->min_height_m / FT);
     }
     printf("F-factor   peak %.3f, 1 km mean peak %.3f\n", r->ffactor_peak,
            r->ffactor_1km_peak);
@@ -285,6 +293,16 @@ int main(int argc, char **argv)
         } else if (!strcmp(o, "--gradient-scale")) {
             NEED();
             sp.sim.gradient_scale = atof(a);
+        } else if (!strcmp(o, "--isa")) {
+            sp.sim.density_mode = WS_DENSITY_ISA;
+        } else if (!strcmp(o, "--rudder-ydot-scale")) {
+            NEED();
+            sp.rudder_ydot_scale = atof(a);
+        } else if (!strcmp(o, "--roll-thrust")) {
+            NEED();
+            sp.takeoff_thrust_max_ratio = atof(a);
+        } else if (!strcmp(o, "--rotate-speed")) {
+            VAL('V', sp.rotate_speed_mps);
         } else if (!strcmp(o, "--no-classify")) {
             sp.classify = 0;
         } else if (!strcmp(o, "--go-around")) {
