@@ -58,6 +58,8 @@ static void usage(FILE *f)
         "  --roll-thrust R      takeoff roll thrust limit, fraction of max "
         "(default 0.75)\n"
         "  --rotate-speed V     takeoff rotation airspeed (default 115kt)\n"
+        "  --rotate-gain K      pitch gain on the gear, rad/rad (default "
+        "2)\n"
         "  --no-classify        do not fly the go-around re-runs\n"
         "  --go-around          the primary flight also goes around\n"
         "  --csv F              trajectory CSV (go-around re-runs: F with "
@@ -301,6 +303,9 @@ int main(int argc, char **argv)
         } else if (!strcmp(o, "--roll-thrust")) {
             NEED();
             sp.takeoff_thrust_max_ratio = atof(a);
+        } else if (!strcmp(o, "--rotate-gain")) {
+            NEED();
+            sp.rotate_pitch_gain = atof(a);
         } else if (!strcmp(o, "--rotate-speed")) {
             VAL('V', sp.rotate_speed_mps);
         } else if (!strcmp(o, "--no-classify")) {
