@@ -280,7 +280,7 @@ static ws_status newton(trim_ctx *c, double x[NX_], double r[NX_],
 {
     const ws_trim_spec *s = c->spec;
     double J[NX_ * NX_], dx[NX_], xt[NX_], rp[NX_], rm[NX_], rt[NX_];
-    double h[NX_], nr, nt, lam;
+    double h[NX_], nr, nt = 0.0, lam;
     double Tscale = c->ac->mass_kg * 9.80665;
     int it, j, i, piv;
     ws_status rc;
@@ -394,8 +394,14 @@ ws_status ws_trim(const ws_aircraft *ac, const ws_sim_config *cfg,
         goto done;
     }
     initial_guess(&c, air.rho_kgpm3, g > 0.0 ? g : WS_G0, x);
-    if ((rc = newton(&c, x, r, &iters, err)) != WS_OK)
+    if ((rc = newton(&c, x, r, &iters, err)) != WS_OK) {
+        /* Stuck at zero thrust: the path is too steep for the drag. */
+        if (rc == WS_E_NOCONVERGE && x[2] <= 1e-3 * ac->mass_kg * WS_G0)
+            rc = ws__error(err, WS_E_RANGE, "no trim: the path needs "
+                           "negative thrust (descent too steep for the drag "
+                           "at %.3g m/s)", spec->airspeed_mps);
         goto done;
+    }
 
     /* Result, with the kinematics checked against the requested path. */
     memset(&res, 0, sizeof res);
