@@ -23,6 +23,27 @@
 #define KT (1852.0 / 3600.0)
 #define DEG (3.14159265358979323846 / 180.0)
 
+/* --step-gust: the wind of Fig. 4.10-4.11, uniform, rising linearly over
+ * 0.5 s at t = 20 s and then held (dW/dt reported during the rise). */
+typedef struct step_gust {
+    double w[3];
+} step_gust;
+
+static int step_gust_fn(void *ud, double t, const double pos[3],
+                        ws_wind_sample *o)
+{
+    const step_gust *g = ud;
+    double a = (t - 20.0) / 0.5, f = a <= 0.0 ? 0.0 : (a >= 1.0 ? 1.0 : a);
+    int i;
+    (void)pos;
+    memset(o, 0, sizeof *o);
+    for (i = 0; i < 3; i++) {
+        o->wind_ned_mps[i] = f * g->w[i];
+        o->dwdt_ned_mps2[i] = (a > 0.0 && a < 1.0) ? g->w[i] / 0.5 : 0.0;
+    }
+    return 0;
+}
+
 static void usage(FILE *f)
 {
     fputs(
@@ -35,6 +56,9 @@ static void usage(FILE *f)
         "  --analytic           the analytic field behind the SYNTHETIC "
         "JAWS-like grids\n"
         "  --const N,E,D        constant wind, m/s, F_E (down +)\n"
+        "  --step-gust X,Y,Z    kt, path frame (tailwind +, toward the "
+        "right +, down +):\n"
+        "                       a wind step at t = 20 s (Fig. 4.10-4.11)\n"
         "  --outside P          grid outside policy: clamp (default), "
         "ambient, error\n"
         "  --path NAME          preset AB CD GH YZ IJ KL (Tables 5.1-5.2; "
@@ -194,6 +218,8 @@ int main(int argc, char **argv)
     const char *csv = NULL, *nc = NULL, *pathname = "AB";
     const char *windname = "still air";
     int phase, i, analytic = 0, have_const = 0, outside = WS_OUTSIDE_CLAMP;
+    int have_gust = 0;
+    step_gust gust;
     int have_x0 = 0, have_y0 = 0, have_heading = 0, have_z0 = 0, ret = 1;
     double cw[3] = {0, 0, 0}, x0 = 0, y0 = 0, heading = 0, z0 = 0, v;
     ws_status rc;
@@ -249,6 +275,17 @@ int main(int argc, char **argv)
                 return 2;
             }
             have_const = 1;
+        } else if (!strcmp(o, "--step-gust")) {
+            NEED();
+            if (sscanf(a, "%lf,%lf,%lf", &gust.w[0], &gust.w[1],
+                       &gust.w[2]) != 3) {
+                fprintf(stderr, "ws-fly: --step-gust wants X,Y,Z (kt)\n");
+                return 2;
+            }
+            gust.w[0] *= KT;
+            gust.w[1] *= KT;
+            gust.w[2] *= KT;
+            have_gust = 1;
         } else if (!strcmp(o, "--outside")) {
             NEED();
             if (!strcmp(a, "clamp"))
@@ -372,6 +409,18 @@ int main(int argc, char **argv)
             return 1;
         }
         windname = "analytic JAWS-like field (SYNTHETIC)";
+    } else if (have_gust) {
+        /* path frame -> F_E: track azimuth psi = pi/2 + theta */
+        double psi = 0.5 * 3.14159265358979323846 + sp.path.heading_rad;
+        double gx = gust.w[0], gy = gust.w[1];
+        gust.w[0] = gx * cos(psi) - gy * sin(psi);
+        gust.w[1] = gx * sin(psi) + gy * cos(psi);
+        if ((rc = ws_wind_create_callback(step_gust_fn, &gust, &wind,
+                                          &err)) != WS_OK) {
+            fprintf(stderr, "ws-fly: %s\n", err.message);
+            return 1;
+        }
+        windname = "step gust at t = 20 s";
     } else if (have_const) {
         if ((rc = ws_wind_create_constant(cw, &wind, &err)) != WS_OK) {
             fprintf(stderr, "ws-fly: %s\n", err.message);
@@ -393,6 +442,25 @@ int main(int argc, char **argv)
         goto done;
     }
     print_results(&r, &sp, ac.name, windname);
+    {
+        /* lateral excursion of the primary flight above the window */
+        int32_t n, k;
+        const double *t = ws_scenario_trajectory(sc, 0, &n);
+        double ymax = 0.0, phimax = 0.0;
+        for (k = 0; t && k < n; k++) {
+            const double *row = t + (size_t)k * WS_TRAJ_NCOLS;
+            if (row[WS_TRAJ_HEIGHT] < sp.window_height_m &&
+                r.phase == WS_PHASE_APPROACH)
+                break;
+            if (fabs(row[WS_TRAJ_Y_PATH]) > ymax)
+                ymax = fabs(row[WS_TRAJ_Y_PATH]);
+            if (fabs(row[WS_TRAJ_PHI]) > phimax)
+                phimax = fabs(row[WS_TRAJ_PHI]);
+        }
+        printf("lateral    max |y| %.0f ft, max |bank| %.1f deg%s\n",
+               ymax / FT, phimax / DEG,
+               r.phase == WS_PHASE_APPROACH ? " (above the window)" : "");
+    }
     if (ws_scenario_errmsg(sc)[0])
         printf("note       %s\n", ws_scenario_errmsg(sc));
     ret = 0;
