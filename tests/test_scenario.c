@@ -447,6 +447,48 @@ static void test_errors(void **state)
     ws_scenario_free(NULL);
 }
 
+/* A grid with the ERROR outside policy ends the flight where the track
+ * leaves the box: start inside (x = 2 km), threshold outside (13.45 km). */
+static void test_left_field(void **state)
+{
+    ws_scenario_spec s;
+    ws_scenario_results r;
+    ws_grid *g;
+    ws_wind *w;
+    ws_grid_wind_opts o;
+    ws_error err;
+    (void)state;
+    ws_assert_ok(ws_grid_load("data/5AU1847.wsg", &g, &err));
+    ws_grid_wind_opts_init(&o);
+    o.outside = WS_OUTSIDE_ERROR;
+    o.time_clamp = 1;
+    ws_assert_ok(ws_wind_create_grid(g, &o, &w, &err));
+    spec_east(&s, 600.0);
+    s.path.x0_m = 2000.0;
+    s.path.y0_m = 6000.0;
+    s.classify = 0;
+    r = fly(&s, w, NULL);
+    assert_int_equal(r.outcome, WS_OUTCOME_LEFT_FIELD);
+    /* it stopped near the box's east edge, x = 12 km: 1450 m before the
+     * threshold */
+    ws_assert_near(r.end_x_m, -1450.0, 80.0, 0);
+    ws_wind_free(w);
+    ws_grid_free(g);
+}
+
+static void test_time_limit(void **state)
+{
+    ws_scenario_spec s;
+    ws_scenario_results r;
+    (void)state;
+    spec_east(&s, 0.0);
+    s.time_limit_s = 10.0;
+    r = fly(&s, NULL, NULL);
+    assert_int_equal(r.outcome, WS_OUTCOME_TIME_LIMIT);
+    ws_assert_near(r.end_time_s, 10.0, 0.11, 0);
+    assert_int_equal(r.window_reached, 0);
+}
+
 /* Presets follow Tables 5.1-5.2 in the dissertation's frame. */
 static void test_presets(void **state)
 {
@@ -480,6 +522,8 @@ int main(void)
         cmocka_unit_test(test_go_around_flow),
         cmocka_unit_test(test_csv),
         cmocka_unit_test(test_errors),
+        cmocka_unit_test(test_left_field),
+        cmocka_unit_test(test_time_limit),
         cmocka_unit_test(test_presets),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
