@@ -1489,7 +1489,6 @@ typedef struct ws_scenario_results {
     int32_t window_reached;   /* primary flight crossed the window plane  */
     int32_t window_met;       /* |dZ100| <= 12 ft and |dY100| <= 75 ft    */
     int32_t n_flights;        /* trajectories stored (1..3)               */
-    int32_t reserved_;
     /* trim at the start (approach) or the climb reference (takeoff) */
     double trim_airspeed_mps, trim_alpha_rad, trim_theta_rad, trim_thrust_N;
     double trim_stabilizer_rad, trim_elevator_rad, trim_residual;
@@ -1500,8 +1499,9 @@ typedef struct ws_scenario_results {
     double dZ100_m, dU100_mps, dY100_m, dV100_mps;
     double ga_time_s;         /* primary flight's cone exit (NaN if none) */
     double ga_height_m;
-    /* N_S = (W_Z/Z) dW_X/dX along the primary flight, from the start to
-     * the window (to the end if the window is not reached) */
+    /* N_S = (W_Z/Z) dW_X/dX along the primary flight, over the frames
+     * from the start to the window that are above the window height
+     * (Z floored at 1 m) */
     double ns_time_ratio1, ns_time_ratio2; /* shares of frames, 0..1      */
     double ns_max_abs_ps2;
     /* F-factor F = Wdot_X/g + W_ZE/V (along-track, W_ZE down +) */
@@ -1565,8 +1565,8 @@ enum ws_traj_col {
     WS_TRAJ_WIND_X, WS_TRAJ_WIND_Y, WS_TRAJ_WIND_Z, /* path frame, m/s:
                                     x tailwind +, z down +                */
     WS_TRAJ_FFACTOR, WS_TRAJ_NS,
-    WS_TRAJ_MODE,             /* 0 approach/roll, 1 go-around, 2 rotation
-                                 or climb, 3 on ground after touchdown    */
+    WS_TRAJ_MODE,             /* 0 approach or takeoff roll, 1 go-around,
+                                 2 takeoff rotation and climb-out         */
     WS_TRAJ_NCOLS
 };
 WS_API const double *ws_scenario_trajectory(const ws_scenario *sc,
