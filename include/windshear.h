@@ -1489,6 +1489,7 @@ typedef struct ws_scenario_results {
     int32_t window_reached;   /* primary flight crossed the window plane  */
     int32_t window_met;       /* |dZ100| <= 12 ft and |dY100| <= 75 ft    */
     int32_t n_flights;        /* trajectories stored (1..3)               */
+    int32_t reserved_;
     /* trim at the start (approach) or the climb reference (takeoff) */
     double trim_airspeed_mps, trim_alpha_rad, trim_theta_rad, trim_thrust_N;
     double trim_stabilizer_rad, trim_elevator_rad, trim_residual;
