@@ -274,8 +274,9 @@ void ws__scn_fill_row(const ws_state *x, const ws_air_data *air,
     row[WS_TRAJ_MODE] = (double)mode;
 }
 
-/* Largest mean of F over 1 km of track (centred window, clipped at the
- * ends; trapezoidal in the along-track distance, which must increase). */
+/* Largest mean of F over 1 km of track (centred windows lying wholly on
+ * the flown track; the whole track's mean if it is shorter than 1 km;
+ * trapezoidal in the along-track distance, which must increase). */
 void ws__scn_ffactor_1km(const ws__traj *t, double *out_peak)
 {
     double *cum, best = NAN;
@@ -325,7 +326,7 @@ void ws__scn_ffactor_1km(const ws__traj *t, double *out_peak)
                                     : 0.0);
         }
         span = b - a;
-        if (span > 1.0) {
+        if (span > 999.0 || (S_(n - 1) - S_(0) < 1000.0 && span > 1.0)) {
             double m = (ib - ia) / span;
             if (isnan(best) || m > best)
                 best = m;

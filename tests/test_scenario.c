@@ -9,6 +9,8 @@
 
 #include <stdlib.h>
 
+#include "ws_scenario_int.h"
+
 #define FT 0.3048
 #define KT (1852.0 / 3600.0)
 #define DEG (3.14159265358979323846 / 180.0)
@@ -489,6 +491,69 @@ static void test_time_limit(void **state)
     assert_int_equal(r.window_reached, 0);
 }
 
+/* N_S and F-factor of one frame from a constructed wind sample: track
+ * heading north-east, 5 m/s downdraft, tailwind growing 0.01 1/s along
+ * the track, a 0.2 m/s^2 local rise of the tailwind. */
+static void test_frame_diagnostics(void **state)
+{
+    ws_scenario sc;
+    ws_state x, xd;
+    ws_air_data air;
+    ws__frame f;
+    double c = cos(0.25 * 3.14159265358979), V = 70.0, VE;
+    int i, j;
+    (void)state;
+    memset(&sc, 0, sizeof sc);
+    sc.e[0] = c;
+    sc.e[1] = c;
+    sc.nrm[0] = -c;
+    sc.nrm[1] = c;
+    memset(&x, 0, sizeof x);
+    memset(&xd, 0, sizeof xd);
+    memset(&air, 0, sizeof air);
+    x.pos_ned_m[2] = -100.0;
+    air.airspeed_mps = V;
+    air.wind.wind_ned_mps[2] = 5.0;
+    /* G = 0.01 e e^T in the horizontal block: dWx/dx along e = 0.01 */
+    for (i = 0; i < 2; i++)
+        for (j = 0; j < 2; j++)
+            air.wind.grad_ned_ps[i * 3 + j] = 0.01 * sc.e[i] * sc.e[j];
+    air.wind.dwdt_ned_mps2[0] = 0.2 * c;
+    air.wind.dwdt_ned_mps2[1] = 0.2 * c;
+    VE = 65.0; /* ground speed along the track */
+    xd.pos_ned_m[0] = VE * c;
+    xd.pos_ned_m[1] = VE * c;
+    xd.pos_ned_m[2] = 3.4;
+    ws__scn_frame(&sc, &x, &xd, &air, 9.80665, &f);
+    ws_assert_near(f.dwx_dx, 0.01, 1e-15, 0);
+    ws_assert_near(f.ns, 5.0 / 100.0 * 0.01, 1e-15, 0);
+    /* Wdot_x = 0.2 + 0.01 * 65 (Eq. 2.6), F = Wdot_x / g + W_ZE / V */
+    ws_assert_near(f.F, (0.2 + 0.01 * VE) / 9.80665 + 5.0 / V, 1e-12, 0);
+    ws_assert_near(f.vg, VE, 1e-12, 0);
+    ws_assert_near(f.ydot, 0.0, 1e-12, 0);
+    ws_assert_near(f.h, 100.0, 0, 0);
+}
+
+/* The 1 km mean of an F rising linearly along the track is F at the
+ * window's centre; its largest value sits 500 m from the end. */
+static void test_ffactor_1km(void **state)
+{
+    ws__traj t;
+    double row[WS_TRAJ_NCOLS], peak;
+    int k;
+    (void)state;
+    memset(&t, 0, sizeof t);
+    memset(row, 0, sizeof row);
+    for (k = 0; k <= 300; k++) { /* 0..3000 m every 10 m */
+        row[WS_TRAJ_X_PATH] = 10.0 * k;
+        row[WS_TRAJ_FFACTOR] = 1e-4 * 10.0 * k;
+        ws_assert_ok(ws__scn_push(&t, row));
+    }
+    ws__scn_ffactor_1km(&t, &peak);
+    ws_assert_near(peak, 1e-4 * 2500.0, 1e-9, 0);
+    free(t.rows);
+}
+
 /* Presets follow Tables 5.1-5.2 in the dissertation's frame. */
 static void test_presets(void **state)
 {
@@ -522,6 +587,8 @@ int main(void)
         cmocka_unit_test(test_go_around_flow),
         cmocka_unit_test(test_csv),
         cmocka_unit_test(test_errors),
+        cmocka_unit_test(test_frame_diagnostics),
+        cmocka_unit_test(test_ffactor_1km),
         cmocka_unit_test(test_left_field),
         cmocka_unit_test(test_time_limit),
         cmocka_unit_test(test_presets),
