@@ -554,6 +554,47 @@ static void test_ffactor_1km(void **state)
     free(t.rows);
 }
 
+/* ws-fly end to end: GH through the bundled grid is light; the CSV has a
+ * header and rows; bad usage fails.  g_bin: $(BUILD)/bin from argv[0]. */
+static char g_bin[512];
+
+static int file_contains(const char *path, const char *needle)
+{
+    char buf[8192];
+    size_t n;
+    FILE *f = fopen(path, "r");
+    if (!f)
+        return 0;
+    n = fread(buf, 1, sizeof buf - 1, f);
+    fclose(f);
+    buf[n] = '\0';
+    return strstr(buf, needle) != NULL;
+}
+
+static void test_cli(void **state)
+{
+    char cmd[2048], out[600], csv[600];
+    (void)state;
+    snprintf(out, sizeof out, "%s/../ws_fly_test.out", g_bin);
+    snprintf(csv, sizeof csv, "%s/../ws_fly_test.csv", g_bin);
+    snprintf(cmd, sizeof cmd,
+             "%s/ws-fly approach --aircraft PA --wind data/5AU1847.wsg "
+             "--path GH --z0 0ft --csv %s > %s 2>&1",
+             g_bin, csv, out);
+    assert_int_equal(system(cmd), 0);
+    assert_true(file_contains(out, "severity   light"));
+    assert_true(file_contains(out, "CAT II     dZ100"));
+    assert_true(file_contains(csv, "t_s,x_ned_m,y_ned_m,z_ned_m"));
+    snprintf(cmd, sizeof cmd, "%s/ws-fly takeoff --z0 12parsecs > %s 2>&1",
+             g_bin, out);
+    assert_int_not_equal(system(cmd), 0);
+    assert_true(file_contains(out, "bad value '12parsecs'"));
+    snprintf(cmd, sizeof cmd, "%s/ws-fly hover > %s 2>&1", g_bin, out);
+    assert_int_not_equal(system(cmd), 0);
+    remove(out);
+    remove(csv);
+}
+
 /* Presets follow Tables 5.1-5.2 in the dissertation's frame. */
 static void test_presets(void **state)
 {
@@ -576,7 +617,7 @@ static void test_presets(void **state)
                      WS_E_OPTION);
 }
 
-int main(void)
+int main(int argc, char **argv)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_still_air),
@@ -592,6 +633,14 @@ int main(void)
         cmocka_unit_test(test_left_field),
         cmocka_unit_test(test_time_limit),
         cmocka_unit_test(test_presets),
+        cmocka_unit_test(test_cli),
     };
+    /* $(BUILD)/tests/test_scenario -> $(BUILD)/bin */
+    const char *slash = argc > 0 ? strrchr(argv[0], '/') : NULL;
+    if (slash)
+        snprintf(g_bin, sizeof g_bin, "%.*s/../bin", (int)(slash - argv[0]),
+                 argv[0]);
+    else
+        snprintf(g_bin, sizeof g_bin, "../bin");
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
