@@ -24,9 +24,10 @@
  *            components and are the integrated state, as in the dissertation.
  *
  * THREADS  No global mutable state.  A ws_sim is used by one thread at a
- *   time; different sims may run in different threads.  A ws_wind or
- *   ws_grid is immutable after creation and may be shared by any number of
- *   sims in any threads (host callbacks inside a ws_wind must then be
+ *   time; different sims may run in different threads.  A ws_wind is
+ *   immutable after creation, and a ws_grid must not be changed
+ *   (ws_grid_set_var) once a wind uses it; both may then be shared by any
+ *   number of sims in any threads (host callbacks inside a ws_wind must then be
  *   thread-safe themselves).  ws_strerror, ws_version_*, ws_to_si and the
  *   pure math helpers are safe from any thread.
  *
@@ -549,7 +550,9 @@ WS_API ws_status ws_atmosphere_isa(double alt_msl_m, double *out_rho_kgpm3,
  *
  * Built-in aerodynamic model (the appendix's stability-derivative form,
  * Eq. 2.11), with qbar = rho V^2 / 2, alpha and beta per Eq. 2.12, rates
- * non-dimensionalised with the RELATIVE rates (Eq. 2.17):
+ * non-dimensionalised with the RELATIVE rates (Eq. 2.17; with
+ * moment_axes = WS_AXES_STABILITY the lateral rate derivatives multiply
+ * the stability-axis rates p_s = p cos a + r sin a, r_s = r cos a - p sin a):
  *   C_L = CL0 + CLa a + CLa2 max(0, a - alpha_star)^2
  *         + (c/2V)(CLadot adot + CLq q_rel) + CLde de + CLit iT
  *   C_D = CD0 + CDa a + CDa2 a^2 + CDde |de|
@@ -623,7 +626,8 @@ WS_API ws_status ws_aircraft_check(const ws_aircraft *ac, ws_error *err);
  * State, controls, air data.
  * ---------------------------------------------------------------------- */
 typedef struct ws_state {
-    double time_s;
+    double time_s;              /* simulation time, s (any epoch; the
+                                   wind fields are queried at it)      */
     double vel_air_body_mps[3]; /* u, v, w: V relative to the air, F_B */
     double omega_body_radps[3]; /* p, q, r: inertial body rates, F_B    */
     double euler_rad[3];        /* phi, theta, psi (3-2-1), F_E -> F_B  */
@@ -636,9 +640,12 @@ typedef struct ws_state {
 
 typedef struct ws_controls {
     double elevator_rad;        /* delta_e, + trailing edge down        */
-    double aileron_rad;         /* delta_a, + gives + roll moment (data) */
-    double rudder_rad;          /* delta_r                              */
-    double stabilizer_rad;      /* i_T, stabilizer incidence            */
+    double aileron_rad;         /* delta_a; its moment sign is the data's:
+                                   C_l = ... + Clda da                  */
+    double rudder_rad;          /* delta_r; sign as the data's Cndr (the
+                                   shipped files: + rudder, - yaw)      */
+    double stabilizer_rad;      /* i_T, stabilizer incidence, + leading
+                                   edge up (nose-down moment for Cmit<0) */
     double thrust_cmd;          /* N/s (WS_ENGINE_RATE) or N (LEVEL)    */
 } ws_controls;                  /* held constant over one ws_step      */
 
@@ -650,7 +657,8 @@ typedef struct ws_air_data {
     double alpha_dot_radps;     /* Eq. 2.13, solved with the forces     */
     double beta_dot_radps;
     double omega_rel_body_radps[3]; /* p, q, r relative to the air (2.17) */
-    double omega_wind_body_radps[3];/* L_BE * (1/2) curl W              */
+    double omega_wind_body_radps[3];/* L_BE * (1/2) curl W, always filled;
+                                   Cases C and E do not subtract it     */
     double rho_kgpm3;
     double qbar_Pa;             /* rho V^2 / 2                          */
     double height_m;            /* -Z_E, above the earth-frame origin   */
@@ -679,8 +687,8 @@ typedef struct ws_force_out {
     double moment_body_Nm[3];
     double dforce_dalphadot[3];   /* N per rad/s  */
     double dmoment_dalphadot[3];  /* N m per rad/s */
-    double dforce_dbetadot[3];
-    double dmoment_dbetadot[3];
+    double dforce_dbetadot[3];    /* N per rad/s  */
+    double dmoment_dbetadot[3];   /* N m per rad/s */
 } ws_force_out;
 
 typedef int (*ws_force_fn)(void *user_data, const ws_force_in *in,
@@ -708,7 +716,8 @@ typedef struct ws_sim_config {
     uint32_t struct_size;       /* set by ws_sim_config_init            */
     int32_t integrator;         /* enum ws_integrator                   */
     double max_substep_s;       /* RK4 substep bound inside one ws_step */
-    double cvode_rtol, cvode_atol;
+    double cvode_rtol, cvode_atol; /* one atol for every state entry (m,
+                                   m/s, rad, N alike): 1e-8 default     */
     int32_t deriv_mode;         /* enum ws_deriv_mode                   */
     int32_t wind_rotation;      /* 1: Eq. 2.17; 0: p_rel = p (Case C, E) */
     int32_t lateral_gradients;  /* 1; 0 zeroes dW/dY_lat (Case D)       */
@@ -793,8 +802,10 @@ typedef struct ws_shear_terms {
     double wind_body_mps[3];        /* W_X, W_Y, W_Z (Eq. 2.3)          */
     double wind_dot_body_mps2[3];   /* Wdot_X, Wdot_Y, Wdot_Z (Eq. 2.5) */
     double wind_dot_ned_mps2[3];    /* Wdot_XE.. (Eq. 2.6)              */
-    double omega_wind_ned_radps[3]; /* (1/2) curl W, F_E (Eq. 2.16)     */
-    double omega_wind_body_radps[3];/* L_BE omega_W (Eq. 2.17)          */
+    double omega_wind_ned_radps[3]; /* (1/2) curl W, F_E (Eq. 2.16); zero
+                                       when cfg drops the rotation (C, E),
+                                       i.e. what the host must subtract */
+    double omega_wind_body_radps[3];/* L_BE omega_W (Eq. 2.17), ditto     */
     double vel_inertial_ned_mps[3]; /* Xdot_E.. (Eq. 2.9)               */
     ws_wind_sample wind;            /* after the cfg options            */
 } ws_shear_terms;

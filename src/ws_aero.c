@@ -38,6 +38,13 @@ static void builtin(const ws_force_in *in, ws_force_out *out, double ce,
          + k->CLde * u->elevator_rad + k->CLit * u->stabilizer_rad;
     CD = k->CD0 + k->CDa * al + k->CDa2 * al * al
          + k->CDde * fabs(u->elevator_rad);
+    if (k->moment_axes == WS_AXES_STABILITY) {
+        /* stability-axis derivatives multiply stability-axis rates:
+         * rotate (p, r) by alpha about y like the moments below */
+        double pb = pr, rb = rr;
+        pr = pb * ca + rb * sa;
+        rr = rb * ca - pb * sa;
+    }
     CY = k->CYb * be + bs * (k->CYp * pr + k->CYr * rr) + k->CYda * u->aileron_rad
          + k->CYdr * u->rudder_rad;
     Cl = k->Clb * be + bs * (k->Clp * pr + k->Clr * rr) + k->Clda * u->aileron_rad

@@ -49,6 +49,20 @@ static int rhs(sunrealtype t, N_Vector y, N_Vector yd, void *ud)
     return 0;
 }
 
+/* CVODE must never print: its messages are kept for ws_sim_errmsg.
+ * SUNDIALS 7 replaced the per-solver handler by context-wide handlers. */
+#if SUNDIALS_VERSION_MAJOR >= 7
+static void err_handler(int line, const char *function, const char *file,
+                        const char *msg, SUNErrCode code, void *ud,
+                        SUNContext ctx)
+{
+    ws__cvode *cv = (ws__cvode *)ud;
+    (void)line; (void)file; (void)ctx;
+    snprintf(cv->cv_msg, sizeof cv->cv_msg, "CVODE %s (%d): %s",
+             function ? function : "", (int)code, msg ? msg : "");
+}
+#define WS_SUN_COMM_NULL SUN_COMM_NULL
+#else
 static void err_handler(int code, const char *module, const char *function,
                         char *msg, void *ud)
 {
@@ -57,6 +71,8 @@ static void err_handler(int code, const char *module, const char *function,
              module ? module : "CVODE", function ? function : "", code,
              msg ? msg : "");
 }
+#define WS_SUN_COMM_NULL NULL
+#endif
 
 void ws__cvode_free(ws__cvode *cv)
 {
@@ -80,8 +96,13 @@ ws_status ws__cvode_new(ws_sim *sim, ws__cvode **out, ws_error *err)
     if (!cv)
         return ws__error(err, WS_E_NOMEM, "cannot allocate the CVODE backend");
     cv->sim = sim;
-    if (SUNContext_Create(NULL, &cv->ctx) != 0)
+    if (SUNContext_Create(WS_SUN_COMM_NULL, &cv->ctx) != 0)
         goto fail;
+#if SUNDIALS_VERSION_MAJOR >= 7
+    if (SUNContext_ClearErrHandlers(cv->ctx) != 0
+        || SUNContext_PushErrHandler(cv->ctx, err_handler, cv) != 0)
+        goto fail;
+#endif
     cv->y = N_VNew_Serial(WS_NSTATE, cv->ctx);
     if (!cv->y)
         goto fail;
@@ -89,8 +110,10 @@ ws_status ws__cvode_new(ws_sim *sim, ws__cvode **out, ws_error *err)
     cv->mem = CVodeCreate(CV_ADAMS, cv->ctx);
     if (!cv->mem)
         goto fail;
+#if SUNDIALS_VERSION_MAJOR < 7
     if (CVodeSetErrHandlerFn(cv->mem, err_handler, cv) != CV_SUCCESS)
         goto fail;
+#endif
     if (CVodeInit(cv->mem, rhs, 0.0, cv->y) != CV_SUCCESS)
         goto fail;
     cv->nls = SUNNonlinSol_FixedPoint(cv->y, 0, cv->ctx);
@@ -133,7 +156,11 @@ ws_status ws__cvode_advance(ws_sim *sim, double dt, const ws_controls *u,
     }
     cv->rhs_rc = WS_OK;
     cv->cv_msg[0] = '\0';
-    CVodeSetStopTime(cv->mem, t0 + dt);
+    if (CVodeSetStopTime(cv->mem, t0 + dt) != CV_SUCCESS) {
+        cv->valid = 0;
+        return ws__error(err, WS_E_SOLVER, "CVodeSetStopTime failed: %s",
+                         cv->cv_msg);
+    }
     flag = CVode(cv->mem, t0 + dt, cv->y, &tret, CV_NORMAL);
     if (flag < 0) {
         cv->valid = 0;   /* history now ahead of the (rolled back) state */

@@ -529,6 +529,9 @@ ws_status ws_scenario_create(const ws_scenario_spec *spec,
     sc->e[1] = sin(sc->psi_track);
     sc->nrm[0] = -sc->e[1];
     sc->nrm[1] = sc->e[0];
+    /* Case D zeroes the gradient across THIS path (Table 5.3: the
+     * runway-frame dW/dY_E), so the sim needs the track azimuth. */
+    sc->spec.sim.lateral_track_rad = sc->psi_track;
     if (spec->phase == WS_PHASE_APPROACH)
         rc = approach_prepare(sc, err);
     else

@@ -318,6 +318,16 @@ static ws_status backward_prepare(ws_sim *s, ws__eom *e, double *wb,
     return WS_OK;
 }
 
+#define WS_RK4_MAX_SUBSTEPS 1000000
+
+static void clamp_thrust(const ws_aircraft *ac, double y[WS_NSTATE])
+{
+    if (y[12] > ac->thrust_max_N)
+        y[12] = ac->thrust_max_N;
+    else if (y[12] < ac->thrust_min_N)
+        y[12] = ac->thrust_min_N;
+}
+
 static ws_status rk4_advance(ws_sim *s, const ws__eom *e, double dt,
                              const ws_controls *u, ws_state *xo)
 {
@@ -326,9 +336,15 @@ static ws_status rk4_advance(ws_sim *s, const ws__eom *e, double dt,
     ws_status rc;
     int n, i, j, st;
 
-    n = (int)ceil(dt / s->cfg.max_substep_s - 1e-9);
-    if (n < 1)
-        n = 1;
+    {
+        /* in double first: dt / max_substep can exceed INT_MAX */
+        double nd = ceil(dt / s->cfg.max_substep_s - 1e-9);
+        if (!(nd <= WS_RK4_MAX_SUBSTEPS))
+            return ws__error(&s->last, WS_E_RANGE, "dt %g s needs %.3g RK4 "
+                             "substeps of at most %g s (limit %d per step)",
+                             dt, nd, s->cfg.max_substep_s, WS_RK4_MAX_SUBSTEPS);
+        n = nd < 1.0 ? 1 : (int)nd;
+    }
     h = dt / n;
     ws__state_pack(&s->x, y);
     t0 = s->x.time_s;
@@ -346,6 +362,9 @@ static ws_status rk4_advance(ws_sim *s, const ws__eom *e, double dt,
         }
         for (j = 0; j < WS_NSTATE; j++)
             y[j] += h / 6.0 * (k[0][j] + 2.0 * k[1][j] + 2.0 * k[2][j] + k[3][j]);
+        /* The thrust limits are a constraint, not part of the smooth ODE:
+         * a substep may carry F_T past them; put it back on the limit. */
+        clamp_thrust(&s->ac, y);
     }
     /* t0 + dt exactly, not a sum of substeps, so host clocks agree. */
     ws__state_unpack(y, t0 + dt, xo);
@@ -379,8 +398,16 @@ ws_status ws_step(ws_sim *s, double dt, const ws_controls *u)
         ws__eom saved = s->eom;
         s->eom = e;  /* CVODE's right-hand side reads the held values */
         rc = ws__cvode_advance(s, dt, u, &xn, &s->last);
-        if (rc == WS_OK)
+        if (rc == WS_OK) {
+            double y[WS_NSTATE];
+            ws__state_pack(&xn, y);
+            if (y[12] > s->ac.thrust_max_N || y[12] < s->ac.thrust_min_N) {
+                clamp_thrust(&s->ac, y);
+                ws__state_unpack(y, xn.time_s, &xn);
+                ws__cvode_reset(s->cv);  /* its history holds the old value */
+            }
             rc = check_state(&xn, &s->last);
+        }
         if (rc != WS_OK) {
             s->eom = saved;
             ws__cvode_reset(s->cv);
@@ -459,6 +486,8 @@ ws_status ws_shear_terms_at(const ws_wind *wind, const ws_sim_config *cfg,
     if (!cfg) {
         ws_sim_config_init(&def);
         cfg = &def;
+    } else if (check_config(cfg, NULL) != WS_OK) {
+        return check_config(cfg, NULL);
     }
     for (i = 0; i < 3; i++) {
         in[i] = pos[i];

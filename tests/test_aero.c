@@ -136,6 +136,32 @@ static void lateral_axes_and_thrust(void **st)
     }
 }
 
+/* Stability-axis derivatives multiply stability-axis rates: a pure body
+ * roll rate p at alpha is p cos(a) of roll and -p sin(a) of yaw there. */
+static void stability_axis_rates(void **st)
+{
+    ws_aircraft ac;
+    ws_controls u;
+    ws_force_out f;
+    ws_air_data ad;
+    const double pb[3] = {0.1, 0.0, 0.0};
+    double a = 8.0 * DEG, V = 70.0, qS, bs, ps, rs, Cl, Cn;
+    (void)st;
+    ws_aircraft_generic(&ac);
+    assert_int_equal(ac.aero.moment_axes, WS_AXES_STABILITY);
+    memset(&u, 0, sizeof u);
+    eval(&ac, a, 0.0, V, pb, &u, 0.0, &f, &ad);
+    qS = 0.5 * V * V * ac.wing_area_m2;
+    bs = ac.span_m / (2 * V);
+    ps = 0.1 * cos(a);
+    rs = -0.1 * sin(a);
+    Cl = bs * (ac.aero.Clp * ps + ac.aero.Clr * rs);
+    Cn = bs * (ac.aero.Cnp * ps + ac.aero.Cnr * rs);
+    ws_assert_near(f.moment_body_Nm[0], qS * ac.span_m * (Cl * cos(a) - Cn * sin(a)), 1e-6, 1e-12);
+    ws_assert_near(f.moment_body_Nm[2], qS * ac.span_m * (Cl * sin(a) + Cn * cos(a)), 1e-6, 1e-12);
+    ws_assert_near(f.force_body_N[1], qS * bs * (ac.aero.CYp * ps + ac.aero.CYr * rs), 1e-6, 1e-12);
+}
+
 static void aircraft_check(void **st)
 {
     ws_aircraft ac;
@@ -170,6 +196,7 @@ int main(void)
         cmocka_unit_test(longitudinal_forces),
         cmocka_unit_test(rates_and_sensitivities),
         cmocka_unit_test(lateral_axes_and_thrust),
+        cmocka_unit_test(stability_axis_rates),
         cmocka_unit_test(aircraft_check),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);

@@ -555,6 +555,126 @@ static void backward_differences(void **st)
     ws_wind_free(wind);
 }
 
+/* Solid-body rotation of the air mass, W = Omega x (X - X0): its half
+ * curl is Omega exactly (Eq. 2.16), written here without the library's
+ * curl formula, so a sign slip in Eq. 2.16-2.17 cannot pass. */
+static int spin(void *ud, double t, const double X[3], ws_wind_sample *o)
+{
+    const double *O = (const double *)ud;
+    double r[3] = {X[0] - 500.0, X[1] + 300.0, X[2] + 400.0};
+    (void)t;
+    memset(o, 0, sizeof *o);
+    o->wind_ned_mps[0] = O[1] * r[2] - O[2] * r[1];
+    o->wind_ned_mps[1] = O[2] * r[0] - O[0] * r[2];
+    o->wind_ned_mps[2] = O[0] * r[1] - O[1] * r[0];
+    /* d(Omega x r)/dr = [Omega x] */
+    o->grad_ned_ps[1] = -O[2]; o->grad_ned_ps[2] = O[1];
+    o->grad_ned_ps[3] = O[2];  o->grad_ned_ps[5] = -O[0];
+    o->grad_ned_ps[6] = -O[1]; o->grad_ned_ps[7] = O[0];
+    return 0;
+}
+
+static void solid_body_rotation(void **st)
+{
+    const double Om[3] = {0.003, -0.002, 0.005};
+    ws_wind *wind;
+    ws_sim_config cfg;
+    ws_aircraft ac;
+    ws_sim *sim;
+    ws_state x, xd;
+    ws_controls u;
+    ws_air_data ad;
+    ws_shear_terms sh;
+    double L[9];
+    int i, j;
+    (void)st;
+    ws_assert_ok(ws_wind_create_callback(spin, (void *)Om, &wind, NULL));
+    initial_state(&x);
+    default_controls(&u);
+    ws_assert_ok(ws_shear_terms_at(wind, NULL, 0.0, x.pos_ned_m, x.vel_air_body_mps,
+                                   x.euler_rad, x.omega_body_radps, &sh));
+    for (i = 0; i < 3; i++)
+        ws_assert_near(sh.omega_wind_ned_radps[i], Om[i], 1e-18, 1e-14);
+    /* the aircraft's relative rates: omega - L_BE Omega */
+    ws_sim_config_init(&cfg);
+    ws_aircraft_generic(&ac);
+    ws_assert_ok(ws_sim_create(&cfg, &ac, wind, &sim, NULL));
+    ws_assert_ok(ws_derivatives(sim, &x, &u, &xd, &ad));
+    ws_dcm_body_from_ned(x.euler_rad, L);
+    for (i = 0; i < 3; i++) {
+        double ob = 0.0;
+        for (j = 0; j < 3; j++)
+            ob += L[i * 3 + j] * Om[j];
+        ws_assert_near(ad.omega_rel_body_radps[i], x.omega_body_radps[i] - ob, 1e-15, 1e-12);
+    }
+    ws_sim_free(sim);
+    ws_wind_free(wind);
+}
+
+/* Case B: after two steps the held derivatives are the Eq. 5.1 backward
+ * differences of W_B, alpha and beta between the two step starts. */
+static void backward_held_values(void **st)
+{
+    ws_sim_config cfg;
+    ws_aircraft ac;
+    ws_wind *wind;
+    ws_sim *sim;
+    ws_state x, x1, xd;
+    ws_controls u;
+    ws_air_data a0, a1, ab;
+    double scale = 1.0, dt = 0.05, L[9];
+    int i;
+    (void)st;
+    ws_aircraft_generic(&ac);
+    ws_assert_ok(ws_wind_create_callback(wavy_wind, &scale, &wind, NULL));
+    initial_state(&x);
+    default_controls(&u);
+    ws_sim_config_init(&cfg);
+    ws_assert_ok(ws_sim_config_case(&cfg, 'B'));
+    ws_assert_ok(ws_sim_create(&cfg, &ac, wind, &sim, NULL));
+    ws_assert_ok(ws_sim_set_state(sim, &x));
+    /* first step after set_state: zero held derivatives */
+    ws_assert_ok(ws_sim_air_data(sim, &u, &a0));
+    ws_assert_ok(ws_step(sim, dt, &u));
+    ws_assert_ok(ws_derivatives(sim, &x, &u, &xd, &ab));
+    ws_assert_near(ab.alpha_dot_radps, 0.0, 0, 0);
+    ws_assert_near(ab.beta_dot_radps, 0.0, 0, 0);
+    ws_assert_ok(ws_sim_get_state(sim, &x1));
+    ws_assert_ok(ws_sim_air_data(sim, &u, &a1));
+    ws_assert_ok(ws_step(sim, dt, &u));
+    /* now held = (value at t1 - value at t0) / dt */
+    ws_assert_ok(ws_derivatives(sim, &x1, &u, &xd, &ab));
+    ws_assert_near(ab.alpha_dot_radps, (a1.alpha_rad - a0.alpha_rad) / dt, 1e-15, 1e-12);
+    ws_assert_near(ab.beta_dot_radps, (a1.beta_rad - a0.beta_rad) / dt, 1e-15, 1e-12);
+    /* translation uses Eq. 2.14 with the held W_B-dot */
+    {
+        double WBdot[3], VEb[3], cr[3], F[3];
+        ws_force_in fin;
+        ws_force_out fo;
+        const double *V = x1.vel_air_body_mps, *om = x1.omega_body_radps;
+        for (i = 0; i < 3; i++)
+            WBdot[i] = (a1.wind_body_mps[i] - a0.wind_body_mps[i]) / dt;
+        for (i = 0; i < 3; i++)
+            VEb[i] = V[i] + a1.wind_body_mps[i];
+        cr[0] = om[1] * VEb[2] - om[2] * VEb[1];
+        cr[1] = om[2] * VEb[0] - om[0] * VEb[2];
+        cr[2] = om[0] * VEb[1] - om[1] * VEb[0];
+        fin.t_s = x1.time_s; fin.state = &x1; fin.controls = &u; fin.air = &ab;
+        fin.aircraft = &ac;
+        ws_force_builtin(NULL, &fin, &fo);
+        ws_dcm_body_from_ned(x1.euler_rad, L);
+        for (i = 0; i < 3; i++) {
+            F[i] = fo.force_body_N[i] + fo.dforce_dalphadot[i] * ab.alpha_dot_radps
+                   + fo.dforce_dbetadot[i] * ab.beta_dot_radps;
+            ws_assert_near(xd.vel_air_body_mps[i],
+                           F[i] / ac.mass_kg + L[i * 3 + 2] * 9.80665 - cr[i] - WBdot[i],
+                           1e-10, 1e-10);
+        }
+    }
+    ws_sim_free(sim);
+    ws_wind_free(wind);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -564,6 +684,8 @@ int main(void)
         cmocka_unit_test(alpha_beta_rates_are_consistent),
         cmocka_unit_test(model_cases),
         cmocka_unit_test(backward_differences),
+        cmocka_unit_test(solid_body_rotation),
+        cmocka_unit_test(backward_held_values),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -308,11 +308,69 @@ static void cvode_agrees_with_rk4(void **st)
     fly(a, 30.0, 0.05, &xa);
     fly(b, 30.0, 0.05, &xb);
     print_message("RK4 vs CVODE after 30 s: %.3e\n", state_dist(&xa, &xb));
-    assert_true(state_dist(&xa, &xb) < 1e-4);
+    /* doc/theory.md quotes this figure (2e-7 at the time of writing) */
+    assert_true(state_dist(&xa, &xb) < 1e-6);
     assert_true(fabs(xa.time_s - xb.time_s) < 1e-12);
     ws_sim_free(a);
     ws_sim_free(b);
     ws_wind_free(w);
+}
+
+/* Thrust limits: a rate command driving F_T below its minimum must stop
+ * at the limit (not leave a state every later step rejects). */
+static void thrust_stays_within_limits(void **st)
+{
+    ws_sim_config cfg;
+    ws_aircraft ac;
+    ws_sim *s;
+    ws_state x, y;
+    ws_controls u;
+    int n;
+    (void)st;
+    ws_sim_config_init(&cfg);
+    ws_aircraft_generic(&ac);
+    ac.engine_mode = WS_ENGINE_RATE;
+    ac.thrust_min_N = 0.0;
+    ws_assert_ok(ws_sim_create(&cfg, &ac, NULL, &s, NULL));
+    start(&x, &u);
+    x.thrust_N = 100.0;
+    x.thrust_rate_Nps = -5000.0;
+    u.thrust_cmd = -5000.0;
+    ws_assert_ok(ws_sim_set_state(s, &x));
+    for (n = 0; n < 20; n++)
+        ws_assert_ok(ws_step(s, 0.05, &u));
+    ws_assert_ok(ws_sim_get_state(s, &y));
+    ws_assert_near(y.thrust_N, ac.thrust_min_N, 0, 0);
+    /* and the upper limit */
+    x.thrust_N = ac.thrust_max_N - 100.0;
+    x.thrust_rate_Nps = 5000.0;
+    u.thrust_cmd = 5000.0;
+    ws_assert_ok(ws_sim_set_state(s, &x));
+    for (n = 0; n < 20; n++)
+        ws_assert_ok(ws_step(s, 0.05, &u));
+    ws_assert_ok(ws_sim_get_state(s, &y));
+    ws_assert_near(y.thrust_N, ac.thrust_max_N, 0, 0);
+    ws_sim_free(s);
+}
+
+/* dt / max_substep beyond the substep cap is an error, not an overflow. */
+static void substep_count_bounded(void **st)
+{
+    ws_sim_config cfg;
+    ws_sim *s;
+    ws_state x, y;
+    ws_controls u;
+    (void)st;
+    ws_sim_config_init(&cfg);
+    cfg.max_substep_s = 1e-12;
+    s = make(&cfg, NULL);
+    start(&x, &u);
+    ws_assert_ok(ws_sim_set_state(s, &x));
+    assert_int_equal(ws_step(s, 0.05, &u), WS_E_RANGE);
+    ws_assert_ok(ws_sim_get_state(s, &y));
+    assert_memory_equal(&x, &y, sizeof x);
+    assert_non_null(strstr(ws_sim_errmsg(s), "substeps"));
+    ws_sim_free(s);
 }
 
 int main(void)
@@ -323,6 +381,8 @@ int main(void)
         cmocka_unit_test(force_model_and_ground),
         cmocka_unit_test(engine_lag),
         cmocka_unit_test(cvode_agrees_with_rk4),
+        cmocka_unit_test(thrust_stays_within_limits),
+        cmocka_unit_test(substep_count_bounded),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
