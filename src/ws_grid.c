@@ -98,7 +98,7 @@ void ws_grid_free(ws_grid *g)
 }
 
 ws_status ws__grid_alloc(const ws_grid_desc *d, const double *times_s,
-                         ws_grid **out, ws_error *err)
+                         int zero, ws_grid **out, ws_error *err)
 {
     ws_grid *g;
     size_t nnode = 0, nt;
@@ -117,6 +117,14 @@ ws_status ws__grid_alloc(const ws_grid_desc *d, const double *times_s,
                              "t[%ld] = %.17g s after t[%ld] = %.17g s",
                              (long)it, times_s[it], (long)(it - 1),
                              times_s[it - 1]);
+        /* Eq. 4.4-4.5 divide by the interval: it and its inverse must be
+         * finite (no overflowing or subnormal intervals). */
+        if (it > 0 && (!isfinite(times_s[it] - times_s[it - 1]) ||
+                       !isfinite(1.0 / (times_s[it] - times_s[it - 1]))))
+            return ws__error(err, WS_E_RANGE,
+                             "snapshot interval t[%ld] - t[%ld] is not "
+                             "representable (overflows or is subnormal)",
+                             (long)it, (long)(it - 1));
     }
     g = calloc(1, sizeof *g);
     if (!g)
@@ -124,9 +132,12 @@ ws_status ws__grid_alloc(const ws_grid_desc *d, const double *times_s,
     g->desc = *d;
     g->nnode = nnode;
     g->times = malloc(nt * sizeof *g->times);
-    g->uvw = calloc(nt * nnode * 3, sizeof *g->uvw);
+    /* the loader overwrites every value, so it skips the zero fill */
+    g->uvw = zero ? calloc(nt * nnode * 3, sizeof *g->uvw)
+                  : malloc(nt * nnode * 3 * sizeof *g->uvw);
     if (d->has_reflectivity)
-        g->dbz = calloc(nt * nnode, sizeof *g->dbz);
+        g->dbz = zero ? calloc(nt * nnode, sizeof *g->dbz)
+                      : malloc(nt * nnode * sizeof *g->dbz);
     if (!g->times || !g->uvw || (d->has_reflectivity && !g->dbz)) {
         ws_grid_free(g);
         return ws__error(err, WS_E_NOMEM,
@@ -146,7 +157,7 @@ ws_status ws_grid_create(const ws_grid_desc *d, const double *times_s,
     *out = NULL;
     if (!d || !times_s)
         return ws__error(err, WS_E_NULL, "descriptor or times is NULL");
-    return ws__grid_alloc(d, times_s, out, err);
+    return ws__grid_alloc(d, times_s, 1, out, err);
 }
 
 /* Common argument checks for get_var/set_var. */

@@ -464,7 +464,7 @@ ws_status ws_grid_load_buffer(const void *data, size_t size, ws_grid **out,
         q += 16 * (size_t)d.nt * (size_t)nvar;
     }
 
-    rc = ws__grid_alloc(&d, times, &g, err);
+    rc = ws__grid_alloc(&d, times, 0, &g, err);
     free(times);
     if (rc != WS_OK)
         return rc;

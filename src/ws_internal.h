@@ -92,11 +92,12 @@ struct ws_grid {
  * checks.  Used by ws_grid_create and the loader. */
 WS_HIDDEN ws_status ws__grid_check_desc(const ws_grid_desc *d, size_t *nnode,
                                         ws_error *err);
-/* Allocate a zero-filled grid for a checked descriptor and times (times
- * are validated: finite, strictly increasing). */
+/* Allocate a grid for a descriptor (checked here) and times (validated:
+ * finite, strictly increasing, representable intervals); values are
+ * zero-filled if zero != 0, else left for the caller to fill. */
 WS_HIDDEN ws_status ws__grid_alloc(const ws_grid_desc *d,
-                                   const double *times_s, ws_grid **out,
-                                   ws_error *err);
+                                   const double *times_s, int zero,
+                                   ws_grid **out, ws_error *err);
 /* CRC-32 (IEEE 802.3, reflected, polynomial 0xEDB88320, init and final
  * xor 0xFFFFFFFF) of n bytes: the grid file checksum. */
 WS_HIDDEN uint32_t ws__crc32(const void *data, size_t n);

@@ -127,6 +127,11 @@ static void test_create_errors(void **state)
     small_desc(&d);
     expect_create(&d, bad_t, WS_E_RANGE);
     expect_create(&d, nan_t, WS_E_NONFINITE);
+    {
+        const double tiny_dt[2] = {0.0, 5e-324}, huge_dt[2] = {-1e308, 1e308};
+        expect_create(&d, tiny_dt, WS_E_RANGE); /* 1/dt overflows */
+        expect_create(&d, huge_dt, WS_E_RANGE); /* dt overflows */
+    }
     d.nx = 1;
     expect_create(&d, T2, WS_E_RANGE);
     small_desc(&d);

@@ -168,6 +168,11 @@ def main():
     add("time_inf.wsg", put(base, HEADER, "<d", math.inf), E_NONFINITE)
     add("times_equal.wsg", put(q16, HEADER + 8, "<d", 0.0), E_RANGE)
     add("times_decreasing.wsg", put(q16, HEADER + 8, "<d", -60.0), E_RANGE)
+    add("times_interval_subnormal.wsg", put(q16, HEADER + 8, "<d", 5e-324),
+        E_RANGE)
+    add("times_interval_overflow.wsg",
+        put(put(q16, HEADER, "<d", -1.7e308), HEADER + 8, "<d", 1.7e308),
+        E_RANGE)
     prm = HEADER + 16  # q16: nt = 2 times, then (offset, scale) pairs
     add("q16_scale_nan.wsg", put(q16, prm + 8, "<d", math.nan), E_NONFINITE)
     add("q16_offset_inf.wsg", put(q16, prm + 16 * 5, "<d", math.inf),
