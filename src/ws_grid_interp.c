@@ -26,6 +26,12 @@
 #include <emmintrin.h>
 #endif
 
+#if defined(__GNUC__)
+#define WS_INLINE inline __attribute__((always_inline))
+#else
+#define WS_INLINE inline
+#endif
+
 void ws_grid_wind_opts_init(ws_grid_wind_opts *o)
 {
     if (!o)
@@ -136,6 +142,26 @@ static void axis_cubic(axis_st *a, double f, int32_t n, size_t stride,
     }
 }
 
+#if defined(__SSE2__) && !defined(WS_NO_SIMD)
+/* SSE2 (baseline on x86-64) versions of the hot loops work on two lanes at
+ * a time: the pair (u, v) and (w, 0), loaded from the interleaved floats.
+ * Per lane they perform the scalar code's operations in the same order
+ * (intrinsics introduce no FMA contraction).  WS_NO_SIMD selects the
+ * portable scalar code everywhere. */
+#define WS_GRID_SIMD 1
+static WS_INLINE __m128d ld_uv(const float *p)
+{
+    /* 8 bytes (u, v) through the may_alias __m64 type */
+    return _mm_cvtps_pd(_mm_loadl_pi(_mm_setzero_ps(), (const __m64 *)p));
+}
+static WS_INLINE __m128d ld_w(const float *p)
+{
+    return _mm_cvtps_pd(_mm_load_ss(p));
+}
+#define WS_LERP_(x, y, t) _mm_add_pd((x), _mm_mul_pd((t), _mm_sub_pd((y), (x))))
+
+#endif
+
 /* Separable evaluation of the time-blended field.  Every operation is
  * linear in the node values, so the two snapshots are blended per node
  * first (Eq. 4.4: f = f_A + s (f_B - f_A)) and the time derivative
@@ -145,11 +171,6 @@ static void axis_cubic(axis_st *a, double f, int32_t n, size_t stride,
  * out: [0..2] value u v w, [3..11] G[c*3+a] = d u_c / d x_a (ENU),
  * [12..14] d/dt.  The MX, MY, MZ arguments are compile-time constants in
  * the fast paths below, so the loops unroll. */
-#if defined(__GNUC__)
-#define WS_INLINE inline __attribute__((always_inline))
-#else
-#define WS_INLINE inline
-#endif
 
 static WS_INLINE void eval_sep(const axis_st *sx, const axis_st *sy,
                             const axis_st *sz, const int MX, const int MY,
@@ -195,11 +216,102 @@ static WS_INLINE void eval_sep(const axis_st *sx, const axis_st *sy,
     memcpy(out, r, sizeof r);
 }
 
+#if defined(__SSE2__) && !defined(WS_NO_SIMD)
+/* eval_sep for a 4 x 4 x 4 stencil with SSE2 pairs: (u, v) in one
+ * register, (w, 0) in another; same operations per lane as eval_sep. */
+static void eval_cubic4(const axis_st st[3], const float *A, const float *B,
+                        double s, double idt, double out[15])
+{
+    const __m128d vs = _mm_set1_pd(s);
+    /* r*: value, d/dx, d/dy, d/dz, d/dt; suffix p = (u, v), w = (w, 0) */
+    __m128d r0p = _mm_setzero_pd(), r1p = r0p, r2p = r0p, r3p = r0p,
+            r4p = r0p, r0w = r0p, r1w = r0p, r2w = r0p, r3w = r0p, r4w = r0p;
+    int iy, iz, c;
+    double q[2], v[5][3];
+    for (iz = 0; iz < 4; iz++) {
+        __m128d yvp = _mm_setzero_pd(), ygxp = yvp, ygyp = yvp, ytp = yvp,
+                yvw = yvp, ygxw = yvp, ygyw = yvp, ytw = yvp;
+        const __m128d wz = _mm_set1_pd(st[2].wv[iz]),
+                      dz = _mm_set1_pd(st[2].wd[iz]);
+        for (iy = 0; iy < 4; iy++) {
+            const float *ra = A + 3 * (st[1].off[iy] + st[2].off[iz]);
+            const float *rb = B + 3 * (st[1].off[iy] + st[2].off[iz]);
+            const __m128d wy = _mm_set1_pd(st[1].wv[iy]),
+                          dy = _mm_set1_pd(st[1].wd[iy]);
+            __m128d xvp = _mm_setzero_pd(), xgp = xvp, xtp = xvp, xvw = xvp,
+                    xgw = xvp, xtw = xvp;
+#define WS_CNODE_(ix)                                                        \
+    do {                                                                     \
+        const float *pa_ = ra + 3 * st[0].off[ix];                           \
+        const float *pb_ = rb + 3 * st[0].off[ix];                           \
+        const __m128d wx_ = _mm_set1_pd(st[0].wv[ix]);                       \
+        const __m128d dx_ = _mm_set1_pd(st[0].wd[ix]);                       \
+        const __m128d ap_ = ld_uv(pa_), aw_ = ld_w(pa_ + 2);                 \
+        const __m128d dp_ = _mm_sub_pd(ld_uv(pb_), ap_);                     \
+        const __m128d dw_ = _mm_sub_pd(ld_w(pb_ + 2), aw_);                  \
+        const __m128d fp_ = _mm_add_pd(ap_, _mm_mul_pd(vs, dp_));            \
+        const __m128d fw_ = _mm_add_pd(aw_, _mm_mul_pd(vs, dw_));            \
+        xvp = _mm_add_pd(xvp, _mm_mul_pd(wx_, fp_));                         \
+        xgp = _mm_add_pd(xgp, _mm_mul_pd(dx_, fp_));                         \
+        xtp = _mm_add_pd(xtp, _mm_mul_pd(wx_, dp_));                         \
+        xvw = _mm_add_pd(xvw, _mm_mul_pd(wx_, fw_));                         \
+        xgw = _mm_add_pd(xgw, _mm_mul_pd(dx_, fw_));                         \
+        xtw = _mm_add_pd(xtw, _mm_mul_pd(wx_, dw_));                         \
+    } while (0)
+            WS_CNODE_(0);
+            WS_CNODE_(1);
+            WS_CNODE_(2);
+            WS_CNODE_(3);
+#undef WS_CNODE_
+            yvp = _mm_add_pd(yvp, _mm_mul_pd(wy, xvp));
+            ygxp = _mm_add_pd(ygxp, _mm_mul_pd(wy, xgp));
+            ygyp = _mm_add_pd(ygyp, _mm_mul_pd(dy, xvp));
+            ytp = _mm_add_pd(ytp, _mm_mul_pd(wy, xtp));
+            yvw = _mm_add_pd(yvw, _mm_mul_pd(wy, xvw));
+            ygxw = _mm_add_pd(ygxw, _mm_mul_pd(wy, xgw));
+            ygyw = _mm_add_pd(ygyw, _mm_mul_pd(dy, xvw));
+            ytw = _mm_add_pd(ytw, _mm_mul_pd(wy, xtw));
+        }
+        r0p = _mm_add_pd(r0p, _mm_mul_pd(wz, yvp));
+        r1p = _mm_add_pd(r1p, _mm_mul_pd(wz, ygxp));
+        r2p = _mm_add_pd(r2p, _mm_mul_pd(wz, ygyp));
+        r3p = _mm_add_pd(r3p, _mm_mul_pd(dz, yvp));
+        r4p = _mm_add_pd(r4p, _mm_mul_pd(wz, ytp));
+        r0w = _mm_add_pd(r0w, _mm_mul_pd(wz, yvw));
+        r1w = _mm_add_pd(r1w, _mm_mul_pd(wz, ygxw));
+        r2w = _mm_add_pd(r2w, _mm_mul_pd(wz, ygyw));
+        r3w = _mm_add_pd(r3w, _mm_mul_pd(dz, yvw));
+        r4w = _mm_add_pd(r4w, _mm_mul_pd(wz, ytw));
+    }
+#define WS_UNPACK_(k, rp, rw)                                                \
+    do {                                                                     \
+        _mm_storeu_pd(q, rp);                                                \
+        v[k][0] = q[0];                                                      \
+        v[k][1] = q[1];                                                      \
+        v[k][2] = _mm_cvtsd_f64(rw);                                         \
+    } while (0)
+    WS_UNPACK_(0, r0p, r0w);
+    WS_UNPACK_(1, r1p, r1w);
+    WS_UNPACK_(2, r2p, r2w);
+    WS_UNPACK_(3, r3p, r3w);
+    WS_UNPACK_(4, r4p, r4w);
+#undef WS_UNPACK_
+    /* the eval_sep layout: [c], [3 + 3c + axis], [12 + c] */
+    for (c = 0; c < 3; c++) {
+        out[c] = v[0][c];
+        out[3 + 3 * c + 0] = v[1][c];
+        out[3 + 3 * c + 1] = v[2][c];
+        out[3 + 3 * c + 2] = v[3][c];
+        out[12 + c] = v[4][c] * idt;
+    }
+}
+#else
 static void eval_cubic4(const axis_st st[3], const float *A, const float *B,
                         double s, double idt, double out[15])
 {
     eval_sep(&st[0], &st[1], &st[2], 4, 4, 4, A, B, s, idt, out);
 }
+#endif
 
 static void eval_any(const axis_st st[3], const float *A, const float *B,
                      double s, double idt, double out[15])
@@ -303,22 +415,8 @@ static WS_INLINE void tri_ned(const size_t co[8], const float *a,
 }
 #endif
 
-#if defined(__SSE2__) && !defined(WS_NO_SIMD)
-/* The same arithmetic as tri_one, two lanes at a time: lane pair (u, v)
- * and (w, 0), on SSE2 (baseline on x86-64).  Bit-for-bit the scalar
- * operations per lane (no FMA contraction is introduced by intrinsics). */
-#define WS_GRID_SIMD 1
-static WS_INLINE __m128d ld_uv(const float *p)
-{
-    /* 8 bytes (u, v) through the may_alias __m64 type */
-    return _mm_cvtps_pd(_mm_loadl_pi(_mm_setzero_ps(), (const __m64 *)p));
-}
-static WS_INLINE __m128d ld_w(const float *p)
-{
-    return _mm_cvtps_pd(_mm_load_ss(p));
-}
-#define WS_LERP_(x, y, t) _mm_add_pd((x), _mm_mul_pd((t), _mm_sub_pd((y), (x))))
-
+#ifdef WS_GRID_SIMD
+/* tri_one on two lanes (see above). */
 static WS_INLINE void tri_two(const size_t co[8], const float *a,
                               const float *b, int w_lane, __m128d s,
                               const __m128d t[3], const __m128d ih[3],
