@@ -12,10 +12,13 @@
  * 3 deg glide slope at 70 m/s, flies path AB (heading 52.7 deg, through
  * the centre at 300 ft, Table 5.1) with the controls held (open loop, so
  * that the comparison is not masked by a control law), starting 5 km
- * before the centre at the 1847 snapshot time, for up to 90 s or down to
- * 5 m.  Flown in the analytic field and in the grid with each interpolant,
- * with RK4 (0.02 s frames) and, if built in, CVODE (rtol 1e-8); the
- * wind-field evaluations are counted through a callback wrapper.
+ * before the centre at the 1847 snapshot time, for 75 s (it is then still
+ * about 100 m up, past the airspeed minimum, so no run ends in a failed
+ * step at the ground).  Flown in the analytic field and in the grid with
+ * each interpolant, with RK4 (0.02 s frames) and, if built in, CVODE
+ * (rtol 1e-8 and 1e-6, the library's default atol, 0.5 s frames so that
+ * the integrator rather than the frame sets its steps); the wind-field
+ * evaluations are counted through a callback wrapper.
  *
  *   make examples && ./build/examples/grid_smooth_flight
  *
@@ -30,6 +33,7 @@
 
 #define DEG (3.14159265358979323846 / 180.0)
 #define NREC 4600 /* 90 s at 0.02 s, with margin */
+#define T_END 75.0 /* s: ends well above the ground in every run */
 
 typedef struct counted {
     const ws_wind *inner;
@@ -128,8 +132,9 @@ done:
     return 0;
 }
 
-static int fly(const ws_aircraft *ac, int integrator, counted *wind_ctx,
-               const ws_state *x0, const ws_controls *u, track *tr)
+static int fly(const ws_aircraft *ac, int integrator, double rtol,
+               double frame_s, counted *wind_ctx, const ws_state *x0,
+               const ws_controls *u, track *tr)
 {
     ws_sim_config cfg;
     ws_wind *w = NULL;
@@ -139,6 +144,8 @@ static int fly(const ws_aircraft *ac, int integrator, counted *wind_ctx,
     int n;
     ws_sim_config_init(&cfg);
     cfg.integrator = integrator;
+    if (rtol > 0.0)
+        cfg.cvode_rtol = rtol;
     cfg.field_elevation_m = 1600.0; /* Denver, the JAWS site */
     wind_ctx->calls = 0;
     if (ws_wind_create_callback(counted_fn, wind_ctx, &w, &err) != WS_OK ||
@@ -169,7 +176,7 @@ static int fly(const ws_aircraft *ac, int integrator, counted *wind_ctx,
             n++;
             break;
         }
-        if (x.time_s >= 90.0 - 1e-9 || ws_step(sim, 0.02, u) != WS_OK) {
+        if (x.time_s >= T_END - 1e-9 || ws_step(sim, frame_s, u) != WS_OK) {
             n++;
             break;
         }
@@ -255,7 +262,8 @@ int main(void)
     ws_sim *still = NULL;
     ws_state x0;
     ws_controls u;
-    static track tr[3][2];
+    static track tr[3][3];
+    const double rtols[3] = {0.0, 1e-8, 1e-6};
     counted ctx[3];
     const double V = 70.0, gamma = -3.0 * DEG, before = 5000.0;
     double t0, dh, dv;
@@ -302,17 +310,20 @@ int main(void)
            before, -x0.pos_ned_m[2], V,
            (x0.euler_rad[1] - gamma) / DEG, x0.thrust_N);
 
-    ninteg = ws_has_feature(WS_FEATURE_CVODE) ? 2 : 1;
+    ninteg = ws_has_feature(WS_FEATURE_CVODE) ? 3 : 1;
     ctx[0].inner = truth;
     ctx[1].inner = gw[0];
     ctx[2].inner = gw[1];
     for (m = 0; m < 3; m++)
         ctx[m].t_offset_s = t0;
     for (integ = 0; integ < ninteg; integ++) {
-        printf("%s:\n", integ ? "CVODE (rtol 1e-8)" : "RK4 (0.02 s)");
+        if (integ)
+            printf("CVODE (rtol %g, 0.5 s frames):\n", rtols[integ]);
+        else
+            printf("RK4 (0.02 s):\n");
         for (m = 0; m < 3; m++) {
-            if (fly(&ac, integ ? WS_INTEG_CVODE : WS_INTEG_RK4, &ctx[m], &x0,
-                    &u, &tr[m][integ]))
+            if (fly(&ac, integ ? WS_INTEG_CVODE : WS_INTEG_RK4, rtols[integ],
+                    integ ? 0.5 : 0.02, &ctx[m], &x0, &u, &tr[m][integ]))
                 return 1;
             printf("  %-9s  %5.1f s  min h %6.1f m  min V %5.2f m/s  wind "
                    "evaluations %7ld%s\n",
