@@ -55,7 +55,9 @@ static double median(double *v, int n)
     return v[n / 2];
 }
 
-static ws_grid *synth(int32_t nt, int32_t storage)
+/* nt snapshots starting with snapshot `first` of the four (times 0, 120,
+ * 300, 420 s). */
+static ws_grid *synth(int32_t nt, int32_t first, int32_t storage)
 {
     ws_grid_desc d;
     ws_grid *g = NULL;
@@ -73,7 +75,7 @@ static ws_grid *synth(int32_t nt, int32_t storage)
     d.spacing_m[2] = 250.0;
     d.storage = storage;
     strcpy(d.name, "bench (synthetic)");
-    if (ws_grid_create(&d, times, &g, NULL) != WS_OK)
+    if (ws_grid_create(&d, times + first, &g, NULL) != WS_OK)
         exit(1);
     for (it = 0; it < nt; it++) {
         for (iz = 0; iz < NZ; iz++)
@@ -81,7 +83,8 @@ static ws_grid *synth(int32_t nt, int32_t storage)
                 for (ix = 0; ix < NX; ix++) {
                     double x = ix * 150.0 - 6000.0, y = iy * 150.0 - 6000.0,
                            z = iz * 250.0, r = sqrt(x * x + y * y) + 1.0,
-                           a = (1.0 + 0.1 * it) * 20.0 * exp(-r / 2000.0) *
+                           a = (1.0 + 0.1 * (it + first)) * 20.0 *
+                               exp(-r / 2000.0) *
                                (1.0 - exp(-z / 300.0));
                     k = (size_t)ix + NX * ((size_t)iy + NY * (size_t)iz);
                     u[k] = (float)(a * x / r);
@@ -118,22 +121,30 @@ static double bench_query(const ws_wind *wind, const double (*pos)[3],
     return per[REPS / 2];
 }
 
-static double bench_load(const char *const *paths, int nfiles)
+/* Load nfiles (<= 4) files; join > 0 also joins them along time into one
+ * grid (what a time-interpolated flight needs). */
+static double bench_load(const char *const *paths, int nfiles, int join)
 {
     double per[REPS];
     int r, f;
     for (r = 0; r < REPS; r++) {
+        ws_grid *g[4] = {NULL, NULL, NULL, NULL}, *all = NULL;
         double t0 = now_s();
         for (f = 0; f < nfiles; f++) {
-            ws_grid *g = NULL;
             ws_error e;
-            if (ws_grid_load(paths[f], &g, &e) != WS_OK) {
+            if (ws_grid_load(paths[f], &g[f], &e) != WS_OK) {
                 fprintf(stderr, "load: %s\n", e.message);
                 exit(3);
             }
-            ws_grid_free(g);
         }
+        if (join &&
+            ws_grid_join_time((const ws_grid *const *)g, nfiles, &all,
+                              NULL) != WS_OK)
+            exit(3);
         per[r] = (now_s() - t0) * 1e3;
+        ws_grid_free(all);
+        for (f = 0; f < nfiles; f++)
+            ws_grid_free(g[f]);
     }
     return median(per, REPS);
 }
@@ -144,7 +155,7 @@ int main(void)
     const char *tmp = getenv("TMPDIR") ? getenv("TMPDIR") : "/tmp";
     char names[6][512];
     const char *four[4];
-    ws_grid *g = synth(4, WS_STORE_Q16), *g1;
+    ws_grid *g = synth(4, 0, WS_STORE_Q16), *g1[4];
     unsigned seed = 7;
     double sink = 0.0, ns, best;
     int i, interp, f;
@@ -189,36 +200,40 @@ int main(void)
 
     /* four single-snapshot Q16 files (the four JAWS-like snapshots), one
      * nt = 4 Q16 file, four F32 files */
-    g1 = synth(1, WS_STORE_Q16);
     for (f = 0; f < 4; f++) {
+        g1[f] = synth(1, f, WS_STORE_Q16);
         snprintf(names[f], sizeof names[f], "%s/ws_bench_grid_%d.wsg", tmp,
                  f);
         four[f] = names[f];
-        if (ws_grid_save(g1, names[f], NULL) != WS_OK)
+        if (ws_grid_save(g1[f], names[f], NULL) != WS_OK)
             return 4;
     }
     snprintf(names[4], sizeof names[4], "%s/ws_bench_grid_nt4.wsg", tmp);
     if (ws_grid_save(g, names[4], NULL) != WS_OK)
         return 4;
-    bench_load(four, 4); /* warm the page cache */
+    bench_load(four, 4, 0); /* warm the page cache */
     printf("  load  4 files 81x81x9 Q16     : %7.3f ms  target <= 5 ms\n",
-           bench_load(four, 4));
+           bench_load(four, 4, 0));
+    printf("  load  4 files Q16 + join_time : %7.3f ms\n",
+           bench_load(four, 4, 1));
     {
         const char *one[1];
         one[0] = names[4];
         printf("  load  1 file  81x81x9x4 Q16   : %7.3f ms\n",
-               bench_load(one, 1));
+               bench_load(one, 1, 0));
     }
-    ws_grid_set_storage(g1, WS_STORE_F32);
-    for (f = 0; f < 4; f++)
-        if (ws_grid_save(g1, names[f], NULL) != WS_OK)
+    for (f = 0; f < 4; f++) {
+        ws_grid_set_storage(g1[f], WS_STORE_F32);
+        if (ws_grid_save(g1[f], names[f], NULL) != WS_OK)
             return 4;
-    bench_load(four, 4);
+    }
+    bench_load(four, 4, 0);
     printf("  load  4 files 81x81x9 F32     : %7.3f ms\n",
-           bench_load(four, 4));
+           bench_load(four, 4, 0));
     for (f = 0; f < 5; f++)
         remove(names[f]);
-    ws_grid_free(g1);
+    for (f = 0; f < 4; f++)
+        ws_grid_free(g1[f]);
     ws_grid_free(g);
     return sink == 12345.678 ? 1 : 0; /* keep the results live */
 }

@@ -272,6 +272,14 @@ WS_API ws_status ws_grid_save(const ws_grid *g, const char *path,
 WS_API ws_status ws_grid_save_buffer(const ws_grid *g, void *buf, size_t cap,
                                      size_t *out_size, ws_error *err);
 WS_API void ws_grid_free(ws_grid *g);           /* NULL is a no-op */
+/* Join n >= 1 grids along time into one new grid (e.g. four snapshot
+ * files into the nt = 4 grid that Eq. 4.4-4.5 interpolate).  All parts
+ * must have the same nx, ny, nz, origin, spacing and has_reflectivity
+ * (WS_E_INVALID otherwise), and their times, in the order given, must be
+ * strictly increasing (WS_E_RANGE).  Name and storage come from parts[0].
+ * The parts are only read. */
+WS_API ws_status ws_grid_join_time(const ws_grid *const *parts, int32_t n,
+                                   ws_grid **out, ws_error *err);
 
 enum ws_interp_kind {
     WS_INTERP_TRILINEAR = 0, /* Eq. 4.1-4.3: C0 winds, gradients constant

@@ -235,3 +235,65 @@ ws_status ws_grid_get_time(const ws_grid *g, int32_t it, double *out_time_s)
     *out_time_s = g->times[it];
     return WS_OK;
 }
+
+ws_status ws_grid_join_time(const ws_grid *const *parts, int32_t n,
+                            ws_grid **out, ws_error *err)
+{
+    const ws_grid *p0;
+    ws_grid_desc d;
+    double *times;
+    ws_grid *g = NULL;
+    int32_t k, it, nt = 0, at;
+    size_t per;
+    ws_status rc;
+    if (!out)
+        return ws__error(err, WS_E_NULL, "output pointer is NULL");
+    *out = NULL;
+    if (!parts)
+        return ws__error(err, WS_E_NULL, "parts is NULL");
+    if (n < 1)
+        return ws__error(err, WS_E_RANGE, "need at least one grid, got %ld",
+                         (long)n);
+    for (k = 0; k < n; k++)
+        if (!parts[k])
+            return ws__error(err, WS_E_NULL, "part %ld is NULL", (long)k);
+    p0 = parts[0];
+    for (k = 0; k < n; k++) {
+        const ws_grid_desc *a = &p0->desc, *b = &parts[k]->desc;
+        if (a->nx != b->nx || a->ny != b->ny || a->nz != b->nz ||
+            a->has_reflectivity != b->has_reflectivity ||
+            memcmp(a->origin_m, b->origin_m, sizeof a->origin_m) != 0 ||
+            memcmp(a->spacing_m, b->spacing_m, sizeof a->spacing_m) != 0)
+            return ws__error(err, WS_E_INVALID,
+                             "part %ld has a different lattice (dimensions, "
+                             "origin, spacing or reflectivity) than part 0",
+                             (long)k);
+        if (b->nt > INT32_MAX - nt)
+            return ws__error(err, WS_E_RANGE, "too many snapshots");
+        nt += b->nt;
+    }
+    times = malloc((size_t)nt * sizeof *times);
+    if (!times)
+        return ws__error(err, WS_E_NOMEM, "out of memory");
+    for (k = 0, at = 0; k < n; k++)
+        for (it = 0; it < parts[k]->desc.nt; it++)
+            times[at++] = parts[k]->times[it];
+    d = p0->desc;
+    d.nt = nt;
+    rc = ws__grid_alloc(&d, times, 0, &g, err); /* checks the time order */
+    free(times);
+    if (rc != WS_OK)
+        return rc;
+    per = p0->nnode;
+    for (k = 0, at = 0; k < n; k++) {
+        const ws_grid *q = parts[k];
+        memcpy(g->uvw + (size_t)at * per * 3, q->uvw,
+               (size_t)q->desc.nt * per * 3 * sizeof *g->uvw);
+        if (g->dbz)
+            memcpy(g->dbz + (size_t)at * per, q->dbz,
+                   (size_t)q->desc.nt * per * sizeof *g->dbz);
+        at += q->desc.nt;
+    }
+    *out = g;
+    return WS_OK;
+}

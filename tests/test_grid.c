@@ -251,6 +251,89 @@ static void test_reflectivity(void **state)
     ws_grid_free(g);
 }
 
+/* Grid with nt snapshots at times t0, t0 + 60, ...; every value of
+ * variable var in snapshot it is tag + 10 var + it. */
+static ws_grid *tagged(int32_t nt, double t0, float tag, int dbz)
+{
+    ws_grid_desc d;
+    ws_grid *g = NULL;
+    double t[3];
+    float v[24];
+    int32_t it, var, i;
+    small_desc(&d);
+    d.nt = nt;
+    d.has_reflectivity = dbz;
+    for (it = 0; it < nt; it++)
+        t[it] = t0 + 60.0 * it;
+    ws_assert_ok(ws_grid_create(&d, t, &g, NULL));
+    for (it = 0; it < nt; it++)
+        for (var = 0; var < 3 + dbz; var++) {
+            for (i = 0; i < 24; i++)
+                v[i] = tag + 10.0f * (float)var + (float)it;
+            ws_assert_ok(ws_grid_set_var(g, var, it, v));
+        }
+    return g;
+}
+
+static void test_join_time(void **state)
+{
+    ws_grid *a = tagged(1, 0.0, 100.0f, 1), *b = tagged(2, 120.0, 200.0f, 1),
+            *c = tagged(1, 300.0, 300.0f, 1), *j = NULL;
+    const ws_grid *parts[3];
+    const float want_tag[4] = {100, 200, 201, 300};
+    const double want_t[4] = {0, 120, 180, 300};
+    ws_grid_desc d;
+    float v[24];
+    double t;
+    int32_t it, var;
+    ws_error e;
+    (void)state;
+    parts[0] = a;
+    parts[1] = b;
+    parts[2] = c;
+    ws_assert_ok(ws_grid_join_time(parts, 3, &j, &e));
+    ws_assert_ok(ws_grid_get_desc(j, &d));
+    assert_int_equal(d.nt, 4);
+    assert_int_equal(d.has_reflectivity, 1);
+    for (it = 0; it < 4; it++) {
+        ws_assert_ok(ws_grid_get_time(j, it, &t));
+        assert_true(t == want_t[it]);
+        for (var = 0; var < 4; var++) {
+            ws_assert_ok(ws_grid_get_var(j, var, it, v));
+            assert_true(v[0] == want_tag[it] + 10.0f * (float)var);
+            assert_true(v[23] == want_tag[it] + 10.0f * (float)var);
+        }
+    }
+    ws_grid_free(j);
+    /* out of order */
+    parts[0] = b;
+    parts[1] = a;
+    j = (ws_grid *)0x1;
+    assert_int_equal(ws_grid_join_time(parts, 2, &j, &e), WS_E_RANGE);
+    assert_null(j);
+    /* different lattice */
+    {
+        ws_grid *other = tagged(1, 500.0, 0.0f, 0);
+        parts[0] = a;
+        parts[1] = other;
+        assert_int_equal(ws_grid_join_time(parts, 2, &j, &e), WS_E_INVALID);
+        ws_grid_free(other);
+    }
+    parts[1] = NULL;
+    assert_int_equal(ws_grid_join_time(parts, 2, &j, &e), WS_E_NULL);
+    assert_int_equal(ws_grid_join_time(NULL, 2, &j, &e), WS_E_NULL);
+    assert_int_equal(ws_grid_join_time(parts, 0, &j, &e), WS_E_RANGE);
+    assert_int_equal(ws_grid_join_time(parts, 1, NULL, &e), WS_E_NULL);
+    /* one part is a copy */
+    ws_assert_ok(ws_grid_join_time(parts, 1, &j, &e));
+    ws_assert_ok(ws_grid_get_var(j, WS_VAR_DBZ, 0, v));
+    assert_true(v[7] == 130.0f);
+    ws_grid_free(j);
+    ws_grid_free(a);
+    ws_grid_free(b);
+    ws_grid_free(c);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -260,6 +343,7 @@ int main(void)
         cmocka_unit_test(test_create_errors),
         cmocka_unit_test(test_var_errors),
         cmocka_unit_test(test_reflectivity),
+        cmocka_unit_test(test_join_time),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

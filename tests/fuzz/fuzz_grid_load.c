@@ -73,6 +73,20 @@ static void exercise(const ws_grid *g)
     ws_grid_free(h);
     free(b);
 
+    /* joining a grid with itself repeats its times: must be refused;
+     * a join of one part is a copy */
+    {
+        const ws_grid *pair[2];
+        ws_grid *j = NULL;
+        pair[0] = g;
+        pair[1] = g;
+        if (ws_grid_join_time(pair, 2, &j, NULL) == WS_OK || j != NULL)
+            abort();
+        if (ws_grid_join_time(pair, 1, &j, NULL) != WS_OK)
+            abort();
+        ws_grid_free(j);
+    }
+
     ws_grid_get_time(g, 0, &t0);
     for (interp = 0; interp < 2; interp++)
         for (outside = 0; outside < 3; outside++) {
