@@ -661,7 +661,10 @@ static ws_status grid_sample(const void *impl, double t_s,
                     grad[k] = 0.0;
             } else {
                 double b = sb * sb * (3.0 - 2.0 * sb);
-                double db = 6.0 * sb * (1.0 - sb) * gw->inv_blend / d;
+                /* d can underflow to 0 a subnormal distance outside; then
+                 * b = b' = 0 and the point is on the face */
+                double db = d > 0.0 ? 6.0 * sb * (1.0 - sb) * gw->inv_blend / d
+                                    : 0.0;
                 for (i = 0; i < 3; i++) {
                     double diff = gw->amb_enu[i] - val[i];
                     for (j = 0; j < 3; j++)

@@ -786,6 +786,39 @@ static void test_ambient_continuity_line(void **state)
     ws_grid_free(g);
 }
 
+/* A subnormal distance outside a face (d^2 underflows to 0) still gives
+ * finite values: the face's wind. */
+static void test_ambient_subnormal_distance(void **state)
+{
+    ws_grid_desc d;
+    ws_grid *g = NULL;
+    ws_wind *w = NULL;
+    ws_grid_wind_opts o;
+    const double t = 0.0;
+    float v[8] = {1, 2, 3, 4, 5, 6, 7, 8};
+    ws_wind_sample s;
+    const double pos[3] = {5.0, -5e-324, -5.0}; /* east just west of x = 0 */
+    int k;
+    (void)state;
+    ws_grid_desc_init(&d);
+    d.nx = d.ny = d.nz = 2;
+    d.nt = 1;
+    d.spacing_m[0] = d.spacing_m[1] = d.spacing_m[2] = 10.0;
+    ws_assert_ok(ws_grid_create(&d, &t, &g, NULL));
+    ws_assert_ok(ws_grid_set_var(g, WS_VAR_U, 0, v));
+    ws_grid_wind_opts_init(&o);
+    o.outside = WS_OUTSIDE_AMBIENT;
+    o.ambient_ned_mps[0] = 9.0;
+    ws_assert_ok(ws_wind_create_grid(g, &o, &w, NULL));
+    ws_assert_ok(ws_wind_sample_at(w, 0.0, pos, &s));
+    for (k = 0; k < 9; k++)
+        assert_true(isfinite(s.grad_ned_ps[k]));
+    /* u on the face x = 0 at (y, z) = (5, 5): mean of nodes 1, 3, 5, 7 */
+    ws_assert_near(s.wind_ned_mps[1], 4.0, 1e-12, 0);
+    ws_wind_free(w);
+    ws_grid_free(g);
+}
+
 static void test_opts_errors(void **state)
 {
     ws_grid *g = make_grid(linear_field, 1);
@@ -931,6 +964,7 @@ int main(void)
         cmocka_unit_test(test_outside_clamp),
         cmocka_unit_test(test_outside_ambient),
         cmocka_unit_test(test_ambient_continuity_line),
+        cmocka_unit_test(test_ambient_subnormal_distance),
         cmocka_unit_test(test_opts_errors),
         cmocka_unit_test(test_in_sum),
         cmocka_unit_test(test_fast_path_matches_general),
