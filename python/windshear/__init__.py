@@ -19,6 +19,7 @@ t, u, v, w, p, q, r, phi, theta, psi, x, y, z, thrust, thrust_rate
 (STATE_NAMES, STATE_INDEX).
 """
 import ctypes
+import weakref
 from collections import namedtuple
 
 import numpy as np
@@ -34,7 +35,12 @@ __all__ = [
     "Wind", "WindSample", "Grid", "Aircraft", "Config", "Controls", "Sim",
     "Trajectory", "MicroburstCell", "jaws_snapshot_time",
     "jaws_ned_from_dissertation", "jaws_azimuth_from_theta", "jaws_path",
-    "path_diagnostics", "builtin_force", "make_state", "state_dict", "shear_terms", "STATE_NAMES",
+    "path_diagnostics", "builtin_force", "control_gains", "ControlInput",
+    "Autopilot", "reference_rates", "outside_cone", "outcome_name",
+    "severity_name", "severity_classify", "path_preset", "ScenarioSpec",
+    "Scenario", "traj_column_names", "TrimResult", "trim", "linear_modes",
+    "parallel_map", "turb_w20", "turb_mil_low_altitude", "TurbParams", "TurbFieldParams",
+    "make_state", "state_dict", "shear_terms", "STATE_NAMES",
     "STATE_INDEX", "STATUS", "UNITS", "struct_to_dict",
 ]
 
@@ -165,8 +171,52 @@ def struct_to_dict(s):
 
 
 def _dtype(cstruct):
-    """numpy dtype with ws_* struct layout (numpy reads ctypes structs)."""
-    return np.dtype(cstruct)
+    """numpy dtype with ws_* struct layout (numpy reads ctypes structs,
+    padding included; the library writes into arrays of it directly)."""
+    dt = np.dtype(cstruct)
+    if dt.itemsize != ctypes.sizeof(cstruct):
+        raise TypeError("numpy dtype of %s has itemsize %d != sizeof %d" %
+                        (cstruct.__name__, dt.itemsize,
+                         ctypes.sizeof(cstruct)))
+    return dt
+
+
+def _mirror_of(obj):
+    """The _lib mirror class an object's class derives from."""
+    for c in type(obj).__mro__:
+        if _lib.STRUCTS.get(c.__name__) is c:
+            return c
+    raise TypeError("%r is not a libwindshear struct" % type(obj))
+
+
+def _scratch_call(obj, fname, *args):
+    """Call fname(ptr, *args) where ptr points to a scratch buffer larger
+    than obj's mirror, check the struct_size the library wrote, copy the
+    result into obj.  If the library's struct grew (header newer than these
+    mirrors) it then cannot write past obj: the mismatch is raised as
+    WS_E_VERSION instead.  Returns the call's result."""
+    size = ctypes.sizeof(obj)
+    scratch = ctypes.create_string_buffer(size + 4096)
+    rc = getattr(_L(), fname)(ctypes.cast(scratch,
+                                          ctypes.POINTER(_mirror_of(obj))),
+                              *args)
+    if rc is None or rc >= 0:
+        got = ctypes.c_uint32.from_buffer(scratch).value
+        if got != size:
+            raise WindshearError(STATUS["WS_E_VERSION"],
+                                 "%s wrote struct_size %d but the Python "
+                                 "mirror %s has %d bytes: bindings and "
+                                 "library differ" % (fname, got,
+                                                     type(obj).__name__,
+                                                     size), fname)
+        ctypes.memmove(ctypes.addressof(obj), scratch, size)
+    return rc
+
+
+def _safe_init(obj, init_name, *args):
+    """A struct_size-writing *_init function through _scratch_call."""
+    _scratch_call(obj, init_name, *args)
+    return obj
 
 
 def isa(alt_msl_m):
@@ -268,6 +318,35 @@ class Aircraft(_lib.ws_aircraft):
         _L().ws_aircraft_generic(ac)
         return ac
 
+    @classmethod
+    def _filled(cls, fname, *args):
+        ac = cls()
+        err = ws_error()
+        rc = getattr(_L(), fname)(*args, ac, ctypes.byref(err))
+        if rc < 0:
+            _raise_err(rc, err, fname)
+        return ac
+
+    @classmethod
+    def builtin(cls, name):
+        """A bundled aircraft: "PA", "PA-TO", "EJ", "STOL"."""
+        return cls._filled("ws_aircraft_builtin", name.encode())
+
+    @classmethod
+    def load(cls, path):
+        """An aircraft file (doc/aircraft-format.md)."""
+        return cls._filled("ws_aircraft_load", str(path).encode())
+
+    @classmethod
+    def parse(cls, text):
+        """Aircraft-file text (str or bytes)."""
+        b = text.encode() if isinstance(text, str) else bytes(text)
+        return cls._filled("ws_aircraft_parse", b, len(b))
+
+    def trim(self, config=None, **spec):
+        """ws_trim for this aircraft; see windshear.trim."""
+        return trim(self, config, **spec)
+
     def check(self):
         """Raise WindshearError if ws_aircraft_check rejects it."""
         err = ws_error()
@@ -278,7 +357,8 @@ class Aircraft(_lib.ws_aircraft):
 
     def copy(self):
         c = type(self)()
-        ctypes.pointer(c)[0] = self
+        ctypes.memmove(ctypes.addressof(c), ctypes.addressof(self),
+                       ctypes.sizeof(c))
         return c
 
     def to_dict(self):
@@ -297,7 +377,7 @@ class Config(_lib.ws_sim_config):
 
     def __init__(self, case=None, **fields):
         super().__init__()
-        _L().ws_sim_config_init(self)
+        _safe_init(self, "ws_sim_config_init")
         if case is not None:
             self.set_case(case)
         for k, v in fields.items():
@@ -422,14 +502,15 @@ class Wind(_Handle):
                 o.dwdt_ned_mps2[:] = d.tolist()
                 return 0
             except BaseException as e:  # never unwind through C
-                w_obj = holder.get("wind")
+                ref = holder.get("wind")
+                w_obj = ref() if ref is not None else None
                 if w_obj is not None:
                     w_obj._cb_error = e
                 return 1
 
         cfn = _lib.ws_wind_fn(trampoline)
         w = cls._create("ws_wind_create_callback", cfn, None, keep=(cfn, fn))
-        holder["wind"] = w
+        holder["wind"] = weakref.ref(w)   # no reference cycle
         return w
 
     @classmethod
@@ -569,8 +650,7 @@ class Grid(_Handle):
                spacing_m=(1, 1, 1), has_reflectivity=False, storage="f32",
                name=""):
         """A zero grid.  shape = (nx, ny, nz) node counts; times_s (nt,)."""
-        d = _lib.ws_grid_desc()
-        _L().ws_grid_desc_init(d)
+        d = _safe_init(_lib.ws_grid_desc(), "ws_grid_desc_init")
         d.nx, d.ny, d.nz = (int(n) for n in shape)
         times = np.atleast_1d(np.asarray(times_s, dtype=float))
         d.nt = times.size
@@ -610,8 +690,7 @@ class Grid(_Handle):
     @property
     def desc(self):
         """Descriptor as a dict (nx, ny, nz, nt, origin_m, spacing_m, ...)."""
-        d = _lib.ws_grid_desc()
-        _L().ws_grid_desc_init(d)
+        d = _safe_init(_lib.ws_grid_desc(), "ws_grid_desc_init")
         rc = _L().ws_grid_get_desc(self.handle, d)
         if rc < 0:
             raise WindshearError(rc, None, "ws_grid_get_desc")
@@ -717,8 +796,7 @@ class Grid(_Handle):
         None keep ws_grid_wind_opts_init's defaults (trilinear, error
         outside, no time clamp, calm ambient, 1000 m blend, no offset).
         interp 'trilinear'|'tricubic'; outside 'error'|'clamp'|'ambient'."""
-        o = _lib.ws_grid_wind_opts()
-        _L().ws_grid_wind_opts_init(o)
+        o = _safe_init(_lib.ws_grid_wind_opts(), "ws_grid_wind_opts_init")
         if interp is not None:
             o.interp = _enum(INTERP, interp, "interpolation")
         if outside is not None:
@@ -754,8 +832,8 @@ class MicroburstCell(_lib.ws_microburst_cell):
 
     def __init__(self, model="oseguera_bowles", **fields):
         super().__init__()
-        _L().ws_microburst_cell_init(self, _enum(MB_MODELS, model,
-                                                 "microburst model"))
+        _safe_init(self, "ws_microburst_cell_init",
+                   _enum(MB_MODELS, model, "microburst model"))
         for k, v in fields.items():
             if k not in dict(self._fields_):
                 raise AttributeError("ws_microburst_cell has no field %r" % k)
@@ -960,12 +1038,16 @@ class Sim(_Handle):
             self._force = None
             return
 
+        me = weakref.ref(self)   # no Sim <-> callback reference cycle
+
         def trampoline(user, fin, fout):
             try:
                 r = fn(fin[0], fout[0])
                 return 0 if r is None else int(r)
             except BaseException as e:  # never unwind through C
-                self._force_error = e
+                sim = me()
+                if sim is not None:
+                    sim._force_error = e
                 return 1
 
         cfn = _lib.ws_force_fn(trampoline)
@@ -1004,7 +1086,11 @@ class Sim(_Handle):
         """n steps of dt_s.  controls: None, one set (Controls, dict, 5
         numbers), an (n, 5) schedule, or a function f(t, x) -> controls
         called before each step.  Returns a Trajectory of the n + 1
-        states (fewer if an event stopped the run)."""
+        states (fewer if an event stopped the run).  If a step fails
+        (e.g. WS_E_OUTSIDE when a grid wind is left), the WindshearError
+        has a .trajectory attribute with the states flown so far (its last
+        state is the sim's state; if only the air data failed there, that
+        row of .air is NaN)."""
         n = int(n)
         if callable(controls) and not isinstance(controls, ws_controls):
             get_u = lambda k, t, x: _to_ccontrols(controls(t, x))  # noqa
@@ -1026,28 +1112,47 @@ class Sim(_Handle):
         adt = _dtype(ws_air_data)
         airs = np.zeros(n + 1, dtype=adt) if air else None
         L = _L()
-        s = ws_state()
-        a = ws_air_data()
-        self._check(L.ws_sim_get_state(self.handle, s), "ws_sim_get_state")
-        xs[0] = _from_cstate(s)
+        h = self.handle
+        step, get_state, get_air = L.ws_step, L.ws_sim_get_state, \
+            L.ws_sim_air_data
+        # The library writes straight into the numpy rows (same layout as
+        # the mirrors: ws_state is 15 doubles, airs has ws_air_data's dtype).
+        xbase, xsz = xs.ctypes.data, ctypes.sizeof(ws_state)
+        abase = airs.ctypes.data if air else 0
+        asz = ctypes.sizeof(ws_air_data)
+        self._check(get_state(h, ws_state.from_address(xbase)),
+                    "ws_sim_get_state")
         status = 0
         k = 0
-        u = get_u(0, xs[0, 0], xs[0])
+        dt = float(dt_s)
         if air:
-            self._check(L.ws_sim_air_data(self.handle, u, a),
+            u = get_u(0, xs[0, 0], xs[0])
+            self._check(get_air(h, u, ws_air_data.from_address(abase)),
                         "ws_sim_air_data")
-            airs[0] = np.frombuffer(bytes(a), dtype=adt)[0]
+
+        def fail(rc, func):
+            # attach what was flown up to the failing step
+            try:
+                self._check(rc, func)
+            except WindshearError as e:
+                e.trajectory = Trajectory(xs[:k + 1, 0].copy(), xs[:k + 1],
+                                          airs[:k + 1] if air else None, rc)
+                raise
+
         while k < n:
             u = get_u(k, xs[k, 0], xs[k])
-            status = self._check(L.ws_step(self.handle, float(dt_s), u),
-                                 "ws_step")
+            status = step(h, dt, u)
+            if status < 0:
+                fail(status, "ws_step")
             k += 1
-            L.ws_sim_get_state(self.handle, s)
-            xs[k] = _from_cstate(s)
+            get_state(h, ws_state.from_address(xbase + k * xsz))
             if air:
-                self._check(L.ws_sim_air_data(self.handle, u, a),
-                            "ws_sim_air_data")
-                airs[k] = np.frombuffer(bytes(a), dtype=adt)[0]
+                rc = get_air(h, u, ws_air_data.from_address(abase + k * asz))
+                if rc < 0:
+                    # the step succeeded (the sim is at state k) but the
+                    # air data there failed: keep the state, NaN its air
+                    airs[k:k + 1].view(np.float64)[:] = np.nan
+                    fail(rc, "ws_sim_air_data")
             if status > 0 and stop_on_event:
                 break
         xs = xs[:k + 1]
@@ -1090,3 +1195,422 @@ def builtin_force(fin, fout):
     """The library's built-in force model (ws_force_builtin) from inside a
     Python force model.  Returns its int result."""
     return _L().ws_force_builtin(None, ctypes.byref(fin), ctypes.byref(fout))
+
+
+# ------------------------------------------------------------ trim, modes
+TRIM_SURFACES = {"stabilizer": _lib.WS_TRIM_STABILIZER,
+                 "elevator": _lib.WS_TRIM_ELEVATOR}
+
+
+class TrimResult(_lib.ws_trim_result):
+    """ws_trim_result; .x is the trimmed state as a 15-vector and .u the
+    trimmed Controls."""
+
+    @property
+    def x(self):
+        return _from_cstate(self.state)
+
+    @property
+    def u(self):
+        c = Controls()
+        ctypes.memmove(ctypes.addressof(c), ctypes.addressof(self.controls),
+                       ctypes.sizeof(c))
+        return c
+
+    def to_dict(self):
+        return struct_to_dict(self)
+
+
+def trim(aircraft, config=None, airspeed_mps=None, gamma_rad=None,
+         track_rad=None, pos_ned_m=None, wind_ned_mps=None,
+         trim_surface=None, fixed_surface_rad=None, max_iter=None, tol=None):
+    """Steady straight flight on an inertial path (ws_trim).  Arguments
+    left at None keep ws_trim_spec_init's defaults (70 m/s, -3 deg, track
+    0, origin, still air, stabilizer).  trim_surface 'stabilizer' or
+    'elevator'.  Returns a TrimResult; raises WS_E_NOCONVERGE etc."""
+    sp = _safe_init(_lib.ws_trim_spec(), "ws_trim_spec_init")
+    for k, v in (("airspeed_mps", airspeed_mps), ("gamma_rad", gamma_rad),
+                 ("track_rad", track_rad),
+                 ("fixed_surface_rad", fixed_surface_rad),
+                 ("max_iter", max_iter), ("tol", tol)):
+        if v is not None:
+            setattr(sp, k, v)
+    if pos_ned_m is not None:
+        sp.pos_ned_m[:] = [float(v) for v in pos_ned_m]
+    if wind_ned_mps is not None:
+        sp.wind_ned_mps[:] = [float(v) for v in wind_ned_mps]
+    if trim_surface is not None:
+        sp.trim_surface = _enum(TRIM_SURFACES, trim_surface, "trim surface")
+    cfg = config if config is not None else Config()
+    out = TrimResult()
+    err = ws_error()
+    rc = _L().ws_trim(aircraft, cfg, sp, out, ctypes.byref(err))
+    if rc < 0:
+        _raise_err(rc, err, "ws_trim")
+    return out
+
+
+def linear_modes(aircraft, trim_result, config=None):
+    """Modes of the linearised motion about a trim (ws_linear_modes): a
+    list of dicts (name, re, im, period_s, t_half_s, damping_ratio)."""
+    cap = 16
+    modes = (_lib.ws_mode * cap)()
+    n = ctypes.c_int32()
+    err = ws_error()
+    cfg = config if config is not None else Config()
+    rc = _L().ws_linear_modes(aircraft, cfg, trim_result, modes, cap,
+                              ctypes.byref(n), ctypes.byref(err))
+    if rc < 0:
+        _raise_err(rc, err, "ws_linear_modes")
+    return [struct_to_dict(modes[i]) for i in range(n.value)]
+
+
+# ------------------------------------------------------------ turbulence
+TURB_SEVERITY = {"none": _lib.WS_TURB_NONE, "light": _lib.WS_TURB_LIGHT,
+                 "moderate": _lib.WS_TURB_MODERATE,
+                 "severe": _lib.WS_TURB_SEVERE}
+TURB_FORMS = {"dryden": _lib.WS_TURB_DRYDEN,
+              "von_karman": _lib.WS_TURB_VON_KARMAN}
+TURB_CLOCKS = {"track": _lib.WS_TURB_CLOCK_TRACK,
+               "time": _lib.WS_TURB_CLOCK_TIME}
+
+
+def turb_w20(severity):
+    """W20 (m/s) of a MIL-F-8785C severity ('light', 'moderate', ...)."""
+    return _L().ws_turb_w20_mps(_enum(TURB_SEVERITY, severity, "severity"))
+
+
+def turb_mil_low_altitude(height_m, w20_mps):
+    """MIL-F-8785C low-altitude sigma (3,) and L (3,) as a dict."""
+    out = _lib.ws_turb_mil_scales()
+    rc = _L().ws_turb_mil_low_altitude(float(height_m), float(w20_mps), out)
+    if rc < 0:
+        raise WindshearError(rc, "height %g m, W20 %g m/s: %s" % (
+            height_m, w20_mps, strerror(rc)), "ws_turb_mil_low_altitude")
+    return struct_to_dict(out)
+
+
+class TurbParams(_lib.ws_turb_params):
+    """ws_turb_params (ws_turb_params_init) + keyword fields; form and
+    clock also accept 'dryden'/'von_karman' and 'track'/'time'."""
+
+    def __init__(self, **fields):
+        super().__init__()
+        _safe_init(self, "ws_turb_params_init")
+        if "form" in fields:
+            fields["form"] = _enum(TURB_FORMS, fields["form"], "form")
+        if "clock" in fields:
+            fields["clock"] = _enum(TURB_CLOCKS, fields["clock"], "clock")
+        _set_fields(self, fields, "ws_turb_params")
+
+
+class TurbFieldParams(_lib.ws_turb_field_params):
+    """ws_turb_field_params; severity+height_m apply ws_turb_field_preset
+    before the keyword fields."""
+
+    def __init__(self, severity=None, height_m=300.0, **fields):
+        super().__init__()
+        _safe_init(self, "ws_turb_field_params_init")
+        if severity is not None:
+            rc = _L().ws_turb_field_preset(
+                self, _enum(TURB_SEVERITY, severity, "severity"),
+                float(height_m))
+            if rc < 0:
+                raise WindshearError(rc, "turbulence preset %r at %g m: %s"
+                                     % (severity, height_m, strerror(rc)),
+                                     "ws_turb_field_preset")
+        _set_fields(self, fields, "ws_turb_field_params")
+
+
+def _turb_mil(cls, params=None, **fields):
+    """Wind.turbulence_mil(params=None, **fields): MIL-F-8785C
+    along-track turbulence (Dryden or von Karman)."""
+    p = params if params is not None else TurbParams(**fields)
+    w = cls._create("ws_wind_create_turb_mil", p)
+    w._turb = "mil"
+    return w
+
+
+def _turb_field(cls, params=None, **fields):
+    """Wind.turbulence_field(params=None, severity=None, height_m=300,
+    **fields): frozen divergence-free von Karman field."""
+    p = params if params is not None else TurbFieldParams(**fields)
+    w = cls._create("ws_wind_create_turb_field", p)
+    w._turb = "field"
+    return w
+
+
+def _turb_info(self):
+    """ws_turb_get_info / ws_turb_field_get_info as a dict."""
+    if getattr(self, "_turb", None) == "field":
+        out, fn = _lib.ws_turb_field_info(), "ws_turb_field_get_info"
+    else:
+        out, fn = _lib.ws_turb_info(), "ws_turb_get_info"
+    rc = getattr(_L(), fn)(self.handle, out)
+    if rc < 0:
+        raise WindshearError(rc, "%s wind has no turbulence info" %
+                             self.kind, fn)
+    return struct_to_dict(out)
+
+
+def _gusts_at(self, t_s, pos_ned_m):
+    """MIL turbulence gusts in path axes: (u_g, v_g, w_g, p_g, q_g, r_g)."""
+    out = (ctypes.c_double * 6)()
+    rc = _L().ws_turb_gusts_at(self.handle, float(t_s),
+                               _dvec(pos_ned_m, 3, "pos_ned_m"), out)
+    if rc < 0:
+        raise WindshearError(rc, "%s wind: %s" % (self.kind, strerror(rc)),
+                             "ws_turb_gusts_at")
+    return _arr(out)
+
+
+Wind.turbulence_mil = classmethod(_turb_mil)
+Wind.turbulence_field = classmethod(_turb_field)
+Wind.turb_info = _turb_info
+Wind.gusts_at = _gusts_at
+
+
+# ------------------------------------------------------ control, scenario
+PHASES = {"approach": _lib.WS_PHASE_APPROACH, "takeoff": _lib.WS_PHASE_TAKEOFF}
+OUTCOMES = {v: k for k, v in vars(_lib).items()
+            if k.startswith("WS_OUTCOME_")}
+
+
+def _struct_init(obj, init_name, *args):
+    getattr(_L(), init_name)(obj, *args)
+    return obj
+
+
+def _set_fields(obj, fields, what):
+    names = dict(obj._fields_)
+    for k, v in fields.items():
+        if k not in names:
+            raise AttributeError("%s has no field %r" % (what, k))
+        cur = getattr(obj, k)
+        if isinstance(cur, ctypes.Array):
+            cur[:] = [float(x) for x in v]
+        else:
+            setattr(obj, k, v)
+
+
+def control_gains(aircraft_name=None, phase="approach"):
+    """Table 4.2 gains (SI) as a ws_control_gains: for an aircraft name
+    ("PA", "EJ", "STOL"; prefix match) and phase, or the PA landing
+    column when aircraft_name is None."""
+    g = _safe_init(_lib.ws_control_gains(), "ws_control_gains_init")
+    if aircraft_name is None:
+        return g
+    rc = _L().ws_control_gains_table42(aircraft_name.encode(),
+                                       _enum(PHASES, phase, "phase"), g)
+    if rc < 0:
+        raise WindshearError(rc, "no Table 4.2 column for %r (%s)" %
+                             (aircraft_name, phase),
+                             "ws_control_gains_table42")
+    return g
+
+
+class ControlInput(_lib.ws_control_input):
+    """ws_control_input (ws_control_input_init) with keyword fields."""
+
+    def __init__(self, **fields):
+        super().__init__()
+        _safe_init(self, "ws_control_input_init")
+        _set_fields(self, fields, "ws_control_input")
+
+
+class Autopilot(_lib.ws_autopilot):
+    """The control laws of Eq. 4.6-4.9 (ws_autopilot).
+
+    Autopilot(aircraft=None, gains=None, **fields): gains None takes the
+    Table 4.2 column for the aircraft's name; fields (trim, theta_ref_rad,
+    airspeed_ref_mps, ...) are set after ws_autopilot_init."""
+
+    def __init__(self, aircraft=None, gains=None, **fields):
+        super().__init__()
+        ac = aircraft if aircraft is not None else Aircraft.generic()
+        err = ws_error()
+        rc = _scratch_call(self, "ws_autopilot_init", ac, gains,
+                           ctypes.byref(err))
+        if rc < 0:
+            _raise_err(rc, err, "ws_autopilot_init")
+        _set_fields(self, fields, "ws_autopilot")
+
+    def reset(self):
+        _L().ws_autopilot_reset(self)
+
+    def update(self, control_input, dt_s):
+        """One frame: returns the Controls to hold over the next step."""
+        out = Controls()
+        rc = _L().ws_autopilot_update(self, control_input, float(dt_s), out)
+        if rc < 0:
+            raise WindshearError(rc, None, "ws_autopilot_update")
+        return out
+
+
+def reference_rates(height_m, lateral_m, dist_to_go_m, ground_speed_mps,
+                    d_min_m):
+    """(Zdot_R, Ydot_R) toward the touchdown point (m/s)."""
+    z, y = ctypes.c_double(), ctypes.c_double()
+    _L().ws_reference_rates(float(height_m), float(lateral_m),
+                            float(dist_to_go_m), float(ground_speed_mps),
+                            float(d_min_m), ctypes.byref(z),
+                            ctypes.byref(y))
+    return z.value, y.value
+
+
+def outside_cone(height_m, lateral_m, dist_to_go_m, gamma_rad, cone_rad,
+                 min_height_m):
+    return bool(_L().ws_outside_cone(float(height_m), float(lateral_m),
+                                     float(dist_to_go_m), float(gamma_rad),
+                                     float(cone_rad), float(min_height_m)))
+
+
+def outcome_name(outcome):
+    return _L().ws_outcome_name(int(outcome)).decode()
+
+
+def severity_name(severity):
+    return _L().ws_severity_name(int(severity)).decode()
+
+
+def severity_classify(left_cone, ga15_outcome, ga20_outcome):
+    return int(_L().ws_severity_classify(int(left_cone), int(ga15_outcome),
+                                         int(ga20_outcome)))
+
+
+def path_preset(name, phase="approach"):
+    """ws_path of a Table 5.1-5.2 path ("AB", "CD", ...)."""
+    p = _safe_init(_lib.ws_path(), "ws_path_init")
+    rc = _L().ws_path_preset(name.encode(), _enum(PHASES, phase, "phase"), p)
+    if rc < 0:
+        raise WindshearError(rc, "no path preset %r" % name,
+                             "ws_path_preset")
+    return p
+
+
+class ScenarioSpec(_lib.ws_scenario_spec):
+    """ws_scenario_spec from ws_scenario_spec_init(phase), then fields:
+    ScenarioSpec('approach', path='CD', dt_s=0.05, classify=1).
+    path may be a preset name or a ws_path; sim a Config."""
+
+    def __init__(self, phase="approach", path=None, **fields):
+        super().__init__()
+        ph = _enum(PHASES, phase, "phase")
+        _safe_init(self, "ws_scenario_spec_init", ph)
+        if path is not None:
+            self.path = path_preset(path, ph) if isinstance(path, str) \
+                else path
+        _set_fields(self, fields, "ws_scenario_spec")
+
+
+def traj_column_names():
+    return [_L().ws_traj_column_name(i).decode()
+            for i in range(_lib.WS_TRAJ_NCOLS)]
+
+
+class Scenario(_Handle):
+    """An approach or takeoff (ws_scenario) flown by the library's control
+    laws: Scenario(spec, aircraft=None, wind=None); run(); results (dict);
+    trajectory(flight) -> (n, WS_TRAJ_NCOLS) array; columns(flight) ->
+    dict of named columns."""
+
+    _free_name = "ws_scenario_free"
+
+    def __init__(self, spec=None, aircraft=None, wind=None):
+        super().__init__(None)
+        self.spec = spec if spec is not None else ScenarioSpec()
+        self.aircraft = aircraft if aircraft is not None \
+            else Aircraft.generic()
+        self._wind = wind
+        out = ctypes.c_void_p()
+        err = ws_error()
+        rc = _L().ws_scenario_create(
+            self.spec, self.aircraft,
+            wind.handle if wind is not None else None, ctypes.byref(out),
+            ctypes.byref(err))
+        if rc < 0:
+            if wind is not None:
+                wind._reraise_callback(rc, "ws_scenario_create")
+            _raise_err(rc, err, "ws_scenario_create")
+        self._ptr = out.value
+
+    @property
+    def errmsg(self):
+        m = _L().ws_scenario_errmsg(self.handle)
+        return m.decode("utf-8", "replace") if m else ""
+
+    def _check(self, rc, func):
+        if rc < 0:
+            if self._wind is not None:
+                self._wind._reraise_callback(rc, func)
+            raise WindshearError(rc, self.errmsg or None, func)
+        return rc
+
+    def run(self):
+        """Fly (primary flight, and go-around re-runs when classifying).
+        Returns the results dict."""
+        self._check(_L().ws_scenario_run(self.handle), "ws_scenario_run")
+        return self.results
+
+    @property
+    def results(self):
+        r = _lib.ws_scenario_results()
+        r.struct_size = ctypes.sizeof(r)
+        self._check(_L().ws_scenario_get_results(self.handle, r),
+                    "ws_scenario_get_results")
+        d = struct_to_dict(r)
+        d.pop("struct_size", None)
+        d["outcome_name"] = outcome_name(r.outcome)
+        d["severity_name"] = severity_name(r.severity)
+        return d
+
+    def trajectory(self, flight=0):
+        """Flight 0 (primary), 1 (15 deg go-around) or 2 (20 deg): a copy
+        of the (n, WS_TRAJ_NCOLS) table, or None if not flown."""
+        n = ctypes.c_int32()
+        p = _L().ws_scenario_trajectory(self.handle, int(flight),
+                                        ctypes.byref(n))
+        if not p:
+            return None
+        return np.ctypeslib.as_array(p, shape=(n.value, _lib.WS_TRAJ_NCOLS)
+                                     ).copy()
+
+    def columns(self, flight=0):
+        """The trajectory as {column name: (n,) array}."""
+        t = self.trajectory(flight)
+        if t is None:
+            return None
+        return {name: t[:, i] for i, name in enumerate(traj_column_names())}
+
+    def write_csv(self, path, flight=0):
+        err = ws_error()
+        rc = _L().ws_scenario_write_csv(self.handle, int(flight),
+                                        str(path).encode(), ctypes.byref(err))
+        if rc < 0:
+            _raise_err(rc, err, "ws_scenario_write_csv")
+
+    def write_netcdf(self, path, flight=0):
+        err = ws_error()
+        rc = _L().ws_scenario_write_netcdf(self.handle, int(flight),
+                                           str(path).encode(),
+                                           ctypes.byref(err))
+        if rc < 0:
+            _raise_err(rc, err, "ws_scenario_write_netcdf")
+
+
+# ------------------------------------------------------------- parallel
+def parallel_map(fn, items, workers=None):
+    """[fn(item) for item in items] on a thread pool (default: one thread
+    per core).  ctypes releases the GIL during library calls, so work that
+    is mostly inside the library (Sim.run on C winds, Scenario.run) runs
+    in parallel.  fn must build its own Sim/Scenario (one handle per
+    thread); Wind and Grid objects may be shared.  Results keep the order
+    of items; the first exception is re-raised."""
+    import os
+    from concurrent.futures import ThreadPoolExecutor
+    items = list(items)
+    workers = workers or os.cpu_count() or 1
+    if workers <= 1 or len(items) <= 1:
+        return [fn(it) for it in items]
+    with ThreadPoolExecutor(max_workers=min(workers, len(items))) as ex:
+        return list(ex.map(fn, items))
