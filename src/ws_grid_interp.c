@@ -575,32 +575,33 @@ static ws_status trilinear_inside(const grid_wind *gw, double tg,
                                 _mm_set1_pd(gw->inv_h[1]),
                                 _mm_set1_pd(gw->inv_h[2])};
         const __m128d vs = _mm_set1_pd(s), vidt = _mm_set1_pd(idt);
+        const __m128d neg = _mm_set1_pd(-0.0);
         __m128d uv[5], w0[5];
-        double q[2];
         tri_two(gw->corner, A, B, 0, vs, vt, vih, vidt, uv);
         tri_two(gw->corner, A + 2, B + 2, 1, vs, vt, vih, vidt, w0);
         /* lanes: uv = (u, v) -> NED rows 1, 0; w -> row 2 with sign -1;
-         * site x, y, z -> NED columns 1, 0, 2 (z with -1) */
-        _mm_storeu_pd(q, uv[0]);
-        out->wind_ned_mps[0] = q[1];
-        out->wind_ned_mps[1] = q[0];
-        out->wind_ned_mps[2] = -_mm_cvtsd_f64(w0[0]);
-        _mm_storeu_pd(q, uv[1]); /* d/dx */
-        out->grad_ned_ps[1] = q[1];
-        out->grad_ned_ps[4] = q[0];
-        out->grad_ned_ps[7] = -_mm_cvtsd_f64(w0[1]);
-        _mm_storeu_pd(q, uv[2]); /* d/dy */
-        out->grad_ned_ps[0] = q[1];
-        out->grad_ned_ps[3] = q[0];
-        out->grad_ned_ps[6] = -_mm_cvtsd_f64(w0[2]);
-        _mm_storeu_pd(q, uv[3]); /* d/dz */
-        out->grad_ned_ps[2] = -q[1];
-        out->grad_ned_ps[5] = -q[0];
-        out->grad_ned_ps[8] = _mm_cvtsd_f64(w0[3]);
-        _mm_storeu_pd(q, uv[4]); /* d/dt */
-        out->dwdt_ned_mps2[0] = q[1];
-        out->dwdt_ned_mps2[1] = q[0];
-        out->dwdt_ned_mps2[2] = -_mm_cvtsd_f64(w0[4]);
+         * site x, y, z -> NED columns 1, 0, 2 (z with -1).  Halves are
+         * stored straight into the sample (storel: lane 0, storeh: 1). */
+        w0[0] = _mm_xor_pd(w0[0], neg);
+        w0[1] = _mm_xor_pd(w0[1], neg);
+        w0[2] = _mm_xor_pd(w0[2], neg);
+        w0[4] = _mm_xor_pd(w0[4], neg);
+        uv[3] = _mm_xor_pd(uv[3], neg);
+        _mm_storeh_pd(&out->wind_ned_mps[0], uv[0]);
+        _mm_storel_pd(&out->wind_ned_mps[1], uv[0]);
+        _mm_storel_pd(&out->wind_ned_mps[2], w0[0]);
+        _mm_storeh_pd(&out->grad_ned_ps[1], uv[1]); /* d/dx */
+        _mm_storel_pd(&out->grad_ned_ps[4], uv[1]);
+        _mm_storel_pd(&out->grad_ned_ps[7], w0[1]);
+        _mm_storeh_pd(&out->grad_ned_ps[0], uv[2]); /* d/dy */
+        _mm_storel_pd(&out->grad_ned_ps[3], uv[2]);
+        _mm_storel_pd(&out->grad_ned_ps[6], w0[2]);
+        _mm_storeh_pd(&out->grad_ned_ps[2], uv[3]); /* -d/dz */
+        _mm_storel_pd(&out->grad_ned_ps[5], uv[3]);
+        _mm_storel_pd(&out->grad_ned_ps[8], w0[3]);
+        _mm_storeh_pd(&out->dwdt_ned_mps2[0], uv[4]); /* d/dt */
+        _mm_storel_pd(&out->dwdt_ned_mps2[1], uv[4]);
+        _mm_storel_pd(&out->dwdt_ned_mps2[2], w0[4]);
     }
 #else
     tri_ned(gw->corner, A + 0, B + 0, t, gw->inv_h, s, idt, 1, 1.0, out);
