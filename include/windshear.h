@@ -230,7 +230,8 @@ WS_API void ws_grid_desc_init(ws_grid_desc *d);
 /* A zero-filled grid.  times_s[nt]: snapshot times, strictly increasing,
  * finite (s, any epoch; the wind maps sim time t to t + time_offset_s).
  * Errors: WS_E_NULL, WS_E_VERSION (struct_size), WS_E_RANGE (a dimension
- * < 2, nt < 1, spacing <= 0, times not increasing, size overflow),
+ * < 2, nt < 1, spacing <= 0, times not increasing or an interval whose
+ * inverse overflows, extent or size overflow),
  * WS_E_NONFINITE, WS_E_OPTION (storage, has_reflectivity), WS_E_INVALID
  * (name not terminated), WS_E_NOMEM. */
 WS_API ws_status ws_grid_create(const ws_grid_desc *d, const double *times_s,
