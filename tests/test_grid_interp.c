@@ -948,6 +948,91 @@ static void test_fast_path_matches_general(void **state)
     ws_grid_free(g);
 }
 
+/* Order of accuracy on a smooth field: halving the spacing divides the
+ * error by about 4 for trilinear (second order) and 8 for Catmull-Rom
+ * (third order) in the interior. */
+static void smooth_field(const double p[3], double t, double uvw[3])
+{
+    (void)t;
+    uvw[0] = 10.0 * sin(p[0] / 400.0) * cos(p[1] / 500.0) + p[2] / 300.0;
+    uvw[1] = 8.0 * cos(p[0] / 350.0 + p[2] / 600.0);
+    uvw[2] = -5.0 * sin(p[1] / 450.0) * sin(p[2] / 300.0);
+}
+
+static double max_error(int32_t n, int32_t interp)
+{
+    ws_grid_desc d;
+    ws_grid *g = NULL;
+    ws_wind *w = NULL;
+    const double L = 1600.0, t0 = 0.0;
+    size_t nn = (size_t)n * n * n, k;
+    float *u = malloc(nn * sizeof *u), *v = malloc(nn * sizeof *v),
+          *ww = malloc(nn * sizeof *ww);
+    int32_t ix, iy, iz;
+    unsigned seed = 77;
+    double worst = 0.0;
+    int i, c;
+    ws_grid_desc_init(&d);
+    d.nx = d.ny = d.nz = n;
+    d.nt = 1;
+    d.spacing_m[0] = d.spacing_m[1] = d.spacing_m[2] = L / (n - 1);
+    ws_assert_ok(ws_grid_create(&d, &t0, &g, NULL));
+    for (iz = 0; iz < n; iz++)
+        for (iy = 0; iy < n; iy++)
+            for (ix = 0; ix < n; ix++) {
+                double p[3] = {ix * d.spacing_m[0], iy * d.spacing_m[1],
+                               iz * d.spacing_m[2]},
+                       q[3];
+                k = (size_t)ix + (size_t)n * ((size_t)iy + (size_t)n * iz);
+                smooth_field(p, 0.0, q);
+                u[k] = (float)q[0];
+                v[k] = (float)q[1];
+                ww[k] = (float)q[2];
+            }
+    ws_assert_ok(ws_grid_set_var(g, WS_VAR_U, 0, u));
+    ws_assert_ok(ws_grid_set_var(g, WS_VAR_V, 0, v));
+    ws_assert_ok(ws_grid_set_var(g, WS_VAR_W, 0, ww));
+    w = make_wind(g, interp, WS_OUTSIDE_ERROR, 0);
+    for (i = 0; i < 2000; i++) {
+        double p[3], ned[3], q[3];
+        ws_wind_sample s;
+        for (c = 0; c < 3; c++) {
+            seed = seed * 1103515245u + 12345u;
+            /* interior quarter..three quarters: away from the ends */
+            p[c] = L * (0.25 + 0.5 * ((seed >> 8) / 16777216.0));
+        }
+        enu_to_ned_pos(p, ned);
+        ws_assert_ok(ws_wind_sample_at(w, 0.0, ned, &s));
+        smooth_field(p, 0.0, q);
+        worst = fmax(worst, fabs(s.wind_ned_mps[0] - q[1]));
+        worst = fmax(worst, fabs(s.wind_ned_mps[1] - q[0]));
+        worst = fmax(worst, fabs(s.wind_ned_mps[2] + q[2]));
+    }
+    ws_wind_free(w);
+    ws_grid_free(g);
+    free(u);
+    free(v);
+    free(ww);
+    return worst;
+}
+
+static void test_convergence_order(void **state)
+{
+    double l1 = max_error(9, WS_INTERP_TRILINEAR),
+           l2 = max_error(17, WS_INTERP_TRILINEAR),
+           c1 = max_error(9, WS_INTERP_TRICUBIC),
+           c2 = max_error(17, WS_INTERP_TRICUBIC);
+    (void)state;
+    print_message("max error n=9/17: trilinear %.3g/%.3g (ratio %.2f), "
+                  "tricubic %.3g/%.3g (ratio %.2f)\n",
+                  l1, l2, l1 / l2, c1, c2, c1 / c2);
+    if (!(l1 / l2 > 3.0 && l1 / l2 < 5.0))
+        fail_msg("trilinear error ratio %g (errors %g, %g)", l1 / l2, l1, l2);
+    if (!(c1 / c2 > 6.0))
+        fail_msg("tricubic error ratio %g (errors %g, %g)", c1 / c2, c1, c2);
+    assert_true(c1 < l1 && c2 < l2);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -968,6 +1053,7 @@ int main(void)
         cmocka_unit_test(test_opts_errors),
         cmocka_unit_test(test_in_sum),
         cmocka_unit_test(test_fast_path_matches_general),
+        cmocka_unit_test(test_convergence_order),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
