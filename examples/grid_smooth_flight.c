@@ -18,7 +18,8 @@
  * each interpolant, with RK4 (0.02 s frames) and, if built in, CVODE
  * (rtol 1e-8 and 1e-6, the library's default atol, 0.5 s frames so that
  * the integrator rather than the frame sets its steps); the wind-field
- * evaluations are counted through a callback wrapper.
+ * evaluations are counted through a callback wrapper, and each flight's
+ * CPU time (best of 5, clock()) is printed.
  *
  *   make examples && ./build/examples/grid_smooth_flight
  *
@@ -28,6 +29,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <time.h>
 
 #include "windshear.h"
 
@@ -53,6 +55,7 @@ typedef struct track {
     int n;
     double t[NREC], h[NREC], v[NREC], x[NREC];
     double hmin, vmin;
+    double cpu_ms; /* best of 5 runs, clock() */
     long calls;
     int ended_low;
 } track;
@@ -322,13 +325,23 @@ int main(void)
         else
             printf("RK4 (0.02 s):\n");
         for (m = 0; m < 3; m++) {
-            if (fly(&ac, integ ? WS_INTEG_CVODE : WS_INTEG_RK4, rtols[integ],
-                    integ ? 0.5 : 0.02, &ctx[m], &x0, &u, &tr[m][integ]))
-                return 1;
+            int rep;
+            double best = 1e30;
+            for (rep = 0; rep < 5; rep++) {
+                clock_t c0 = clock();
+                if (fly(&ac, integ ? WS_INTEG_CVODE : WS_INTEG_RK4,
+                        rtols[integ], integ ? 0.5 : 0.02, &ctx[m], &x0, &u,
+                        &tr[m][integ]))
+                    return 1;
+                best = fmin(best, 1e3 * (double)(clock() - c0) /
+                                      CLOCKS_PER_SEC);
+            }
+            tr[m][integ].cpu_ms = best;
             printf("  %-9s  %5.1f s  min h %6.1f m  min V %5.2f m/s  wind "
-                   "evaluations %7ld%s\n",
+                   "evaluations %7ld  cpu %6.2f ms%s\n",
                    names[m], tr[m][integ].t[tr[m][integ].n - 1],
                    tr[m][integ].hmin, tr[m][integ].vmin, tr[m][integ].calls,
+                   tr[m][integ].cpu_ms,
                    tr[m][integ].ended_low ? "  (reached 5 m)" : "");
         }
         for (m = 1; m < 3; m++) {
