@@ -230,6 +230,19 @@ int main(void)
     bench_load(four, 4, 0);
     printf("  load  4 files 81x81x9 F32     : %7.3f ms\n",
            bench_load(four, 4, 0));
+    /* the bundled synthetic JAWS-like files, when run from the tree */
+    {
+        const char *const jaws[4] = {"data/5AU1845.wsg", "data/5AU1847.wsg",
+                                     "data/5AU1850.wsg", "data/5AU1852.wsg"};
+        FILE *probe = fopen(jaws[0], "rb");
+        if (probe) {
+            fclose(probe);
+            bench_load(jaws, 4, 0);
+            printf("  load  data/5AU18xx.wsg (4)    : %7.3f ms  (bundled "
+                   "synthetic set)\n",
+                   bench_load(jaws, 4, 0));
+        }
+    }
     for (f = 0; f < 5; f++)
         remove(names[f]);
     for (f = 0; f < 4; f++)
