@@ -133,8 +133,11 @@ ws_status ws__grid_alloc(const ws_grid_desc *d, const double *times_s,
     g->nnode = nnode;
     g->times = malloc(nt * sizeof *g->times);
     /* the loader overwrites every value, so it skips the zero fill */
-    g->uvw = zero ? calloc(nt * nnode * 3, sizeof *g->uvw)
-                  : malloc(nt * nnode * 3 * sizeof *g->uvw);
+    /* One float of padding after the last node: the AVX2 path of
+     * ws_grid_interp.c loads 4 floats (u, v, w and the next node's u) per
+     * node; the pad keeps the last node's load in bounds. */
+    g->uvw = zero ? calloc(nt * nnode * 3 + 1, sizeof *g->uvw)
+                  : malloc((nt * nnode * 3 + 1) * sizeof *g->uvw);
     if (d->has_reflectivity)
         g->dbz = zero ? calloc(nt * nnode, sizeof *g->dbz)
                       : malloc(nt * nnode * sizeof *g->dbz);
@@ -145,6 +148,7 @@ ws_status ws__grid_alloc(const ws_grid_desc *d, const double *times_s,
                          (unsigned long)nnode, (unsigned long)nt);
     }
     memcpy(g->times, times_s, nt * sizeof *g->times);
+    g->uvw[nt * nnode * 3] = 0.0f; /* the pad */
     *out = g;
     return WS_OK;
 }

@@ -24,6 +24,13 @@
 #include <string.h>
 #if defined(__SSE2__) && !defined(WS_NO_SIMD)
 #include <emmintrin.h>
+#if defined(__GNUC__) && defined(__x86_64__) && !defined(WS_NO_AVX2)
+/* AVX2 + FMA code compiled for that target only and chosen at run time
+ * (ws_wind_create_grid asks the CPU); the rest of the library stays at the
+ * baseline instruction set. */
+#include <immintrin.h>
+#define WS_GRID_AVX2 1
+#endif
 #endif
 
 #if defined(__GNUC__)
@@ -48,6 +55,7 @@ void ws_grid_wind_opts_init(ws_grid_wind_opts *o)
 typedef struct grid_wind {
     const ws_grid *g;
     int32_t interp, outside, time_clamp;
+    int32_t use_avx2;    /* the CPU has AVX2 and FMA (WS_GRID_AVX2 builds) */
     int32_t n[3];        /* nodes per axis */
     size_t stride[3];    /* node strides: 1, nx, nx*ny */
     size_t snap;         /* floats per snapshot: 3 * nnode */
@@ -546,6 +554,82 @@ static ws_status eval_inside(const grid_wind *gw, double tg,
     return WS_OK;
 }
 
+#ifdef WS_GRID_AVX2
+/* tri_one with all three components in one 4-lane register (u, v, w, and
+ * the next node's u, whose results are discarded), fused multiply-adds.
+ * Writes the F_E sample directly. */
+__attribute__((target("avx2,fma"))) static void
+tri_avx2(const size_t co[8], const float *a, const float *b,
+         const double t[3], const double ih[3], double s, double idt,
+         ws_wind_sample *out)
+{
+    const __m256d vs = _mm256_set1_pd(s), t0 = _mm256_set1_pd(t[0]),
+                  t1 = _mm256_set1_pd(t[1]), t2 = _mm256_set1_pd(t[2]);
+    __m256d f[8], d[8], ex0, ex1, ex2, ex3, c00, c10, c01, c11, h0, h1, c0,
+        c1, g0, g1, e0, e1, r[5];
+    double q[5][4];
+    int k;
+#define WS_LERP4_(x, y, tt) _mm256_fmadd_pd((tt), _mm256_sub_pd((y), (x)), (x))
+#define WS_NODE4_(k)                                                         \
+    do {                                                                     \
+        const __m256d fa_ = _mm256_cvtps_pd(_mm_loadu_ps(a + co[k]));        \
+        const __m256d fb_ = _mm256_cvtps_pd(_mm_loadu_ps(b + co[k]));        \
+        d[k] = _mm256_sub_pd(fb_, fa_);                                      \
+        f[k] = _mm256_fmadd_pd(vs, d[k], fa_);                               \
+    } while (0)
+    WS_NODE4_(0);
+    WS_NODE4_(1);
+    WS_NODE4_(2);
+    WS_NODE4_(3);
+    WS_NODE4_(4);
+    WS_NODE4_(5);
+    WS_NODE4_(6);
+    WS_NODE4_(7);
+#undef WS_NODE4_
+    ex0 = _mm256_sub_pd(f[1], f[0]);
+    ex1 = _mm256_sub_pd(f[3], f[2]);
+    ex2 = _mm256_sub_pd(f[5], f[4]);
+    ex3 = _mm256_sub_pd(f[7], f[6]);
+    c00 = _mm256_fmadd_pd(t0, ex0, f[0]);
+    c10 = _mm256_fmadd_pd(t0, ex1, f[2]);
+    c01 = _mm256_fmadd_pd(t0, ex2, f[4]);
+    c11 = _mm256_fmadd_pd(t0, ex3, f[6]);
+    g0 = WS_LERP4_(ex0, ex1, t1);
+    g1 = WS_LERP4_(ex2, ex3, t1);
+    h0 = _mm256_sub_pd(c10, c00);
+    h1 = _mm256_sub_pd(c11, c01);
+    c0 = _mm256_fmadd_pd(t1, h0, c00);
+    c1 = _mm256_fmadd_pd(t1, h1, c01);
+    r[0] = WS_LERP4_(c0, c1, t2);
+    r[1] = _mm256_mul_pd(WS_LERP4_(g0, g1, t2), _mm256_set1_pd(ih[0]));
+    r[2] = _mm256_mul_pd(WS_LERP4_(h0, h1, t2), _mm256_set1_pd(ih[1]));
+    r[3] = _mm256_mul_pd(_mm256_sub_pd(c1, c0), _mm256_set1_pd(ih[2]));
+    e0 = WS_LERP4_(WS_LERP4_(d[0], d[1], t0), WS_LERP4_(d[2], d[3], t0), t1);
+    e1 = WS_LERP4_(WS_LERP4_(d[4], d[5], t0), WS_LERP4_(d[6], d[7], t0), t1);
+    r[4] = _mm256_mul_pd(WS_LERP4_(e0, e1, t2), _mm256_set1_pd(idt));
+#undef WS_LERP4_
+    for (k = 0; k < 5; k++)
+        _mm256_storeu_pd(q[k], r[k]);
+    /* (u, v, w) -> NED rows 1, 0, 2 (w with -1); site x, y, z -> NED
+     * columns 1, 0, 2 (z with -1) */
+    out->wind_ned_mps[0] = q[0][1];
+    out->wind_ned_mps[1] = q[0][0];
+    out->wind_ned_mps[2] = -q[0][2];
+    out->grad_ned_ps[0] = q[2][1];
+    out->grad_ned_ps[1] = q[1][1];
+    out->grad_ned_ps[2] = -q[3][1];
+    out->grad_ned_ps[3] = q[2][0];
+    out->grad_ned_ps[4] = q[1][0];
+    out->grad_ned_ps[5] = -q[3][0];
+    out->grad_ned_ps[6] = -q[2][2];
+    out->grad_ned_ps[7] = -q[1][2];
+    out->grad_ned_ps[8] = q[3][2];
+    out->dwdt_ned_mps2[0] = q[4][1];
+    out->dwdt_ned_mps2[1] = q[4][0];
+    out->dwdt_ned_mps2[2] = -q[4][2];
+}
+#endif
+
 /* The common case, kept short: trilinear, strictly inside the box. */
 static ws_status trilinear_inside(const grid_wind *gw, double tg,
                                   const double p[3], ws_wind_sample *out)
@@ -567,6 +651,12 @@ static ws_status trilinear_inside(const grid_wind *gw, double tg,
     }
     A += 3 * base;
     B += 3 * base;
+#ifdef WS_GRID_AVX2
+    if (gw->use_avx2) {
+        tri_avx2(gw->corner, A, B, t, gw->inv_h, s, idt, out);
+        return WS_OK;
+    }
+#endif
 #ifdef WS_GRID_SIMD
     {
         const __m128d vt[3] = {_mm_set1_pd(t[0]), _mm_set1_pd(t[1]),
@@ -744,6 +834,13 @@ ws_status ws_wind_create_grid(const ws_grid *g, const ws_grid_wind_opts *opts,
     if (!gw)
         return ws__error(err, WS_E_NOMEM, "out of memory");
     gw->g = g;
+#ifdef WS_GRID_AVX2
+    __builtin_cpu_init();
+    gw->use_avx2 = __builtin_cpu_supports("avx2") &&
+                   __builtin_cpu_supports("fma");
+#else
+    gw->use_avx2 = 0;
+#endif
     gw->interp = o.interp;
     gw->outside = o.outside;
     gw->time_clamp = o.time_clamp;

@@ -83,7 +83,7 @@ struct ws_grid {
     ws_grid_desc desc;
     size_t nnode;  /* nx * ny * nz */
     double *times; /* nt snapshot times, s, strictly increasing */
-    float *uvw;    /* nt * nnode * 3 */
+    float *uvw;    /* nt * nnode * 3, plus one pad float (= 0) */
     float *dbz;    /* nt * nnode, or NULL */
 };
 
