@@ -321,6 +321,71 @@ static void eval_cubic4(const axis_st st[3], const float *A, const float *B,
 }
 #endif
 
+#ifdef WS_GRID_AVX2
+/* eval_cubic4 with (u, v, w, next node's u) in one 4-lane register and
+ * fused multiply-adds (the fourth lane is discarded). */
+__attribute__((target("avx2,fma"))) static void
+eval_cubic4_avx2(const axis_st st[3], const float *A, const float *B,
+                 double s, double idt, double out[15])
+{
+    const __m256d vs = _mm256_set1_pd(s);
+    __m256d r0 = _mm256_setzero_pd(), r1 = r0, r2 = r0, r3 = r0, r4 = r0;
+    double q[5][4];
+    int iy, iz, c;
+    for (iz = 0; iz < 4; iz++) {
+        __m256d yv = _mm256_setzero_pd(), ygx = yv, ygy = yv, yt = yv;
+        const __m256d wz = _mm256_set1_pd(st[2].wv[iz]),
+                      dz = _mm256_set1_pd(st[2].wd[iz]);
+        for (iy = 0; iy < 4; iy++) {
+            const float *ra = A + 3 * (st[1].off[iy] + st[2].off[iz]);
+            const float *rb = B + 3 * (st[1].off[iy] + st[2].off[iz]);
+            const __m256d wy = _mm256_set1_pd(st[1].wv[iy]),
+                          dy = _mm256_set1_pd(st[1].wd[iy]);
+            __m256d xv = _mm256_setzero_pd(), xg = xv, xt = xv;
+#define WS_CNODE4_(ix)                                                       \
+    do {                                                                     \
+        const __m256d fa_ =                                                  \
+            _mm256_cvtps_pd(_mm_loadu_ps(ra + 3 * st[0].off[ix]));           \
+        const __m256d d_ = _mm256_sub_pd(                                    \
+            _mm256_cvtps_pd(_mm_loadu_ps(rb + 3 * st[0].off[ix])), fa_);     \
+        const __m256d f_ = _mm256_fmadd_pd(vs, d_, fa_);                     \
+        const __m256d wx_ = _mm256_set1_pd(st[0].wv[ix]);                    \
+        xv = _mm256_fmadd_pd(wx_, f_, xv);                                   \
+        xg = _mm256_fmadd_pd(_mm256_set1_pd(st[0].wd[ix]), f_, xg);          \
+        xt = _mm256_fmadd_pd(wx_, d_, xt);                                   \
+    } while (0)
+            WS_CNODE4_(0);
+            WS_CNODE4_(1);
+            WS_CNODE4_(2);
+            WS_CNODE4_(3);
+#undef WS_CNODE4_
+            yv = _mm256_fmadd_pd(wy, xv, yv);
+            ygx = _mm256_fmadd_pd(wy, xg, ygx);
+            ygy = _mm256_fmadd_pd(dy, xv, ygy);
+            yt = _mm256_fmadd_pd(wy, xt, yt);
+        }
+        r0 = _mm256_fmadd_pd(wz, yv, r0);
+        r1 = _mm256_fmadd_pd(wz, ygx, r1);
+        r2 = _mm256_fmadd_pd(wz, ygy, r2);
+        r3 = _mm256_fmadd_pd(dz, yv, r3);
+        r4 = _mm256_fmadd_pd(wz, yt, r4);
+    }
+    _mm256_storeu_pd(q[0], r0);
+    _mm256_storeu_pd(q[1], r1);
+    _mm256_storeu_pd(q[2], r2);
+    _mm256_storeu_pd(q[3], r3);
+    _mm256_storeu_pd(q[4], r4);
+    /* the eval_sep layout: [c], [3 + 3c + axis], [12 + c] */
+    for (c = 0; c < 3; c++) {
+        out[c] = q[0][c];
+        out[3 + 3 * c + 0] = q[1][c];
+        out[3 + 3 * c + 1] = q[2][c];
+        out[3 + 3 * c + 2] = q[3][c];
+        out[12 + c] = q[4][c] * idt;
+    }
+}
+#endif
+
 static void eval_any(const axis_st st[3], const float *A, const float *B,
                      double s, double idt, double out[15])
 {
@@ -528,8 +593,14 @@ static ws_status eval_inside(const grid_wind *gw, double tg,
         for (k = 0; k < 3; k++)
             axis_cubic(&st[k], (p[k] - gw->lo[k]) * gw->inv_h[k], gw->n[k],
                        gw->stride[k], gw->inv_h[k]);
-        if (st[0].m == 4 && st[1].m == 4 && st[2].m == 4)
-            eval_cubic4(st, A, B, s, inv_dt, r);
+        if (st[0].m == 4 && st[1].m == 4 && st[2].m == 4) {
+#ifdef WS_GRID_AVX2
+            if (gw->use_avx2)
+                eval_cubic4_avx2(st, A, B, s, inv_dt, r);
+            else
+#endif
+                eval_cubic4(st, A, B, s, inv_dt, r);
+        }
         else
             eval_any(st, A, B, s, inv_dt, r);
     } else {
