@@ -1,4 +1,0 @@
-build-nonc/obj/ws_aircraft.o: src/ws_aircraft.c src/ws_internal.h \
- include/windshear.h
-src/ws_internal.h:
-include/windshear.h:

@@ -1,4 +1,0 @@
-build-nonc/obj/ws_math.o: src/ws_math.c src/ws_internal.h \
- include/windshear.h
-src/ws_internal.h:
-include/windshear.h:

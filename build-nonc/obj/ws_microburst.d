@@ -1,4 +1,0 @@
-build-nonc/obj/ws_microburst.o: src/ws_microburst.c src/ws_internal.h \
- include/windshear.h
-src/ws_internal.h:
-include/windshear.h:

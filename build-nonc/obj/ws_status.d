@@ -1,4 +1,0 @@
-build-nonc/obj/ws_status.o: src/ws_status.c src/ws_internal.h \
- include/windshear.h
-src/ws_internal.h:
-include/windshear.h:
