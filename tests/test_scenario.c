@@ -9,6 +9,8 @@
 
 #include <stdlib.h>
 
+#include "ws_scenario_int.h"
+
 #define FT 0.3048
 #define KT (1852.0 / 3600.0)
 #define DEG (3.14159265358979323846 / 180.0)
@@ -447,6 +449,152 @@ static void test_errors(void **state)
     ws_scenario_free(NULL);
 }
 
+/* A grid with the ERROR outside policy ends the flight where the track
+ * leaves the box: start inside (x = 2 km), threshold outside (13.45 km). */
+static void test_left_field(void **state)
+{
+    ws_scenario_spec s;
+    ws_scenario_results r;
+    ws_grid *g;
+    ws_wind *w;
+    ws_grid_wind_opts o;
+    ws_error err;
+    (void)state;
+    ws_assert_ok(ws_grid_load("data/5AU1847.wsg", &g, &err));
+    ws_grid_wind_opts_init(&o);
+    o.outside = WS_OUTSIDE_ERROR;
+    o.time_clamp = 1;
+    ws_assert_ok(ws_wind_create_grid(g, &o, &w, &err));
+    spec_east(&s, 600.0);
+    s.path.x0_m = 2000.0;
+    s.path.y0_m = 6000.0;
+    s.classify = 0;
+    r = fly(&s, w, NULL);
+    assert_int_equal(r.outcome, WS_OUTCOME_LEFT_FIELD);
+    /* it stopped near the box's east edge, x = 12 km: 1450 m before the
+     * threshold */
+    ws_assert_near(r.end_x_m, -1450.0, 80.0, 0);
+    ws_wind_free(w);
+    ws_grid_free(g);
+}
+
+static void test_time_limit(void **state)
+{
+    ws_scenario_spec s;
+    ws_scenario_results r;
+    (void)state;
+    spec_east(&s, 0.0);
+    s.time_limit_s = 10.0;
+    r = fly(&s, NULL, NULL);
+    assert_int_equal(r.outcome, WS_OUTCOME_TIME_LIMIT);
+    ws_assert_near(r.end_time_s, 10.0, 0.11, 0);
+    assert_int_equal(r.window_reached, 0);
+}
+
+/* N_S and F-factor of one frame from a constructed wind sample: track
+ * heading north-east, 5 m/s downdraft, tailwind growing 0.01 1/s along
+ * the track, a 0.2 m/s^2 local rise of the tailwind. */
+static void test_frame_diagnostics(void **state)
+{
+    ws_scenario sc;
+    ws_state x, xd;
+    ws_air_data air;
+    ws__frame f;
+    double c = cos(0.25 * 3.14159265358979), V = 70.0, VE;
+    int i, j;
+    (void)state;
+    memset(&sc, 0, sizeof sc);
+    sc.e[0] = c;
+    sc.e[1] = c;
+    sc.nrm[0] = -c;
+    sc.nrm[1] = c;
+    memset(&x, 0, sizeof x);
+    memset(&xd, 0, sizeof xd);
+    memset(&air, 0, sizeof air);
+    x.pos_ned_m[2] = -100.0;
+    air.airspeed_mps = V;
+    air.wind.wind_ned_mps[2] = 5.0;
+    /* G = 0.01 e e^T in the horizontal block: dWx/dx along e = 0.01 */
+    for (i = 0; i < 2; i++)
+        for (j = 0; j < 2; j++)
+            air.wind.grad_ned_ps[i * 3 + j] = 0.01 * sc.e[i] * sc.e[j];
+    air.wind.dwdt_ned_mps2[0] = 0.2 * c;
+    air.wind.dwdt_ned_mps2[1] = 0.2 * c;
+    VE = 65.0; /* ground speed along the track */
+    xd.pos_ned_m[0] = VE * c;
+    xd.pos_ned_m[1] = VE * c;
+    xd.pos_ned_m[2] = 3.4;
+    ws__scn_frame(&sc, &x, &xd, &air, 9.80665, &f);
+    ws_assert_near(f.dwx_dx, 0.01, 1e-15, 0);
+    ws_assert_near(f.ns, 5.0 / 100.0 * 0.01, 1e-15, 0);
+    /* Wdot_x = 0.2 + 0.01 * 65 (Eq. 2.6), F = Wdot_x / g + W_ZE / V */
+    ws_assert_near(f.F, (0.2 + 0.01 * VE) / 9.80665 + 5.0 / V, 1e-12, 0);
+    ws_assert_near(f.vg, VE, 1e-12, 0);
+    ws_assert_near(f.ydot, 0.0, 1e-12, 0);
+    ws_assert_near(f.h, 100.0, 0, 0);
+}
+
+/* The 1 km mean of an F rising linearly along the track is F at the
+ * window's centre; its largest value sits 500 m from the end. */
+static void test_ffactor_1km(void **state)
+{
+    ws__traj t;
+    double row[WS_TRAJ_NCOLS], peak;
+    int k;
+    (void)state;
+    memset(&t, 0, sizeof t);
+    memset(row, 0, sizeof row);
+    for (k = 0; k <= 300; k++) { /* 0..3000 m every 10 m */
+        row[WS_TRAJ_X_PATH] = 10.0 * k;
+        row[WS_TRAJ_FFACTOR] = 1e-4 * 10.0 * k;
+        ws_assert_ok(ws__scn_push(&t, row));
+    }
+    ws__scn_ffactor_1km(&t, &peak);
+    ws_assert_near(peak, 1e-4 * 2500.0, 1e-9, 0);
+    free(t.rows);
+}
+
+/* ws-fly end to end: GH through the bundled grid is light; the CSV has a
+ * header and rows; bad usage fails.  g_bin: $(BUILD)/bin from argv[0]. */
+static char g_bin[512];
+
+static int file_contains(const char *path, const char *needle)
+{
+    char buf[8192];
+    size_t n;
+    FILE *f = fopen(path, "r");
+    if (!f)
+        return 0;
+    n = fread(buf, 1, sizeof buf - 1, f);
+    fclose(f);
+    buf[n] = '\0';
+    return strstr(buf, needle) != NULL;
+}
+
+static void test_cli(void **state)
+{
+    char cmd[2048], out[600], csv[600];
+    (void)state;
+    snprintf(out, sizeof out, "%s/../ws_fly_test.out", g_bin);
+    snprintf(csv, sizeof csv, "%s/../ws_fly_test.csv", g_bin);
+    snprintf(cmd, sizeof cmd,
+             "%s/ws-fly approach --aircraft PA --wind data/5AU1847.wsg "
+             "--path GH --z0 0ft --csv %s > %s 2>&1",
+             g_bin, csv, out);
+    assert_int_equal(system(cmd), 0);
+    assert_true(file_contains(out, "severity   light"));
+    assert_true(file_contains(out, "CAT II     dZ100"));
+    assert_true(file_contains(csv, "t_s,x_ned_m,y_ned_m,z_ned_m"));
+    snprintf(cmd, sizeof cmd, "%s/ws-fly takeoff --z0 12parsecs > %s 2>&1",
+             g_bin, out);
+    assert_int_not_equal(system(cmd), 0);
+    assert_true(file_contains(out, "bad value '12parsecs'"));
+    snprintf(cmd, sizeof cmd, "%s/ws-fly hover > %s 2>&1", g_bin, out);
+    assert_int_not_equal(system(cmd), 0);
+    remove(out);
+    remove(csv);
+}
+
 /* Presets follow Tables 5.1-5.2 in the dissertation's frame. */
 static void test_presets(void **state)
 {
@@ -469,7 +617,7 @@ static void test_presets(void **state)
                      WS_E_OPTION);
 }
 
-int main(void)
+int main(int argc, char **argv)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_still_air),
@@ -480,7 +628,19 @@ int main(void)
         cmocka_unit_test(test_go_around_flow),
         cmocka_unit_test(test_csv),
         cmocka_unit_test(test_errors),
+        cmocka_unit_test(test_frame_diagnostics),
+        cmocka_unit_test(test_ffactor_1km),
+        cmocka_unit_test(test_left_field),
+        cmocka_unit_test(test_time_limit),
         cmocka_unit_test(test_presets),
+        cmocka_unit_test(test_cli),
     };
+    /* $(BUILD)/tests/test_scenario -> $(BUILD)/bin */
+    const char *slash = argc > 0 ? strrchr(argv[0], '/') : NULL;
+    if (slash)
+        snprintf(g_bin, sizeof g_bin, "%.*s/../bin", (int)(slash - argv[0]),
+                 argv[0]);
+    else
+        snprintf(g_bin, sizeof g_bin, "../bin");
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
