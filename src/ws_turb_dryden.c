@@ -406,10 +406,19 @@ ws_status ws_wind_create_turb_mil(const ws_turb_params *p, ws_wind **out,
         if (sc.scale_m[c] < lmin)
             lmin = sc.scale_m[c];
     P = p->period_m;
-    dx = p->spacing_m > 0.0 ? p->spacing_m : lmin / 16.0;
-    for (log2n = 4; log2n <= MAX_LOG2_NODES; log2n++)
-        if (ldexp(1.0, log2n) * dx >= P)
-            break;
+    /* L/8: resolves the spectra to within 1-2 % of their variance, and an
+     * RK4 host with V max_substep <= dx / 3 integrates the gusts to
+     * convergence (doc/theory-turbulence.md, "integration step") */
+    dx = p->spacing_m > 0.0 ? p->spacing_m : lmin / 8.0;
+    if (p->spacing_m > 0.0) { /* honour the request: spacing <= dx */
+        for (log2n = 4; log2n <= MAX_LOG2_NODES; log2n++)
+            if (ldexp(1.0, log2n) * dx >= P)
+                break;
+    } else { /* automatic: the power of two nearest in log to P / dx */
+        log2n = (int)floor(log2(P / dx) + 0.5);
+        if (log2n < 4)
+            log2n = 4;
+    }
     if (log2n > MAX_LOG2_NODES)
         return ws__error(err, WS_E_RANGE,
                          "period %g m / spacing %g m needs more than 2^%d "

@@ -671,6 +671,93 @@ static void test_rates_in_air_data(void **st)
     ws_wind_free(w);
 }
 
+/* Host frame rate: the same turbulent flight flown by a 50 Hz and a 20 Hz
+ * host.  With max_substep_s = 0.01 both hosts take the same RK4 substeps
+ * (2 per 0.02 s frame, 5 per 0.05 s frame), and since the turbulence is a
+ * pure function of (t, X) the two flights coincide at the shared instants
+ * to the rounding of t (a stepped shaping filter, drawing its noise once
+ * per host frame, could not pass this).  The turbulence-induced deviation
+ * from the flight without turbulence is compared so the check is sharp. */
+static void fly_rate(const ws_wind *w, double dt, double substep, int n_out,
+                     double every, double *out)
+{
+    ws_sim_config cfg;
+    ws_aircraft ac;
+    ws_sim *sim;
+    ws_state x0, x;
+    ws_controls u;
+    int i, k = 0, per = (int)(every / dt + 0.5);
+    ws_sim_config_init(&cfg);
+    cfg.max_substep_s = substep;
+    ws_aircraft_generic(&ac);
+    ws_assert_ok(ws_sim_create(&cfg, &ac, w, &sim, NULL));
+    memset(&x0, 0, sizeof x0);
+    x0.vel_air_body_mps[0] = 70.0;
+    x0.vel_air_body_mps[2] = 5.0;
+    x0.euler_rad[1] = 0.07;
+    x0.euler_rad[2] = 0.7;
+    x0.pos_ned_m[2] = -300.0;
+    x0.thrust_N = 50000.0;
+    memset(&u, 0, sizeof u);
+    u.thrust_cmd = 50000.0;
+    ws_assert_ok(ws_sim_set_state(sim, &x0));
+    for (i = 1; k < n_out; i++) {
+        ws_assert_ok(ws_step(sim, dt, &u));
+        if (i % per == 0) {
+            ws_assert_ok(ws_sim_get_state(sim, &x));
+            out[4 * k + 0] = x.vel_air_body_mps[2];
+            out[4 * k + 1] = x.omega_body_radps[0];
+            out[4 * k + 2] = x.omega_body_radps[1];
+            out[4 * k + 3] = x.pos_ned_m[2];
+            k++;
+        }
+    }
+    ws_sim_free(sim);
+}
+
+static void test_flight_frame_rate(void **st)
+{
+    enum { NOUT = 30 }; /* 6 s, compared every 0.2 s */
+    const double SUB = 0.01;
+    ws_turb_params p;
+    ws_wind *t, *c, *sum;
+    const ws_wind *parts[2];
+    double zero[3] = {0, 0, 0};
+    double a50[4 * NOUT], a20[4 * NOUT], b50[4 * NOUT], b20[4 * NOUT];
+    int ch, k;
+    (void)st;
+    base_params(&p, WS_TURB_DRYDEN, 17);
+    p.clock = WS_TURB_CLOCK_TRACK;
+    p.spacing_m = 1.0;
+    ws_assert_ok(ws_wind_create_turb_mil(&p, &t, NULL));
+    ws_assert_ok(ws_wind_create_constant(zero, &c, NULL));
+    parts[0] = c;
+    parts[1] = t;
+    ws_assert_ok(ws_wind_create_sum(parts, 2, &sum, NULL));
+    fly_rate(sum, 0.02, SUB, NOUT, 0.2, a50);
+    fly_rate(sum, 0.05, SUB, NOUT, 0.2, a20);
+    fly_rate(c, 0.02, SUB, NOUT, 0.2, b50);
+    fly_rate(c, 0.05, SUB, NOUT, 0.2, b20);
+    for (ch = 0; ch < 4; ch++) {
+        double d2 = 0, e2 = 0;
+        for (k = 0; k < NOUT; k++) {
+            double d50 = a50[4 * k + ch] - b50[4 * k + ch];
+            double d20 = a20[4 * k + ch] - b20[4 * k + ch];
+            d2 += d50 * d50;
+            e2 += (d50 - d20) * (d50 - d20);
+        }
+        /* a real response (not a trivially zero one), reproduced by the
+         * other host rate to ~1e-9 of itself */
+        assert_true(sqrt(d2 / NOUT) > (ch == 2 ? 1e-4 : 1e-2));
+        if (!(sqrt(e2) <= 1e-9 * sqrt(d2)))
+            fail_msg("channel %d: rms deviation %.3g, 50/20 Hz mismatch %.3g",
+                     ch, sqrt(d2 / NOUT), sqrt(e2 / NOUT));
+    }
+    ws_wind_free(sum);
+    ws_wind_free(c);
+    ws_wind_free(t);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -685,6 +772,7 @@ int main(void)
         cmocka_unit_test(test_spectra_von_karman),
         cmocka_unit_test(test_flights),
         cmocka_unit_test(test_rates_in_air_data),
+        cmocka_unit_test(test_flight_frame_rate),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
