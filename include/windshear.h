@@ -855,7 +855,7 @@ WS_API ws_status ws_turb_mil_low_altitude(double height_m, double w20_mps,
  * synthesised on a node grid along xi (spectral synthesis with the model
  * PSD: exact Dryden and EXACT von Karman spectra, no rational
  * approximation) and interpolated (C1 cubic Hermite with the exact node
- * derivatives for u, v, w; linear for p, q, r).  The realisation is
+ * derivatives, all six channels).  The realisation is
  * periodic in xi with period period_m.
  *
  * MIL-F-8785C conventions for the rates (spatial, Taylor frozen field):

@@ -153,7 +153,9 @@ static double mil_psd(int form, int chan, double sigma, double L, double b,
 }
 
 /* ---- the wind ------------------------------------------------------ */
-enum { N_VAL = 9 }; /* per node: u, v, w, du, dv, dw (per m), p, q, r */
+/* per node: u, v, w, p, q, r, then their xi-derivatives (per m): all six
+ * are C1 cubic Hermite interpolants of exact spectral node values */
+enum { N_CH = 6, N_VAL = 12 };
 
 typedef struct turb_mil {
     int32_t clock;
@@ -223,13 +225,11 @@ static void turb_eval(const turb_mil *m, double xi, double g[6], double d[3])
     e00 = 6.0 * f * (f - 1.0) * m->inv_dx; /* d h00 / dxi = -d h01 / dxi */
     e10 = 1.0 - 4.0 * f + 3.0 * f * f;
     e11 = 3.0 * f * f - 2.0 * f;
-    for (c = 0; c < 3; c++) {
+    for (c = 0; c < N_CH; c++)
         g[c] = h00 * a[c] + h01 * b[c] +
-               m->dx * (h10 * a[3 + c] + h11 * b[3 + c]);
-        d[c] = e00 * (a[c] - b[c]) + e10 * a[3 + c] + e11 * b[3 + c];
-    }
+               m->dx * (h10 * a[N_CH + c] + h11 * b[N_CH + c]);
     for (c = 0; c < 3; c++)
-        g[3 + c] = a[6 + c] + f * (b[6 + c] - a[6 + c]);
+        d[c] = e00 * (a[c] - b[c]) + e10 * a[N_CH + c] + e11 * b[N_CH + c];
 }
 
 static ws_status turb_mil_sample(const void *impl, double t,
@@ -378,7 +378,8 @@ ws_status ws_wind_create_turb_mil(const ws_turb_params *p, ws_wind **out,
     turb_mil *m;
     double lmin, dx, P, dom, b, sigp;
     double *re = NULL, *im = NULL, *cs = NULL, *sn = NULL;
-    double *zr[4] = {NULL, NULL, NULL, NULL}, *zi[4] = {NULL, NULL, NULL, NULL};
+    double *zr[N_CH] = {NULL, NULL, NULL, NULL, NULL, NULL};
+    double *zi[N_CH] = {NULL, NULL, NULL, NULL, NULL, NULL};
     double var_q = 0.0, var_r = 0.0;
     size_t n, k, half;
     int c, log2n;
@@ -461,12 +462,14 @@ ws_status ws_wind_create_turb_mil(const ws_turb_params *p, ws_wind **out,
     im = malloc(n * sizeof *im);
     cs = malloc(half * sizeof *cs);
     sn = malloc(half * sizeof *sn);
-    for (c = 0; c < 4; c++) {
+    for (c = 0; c < N_CH; c++) {
         zr[c] = calloc(half, sizeof *zr[c]);
         zi[c] = calloc(half, sizeof *zi[c]);
     }
-    if (!m->node || !re || !im || !cs || !sn || !zr[0] || !zr[1] || !zr[2] ||
-        !zr[3] || !zi[0] || !zi[1] || !zi[2] || !zi[3]) {
+    for (c = 0; c < N_CH; c++)
+        if (!zr[c] || !zi[c])
+            break;
+    if (!m->node || !re || !im || !cs || !sn || c < N_CH) {
         rc = ws__error(err, WS_E_NOMEM, "out of memory for %lu nodes",
                        (unsigned long)n);
         goto done;
@@ -503,8 +506,33 @@ ws_status ws_wind_create_turb_mil(const ws_turb_params *p, ws_wind **out,
     }
 
     if (!m->zero) {
-        /* u, v, w and their exact xi-derivatives (multiply by i Om) */
-        for (c = 0; c < 3; c++) {
+        /* q_g = dw/dx through 1/(1 + (4b/pi) s'), r_g = -dv/dx through
+         * 1/(1 + (3b/pi) s'), s' = i Om (MIL-F-8785C forms in space):
+         * their coefficients go to zr/zi[4], [5] */
+        for (c = 0; c < 2; c++) {
+            int src = c == 0 ? 2 : 1; /* w for q, v for r */
+            double tau = (c == 0 ? 4.0 : 3.0) * b / WS_PI;
+            double sgn = c == 0 ? 1.0 : -1.0;
+            double g2 = m->info.band_gain[src] * m->info.band_gain[src];
+            double var = 0.0;
+            for (k = 1; k < half; k++) {
+                double om = dom * (double)k;
+                /* H = sgn i om / (1 + i om tau) */
+                double den = 1.0 + om * om * tau * tau;
+                double hr = sgn * om * om * tau / den, hi = sgn * om / den;
+                zr[4 + c][k] = hr * zr[src][k] - hi * zi[src][k];
+                zi[4 + c][k] = hr * zi[src][k] + hi * zr[src][k];
+                var += (hr * hr + hi * hi) * g2 *
+                       mil_psd(p->form, src, sc.sigma_mps[src],
+                               sc.scale_m[src], b, om) * dom;
+            }
+            if (c == 0)
+                var_q = var;
+            else
+                var_r = var;
+        }
+        /* values and exact xi-derivatives (multiply by i Om) */
+        for (c = 0; c < N_CH; c++) {
             memset(re, 0, n * sizeof *re);
             memset(im, 0, n * sizeof *im);
             memcpy(re, zr[c], half * sizeof *re);
@@ -517,47 +545,7 @@ ws_status ws_wind_create_turb_mil(const ws_turb_params *p, ws_wind **out,
                 re[k] = -om * zi[c][k];
                 im[k] = om * zr[c][k];
             }
-            synth(m, re, im, cs, sn, 3 + c);
-        }
-        /* p_g: its own stream */
-        memset(re, 0, n * sizeof *re);
-        memset(im, 0, n * sizeof *im);
-        memcpy(re, zr[3], half * sizeof *re);
-        memcpy(im, zi[3], half * sizeof *im);
-        synth(m, re, im, cs, sn, 6);
-        /* q_g = dw/dx through 1/(1 + (4b/pi) s'), r_g = -dv/dx through
-         * 1/(1 + (3b/pi) s'), s' = i Om (MIL-F-8785C forms in space) */
-        for (c = 0; c < 2; c++) {
-            double tau = (c == 0 ? 4.0 : 3.0) * b / WS_PI;
-            double sgn = c == 0 ? 1.0 : -1.0;
-            const double *xr = zr[c == 0 ? 2 : 1], *xi_ = zi[c == 0 ? 2 : 1];
-            double var = 0.0;
-            memset(re, 0, n * sizeof *re);
-            memset(im, 0, n * sizeof *im);
-            for (k = 1; k < half; k++) {
-                double om = dom * (double)k;
-                /* H = sgn i om / (1 + i om tau) */
-                double den = 1.0 + om * om * tau * tau;
-                double hr = sgn * om * om * tau / den, hi = sgn * om / den;
-                double ar = hr * xr[k] - hi * xi_[k];
-                double ai = hr * xi_[k] + hi * xr[k];
-                double var_k =
-                    (hr * hr + hi * hi) *
-                    (m->info.band_gain[c == 0 ? 2 : 1] *
-                     m->info.band_gain[c == 0 ? 2 : 1]) *
-                    mil_psd(p->form, c == 0 ? 2 : 1,
-                            sc.sigma_mps[c == 0 ? 2 : 1],
-                            sc.scale_m[c == 0 ? 2 : 1], b, om) *
-                    dom;
-                var += var_k;
-                re[k] = ar;
-                im[k] = ai;
-            }
-            if (c == 0)
-                var_q = var;
-            else
-                var_r = var;
-            synth(m, re, im, cs, sn, 7 + c);
+            synth(m, re, im, cs, sn, N_CH + c);
         }
     }
     m->info.sigma_q_radps = sqrt(var_q);
@@ -568,7 +556,7 @@ done:
     free(im);
     free(cs);
     free(sn);
-    for (c = 0; c < 4; c++) {
+    for (c = 0; c < N_CH; c++) {
         free(zr[c]);
         free(zi[c]);
     }

@@ -467,8 +467,8 @@ static void check_spectra(int form)
         assert_true(info.band_gain[ch] >= 1.0);
         assert_true(info.band_gain[ch] < 1.06);
     }
-    /* Bands of 8 bins from bin 2 up to Omega = 0.2 rad/m (0.4 for u, v, w:
-     * where node interpolation and host aliasing stay < 2 %).  Each bin of
+    /* Bands of 8 bins from bin 2 up to Omega = 0.4 rad/m (where the node
+     * interpolation and host aliasing stay < 2 %).  Each bin of
      * a Hann-windowed segment is a chi^2_2 / 2 variable; Hann makes
      * neighbours correlated, so count 8 bins as 4 independent: the band
      * mean over K = nseg * NSEED segments has relative sd
@@ -479,7 +479,7 @@ static void check_spectra(int form)
         double sd = 1.0 / sqrt(4.0 * K), tol = 4 * sd + 0.03;
         double dom = 2 * PI / (M * dxi);
         for (ch = 0; ch < 6; ch++) {
-            double ommax = ch < 3 ? 0.4 : 0.2;
+            double ommax = 0.4;
             int j0;
             for (j0 = 2; (j0 + 8) * dom <= ommax; j0 += 8) {
                 double est = 0, mod = 0, gain = 1.0;
