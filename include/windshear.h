@@ -431,7 +431,10 @@ WS_API ws_status ws_microburst_envelope(const ws_microburst_cell *cell,
  * The JAWS 5 Aug 1982 multi-Doppler grids are not available; these grids
  * are SYNTHETIC, sampled from documented analytic cells built to show the
  * dissertation's figures.  Grid: 81 x 81 x 9 nodes, 150 x 150 x 250 m,
- * z = 0..2000 m, Q16 storage, name "SYNTHETIC JAWS-like 5AU18xx".
+ * z = 0..2000 m, Q16 storage, name "SYNTHETIC JAWS-like 5AU18xx".  The
+ * z = 0 level carries the near-surface outflow with w = 0; the downdraft
+ * aloft follows from continuity.  The committed data/ files are exactly
+ * what this returns (data/README.md).
  *
  * Frames.  The dissertation measures (x0, y0) from the data set's
  * north-west corner, x east and y SOUTH (the origin is (-7.05, -18.05) km
@@ -453,7 +456,10 @@ WS_API ws_status ws_jaws_synth(const char *snapshot, ws_grid **out,
  * 1852); NaN for other k. */
 WS_API double ws_jaws_snapshot_time(int32_t k);
 /* The analytic field the grids sample (time-varying; its cells are
- * evaluated with the same arithmetic as the synthesis). */
+ * evaluated with the same deterministic arithmetic as the synthesis, about
+ * 0.5-1.5 us per query).  Its ground is Z_E = 0 (w = 0 there, as in radar
+ * syntheses; below it WS_E_BELOW_GROUND); it is defined everywhere above,
+ * also outside the 12 km box. */
 WS_API ws_status ws_jaws_wind_create_analytic(ws_wind **out, ws_error *err);
 /* Convert the dissertation's (x0, y0) [m from the NW corner, y south] to
  * F_E (X_E, Y_E), and a heading theta (rad from +x toward +y) to the F_E
@@ -1025,7 +1031,128 @@ WS_API ws_status ws_turb_field_get_info(const ws_wind *wind,
 /* ==== END TURBULENCE SECTION ========================================== */
 
 /* ==== BEGIN AIRCRAFT-DATA SECTION (aircraft files, trim, modes) ========
- * ==== END AIRCRAFT-DATA SECTION ======================================= */
+ * Aircraft files are plain text, one `key = value unit  # comment` a line,
+ * every key of ws_aircraft required exactly once, units converted to SI
+ * (format: doc/aircraft-format.md; the bundled data and their sources:
+ * doc/aircraft.md).  Errors: WS_E_IO (open/read), WS_E_FORMAT (syntax,
+ * unknown, duplicate or missing key, bad or missing unit), WS_E_NONFINITE,
+ * WS_E_RANGE, WS_E_OPTION (bad engine_mode/moment_axes), WS_E_VERSION
+ * (format line); err->message is "origin:line: what".  *out is written
+ * only on success.
+ * ---------------------------------------------------------------------- */
+/* Load a plain-text aircraft file (format in doc/aircraft-format.md). */
+WS_API ws_status ws_aircraft_load(const char *path, ws_aircraft *out,
+                                  ws_error *err);
+/* The same from memory (len bytes, need not be NUL-terminated). */
+WS_API ws_status ws_aircraft_parse(const char *text, size_t len,
+                                   ws_aircraft *out, ws_error *err);
+/* Built-in copies of data/aircraft/<name>.txt, compiled in: "PA" (B727-200
+ * landing, flaps 30), "PA-TO" (takeoff and climb-out), "EJ" (JetStar,
+ * flaps 50), "STOL" (Twin Otter, flaps 40).  Identical to the files (the
+ * embedded text is the file's; a test checks).  Unknown name: WS_E_OPTION.
+ * Sign conventions of the bundled data: elevator and stabilizer + trailing
+ * edge down (Cm_de < 0); aileron + gives + rolling moment (right wing
+ * down); rudder + trailing edge left (Cn_dr < 0). */
+WS_API ws_status ws_aircraft_builtin(const char *name, ws_aircraft *out,
+                                     ws_error *err);
+
+/* Trim: steady, straight, wings-level flight with zero sideslip relative
+ * to the air (crabbed in a crosswind) on a given inertial flight path, in
+ * zero or constant wind, solved by Newton's method on the full nonlinear
+ * equations (ws_derivatives of a sim made with cfg and a constant wind).
+ * Unknowns: alpha, bank about the air-relative velocity, thrust, the trim
+ * surface, aileron, rudder; residuals: udot vdot wdot pdot qdot rdot.
+ * The air-relative path is found from the inertial one: V_E = s d,
+ * |V_E - W| = V, d the unit vector of (gamma, track).  Body rates are zero. */
+enum ws_trim_surface { WS_TRIM_STABILIZER = 0, WS_TRIM_ELEVATOR = 1 };
+
+typedef struct ws_trim_spec {
+    uint32_t struct_size;      /* set by ws_trim_spec_init              */
+    double airspeed_mps;       /* V relative to the air, > 0            */
+    double gamma_rad;          /* flight-path angle of the INERTIAL
+                                  velocity, + climb (glide slope -3 deg =
+                                  -0.05236); |gamma| < 60 deg            */
+    double track_rad;          /* heading of the ground track, from north
+                                  toward east (= psi in still air)      */
+    double pos_ned_m[3];       /* F_E position of the cg (density via the
+                                  sim config; ISA uses -Z_E)            */
+    double wind_ned_mps[3];    /* constant wind during trim, F_E, + down */
+    int32_t trim_surface;      /* enum ws_trim_surface: the one solved;
+                                  the other is held at fixed_surface_rad */
+    double fixed_surface_rad;  /* default 0                             */
+    int32_t max_iter;          /* Newton iterations (default 50)        */
+    double tol;                /* on residual_norm (default 1e-10)      */
+} ws_trim_spec;
+
+/* Defaults: 70 m/s, gamma -3 deg, track 0, origin, still air,
+ * WS_TRIM_STABILIZER, fixed surface 0, max_iter 50, tol 1e-10. */
+WS_API void ws_trim_spec_init(ws_trim_spec *s);
+
+typedef struct ws_trim_result {
+    ws_state state;            /* trimmed state at t = 0 (thrust_rate 0) */
+    ws_controls controls;      /* trimmed controls; thrust_cmd consistent
+                                  with engine_mode: 0 N/s for RATE, the
+                                  thrust (N) for LEVEL                  */
+    double alpha_rad, theta_rad, thrust_N;
+    double residual[6];        /* udot vdot wdot (m/s^2), pdot qdot rdot
+                                  (rad/s^2) at the solution             */
+    double residual_norm;      /* sqrt(sum residual^2) (mixed units, as
+                                  the Newton solver sees them)          */
+    int32_t iterations;        /* Newton iterations used                */
+    int32_t reserved_;
+    /* appended fields */
+    double path_residual_mps;  /* |Xdot_E - V_E,spec| from ws_derivatives:
+                                  the kinematics reproduce the path      */
+    double bank_rad;           /* phi of the solution (0 for a symmetric
+                                  aircraft)                             */
+    double psi_rad;            /* heading (crab angle = psi - track)     */
+    double air_gamma_rad;      /* air-relative flight-path angle         */
+    double rho_kgpm3;          /* density at the trim point             */
+    double CL, CD;             /* stability-axis lift and drag
+                                  coefficients at the solution           */
+    double wind_ned_mps[3];    /* the spec's constant wind (F_E), used by
+                                  ws_linear_modes                        */
+} ws_trim_result;
+
+/* WS_OK with *out filled; WS_E_NOCONVERGE if the residual stays above
+ * tol after max_iter iterations (err says how far) or the Jacobian is
+ * singular (e.g. trimming a surface with no pitch power); WS_E_RANGE for
+ * a path that cannot be flown (a wind stronger than V across the path, a
+ * descent needing negative thrust) or a bad spec value; WS_E_VERSION for
+ * a wrong struct_size.  cfg NULL = ws_sim_config_init defaults.  *out is
+ * written only on success. */
+WS_API ws_status ws_trim(const ws_aircraft *ac, const ws_sim_config *cfg,
+                         const ws_trim_spec *spec, ws_trim_result *out,
+                         ws_error *err);
+
+/* Linearized modes from a numerical (central-difference) Jacobian of
+ * ws_derivatives about a trim, controls fixed and thrust held (the engine
+ * states are left out).  States: u w q theta (longitudinal) and v p r phi
+ * (lateral), the two 4x4 blocks of the 8x8 Jacobian (coupling between
+ * them is zero for a symmetric trim).  Eigenvalues by Hessenberg QR.
+ * One ws_mode per real root and per complex pair (im > 0 reported),
+ * longitudinal first.  Names: "short period", "phugoid" (complex pairs,
+ * larger |lambda| is the short period; "short period 1/2" or
+ * "phugoid 1/2" when a pair splits into real roots), "dutch roll",
+ * "roll", "spiral" (lateral: the complex pair and the faster and slower
+ * real roots; "lateral pair" if roll and spiral couple; unusual splits
+ * are "longitudinal pair"/"longitudinal real 1", "dutch roll 1", ...).
+ * period_s = 2 pi/im (0 for a real root); t_half_s = ln 2 / (-re):
+ * time to half amplitude, NEGATIVE for an unstable mode (|t| is the time
+ * to double), INFINITY if re = 0; damping_ratio = -re/|lambda|.
+ * cap is the capacity of modes[]; *n_out the number written (at most 8).
+ * WS_E_RANGE if cap is too small for all of them. */
+typedef struct ws_mode {
+    char name[24];
+    double re, im;             /* eigenvalue, 1/s                       */
+    double period_s, t_half_s, damping_ratio;
+} ws_mode;
+
+WS_API ws_status ws_linear_modes(const ws_aircraft *ac,
+                                 const ws_sim_config *cfg,
+                                 const ws_trim_result *trim, ws_mode *modes,
+                                 int32_t cap, int32_t *n_out, ws_error *err);
+/* ==== END AIRCRAFT-DATA SECTION ======================================= */
 
 /* ==== BEGIN SCENARIO SECTION (control laws, go-around, takeoff,
  *      approach/takeoff scenarios, CAT II window) ======================
@@ -1083,8 +1210,13 @@ WS_API ws_status ws_control_gains_table42(const char *aircraft_name,
 /* Pitch/thrust modes of the autopilot. */
 enum ws_pitch_mode {
     WS_PITCH_PATH = 0,      /* Eq. 4.6: sink-rate and pitch terms        */
-    WS_PITCH_ATTITUDE = 1   /* Eq. 4.6 without the sink-rate term: holds
-                               theta_cmd (go-around, takeoff climb)     */
+    WS_PITCH_ATTITUDE = 1,  /* Eq. 4.6 without the sink-rate term: the
+                               pitch reference moves from the present
+                               theta toward theta_cmd (takeoff rotation) */
+    WS_PITCH_GO_AROUND = 2  /* Eq. 4.6 with both terms, the pitch reference
+                               moving from theta_N toward theta_cmd (the
+                               15/20 deg go-around); the host passes the
+                               go-around's Zdot_R (0: stop the descent) */
 };
 enum ws_thrust_mode {
     WS_THRUST_LAW = 0,      /* Eq. 4.9: rate command from airspeed error */
@@ -1107,7 +1239,7 @@ typedef struct ws_autopilot {
     double phi_ref_rad;       /* phi_N (Eq. 4.8)                          */
     double psi_ref_rad;       /* psi_N (Eq. 4.7); psi errors wrap to +-pi */
     double airspeed_ref_mps;  /* Xdot_N, the trimmed airspeed (Eq. 4.9)   */
-    double theta_cmd_rad;     /* WS_PITCH_ATTITUDE target                 */
+    double theta_cmd_rad;     /* ATTITUDE / GO_AROUND target              */
     double theta_cmd_rate_radps; /* > 0: the pitch target moves toward
                                     theta_cmd at this rate (3 deg/s)     */
     double elevator_min_rad, elevator_max_rad; /* surface limits         */
@@ -1243,15 +1375,17 @@ WS_API ws_status ws_path_preset(const char *name, int32_t phase,
                                 ws_path *out);
 
 /* ---- scenarios ------------------------------------------------------ */
-/* Ground/gear model for the takeoff roll (and approach touchdown test):
- * two gear legs (nose and main, the main leg standing for both main gears)
- * as spring-dampers normal to the runway, rolling friction along the
- * wheel's heading, a saturating cornering force across it. */
+/* Ground/gear model for the takeoff roll: three legs (nose on the
+ * centreline, two mains) as spring-dampers normal to the runway plane
+ * Z_E = 0, rolling friction along the wheel's heading, a saturating
+ * cornering force across it. */
 typedef struct ws_gear {
     uint32_t struct_size;     /* set by ws_gear_init                     */
     int32_t reserved_;
     double nose_x_m;          /* body x of the nose wheel (+ ahead of cg) */
     double main_x_m;          /* body x of the main wheels (- behind)     */
+    double main_track_m;      /* distance between the two main legs, m
+                                 (they stand at body y = +-track/2)      */
     double strut_z_m;         /* body z of the wheel contact at zero
                                  compression (+ below cg)                 */
     double stiffness_Npm;     /* total vertical stiffness, N/m            */
@@ -1268,7 +1402,11 @@ typedef struct ws_scenario_spec {
     uint32_t struct_size;     /* set by ws_scenario_spec_init            */
     int32_t phase;            /* enum ws_phase                           */
     ws_path path;
-    ws_sim_config sim;        /* integrator, Case A-E, density, ...       */
+    ws_sim_config sim;        /* integrator, Case A-E, density, ...
+                                 spec_init sets WS_DENSITY_CONSTANT at the
+                                 ISA density of field_elevation_m, so that
+                                 the 1968 ft trim holds down the glide
+                                 slope (doc/theory-control.md)           */
     double dt_s;              /* host frame (0.05 s)                      */
     double time_limit_s;      /* 0: automatic (from the path length)      */
     int32_t gains_from_table; /* 1: Table 4.2 by aircraft name; 0: gains  */
@@ -1276,6 +1414,14 @@ typedef struct ws_scenario_spec {
                                  -1: from the aircraft (stabilizer if
                                  Cm_iT != 0, else elevator)               */
     ws_control_gains gains;
+    double rudder_ydot_scale; /* multiplies kR_ydot.  < 0: automatic, 0.05
+                                 for the PA columns (-0.0015 rad per ft/s,
+                                 near the EJ column's -0.002), 1 otherwise.
+                                 CAL: the Table 4.2 PA value (-0.03 rad per
+                                 ft/s, a heading gain of ~7 rad/rad at 230
+                                 ft/s) drives the lightly damped Dutch roll
+                                 of the bundled GUESS-quality PA lateral
+                                 data unstable (doc/theory-control.md)   */
     /* approach */
     double glide_slope_rad;   /* 3 deg                                    */
     double start_height_m;    /* 600 m (1968 ft), trimmed there          */
@@ -1286,7 +1432,9 @@ typedef struct ws_scenario_spec {
     double touchdown_short_m; /* touching down up to this far before the
                                  threshold still counts (60 m; no flare
                                  is modelled)                            */
-    double max_touchdown_sink_mps; /* harder is ground contact (3.05)    */
+    double max_touchdown_sink_mps; /* harder is ground contact (20 ft/s:
+                                      no flare is modelled, the glide
+                                      slope itself sinks at ~12 ft/s)    */
     int32_t classify;         /* 1: fly the go-around re-runs (severity) */
     int32_t go_around;        /* 1: the primary flight also goes around  */
     double cone_rad;          /* 0.7 deg                                  */
@@ -1311,9 +1459,23 @@ typedef struct ws_scenario_spec {
                                  equations need V > 0) (1 m/s)            */
     double thrust_law_speed_mps; /* thrust law to this airspeed, then held
                                     (65 kt)                              */
-    double rotate_speed_mps;  /* rotation starts (airspeed, 130 kt)       */
+    double rotate_speed_mps;  /* rotation starts (airspeed, 115 kt; CAL:
+                                 puts the still-air liftoff near the
+                                 5000 ft of Ch. IV-3)                    */
     double rotate_pitch_rad;  /* 10 deg                                   */
     double rotate_rate_radps; /* 3 deg/s                                  */
+    double rotate_pitch_gain; /* d(delta_E)/d(theta) while a wheel is on the
+                                 ground (2.0; project choice: Table 4.2's
+                                 0.1 cannot lift the nose of a transport
+                                 on its gear; airborne the table gain is
+                                 used)                                   */
+    double takeoff_thrust_max_ratio; /* thrust limit of the takeoff roll as
+                                 a fraction of thrust_max_N (0.75: Ch.
+                                 IV-3 "about 75 percent"; the Table 4.2
+                                 rate law alone reaches ~100 % by 65 kt) */
+    double climb_speed_ref_mps; /* the stabilizer is trimmed for a steady
+                                   climb at rotate_pitch and this airspeed
+                                   (160 kt, Fig. 4.8)                    */
     double end_height_m;      /* climb-out ends here (1500 ft)            */
     double takeoff_runway_m;  /* runway available from brake release;
                                  beyond it without liftoff: NO_LIFTOFF
@@ -1356,8 +1518,9 @@ typedef struct ws_scenario_results {
     double dZ100_m, dU100_mps, dY100_m, dV100_mps;
     double ga_time_s;         /* primary flight's cone exit (NaN if none) */
     double ga_height_m;
-    /* N_S = (W_Z/Z) dW_X/dX along the primary flight, from the start to
-     * the window (to the end if the window is not reached) */
+    /* N_S = (W_Z/Z) dW_X/dX along the primary flight, over the frames
+     * from the start to the window that are above the window height
+     * (Z floored at 1 m) */
     double ns_time_ratio1, ns_time_ratio2; /* shares of frames, 0..1      */
     double ns_max_abs_ps2;
     /* F-factor F = Wdot_X/g + W_ZE/V (along-track, W_ZE down +) */
@@ -1368,7 +1531,11 @@ typedef struct ws_scenario_results {
     double end_time_s, end_x_m, end_y_m; /* x from the touchdown (approach)
                                             or brake-release point, path
                                             frame */
-    double end_height_m, end_sink_rate_mps, min_height_m;
+    double end_height_m, end_sink_rate_mps;
+    double min_height_m;      /* approach: lowest height of the flight;
+                                 takeoff: lowest height above the runway
+                                 (gear at rest) after first passing 50 ft
+                                 (NaN if never)                          */
     double max_dz_m;          /* largest |height - glide slope| above the
                                  window (approach)                        */
     /* takeoff */
@@ -1417,8 +1584,8 @@ enum ws_traj_col {
     WS_TRAJ_WIND_X, WS_TRAJ_WIND_Y, WS_TRAJ_WIND_Z, /* path frame, m/s:
                                     x tailwind +, z down +                */
     WS_TRAJ_FFACTOR, WS_TRAJ_NS,
-    WS_TRAJ_MODE,             /* 0 approach/roll, 1 go-around, 2 rotation
-                                 or climb, 3 on ground after touchdown    */
+    WS_TRAJ_MODE,             /* 0 approach or takeoff roll, 1 go-around,
+                                 2 takeoff rotation and climb-out         */
     WS_TRAJ_NCOLS
 };
 WS_API const double *ws_scenario_trajectory(const ws_scenario *sc,

@@ -116,7 +116,11 @@ typedef struct ws__mb_cell {
     double r2inv;               /* 1 / R^2 (OB) or 1 / rp^2 (Vicroy)     */
     double zs, eps;             /* OB z*, eps                            */
     double zm, alpha, c1, c2;   /* Vicroy                                */
+    double cut_sigma;           /* Vicroy: (r/rp)^2 beyond which the cell
+                                   is below 1e-35 of its scale: skipped */
     double zt2inv;              /* 1 / taper^2, 0 = no taper             */
+    double gsub;                /* subtracted from G(z) (ws__mb_raise_ground) */
+    double zfloor;              /* largest Z_E accepted (the ground)     */
     int32_t has_env;
     double t0, t1, t2, t3;      /* envelope times                        */
 } ws__mb_cell;
@@ -128,6 +132,14 @@ WS_HIDDEN ws_status ws__mb_prepare(const ws_microburst_cell *c, int det,
 WS_HIDDEN ws_status ws__mb_add(const ws__mb_cell *c, int det, double t_s,
                                const double pos_ned_m[3],
                                ws_wind_sample *acc);
+/* Put the cell's ground at F_E Z_E = ground_ned_z above its model
+ * ground (ground_ned_z < zg): G(z) -> G(z) - G(z_g), a constant change of
+ * the stream function, so continuity stays exact, the horizontal wind is
+ * unchanged and w = 0 on the new ground; queries below it are
+ * WS_E_BELOW_GROUND.  Used by the JAWS-like synthesis: radar syntheses
+ * put the lowest-scan outflow at z = 0 and integrate w up from w = 0. */
+WS_HIDDEN void ws__mb_raise_ground(ws__mb_cell *c, int det,
+                                   double ground_ned_z);
 WS_HIDDEN double ws__det_exp(double x);
 WS_HIDDEN double ws__det_log(double x);
 /* A microburst wind over prepared cells (copied). */
@@ -150,5 +162,25 @@ WS_HIDDEN ws_status ws__netcdf_write_table(const char *path, int32_t ncols,
                                            const double *data /* row-major nrows x ncols */,
                                            int32_t nrows, const char *title,
                                            ws_error *err);
+
+/* ---- aircraft files, trim, modes (helper A: ws_aircraft_file.c,
+ *      ws_aircraft_builtin.c, ws_trim.c, ws_modes.c) ------------------- */
+/* Line source for the aircraft-file parser: sets *line and *len (the line may
+ * end in '\n') and returns 1, or returns 0 at the end. */
+typedef int (*ws__line_fn)(void *ctx, const char **line, size_t *len);
+/* Parse an aircraft file given line by line; origin names it in messages.
+ * *out is written only on success. */
+WS_HIDDEN ws_status ws__aircraft_parse_iter(ws__line_fn next, void *ctx,
+                                            const char *origin,
+                                            ws_aircraft *out, ws_error *err);
+/* The embedded text of a built-in aircraft (lines with their '\n'), or
+ * NULL for an unknown name. */
+WS_HIDDEN const char *const *ws__aircraft_builtin_lines(const char *name,
+                                                        size_t *n_lines);
+/* Eigenvalues of a real n x n matrix (row-major, n <= WS__EIG_NMAX; a is
+ * overwritten) by balancing, Hessenberg reduction and shifted QR.
+ * Returns 0, or -1 if n is out of range or QR did not converge. */
+#define WS__EIG_NMAX 16
+WS_HIDDEN int ws__eig_real(int n, double *a, double *wr, double *wi);
 
 #endif /* WS_INTERNAL_H */
