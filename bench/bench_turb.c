@@ -191,8 +191,9 @@ static void print_presets(void)
         }
         printf("\n");
     }
-    printf("bench_turb: sub-grid part only (keep_spectrum = 1, wavelengths "
-           "lambda_min .. 300 m = twice the 150 m grid spacing), 128 modes\n");
+    printf("bench_turb: sub-grid part only (full-spectrum densities in "
+           "lambda_min .. 300 m = twice the 150 m grid spacing: sigma /= "
+           "sqrt(spectrum_gain)), 128 modes\n");
     printf("  severity   lmin   sigma_band  grad_rms (1/s)\n");
     for (s = 1; s <= 3; s++)
         for (i = 0; i < 2; i++) {
@@ -201,14 +202,18 @@ static void print_presets(void)
             ws_wind *w;
             ws_turb_field_params_init(&fp);
             ws_turb_field_preset(&fp, s, 300.0);
-            fp.keep_spectrum = 1;
             fp.wavelength_min_m = lmins[i];
             fp.wavelength_max_m = 300.0;
             if (ws_wind_create_turb_field(&fp, &w, NULL) != WS_OK)
                 continue;
             ws_turb_field_get_info(w, &in);
+            ws_wind_free(w);
+            fp.sigma_mps /= sqrt(in.spectrum_gain);
+            if (ws_wind_create_turb_field(&fp, &w, NULL) != WS_OK)
+                continue;
+            ws_turb_field_get_info(w, &in);
             printf("  %-9s %5.0f   %7.3f     %.4f\n", sev[s], lmins[i],
-                   in.sigma_band_mps, in.grad_rms_ps);
+                   in.sigma_mps, in.grad_rms_ps);
             ws_wind_free(w);
         }
 }

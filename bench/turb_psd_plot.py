@@ -52,7 +52,6 @@ class TurbInfo(C.Structure):
 
 class FieldParams(C.Structure):
     _fields_ = [("struct_size", C.c_uint32), ("n_modes", C.c_int32),
-                ("keep_spectrum", C.c_int32), ("reserved_", C.c_int32),
                 ("seed", C.c_uint64), ("sigma_mps", C.c_double),
                 ("scale_m", C.c_double), ("wavelength_min_m", C.c_double),
                 ("wavelength_max_m", C.c_double), ("advect_ned_mps", d3),
@@ -63,8 +62,7 @@ class FieldInfo(C.Structure):
     _fields_ = [("sigma_mps", C.c_double), ("scale_m", C.c_double),
                 ("k_min_radpm", C.c_double), ("k_max_radpm", C.c_double),
                 ("n_modes", C.c_int32), ("reserved_", C.c_int32),
-                ("spectrum_gain", C.c_double), ("sigma_band_mps", C.c_double),
-                ("grad_rms_ps", C.c_double)]
+                ("spectrum_gain", C.c_double), ("grad_rms_ps", C.c_double)]
 
 
 class Sample(C.Structure):

@@ -970,10 +970,14 @@ WS_API ws_status ws_turb_gusts_at(const ws_wind *wind, double t_s,
  *   W(x) = sum_n 2 A_n s_n cos(k_n . (x - advect (t - t0)) + psi_n),
  *   s_n . k_n = 0 (so div W = 0 exactly), |k_n| log-spaced over
  *   [2 pi / wavelength_max, 2 pi / wavelength_min], directions uniform on
- *   the sphere, A_n^2 = E(|k_n|) dk_n, by default scaled so that the
- *   realised field's variance per component is sigma^2 (exactly, summed
- *   over the three components, in the infinite-domain mean; see
- *   keep_spectrum).
+ *   the sphere, A_n^2 = E(|k_n|) dk_n scaled so that the realised field's
+ *   variance per component is sigma^2 (exactly, summed over the three
+ *   components, in the infinite-domain mean).
+ * Only what a grid cannot hold: to keep the FULL spectrum's densities in a
+ * band (e.g. wavelength_max = 300 m, twice a 150 m grid spacing), build
+ * the band once, read spectrum_gain g (ws_turb_field_get_info), set
+ * sigma_mps /= sqrt(g) and build again: the band then holds exactly its
+ * share 1/g of the full spectrum's sigma^2.
  * There is no k = 0 mode: averaged over space the field adds nothing.
  * The sample is exact: wind, its analytic gradient, and partial dW/dt =
  * -(grad W) advect.  F_E throughout.  Isotropic, so sigma and L are single
@@ -983,14 +987,6 @@ WS_API ws_status ws_turb_gusts_at(const ws_wind *wind, double t_s,
 typedef struct ws_turb_field_params {
     uint32_t struct_size;       /* set by ws_turb_field_params_init     */
     int32_t n_modes;            /* 1 .. 65536 (128)                     */
-    int32_t keep_spectrum;      /* 0 (default): scale the band so the
-                                   field's variance is sigma^2.  1: keep
-                                   the full-spectrum E(k) densities, so
-                                   the band holds only its share of
-                                   sigma^2 -- with wavelength_max at the
-                                   grid scale this adds only what a grid
-                                   cannot hold                          */
-    int32_t reserved_;
     uint64_t seed;
     double sigma_mps;           /* rms of each component >= 0 (0: the
                                    field is exactly zero)               */
@@ -1019,10 +1015,9 @@ typedef struct ws_turb_field_info {
     double k_min_radpm, k_max_radpm;
     int32_t n_modes;
     int32_t reserved_;
-    double spectrum_gain;       /* A_n^2 = spectrum_gain E(k_n) dk_n
-                                   (1 with keep_spectrum)               */
-    double sigma_band_mps;      /* rms per component of this field
-                                   (sigma, or less with keep_spectrum)  */
+    double spectrum_gain;       /* A_n^2 = spectrum_gain E(k_n) dk_n:
+                                   1 / (the band's share of the full
+                                   von Karman energy)                   */
     double grad_rms_ps;         /* sqrt(mean over space of sum_ij
                                    (dW_i/dX_j)^2 / 9) of this realisation */
 } ws_turb_field_info;

@@ -234,9 +234,6 @@ ws_status ws_wind_create_turb_field(const ws_turb_field_params *p,
         !ws__all_finite(p->advect_ned_mps, 3) || !isfinite(p->t0_s))
         return ws__error(err, WS_E_NONFINITE,
                          "turbulence field parameter is not finite");
-    if (p->keep_spectrum != 0 && p->keep_spectrum != 1)
-        return ws__error(err, WS_E_OPTION, "keep_spectrum %d is not 0 or 1",
-                         (int)p->keep_spectrum);
     if (p->n_modes < 1 || p->n_modes > MAX_MODES)
         return ws__error(err, WS_E_RANGE, "n_modes %d not in 1..%d",
                          (int)p->n_modes, MAX_MODES);
@@ -274,10 +271,7 @@ ws_status ws_wind_create_turb_field(const ws_turb_field_params *p,
     }
     /* realised energy sum_n A_n^2 = (3/2) sigma^2, i.e. sigma^2 per
      * component; A_n^2 = gain E_shape(k_n) dk_n */
-    if (p->keep_spectrum)
-        gain = VK_C * p->sigma_mps * p->sigma_mps * p->scale_m;
-    else
-        gain = sumE > 0.0 ? 1.5 * p->sigma_mps * p->sigma_mps / sumE : 0.0;
+    gain = sumE > 0.0 ? 1.5 * p->sigma_mps * p->sigma_mps / sumE : 0.0;
     for (n = 0; n < N; n++) {
         turb_block *m = &f->blk[n / BLK];
         int jj = n % BLK;
@@ -331,13 +325,13 @@ ws_status ws_wind_create_turb_field(const ws_turb_field_params *p,
     f->info.k_min_radpm = kmin;
     f->info.k_max_radpm = kmax;
     f->info.n_modes = N;
-    /* relative to the full von Karman E(k) = C sigma^2 L shape(k) */
+    /* relative to the full von Karman E(k) = C sigma^2 L shape(k); with
+     * the normalisation above it is 1 / (the band's share of the energy),
+     * independent of sigma */
     f->info.spectrum_gain =
         gain > 0.0 ? gain / (VK_C * p->sigma_mps * p->sigma_mps * p->scale_m)
                    : 0.0;
     f->info.grad_rms_ps = sqrt(gsum / 9.0);
-    /* sum A_n^2 = (3/2) sigma_band^2 */
-    f->info.sigma_band_mps = sqrt(gain * sumE / 1.5);
     return ws__wind_new("turbulence-field", turb_field_sample,
                         turb_field_destroy, f, out, err);
 }

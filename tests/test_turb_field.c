@@ -55,9 +55,6 @@ static void test_errors_and_preset(void **st)
     p.wavelength_max_m = 5.0; /* below min */
     assert_int_equal(ws_wind_create_turb_field(&p, &w, &e), WS_E_RANGE);
     params(&p, 1, 8);
-    p.keep_spectrum = 2;
-    assert_int_equal(ws_wind_create_turb_field(&p, &w, &e), WS_E_OPTION);
-    params(&p, 1, 8);
     p.sigma_mps = NAN;
     assert_int_equal(ws_wind_create_turb_field(&p, &w, &e), WS_E_NONFINITE);
     assert_true(w == NULL);
@@ -279,18 +276,22 @@ static void test_info(void **st)
             ws_assert_ok(ws_turb_field_get_info(w, &in));
             /* 256 log shells: the midpoint rule is good to < 0.1 % */
             ws_assert_near(1.0 / in.spectrum_gain, share, 0, 2e-3);
-            ws_assert_near(in.sigma_band_mps, 2.0, 0, 1e-12);
             ws_wind_free(w);
-            /* keep_spectrum: the band keeps the full spectrum's densities
-             * and holds only its share of the variance */
-            p.keep_spectrum = 1;
-            ws_assert_ok(ws_wind_create_turb_field(&p, &w, NULL));
-            ws_assert_ok(ws_turb_field_get_info(w, &in));
-            ws_assert_near(in.spectrum_gain, 1.0, 0, 1e-12);
-            ws_assert_near(in.sigma_band_mps * in.sigma_band_mps, 4.0 * share,
-                           0, 2e-3);
-            ws_wind_free(w);
-            p.keep_spectrum = 0;
+            /* the header's recipe for the sub-grid part: sigma /= sqrt(g)
+             * keeps g (it does not depend on sigma) and so the band holds
+             * the full spectrum's densities: sum A_n^2 = share (3/2)
+             * sigma^2 */
+            {
+                double g = in.spectrum_gain;
+                p.sigma_mps = 2.0 / sqrt(g);
+                ws_assert_ok(ws_wind_create_turb_field(&p, &w, NULL));
+                ws_assert_ok(ws_turb_field_get_info(w, &in));
+                ws_assert_near(in.spectrum_gain, g, 0, 1e-12);
+                ws_assert_near(in.sigma_mps * in.sigma_mps, 4.0 * share, 0,
+                               2e-3);
+                ws_wind_free(w);
+                p.sigma_mps = 2.0;
+            }
         }
     }
 }
