@@ -68,7 +68,7 @@ static void turb_field_destroy(void *impl)
     }
 }
 
-/* sin and cos of th for |th| < 1e5 rad: reduction by n pi/2 (fdlibm's
+/* sin and cos of th for |th| < 1e6 rad: reduction by n pi/2 (fdlibm's
  * two-part pi/2, exact n * PIO2_HI for |n| < 2^20) and the fdlibm kernel
  * polynomials on [-pi/4, pi/4] (error ~1 ulp).  Branch-free so a block of
  * four vectorises; libm's sin/cos are 3-4 times slower here and this loop
@@ -96,12 +96,17 @@ static void sincos4(const double th[BLK], double s[BLK], double c[BLK])
                     z * (-2.75573143513906633035e-07 +
                     z * (2.08757232129817482790e-09 +
                     z * -1.13596475577881948265e-11)))));
-        long long q = (long long)fn;
-        double odd = (double)(q & 1);          /* swap sin and cos */
-        double ss = (q & 2) ? -1.0 : 1.0;       /* sign of sin */
-        double sc = ((q + 1) & 2) ? -1.0 : 1.0; /* sign of cos */
-        s[j] = ss * (ps + odd * (pc - ps));
-        c[j] = sc * (pc + odd * (ps - pc));
+        /* quadrant arithmetic in doubles (vectorises; fn is an exact
+         * integer): fn = 2 m + odd, sin th = (-1)^m (odd ? cos x : sin x),
+         * cos th = (-1)^m (odd ? -sin x : cos x); parities by round-to-
+         * nearest-even of halves */
+        double h = (fn * 0.5 + ROUND_MAGIC) - ROUND_MAGIC;
+        double odd = fabs(fn - 2.0 * h);
+        double m2 = (fn - odd) * 0.5;
+        double hm = (m2 * 0.5 + ROUND_MAGIC) - ROUND_MAGIC;
+        double sg = 1.0 - 2.0 * fabs(m2 - 2.0 * hm);
+        s[j] = sg * (ps + odd * (pc - ps));
+        c[j] = sg * (pc - odd * (pc + ps));
     }
 }
 
@@ -124,13 +129,12 @@ static ws_status turb_field_sample(const void *impl, double t,
     x2 = pos[2] - f->advect[2] * dt;
     for (b = 0; b < f->nblk; b++) {
         const turb_block *m = &f->blk[b];
-        double th[BLK], sn[BLK], cs[BLK];
-        int big = 0;
-        for (j = 0; j < BLK; j++) {
+        double th[BLK], sn[BLK], cs[BLK], asum = 0.0;
+        for (j = 0; j < BLK; j++)
             th[j] = m->kx[j] * x0 + m->ky[j] * x1 + m->kz[j] * x2 + m->psi[j];
-            big |= !(fabs(th[j]) < 1e5);
-        }
-        if (big) { /* far from the origin: libm's full range reduction */
+        for (j = 0; j < BLK; j++)
+            asum += fabs(th[j]);
+        if (!(asum < 1e6)) { /* far away: libm's full range reduction */
             for (j = 0; j < BLK; j++) {
                 sn[j] = sin(th[j]);
                 cs[j] = cos(th[j]);
