@@ -11,8 +11,18 @@
  */
 #include "ws_internal.h"
 
+#include <float.h>
 #include <stdlib.h>
 #include <string.h>
+
+/* The inline sincos rounds with the 1.5 * 2^52 trick, which needs IEEE
+ * double evaluation: not under -ffast-math (it folds (x + C) - C) nor with
+ * x87 extended evaluation.  There the field uses libm throughout. */
+#if defined(__FAST_MATH__) || (defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD != 0)
+#define FAST_SINCOS 0
+#else
+#define FAST_SINCOS 1
+#endif
 
 #define FT 0.3048
 #define VK_A 1.339
@@ -134,7 +144,7 @@ static ws_status turb_field_sample(const void *impl, double t,
             th[j] = m->kx[j] * x0 + m->ky[j] * x1 + m->kz[j] * x2 + m->psi[j];
         for (j = 0; j < BLK; j++)
             asum += fabs(th[j]);
-        if (!(asum < 1e6)) { /* far away: libm's full range reduction */
+        if (!FAST_SINCOS || !(asum < 1e6)) { /* libm's full reduction */
             for (j = 0; j < BLK; j++) {
                 sn[j] = sin(th[j]);
                 cs[j] = cos(th[j]);
