@@ -917,7 +917,7 @@ typedef struct ws_turb_params {
     double period_m;            /* realisation period along xi (65536) */
     double spacing_m;           /* node spacing; 0 = automatic
                                    (min(L_u, L_v, L_w, 3b/pi) / 8, e.g.
-                                   4 m at 300 m for a B727).  Gusts  
+                                   4 m at 300 m for a B727).  Gusts
                                    shorter than 2 spacings are not in
                                    the field; an RK4 sim integrates them
                                    to convergence when airspeed *
