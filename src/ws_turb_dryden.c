@@ -411,6 +411,9 @@ ws_status ws_wind_create_turb_mil(const ws_turb_params *p, ws_wind **out,
      * RK4 host with V max_substep <= dx / 3 integrates the gusts to
      * convergence (doc/theory-turbulence.md, "integration step") */
     dx = p->spacing_m > 0.0 ? p->spacing_m : lmin / 8.0;
+    if (!(dx > 0.0) || !(P / dx < 1e12)) /* keep the log2 below defined */
+        return ws__error(err, WS_E_RANGE,
+                         "period %g m / spacing %g m: too many nodes", P, dx);
     if (p->spacing_m > 0.0) { /* honour the request: spacing <= dx */
         for (log2n = 4; log2n <= MAX_LOG2_NODES; log2n++)
             if (ldexp(1.0, log2n) * dx >= P)

@@ -177,6 +177,11 @@ static void test_errors(void **st)
     p.spacing_m = 1e-3; /* 65536 m / 1 mm: too many nodes */
     assert_int_equal(ws_wind_create_turb_mil(&p, &w, &e), WS_E_RANGE);
     ws_turb_params_init(&p);
+    p.use_custom = 1; /* absurdly short scales: automatic spacing underflows */
+    p.sigma_mps[0] = p.sigma_mps[1] = p.sigma_mps[2] = 1.0;
+    p.scale_m[0] = p.scale_m[1] = p.scale_m[2] = 1e-320;
+    assert_int_equal(ws_wind_create_turb_mil(&p, &w, &e), WS_E_RANGE);
+    ws_turb_params_init(&p);
     p.use_custom = 1; /* scales left at 0 */
     assert_int_equal(ws_wind_create_turb_mil(&p, &w, &e), WS_E_RANGE);
     /* not a MIL wind */
