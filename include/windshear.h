@@ -881,7 +881,7 @@ WS_API ws_status ws_turb_mil_low_altitude(double height_m, double w20_mps,
  * synthesised on a node grid along xi (spectral synthesis with the model
  * PSD: exact Dryden and EXACT von Karman spectra, no rational
  * approximation) and interpolated (C1 cubic Hermite with the exact node
- * derivatives for u, v, w; linear for p, q, r).  The realisation is
+ * derivatives, all six channels).  The realisation is
  * periodic in xi with period period_m.
  *
  * MIL-F-8785C conventions for the rates (spatial, Taylor frozen field):
@@ -936,7 +936,12 @@ typedef struct ws_turb_params {
     double t0_s;                /* time origin                          */
     double period_m;            /* realisation period along xi (65536) */
     double spacing_m;           /* node spacing; 0 = automatic
-                                   (min(L_u, L_v, L_w, 3b/pi) / 16)     */
+                                   (min(L_u, L_v, L_w, 3b/pi) / 8, e.g.
+                                   4 m at 300 m for a B727).  Gusts
+                                   shorter than 2 spacings are not in
+                                   the field; an RK4 sim integrates them
+                                   to convergence when airspeed *
+                                   max_substep_s <= spacing / 3         */
 } ws_turb_params;
 
 /* Defaults: Dryden, TRACK clock, seed 1, height 300 m (984 ft, the
@@ -988,6 +993,11 @@ WS_API ws_status ws_turb_gusts_at(const ws_wind *wind, double t_s,
  *   the sphere, A_n^2 = E(|k_n|) dk_n scaled so that the realised field's
  *   variance per component is sigma^2 (exactly, summed over the three
  *   components, in the infinite-domain mean).
+ * Only what a grid cannot hold: to keep the FULL spectrum's densities in a
+ * band (e.g. wavelength_max = 300 m, twice a 150 m grid spacing), build
+ * the band once, read spectrum_gain g (ws_turb_field_get_info), set
+ * sigma_mps /= sqrt(g) and build again: the band then holds exactly its
+ * share 1/g of the full spectrum's sigma^2.
  * There is no k = 0 mode: averaged over space the field adds nothing.
  * The sample is exact: wind, its analytic gradient, and partial dW/dt =
  * -(grad W) advect.  F_E throughout.  Isotropic, so sigma and L are single
@@ -1025,7 +1035,9 @@ typedef struct ws_turb_field_info {
     double k_min_radpm, k_max_radpm;
     int32_t n_modes;
     int32_t reserved_;
-    double spectrum_gain;       /* A_n^2 = spectrum_gain E(k_n) dk_n     */
+    double spectrum_gain;       /* A_n^2 = spectrum_gain E(k_n) dk_n:
+                                   1 / (the band's share of the full
+                                   von Karman energy)                   */
     double grad_rms_ps;         /* sqrt(mean over space of sum_ij
                                    (dW_i/dX_j)^2 / 9) of this realisation */
 } ws_turb_field_info;

@@ -277,6 +277,21 @@ static void test_info(void **st)
             /* 256 log shells: the midpoint rule is good to < 0.1 % */
             ws_assert_near(1.0 / in.spectrum_gain, share, 0, 2e-3);
             ws_wind_free(w);
+            /* the header's recipe for the sub-grid part: sigma /= sqrt(g)
+             * keeps g (it does not depend on sigma) and so the band holds
+             * the full spectrum's densities: sum A_n^2 = share (3/2)
+             * sigma^2 */
+            {
+                double g = in.spectrum_gain;
+                p.sigma_mps = 2.0 / sqrt(g);
+                ws_assert_ok(ws_wind_create_turb_field(&p, &w, NULL));
+                ws_assert_ok(ws_turb_field_get_info(w, &in));
+                ws_assert_near(in.spectrum_gain, g, 0, 1e-12);
+                ws_assert_near(in.sigma_mps * in.sigma_mps, 4.0 * share, 0,
+                               2e-3);
+                ws_wind_free(w);
+                p.sigma_mps = 2.0;
+            }
         }
     }
 }
