@@ -939,15 +939,21 @@ class Trajectory:
 
     t      (n,) s
     x      (n, 15) states in ws_state order (x[:, 0] == t)
+    xdot   (n, 15) d(state)/dt at each state with the controls held over
+           the step that follows it (ws_derivatives; xdot[:, 0] == 1);
+           None when run(..., air=False)
     air    (n,) structured array with ws_air_data's fields at each state
            (air['alpha_rad'], air['wind']['wind_ned_mps'] (n, 3), ...);
            None when run(..., air=False)
+    shear  (n,) structured array of ws_shear_terms at each state
+           (run(..., shear=True); else None)
     status the last ws_step status (0, or a WS_EVENT_* that ended the run)
     traj['u'], traj['z'], ... give state columns by STATE_NAMES.
     """
 
-    def __init__(self, t, x, air, status):
+    def __init__(self, t, x, air, status, xdot=None, shear=None):
         self.t, self.x, self.air, self.status = t, x, air, status
+        self.xdot, self.shear = xdot, shear
 
     def __getitem__(self, name):
         return self.x[:, STATE_INDEX[name]]
@@ -1082,15 +1088,20 @@ class Sim(_Handle):
         return self._check(_L().ws_step(self.handle, float(dt_s), u),
                            "ws_step")
 
-    def run(self, n, dt_s, controls=None, air=True, stop_on_event=True):
+    def run(self, n, dt_s, controls=None, air=True, stop_on_event=True,
+            shear=False):
         """n steps of dt_s.  controls: None, one set (Controls, dict, 5
         numbers), an (n, 5) schedule, or a function f(t, x) -> controls
         called before each step.  Returns a Trajectory of the n + 1
-        states (fewer if an event stopped the run).  If a step fails
-        (e.g. WS_E_OUTSIDE when a grid wind is left), the WindshearError
-        has a .trajectory attribute with the states flown so far (its last
-        state is the sim's state; if only the air data failed there, that
-        row of .air is NaN)."""
+        states (fewer if an event stopped the run) with, for air=True,
+        the derivatives and air data at each state (one ws_derivatives
+        call per state, with the controls of the step that follows; the
+        last state uses the last controls) and, for shear=True, the
+        ws_shear_terms_at record at each state.  If a call fails (e.g.
+        WS_E_OUTSIDE when a grid wind is left), the WindshearError has a
+        .trajectory attribute with the states flown so far (its last state
+        is the sim's state; if only its evaluation failed, that row of
+        .air/.xdot/.shear is NaN)."""
         n = int(n)
         if callable(controls) and not isinstance(controls, ws_controls):
             get_u = lambda k, t, x: _to_ccontrols(controls(t, x))  # noqa
@@ -1104,61 +1115,94 @@ class Sim(_Handle):
                         raise ValueError("control schedule must be (n, 5)")
                     sched = [_to_ccontrols(r) for r in a]
             if sched is not None:
-                get_u = lambda k, t, x: sched[k]  # noqa
+                get_u = lambda k, t, x: sched[min(k, n - 1)]  # noqa
             else:
                 u0 = _to_ccontrols(controls)
                 get_u = lambda k, t, x: u0  # noqa
-        xs = np.empty((n + 1, NSTATE_ALL))
-        adt = _dtype(ws_air_data)
-        airs = np.zeros(n + 1, dtype=adt) if air else None
         L = _L()
         h = self.handle
-        step, get_state, get_air = L.ws_step, L.ws_sim_get_state, \
-            L.ws_sim_air_data
+        xs = np.empty((n + 1, NSTATE_ALL))
+        xds = np.full((n + 1, NSTATE_ALL), np.nan) if air else None
+        adt = _dtype(ws_air_data)
+        airs = np.zeros(n + 1, dtype=adt) if air else None
+        sdt = _dtype(ws_shear_terms)
+        shs = np.zeros(n + 1, dtype=sdt) if shear else None
+        whandle = self._wind.handle if self._wind is not None else None
         # The library writes straight into the numpy rows (same layout as
-        # the mirrors: ws_state is 15 doubles, airs has ws_air_data's dtype).
-        xbase, xsz = xs.ctypes.data, ctypes.sizeof(ws_state)
+        # the mirrors: ws_state is 15 doubles, the structured arrays have
+        # the mirrors' dtypes).
+        xsz = ctypes.sizeof(ws_state)
+        xbase = xs.ctypes.data
+        xdbase = xds.ctypes.data if air else 0
         abase = airs.ctypes.data if air else 0
         asz = ctypes.sizeof(ws_air_data)
-        self._check(get_state(h, ws_state.from_address(xbase)),
-                    "ws_sim_get_state")
+        sbase = shs.ctypes.data if shear else 0
+        ssz = ctypes.sizeof(ws_shear_terms)
+        dsz = ctypes.sizeof(ctypes.c_double)
+        PD = ctypes.POINTER(ctypes.c_double)
+        step, get_state, deriv = L.ws_step, L.ws_sim_get_state, \
+            L.ws_derivatives
+        shear_at = L.ws_shear_terms_at
+        dt = float(dt_s)
         status = 0
         k = 0
-        dt = float(dt_s)
-        if air:
-            u = get_u(0, xs[0, 0], xs[0])
-            self._check(get_air(h, u, ws_air_data.from_address(abase)),
-                        "ws_sim_air_data")
 
-        def fail(rc, func):
-            # attach what was flown up to the failing step
+        def fail(rc, func, nan_row=False):
+            if nan_row:
+                for arr in (airs, shs):
+                    if arr is not None:
+                        arr[k:k + 1].view(np.float64)[:] = np.nan
             try:
                 self._check(rc, func)
             except WindshearError as e:
-                e.trajectory = Trajectory(xs[:k + 1, 0].copy(), xs[:k + 1],
-                                          airs[:k + 1] if air else None, rc)
+                e.trajectory = Trajectory(
+                    xs[:k + 1, 0].copy(), xs[:k + 1],
+                    airs[:k + 1] if air else None, rc,
+                    xds[:k + 1] if air else None,
+                    shs[:k + 1] if shear else None)
                 raise
 
+        def evaluate(k, u):
+            xa = xbase + k * xsz
+            if air:
+                rc = deriv(h, ws_state.from_address(xa), u,
+                           ws_state.from_address(xdbase + k * xsz),
+                           ws_air_data.from_address(abase + k * asz))
+                if rc < 0:
+                    fail(rc, "ws_derivatives", True)
+            if shear:
+                x = xs[k]
+                rc = shear_at(whandle, self.config, x[0],
+                              ctypes.cast(xa + 10 * dsz, PD),
+                              ctypes.cast(xa + 1 * dsz, PD),
+                              ctypes.cast(xa + 7 * dsz, PD),
+                              ctypes.cast(xa + 4 * dsz, PD),
+                              ws_shear_terms.from_address(sbase + k * ssz))
+                if rc < 0:
+                    if self._wind is not None:
+                        self._wind._reraise_callback(rc, "ws_shear_terms_at")
+                    fail(rc, "ws_shear_terms_at", True)
+
+        self._check(get_state(h, ws_state.from_address(xbase)),
+                    "ws_sim_get_state")
         while k < n:
             u = get_u(k, xs[k, 0], xs[k])
+            evaluate(k, u)
             status = step(h, dt, u)
             if status < 0:
                 fail(status, "ws_step")
             k += 1
             get_state(h, ws_state.from_address(xbase + k * xsz))
-            if air:
-                rc = get_air(h, u, ws_air_data.from_address(abase + k * asz))
-                if rc < 0:
-                    # the step succeeded (the sim is at state k) but the
-                    # air data there failed: keep the state, NaN its air
-                    airs[k:k + 1].view(np.float64)[:] = np.nan
-                    fail(rc, "ws_sim_air_data")
             if status > 0 and stop_on_event:
                 break
+        if k == n or (status > 0 and stop_on_event):
+            # the last state: evaluated with the controls that would come
+            # next (the schedule's last row, or f(t, x))
+            evaluate(k, get_u(k, xs[k, 0], xs[k]))
         xs = xs[:k + 1]
-        if air:
-            airs = airs[:k + 1]
-        return Trajectory(xs[:, 0].copy(), xs, airs, status)
+        return Trajectory(xs[:, 0].copy(), xs, airs[:k + 1] if air else None,
+                          status, xds[:k + 1] if air else None,
+                          shs[:k + 1] if shear else None)
 
     # -- evaluation
     def derivatives(self, x=None, controls=None, air=False):

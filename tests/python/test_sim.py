@@ -407,3 +407,31 @@ def test_callback_objects_are_freed_without_cycles():
         assert rw() is None and rs() is None   # freed by refcount alone
     finally:
         gc.enable()
+
+
+def test_run_records_derivatives_and_shear_terms():
+    wind = ws.Wind.callback(wavy)
+    n = 12
+    sched = np.tile([-2.0 * DEG, 1.0 * DEG, 0.0, 0.0, 50000.0], (n, 1))
+    sched[:, 0] += np.linspace(0, 0.02, n)            # a moving elevator
+    sim = ws.Sim(ws.Aircraft.generic(), wind, None, start_state())
+    tr = sim.run(n, 0.02, sched, shear=True)
+    assert tr.xdot.shape == (n + 1, 15) and (tr.xdot[:, 0] == 1.0).all()
+    assert tr.shear.shape == (n + 1,)
+    assert tr.shear["wind"]["grad_ned_ps"].shape == (n + 1, 9)
+    check = ws.Sim(ws.Aircraft.generic(), wind, None, start_state())
+    for k in (0, 5, n):
+        u = sched[min(k, n - 1)]                 # controls of the next step
+        xd, ad = check.derivatives(tr.x[k], u, air=True)
+        assert np.array_equal(tr.xdot[k], xd)
+        assert tr.air["alpha_dot_radps"][k] == ad["alpha_dot_radps"]
+        st = ws.shear_terms(wind, tr.t[k], tr.x[k, 10:13], tr.x[k, 1:4],
+                            tr.x[k, 7:10], tr.x[k, 4:7])
+        assert np.array_equal(tr.shear["wind_dot_body_mps2"][k],
+                              st["wind_dot_body_mps2"])
+        assert np.array_equal(tr.shear["vel_inertial_ned_mps"][k],
+                              xd[10:13])
+    plain = ws.Sim(ws.Aircraft.generic(), wind, None, start_state()).run(
+        n, 0.02, sched, air=False)
+    assert plain.xdot is None and plain.air is None and plain.shear is None
+    assert np.array_equal(plain.x, tr.x)
