@@ -431,7 +431,10 @@ WS_API ws_status ws_microburst_envelope(const ws_microburst_cell *cell,
  * The JAWS 5 Aug 1982 multi-Doppler grids are not available; these grids
  * are SYNTHETIC, sampled from documented analytic cells built to show the
  * dissertation's figures.  Grid: 81 x 81 x 9 nodes, 150 x 150 x 250 m,
- * z = 0..2000 m, Q16 storage, name "SYNTHETIC JAWS-like 5AU18xx".
+ * z = 0..2000 m, Q16 storage, name "SYNTHETIC JAWS-like 5AU18xx".  The
+ * z = 0 level carries the near-surface outflow with w = 0; the downdraft
+ * aloft follows from continuity.  The committed data/ files are exactly
+ * what this returns (data/README.md).
  *
  * Frames.  The dissertation measures (x0, y0) from the data set's
  * north-west corner, x east and y SOUTH (the origin is (-7.05, -18.05) km
@@ -453,7 +456,10 @@ WS_API ws_status ws_jaws_synth(const char *snapshot, ws_grid **out,
  * 1852); NaN for other k. */
 WS_API double ws_jaws_snapshot_time(int32_t k);
 /* The analytic field the grids sample (time-varying; its cells are
- * evaluated with the same arithmetic as the synthesis). */
+ * evaluated with the same deterministic arithmetic as the synthesis, about
+ * 0.5-1.5 us per query).  Its ground is Z_E = 0 (w = 0 there, as in radar
+ * syntheses; below it WS_E_BELOW_GROUND); it is defined everywhere above,
+ * also outside the 12 km box. */
 WS_API ws_status ws_jaws_wind_create_analytic(ws_wind **out, ws_error *err);
 /* Convert the dissertation's (x0, y0) [m from the NW corner, y south] to
  * F_E (X_E, Y_E), and a heading theta (rad from +x toward +y) to the F_E
@@ -1092,8 +1098,11 @@ typedef struct ws_trim_result {
 } ws_trim_result;
 
 /* WS_OK with *out filled; WS_E_NOCONVERGE if the residual stays above
- * tol after max_iter iterations (err says how far); WS_E_INVALID/RANGE
- * for a bad spec (e.g. a wind stronger than V along the path).  *out is
+ * tol after max_iter iterations (err says how far) or the Jacobian is
+ * singular (e.g. trimming a surface with no pitch power); WS_E_RANGE for
+ * a path that cannot be flown (a wind stronger than V across the path, a
+ * descent needing negative thrust) or a bad spec value; WS_E_VERSION for
+ * a wrong struct_size.  cfg NULL = ws_sim_config_init defaults.  *out is
  * written only on success. */
 WS_API ws_status ws_trim(const ws_aircraft *ac, const ws_sim_config *cfg,
                          const ws_trim_spec *spec, ws_trim_result *out,
@@ -1387,13 +1396,14 @@ typedef struct ws_scenario_spec {
                                  -1: from the aircraft (stabilizer if
                                  Cm_iT != 0, else elevator)               */
     ws_control_gains gains;
-    double rudder_ydot_scale; /* multiplies kR_ydot.  < 0: automatic, 0.1
-                                 for the PA columns, 1 otherwise.  CAL: the
-                                 Table 4.2 PA value (-0.03 rad per ft/s,
-                                 a heading gain of ~7 rad/rad at 230 ft/s)
-                                 makes the Dutch roll loop unstable with
-                                 the bundled GUESS-quality PA lateral data
-                                 (doc/theory-control.md)                 */
+    double rudder_ydot_scale; /* multiplies kR_ydot.  < 0: automatic, 0.05
+                                 for the PA columns (-0.0015 rad per ft/s,
+                                 near the EJ column's -0.002), 1 otherwise.
+                                 CAL: the Table 4.2 PA value (-0.03 rad per
+                                 ft/s, a heading gain of ~7 rad/rad at 230
+                                 ft/s) drives the lightly damped Dutch roll
+                                 of the bundled GUESS-quality PA lateral
+                                 data unstable (doc/theory-control.md)   */
     /* approach */
     double glide_slope_rad;   /* 3 deg                                    */
     double start_height_m;    /* 600 m (1968 ft), trimmed there          */
