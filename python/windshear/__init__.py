@@ -44,6 +44,8 @@ __all__ = [
     "STATE_INDEX", "STATUS", "UNITS", "struct_to_dict",
 ]
 
+__version__ = "0.1.0"   # = WS_VERSION_STRING of the header it binds
+
 STATE_INDEX = {n: i for i, n in enumerate(STATE_NAMES)}
 NSTATE_ALL = WS_NSTATE + 1  # with time
 
@@ -884,6 +886,14 @@ def _jaws_analytic(cls):
     return cls._create("ws_jaws_wind_create_analytic")
 
 
+def _wind_grid(cls, grid, **opts):
+    """Wind.grid(grid_or_path, **opts): a gridded wind from a Grid or a
+    grid file (loaded and kept alive by the wind); opts as Grid.wind."""
+    g = grid if isinstance(grid, Grid) else Grid.load(grid)
+    return g.wind(**opts)
+
+
+Wind.grid = classmethod(_wind_grid)
 Wind.microburst = classmethod(_microburst)
 Wind.jaws_analytic = classmethod(_jaws_analytic)
 

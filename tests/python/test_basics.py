@@ -107,3 +107,14 @@ def test_isa_published_values():
     with pytest.raises(ws.WindshearError) as e:
         ws.isa(20000.0)
     assert e.value.code == ws.STATUS["WS_E_RANGE"]
+
+
+def test_package_version_follows_header():
+    import os
+    import re
+    with open(os.path.join(header.REPO, "python", "pyproject.toml")) as f:
+        v = re.search(r'^version = "([^"]+)"', f.read(), re.M).group(1)
+    m = header.macros()
+    assert v == "%d.%d.%d" % (m["WS_VERSION_MAJOR"], m["WS_VERSION_MINOR"],
+                              m["WS_VERSION_PATCH"])
+    assert ws.__version__ == v

@@ -182,3 +182,16 @@ def test_create_and_set_var_errors():
     with pytest.raises(ws.WindshearError) as e:
         g.get_var("u", 5)
     assert e.value.code == ws.STATUS["WS_E_RANGE"]
+
+
+def test_wind_from_grid_file_keeps_the_grid(tmp_path):
+    import gc
+    path = tmp_path / "lin.wsg"
+    linear_grid().save(path)
+    w = ws.Wind.grid(str(path), outside="clamp")
+    gc.collect()                       # the loaded Grid lives in the wind
+    site = np.array([0.0, 200.0, 50.0])
+    s = w.sample(0.0, [site[1], site[0], -site[2]])
+    enu = B + A @ site
+    assert np.allclose(s.wind, [enu[1], enu[0], -enu[2]], atol=2e-6)
+    assert ws.Wind.grid(linear_grid()).kind == "grid"
