@@ -9,8 +9,8 @@ ground track moves by W t.
 
   make && python3 examples/python_step.py            # constant 10 m/s headwind
   python3 examples/python_step.py --wind -10 0 0 --seconds 60
-  python3 examples/python_step.py --legacy           # examples/legacy_host.c's
-                                                     # converted loop, in Python
+  python3 examples/python_step.py --legacy   # legacy_host.c's converted
+                                             # loop, in Python
 
 The library is found through $WS_LIBRARY or ../build/libwindshear.so.
 """

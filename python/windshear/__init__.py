@@ -39,7 +39,8 @@ __all__ = [
     "Autopilot", "reference_rates", "outside_cone", "outcome_name",
     "severity_name", "severity_classify", "path_preset", "ScenarioSpec",
     "Scenario", "traj_column_names", "TrimResult", "trim", "linear_modes",
-    "parallel_map", "turb_w20", "turb_mil_low_altitude", "TurbParams", "TurbFieldParams",
+    "parallel_map", "turb_w20", "turb_mil_low_altitude", "TurbParams",
+    "TurbFieldParams",
     "make_state", "state_dict", "shear_terms", "STATE_NAMES",
     "STATE_INDEX", "STATUS", "UNITS", "struct_to_dict",
 ]

@@ -7,7 +7,7 @@ test_layout.py (which compiles offsetof checks with the C compiler) judge
 the result.
 
     python3 tests/python/gen_bindings.py
-    python3 tests/python/gen_bindings.py ws_gear ws_scenario_spec   # redo these
+    python3 tests/python/gen_bindings.py ws_gear ws_scenario_spec  # redo
 """
 import os
 import sys

@@ -136,5 +136,5 @@ def enums():
 
 def macros():
     """{name: int} for simple integer #defines."""
-    return {n: int(v) for n, v in re.findall(
-        r"^#define\s+(WS_\w+)\s+(-?\d+)\s*(?:/\*.*?\*/)?\s*$", source(), flags=re.M)}
+    pat = r"^#define\s+(WS_\w+)\s+(-?\d+)\s*(?:/\*.*?\*/)?\s*$"
+    return {n: int(v) for n, v in re.findall(pat, source(), flags=re.M)}
