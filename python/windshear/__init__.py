@@ -645,6 +645,15 @@ class Grid(_Handle):
         return cls._load("ws_grid_load_buffer", buf, len(data))
 
     @classmethod
+    def join_time(cls, *parts):
+        """One grid with the snapshots of parts (same lattice, increasing
+        times), e.g. the four 5AU18xx files for time interpolation."""
+        if len(parts) == 1 and isinstance(parts[0], (list, tuple)):
+            parts = tuple(parts[0])
+        arr = (ctypes.c_void_p * len(parts))(*[p.handle for p in parts])
+        return cls._load("ws_grid_join_time", arr, len(parts))
+
+    @classmethod
     def import_netcdf(cls, path):
         return cls._load("ws_grid_import_netcdf", str(path).encode())
 

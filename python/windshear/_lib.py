@@ -658,6 +658,7 @@ FUNCTIONS = {
     "ws_grid_save_buffer": (c_int32, [_h, c_void_p, c_size_t,
                                       POINTER(c_size_t), _perr]),
     "ws_grid_free": (None, [_h]),
+    "ws_grid_join_time": (c_int32, [_pp, c_int32, _pp, _perr]),
     "ws_grid_wind_opts_init": (None, [POINTER(ws_grid_wind_opts)]),
     "ws_wind_create_grid": (c_int32, [_h, POINTER(ws_grid_wind_opts), _pp,
                                       _perr]),

@@ -195,3 +195,22 @@ def test_wind_from_grid_file_keeps_the_grid(tmp_path):
     enu = B + A @ site
     assert np.allclose(s.wind, [enu[1], enu[0], -enu[2]], atol=2e-6)
     assert ws.Wind.grid(linear_grid()).kind == "grid"
+
+
+@needs("ws_grid_join_time")
+def test_join_time_stacks_snapshots():
+    a = linear_grid()
+    X, Y, Z = enu_nodes()
+    z = np.zeros_like(X)
+    b = ws.Grid.from_arrays(z + 1.0, z, z, [90.0], ORIGIN, SPACING)
+    j = ws.Grid.join_time(a, b)
+    assert j.desc["nt"] == 2 and j.times.tolist() == [0.0, 90.0]
+    assert np.array_equal(j.get_var("u", 0), a.get_var("u"))
+    assert np.array_equal(j.get_var("u", 1), b.get_var("u"))
+    with pytest.raises(ws.WindshearError) as e:
+        ws.Grid.join_time(b, a)                  # times not increasing
+    assert e.value.code == ws.STATUS["WS_E_RANGE"] and e.value.message
+    c = ws.Grid.create((3, 3, 3), [200.0])
+    with pytest.raises(ws.WindshearError) as e:
+        ws.Grid.join_time(a, c)                  # different lattice
+    assert e.value.code == ws.STATUS["WS_E_INVALID"]
