@@ -550,16 +550,28 @@ class Wind(_Handle):
         pos = np.asarray(pos_ned_m, dtype=float)
         if pos.ndim == 1:
             return self._sample1(float(t_s), pos)
-        pos = pos.reshape(-1, 3)
+        pos = np.ascontiguousarray(pos, dtype=np.float64).reshape(-1, 3)
         n = pos.shape[0]
         ts = np.broadcast_to(np.asarray(t_s, dtype=float), (n,))
-        W = np.empty((n, 3))
-        G = np.empty((n, 3, 3))
-        D = np.empty((n, 3))
+        out = np.empty(n, dtype=_dtype(ws_wind_sample))
+        fn, h = _L().ws_wind_sample_at, self.handle
+        PD = ctypes.POINTER(ctypes.c_double)
+        pbase, obase = pos.ctypes.data, out.ctypes.data
+        osz = ctypes.sizeof(ws_wind_sample)
         for k in range(n):
-            s = self._sample1(float(ts[k]), pos[k])
-            W[k], G[k], D[k] = s
-        return WindSample(W, G, D)
+            # the library writes each sample straight into its row
+            rc = fn(h, float(ts[k]), ctypes.cast(pbase + 24 * k, PD),
+                    ws_wind_sample.from_address(obase + k * osz))
+            if rc < 0:
+                self._reraise_callback(rc, "ws_wind_sample_at")
+                p = pos[k]
+                raise WindshearError(rc, "%s at point %d: t = %g s, pos_ned"
+                                     " = (%g, %g, %g) m" % (
+                                         strerror(rc), k, ts[k], p[0], p[1],
+                                         p[2]), "ws_wind_sample_at")
+        return WindSample(out["wind_ned_mps"].copy(),
+                          out["grad_ned_ps"].reshape(n, 3, 3).copy(),
+                          out["dwdt_ned_mps2"].copy())
 
     def _sample1(self, t, p):
         s = ws_wind_sample()

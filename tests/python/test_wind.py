@@ -131,3 +131,23 @@ def test_close_is_idempotent_and_closed_use_is_an_error():
     with ws.Wind.constant([1, 1, 1]) as w2:
         assert w2.kind == "constant"
     assert "closed" in repr(w2)
+
+
+def test_vectorised_sample_errors_name_the_point():
+    calls = []
+
+    def f(t, p):
+        calls.append(1)
+        if p[0] > 5:
+            raise RuntimeError("beyond 5 m")
+        return np.zeros(3)
+    w = ws.Wind.callback(f)
+    P = np.array([[0, 0, 0], [1, 0, 0], [9, 0, 0], [2, 0, 0]], dtype=float)
+    with pytest.raises(ws.WindshearError) as e:
+        w.sample(0.0, P)
+    assert isinstance(e.value.__cause__, RuntimeError)
+    assert len(calls) == 3                  # stopped at the failing point
+    c = ws.Wind.constant([1, 2, 3])
+    with pytest.raises(ws.WindshearError) as e:
+        c.sample(0.0, np.array([[0, 0, 0], [np.nan, 0, 0]]))
+    assert "point 1" in e.value.message
