@@ -487,8 +487,19 @@ WS_API ws_status ws_jaws_path_get(const char *name, ws_jaws_path *out);
  * start_ned_m (F_E) with track azimuth heading_rad (from north toward
  * east) and flight-path angle gamma_rad (+ climbing): the point at
  * horizontal distance s_k = k ds_m is start + s_k (cos psi, sin psi,
- * -tan gamma).  The aircraft is taken to move along the path at speed
- * airspeed_mps, reaching point k at t_k = t_s + s_k / (V cos gamma).
+ * -tan gamma), ds_m >= 1e-3 m.  The aircraft is taken to move along the
+ * path at speed airspeed_mps, reaching point k at
+ * t_k = t_s + s_k / (V cos gamma).
+ * GROUND SPEED: V = airspeed_mps is used as the INERTIAL along-path speed;
+ * the ground speed's change by the wind (V_g ~ V + W_x) is ignored, both in
+ * the point times t_k and in the shear term V h . G e of dWx/dt below.
+ * This is the field-based (look-ahead / radar) convention
+ * F = (V/g) dWx/dX - w_h/V; the airborne form uses V_g in the shear term
+ * (wind-models.md sect. 4), which is larger by the factor (V + W_x)/V in a
+ * tailwind and smaller in a headwind (by 5/70 = 7 % for a 5 m/s tailwind
+ * at 70 m/s).  For a frozen field, the V_g form of a point is
+ * F_g = F + (W_x / g) (h . G e), with h . G e = (dwx_dt_mps2 - h . dW/dt)/V
+ * from the point's own fields (doc/theory-wind-models.md sect. 5).
  * With h = (cos psi, sin psi, 0) the horizontal track direction and
  * e = (cos g cos psi, cos g sin psi, -sin g) the path direction:
  *   tailwind   W_x = h . W                    (+ tailwind)

@@ -14,6 +14,8 @@
 #include <stdlib.h>
 #include <string.h>
 
+#define WS__PATH_DS_MIN_M 1e-3 /* smallest accepted sample spacing (m) */
+
 static void fill_nan(ws_path_point *p)
 {
     double nanv = nan("");
@@ -49,10 +51,14 @@ ws_status ws_path_diagnostics(const ws_wind *wind, double t_s,
         return ws__error(err, WS_E_NONFINITE, "non-finite path argument");
     if (n < 1)
         return ws__error(err, WS_E_RANGE, "point count %d < 1", (int)n);
-    if (!(airspeed_mps > 0.0) || !(ds_m > 0.0))
-        return ws__error(err, WS_E_RANGE,
-                         "airspeed (%g) and ds (%g) must be > 0",
-                         airspeed_mps, ds_m);
+    if (!(airspeed_mps > 0.0))
+        return ws__error(err, WS_E_RANGE, "airspeed (%g) must be > 0",
+                         airspeed_mps);
+    /* The 1 km mean counts 500/ds points per side in an int32_t; a spacing
+     * below 1 mm is no meaningful sampling and would overflow that count. */
+    if (!(ds_m >= WS__PATH_DS_MIN_M))
+        return ws__error(err, WS_E_RANGE, "ds (%g m) must be >= %g m", ds_m,
+                         WS__PATH_DS_MIN_M);
     if (!(fabs(gamma_rad) < 80.0 * WS_PI / 180.0))
         return ws__error(err, WS_E_RANGE, "|gamma| must be < 80 deg");
 

@@ -193,10 +193,22 @@ static void test_errors(void **state)
                                          &err), WS_E_RANGE);
     assert_int_equal(ws_path_diagnostics(w, 0, s0, 0, 0, 70, -1, 2, p,
                                          &err), WS_E_RANGE);
+    /* a spacing below 1 mm is refused (500/ds would overflow the 1 km
+     * mean's int32_t point count for ds ~ 1e-7 m) */
+    assert_int_equal(ws_path_diagnostics(w, 0, s0, 0, 0, 70, 1e-12, 2, p,
+                                         &err), WS_E_RANGE);
+    assert_non_null(strstr(err.message, "ds"));
+    assert_int_equal(ws_path_diagnostics(w, 0, s0, 0, 0, 70, 9.9e-4, 2, p,
+                                         &err), WS_E_RANGE);
+    assert_int_equal(ws_path_diagnostics(w, 0, s0, 0, 0, 70, INFINITY, 2, p,
+                                         &err), WS_E_NONFINITE);
     assert_int_equal(ws_path_diagnostics(w, 0, s0, 0, 1.5, 70, 10, 2, p,
                                          &err), WS_E_RANGE);
     assert_true(strlen(err.message) > 0);
     assert_memory_equal(p, keep, sizeof p);
+    /* 1 mm itself is accepted */
+    ws_assert_ok(ws_path_diagnostics(w, 0, s0, 0, 0, 70, 1e-3, 2, p, &err));
+    ws_assert_near(p[1].s_m, 1e-3, 1e-15, 0);
     ws_wind_free(w);
 }
 
