@@ -920,7 +920,13 @@ enum ws_turb_clock {
                                 (frozen field; the encounter frequency
                                 follows the aircraft's actual speed)    */
     WS_TURB_CLOCK_TIME = 1   /* xi = airspeed * (t - t0), position ignored
-                                (the classic time-series use)           */
+                                (the classic time-series use).  Caveat:
+                                the gust VALUE advances at the nominal
+                                airspeed, but the equations (Eq. 2.6) see
+                                its rate through grad W . Xdot_E, i.e. at
+                                the aircraft's actual along-track ground
+                                speed; the two agree only when these are
+                                equal.  Prefer CLOCK_TRACK, which is exact */
 };
 
 typedef struct ws_turb_params {
