@@ -52,7 +52,7 @@ int main(void)
     ws_sim *sim;
     ws_state x0, x, xd;
     ws_controls u;
-    double step[31], der[31];
+    double step[31], der[31], wnd[31];
     int r, n, N = getenv("WS_BENCH_N") ? atoi(getenv("WS_BENCH_N")) : 20000;
     volatile double sink = 0.0;
 
@@ -84,14 +84,25 @@ int main(void)
             sink += xd.vel_air_body_mps[0];
         }
         der[r] = (now_ns() - t0) / N;
+        t0 = now_ns();
+        for (n = 0; n < N; n++) {
+            ws_wind_sample ws_;
+            double p[3] = {n * 0.1, 0.0, -600.0};
+            ws_wind_sample_at(w, n * 1e-3, p, &ws_);
+            sink += ws_.grad_ned_ps[0];
+        }
+        wnd[r] = (now_ns() - t0) / N;
     }
     x0.time_s = 0.0;
     qsort(step, 31, sizeof(double), cmp);
     qsort(der, 31, sizeof(double), cmp);
+    qsort(wnd, 31, sizeof(double), cmp);
     printf("bench_step: RK4 ws_step (1 substep, 4 evaluations): median %.0f ns "
            "(target <= 500)\n", step[15]);
     printf("bench_step: ws_derivatives:                        median %.0f ns\n",
            der[15]);
+    printf("bench_step: of which the wind callback (1 sample):  median %.0f ns "
+           "(4 per RK4 step)\n", wnd[15]);
     ws_sim_free(sim);
     ws_wind_free(w);
     return sink == 12345.0;

@@ -99,15 +99,30 @@ static void half_curl(const double G[9], double out[3])
 /* Eq. 2.13 (and 5.3, with the corrected u^2 + w^2) as linear functionals
  * of an acceleration a = (ax, ay, az):
  *   alpha_dot = (u az - w ax) / (u^2 + w^2)
- *   beta_dot  = (ay (u^2 + w^2) - v (u ax + w az)) / (V^2 sqrt(u^2 + w^2)) */
-static void rates_from_accel(const double V[3], const double a[3],
+ *   beta_dot  = (ay (u^2 + w^2) - v (u ax + w az)) / (V^2 sqrt(u^2 + w^2))
+ * The coefficients depend on V only; they are computed once per
+ * evaluation and applied to three accelerations. */
+typedef struct rate_fn {
+    double au, aw;          /* alpha_dot = au az - aw ax              */
+    double by, bx, bz;      /* beta_dot  = by ay - bx ax - bz az      */
+} rate_fn;
+
+static void rate_fn_init(const double V[3], double uw2, rate_fn *r)
+{
+    double V2 = uw2 + V[1] * V[1], iuw2 = 1.0 / uw2;
+    double ib = 1.0 / (V2 * sqrt(uw2));
+    r->au = V[0] * iuw2;
+    r->aw = V[2] * iuw2;
+    r->by = uw2 * ib;
+    r->bx = V[1] * V[0] * ib;
+    r->bz = V[1] * V[2] * ib;
+}
+
+static void rates_from_accel(const rate_fn *r, const double a[3],
                              double *adot, double *bdot)
 {
-    double uw2 = V[0] * V[0] + V[2] * V[2];
-    double V2 = uw2 + V[1] * V[1];
-    *adot = (V[0] * a[2] - V[2] * a[0]) / uw2;
-    *bdot = (a[1] * uw2 - V[1] * (V[0] * a[0] + V[2] * a[2]))
-            / (V2 * sqrt(uw2));
+    *adot = r->au * a[2] - r->aw * a[0];
+    *bdot = r->by * a[1] - r->bx * a[0] - r->bz * a[2];
 }
 
 static double air_density(const ws_sim_config *cfg, double height_m,
@@ -136,7 +151,8 @@ ws_status ws__eom_eval(const ws__eom *e, double t, const ws_state *x,
     ws_force_in fin;
     ws_force_out fo;
     ws_status rc = WS_OK;
-    double m = ac->mass_kg;
+    double im = 1.0 / ac->mass_kg;
+    rate_fn rf;
     int i;
 
     /* every field of ad is assigned below (no memset: hot path) */
@@ -202,14 +218,8 @@ ws_status ws__eom_eval(const ws__eom *e, double t, const ws_state *x,
     if (e->force(e->force_ud, &fin, &fo) != 0)
         return ws__error(err, WS_E_CALLBACK,
                          "force model reported failure at t=%.3f s", t);
-    if (!ws__all_finite(fo.force_body_N, 3)
-        || !ws__all_finite(fo.moment_body_Nm, 3)
-        || !ws__all_finite(fo.dforce_dalphadot, 3)
-        || !ws__all_finite(fo.dmoment_dalphadot, 3)
-        || !ws__all_finite(fo.dforce_dbetadot, 3)
-        || !ws__all_finite(fo.dmoment_dbetadot, 3))
-        return ws__error(err, WS_E_NONFINITE,
-                         "force model returned a non-finite value at t=%.3f s", t);
+    /* A non-finite force or sensitivity reaches xdot, which is checked
+     * at the end: one check on the hot path instead of two. */
 
     /* gravity in body axes: L_BE (0, 0, g) */
     gE[0] = 0.0;
@@ -223,17 +233,17 @@ ws_status ws__eom_eval(const ws__eom *e, double t, const ws_state *x,
     if (cfg->gradient_terms) {
         ws__cross(om, V, tmp);
         for (i = 0; i < 3; i++)
-            a0[i] = fo.force_body_N[i] / m + gB[i] - tmp[i] - LWdot[i];
+            a0[i] = fo.force_body_N[i] * im + gB[i] - tmp[i] - LWdot[i];
     } else {
         for (i = 0; i < 3; i++)
             VEb[i] = V[i] + WB[i];
         ws__cross(om, VEb, tmp);
         for (i = 0; i < 3; i++)
-            a0[i] = fo.force_body_N[i] / m + gB[i] - tmp[i];
+            a0[i] = fo.force_body_N[i] * im + gB[i] - tmp[i];
     }
     for (i = 0; i < 3; i++) {
-        aA[i] = fo.dforce_dalphadot[i] / m;
-        aB[i] = fo.dforce_dbetadot[i] / m;
+        aA[i] = fo.dforce_dalphadot[i] * im;
+        aB[i] = fo.dforce_dbetadot[i] * im;
     }
 
     if (cfg->deriv_mode == WS_DERIV_BACKWARD) {
@@ -244,9 +254,10 @@ ws_status ws__eom_eval(const ws__eom *e, double t, const ws_state *x,
     } else {
         /* Solve  r = f(a0) + f(aA) adot + f(aB) bdot  for r = (adot, bdot). */
         double f0a, f0b, fAa, fAb, fBa, fBb, m11, m12, m21, m22, det;
-        rates_from_accel(V, a0, &f0a, &f0b);
-        rates_from_accel(V, aA, &fAa, &fAb);
-        rates_from_accel(V, aB, &fBa, &fBb);
+        rate_fn_init(V, uw2, &rf);
+        rates_from_accel(&rf, a0, &f0a, &f0b);
+        rates_from_accel(&rf, aA, &fAa, &fAb);
+        rates_from_accel(&rf, aB, &fBa, &fBb);
         m11 = 1.0 - fAa;
         m12 = -fBa;
         m21 = -fAb;
@@ -279,11 +290,11 @@ ws_status ws__eom_eval(const ws__eom *e, double t, const ws_state *x,
             ws__cross(om, VEb, tmp);
             for (i = 0; i < 3; i++)
                 xdot->vel_air_body_mps[i] =
-                    F[i] / m + gB[i] - tmp[i] - e->held_wbdot[i];
+                    F[i] * im + gB[i] - tmp[i] - e->held_wbdot[i];
         } else {
             ws__cross(om, V, tmp);
             for (i = 0; i < 3; i++)
-                xdot->vel_air_body_mps[i] = F[i] / m + gB[i] - tmp[i] - LWdot[i];
+                xdot->vel_air_body_mps[i] = F[i] * im + gB[i] - tmp[i] - LWdot[i];
         }
 
         /* Eq. 2.10: I omega-dot = M - omega x (I omega), with
@@ -338,7 +349,8 @@ ws_status ws__eom_eval(const ws__eom *e, double t, const ws_state *x,
         || !ws__all_finite(xdot->pos_ned_m, 3)
         || !isfinite(xdot->thrust_N) || !isfinite(xdot->thrust_rate_Nps))
         return ws__error(err, WS_E_NONFINITE,
-                         "non-finite state derivative at t=%.3f s", t);
+                         "non-finite state derivative at t=%.3f s (a force "
+                         "model or wind returned NaN or Inf)", t);
     if (air_out)
         *air_out = ad;
     return WS_OK;

@@ -211,6 +211,14 @@ static int failing_force(void *ud, const ws_force_in *in, ws_force_out *out)
     return 1;
 }
 
+static int nan_force(void *ud, const ws_force_in *in, ws_force_out *out)
+{
+    (void)ud; (void)in;
+    memset(out, 0, sizeof *out);
+    out->dmoment_dbetadot[2] = NAN;   /* even an unused sensitivity */
+    return 0;
+}
+
 static void force_model_and_ground(void **st)
 {
     ws_sim_config cfg;
@@ -225,6 +233,10 @@ static void force_model_and_ground(void **st)
     ws_assert_ok(ws_sim_set_state(s, &x));
     ws_assert_ok(ws_sim_set_force_model(s, failing_force, NULL));
     assert_int_equal(ws_step(s, 0.05, &u), WS_E_CALLBACK);
+    ws_assert_ok(ws_sim_get_state(s, &y));
+    assert_memory_equal(&x, &y, sizeof x);
+    ws_assert_ok(ws_sim_set_force_model(s, nan_force, NULL));
+    assert_int_equal(ws_step(s, 0.05, &u), WS_E_NONFINITE);
     ws_assert_ok(ws_sim_get_state(s, &y));
     assert_memory_equal(&x, &y, sizeof x);
     ws_assert_ok(ws_sim_set_force_model(s, NULL, NULL));   /* built-in again */
