@@ -1587,8 +1587,11 @@ WS_API const double *ws_scenario_trajectory(const ws_scenario *sc,
                                             int32_t *n_rows);
 /* Column name (static; "" if out of range), SI units in doc/scenarios.md */
 WS_API const char *ws_traj_column_name(int32_t col);
-/* Write flight i as CSV (header line of column names).  NetCDF needs a
- * WITH_NETCDF build (WS_E_UNSUPPORTED otherwise). */
+/* Write flight i as CSV (header line of column names; numbers "%.10g"
+ * with '.' as the decimal point whatever LC_NUMERIC is).  The file is
+ * written as "<path>.tmp" and renamed: on WS_E_IO no partial file is left
+ * and an existing file at path is unchanged.  NetCDF needs a WITH_NETCDF
+ * build (WS_E_UNSUPPORTED otherwise). */
 WS_API ws_status ws_scenario_write_csv(const ws_scenario *sc, int32_t flight,
                                        const char *path, ws_error *err);
 WS_API ws_status ws_scenario_write_netcdf(const ws_scenario *sc,

@@ -11,6 +11,7 @@
 #include "ws_scenario_int.h"
 
 #include <ctype.h>
+#include <locale.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -1034,39 +1035,88 @@ static ws_status check_flight(const ws_scenario *sc, int32_t flight,
     return WS_OK;
 }
 
+/* "%.10g" of v into buf, with '.' as the decimal point whatever the
+ * host's LC_NUMERIC (a decimal comma would break the CSV): the locale's
+ * decimal point string, possibly several bytes, is replaced by '.'.  %g
+ * never groups digits, so the point is the only locale-dependent part.
+ * Never calls setlocale.  Returns the length, or -1. */
+static int fmt_c_locale(char *buf, size_t cap, double v)
+{
+    const char *dp = localeconv()->decimal_point;
+    int len = snprintf(buf, cap, "%.10g", v);
+    if (len < 0 || (size_t)len >= cap)
+        return -1;
+    if (dp && dp[0] && strcmp(dp, ".") != 0) {
+        char *at = strstr(buf, dp);
+        if (at) {
+            size_t dl = strlen(dp);
+            *at = '.';
+            memmove(at + 1, at + dl, strlen(at + dl) + 1);
+            len -= (int)(dl - 1);
+        }
+    }
+    return len;
+}
+
+/* Written to "<path>.tmp" and renamed over path only when every byte was
+ * written and the file closed cleanly: a failed write (disk full, file
+ * size limit) removes the partial file and leaves an existing path
+ * untouched, as ws_grid_export_netcdf does. */
 ws_status ws_scenario_write_csv(const ws_scenario *sc, int32_t flight,
                                 const char *path, ws_error *err)
 {
     FILE *fp;
     int32_t i, j;
+    int bad = 0;
+    char *tmp;
+    size_t plen;
     ws_status rc = check_flight(sc, flight, path, err);
     const ws__traj *t;
     if (rc != WS_OK)
         return rc;
     t = &sc->traj[flight];
-    fp = fopen(path, "w");
-    if (!fp)
+    plen = strlen(path);
+    tmp = malloc(plen + 5);
+    if (!tmp)
+        return ws__error(err, WS_E_NOMEM, "out of memory");
+    memcpy(tmp, path, plen);
+    memcpy(tmp + plen, ".tmp", 5);
+    fp = fopen(tmp, "w");
+    if (!fp) {
+        free(tmp);
         return ws__error(err, WS_E_IO, "cannot open '%s' for writing", path);
-    for (j = 0; j < WS_TRAJ_NCOLS; j++) {
-        fwrite(COLS[j], 1, strlen(COLS[j]), fp);
-        fputc(j + 1 < WS_TRAJ_NCOLS ? ',' : '\n', fp);
     }
-    for (i = 0; i < t->n; i++) {
+    for (j = 0; j < WS_TRAJ_NCOLS && !bad; j++) {
+        size_t cl = strlen(COLS[j]);
+        bad |= fwrite(COLS[j], 1, cl, fp) != cl;
+        bad |= fputc(j + 1 < WS_TRAJ_NCOLS ? ',' : '\n', fp) == EOF;
+    }
+    for (i = 0; i < t->n && !bad; i++) {
         const double *row = t->rows + (size_t)i * WS_TRAJ_NCOLS;
-        for (j = 0; j < WS_TRAJ_NCOLS; j++) {
+        for (j = 0; j < WS_TRAJ_NCOLS && !bad; j++) {
             char buf[40];
-            int len = snprintf(buf, sizeof buf, "%.10g%c", row[j],
-                               j + 1 < WS_TRAJ_NCOLS ? ',' : '\n');
-            if (len > 0)
-                fwrite(buf, 1, (size_t)len, fp);
+            int len = fmt_c_locale(buf, sizeof buf - 1, row[j]);
+            if (len < 0) {
+                bad = 1;
+                break;
+            }
+            buf[len++] = j + 1 < WS_TRAJ_NCOLS ? ',' : '\n';
+            bad |= fwrite(buf, 1, (size_t)len, fp) != (size_t)len;
         }
     }
-    if (ferror(fp)) {
-        fclose(fp);
+    bad |= ferror(fp) != 0;
+    bad |= fclose(fp) != 0;
+    if (bad) {
+        remove(tmp);
+        free(tmp);
         return ws__error(err, WS_E_IO, "write error on '%s'", path);
     }
-    if (fclose(fp) != 0)
-        return ws__error(err, WS_E_IO, "cannot close '%s'", path);
+    if (rename(tmp, path) != 0) {
+        remove(tmp);
+        free(tmp);
+        return ws__error(err, WS_E_IO, "cannot replace '%s'", path);
+    }
+    free(tmp);
     return WS_OK;
 }
 

@@ -5,9 +5,15 @@
  * stronger analytic microburst never deviates less, the go-around logic
  * and severity classes, diagnostics, output and error paths.
  */
+/* setrlimit / SIGXFSZ for the failed-write test (POSIX, tests only) */
+#define _POSIX_C_SOURCE 200809L
+
 #include "test_util.h"
 
+#include <locale.h>
+#include <signal.h>
 #include <stdlib.h>
+#include <sys/resource.h>
 
 #include "ws_scenario_int.h"
 
@@ -388,6 +394,133 @@ static void test_csv(void **state)
     ws_scenario_free(sc);
 }
 
+/* Every data line of a trajectory CSV has WS_TRAJ_NCOLS fields separated by
+ * exactly WS_TRAJ_NCOLS - 1 commas, each a C-locale number equal (to the
+ * 10 significant digits written) to the trajectory's value. */
+static void check_csv_numbers(const char *path, const double *rows,
+                              int32_t n)
+{
+    char line[4096];
+    int32_t i = 0, j;
+    FILE *f = fopen(path, "r");
+    assert_non_null(f);
+    assert_non_null(fgets(line, sizeof line, f));
+    while (fgets(line, sizeof line, f)) {
+        const char *c = line;
+        int commas = 0;
+        for (c = line; *c; c++)
+            commas += *c == ',';
+        assert_int_equal(commas, WS_TRAJ_NCOLS - 1);
+        c = line;
+        assert_true(i < n);
+        for (j = 0; j < WS_TRAJ_NCOLS; j++) {
+            char *end;
+            double v = strtod(c, &end);
+            double want = rows[(size_t)i * WS_TRAJ_NCOLS + j];
+            assert_true(end != c);
+            assert_true(*end == (j + 1 < WS_TRAJ_NCOLS ? ',' : '\n'));
+            if (isnan(want))
+                assert_true(isnan(v));
+            else
+                ws_assert_near(v, want, 1e-300, 1e-9);
+            c = end + 1;
+        }
+        i++;
+    }
+    fclose(f);
+    assert_int_equal(i, n);
+}
+
+/* Under a decimal-comma LC_NUMERIC the CSV still uses '.' (skipped where
+ * de_DE.UTF-8 is not installed; `locale-gen de_DE.UTF-8` provides it). */
+static void test_csv_locale(void **state)
+{
+    ws_scenario_spec s;
+    ws_scenario *sc;
+    ws_error err;
+    int32_t n;
+    const double *rows;
+    char probe[16];
+    const char *path = "build/test_scenario_locale.csv";
+    (void)state;
+    if (!setlocale(LC_NUMERIC, "de_DE.UTF-8")) {
+        skip();
+        return;
+    }
+    snprintf(probe, sizeof probe, "%.1f", 0.5);
+    if (strcmp(probe, "0,5") != 0) { /* locale without a decimal comma */
+        setlocale(LC_NUMERIC, "C");
+        skip();
+        return;
+    }
+    spec_east(&s, 0.0);
+    s.start_height_m = 100.0;
+    (void)fly(&s, NULL, &sc);
+    rows = ws_scenario_trajectory(sc, 0, &n);
+    assert_non_null(rows);
+    ws_assert_ok(ws_scenario_write_csv(sc, 0, path, &err));
+    setlocale(LC_NUMERIC, "C"); /* read back with the C strtod */
+    check_csv_numbers(path, rows, n);
+    remove(path);
+    ws_scenario_free(sc);
+}
+
+/* A write that fails part-way (here: the process's file size limit, which
+ * makes write() fail with EFBIG) returns WS_E_IO, leaves no partial file
+ * and no temporary, and an existing file at the path is unchanged. */
+static void test_csv_failed_write(void **state)
+{
+    ws_scenario_spec s;
+    ws_scenario *sc;
+    ws_error err;
+    int32_t n;
+    long full;
+    struct rlimit old, lim;
+    char line[64];
+    void (*oldsig)(int);
+    FILE *f;
+    const char *path = "build/test_scenario_fail.csv";
+    const char *tmp = "build/test_scenario_fail.csv.tmp";
+    ws_status rc;
+    (void)state;
+    spec_east(&s, 0.0);
+    s.start_height_m = 100.0;
+    (void)fly(&s, NULL, &sc);
+    assert_non_null(ws_scenario_trajectory(sc, 0, &n));
+    ws_assert_ok(ws_scenario_write_csv(sc, 0, path, &err));
+    f = fopen(path, "r");
+    assert_non_null(f);
+    fseek(f, 0, SEEK_END);
+    full = ftell(f);
+    fclose(f);
+    assert_true(full > 8192);
+    f = fopen(path, "w");
+    assert_non_null(f);
+    fputs("keep\n", f);
+    fclose(f);
+
+    assert_int_equal(getrlimit(RLIMIT_FSIZE, &old), 0);
+    lim = old;
+    lim.rlim_cur = (rlim_t)(full / 2);
+    oldsig = signal(SIGXFSZ, SIG_IGN);
+    assert_int_equal(setrlimit(RLIMIT_FSIZE, &lim), 0);
+    rc = ws_scenario_write_csv(sc, 0, path, &err);
+    assert_int_equal(setrlimit(RLIMIT_FSIZE, &old), 0);
+    signal(SIGXFSZ, oldsig);
+    assert_int_equal(rc, WS_E_IO);
+    assert_non_null(strstr(err.message, path));
+    f = fopen(tmp, "r");
+    assert_null(f);
+    f = fopen(path, "r");
+    assert_non_null(f);
+    assert_non_null(fgets(line, sizeof line, f));
+    assert_string_equal(line, "keep\n");
+    assert_null(fgets(line, sizeof line, f));
+    fclose(f);
+    remove(path);
+    ws_scenario_free(sc);
+}
+
 static void test_errors(void **state)
 {
     ws_scenario_spec s;
@@ -627,6 +760,8 @@ int main(int argc, char **argv)
         cmocka_unit_test(test_microburst_monotone),
         cmocka_unit_test(test_go_around_flow),
         cmocka_unit_test(test_csv),
+        cmocka_unit_test(test_csv_locale),
+        cmocka_unit_test(test_csv_failed_write),
         cmocka_unit_test(test_errors),
         cmocka_unit_test(test_frame_diagnostics),
         cmocka_unit_test(test_ffactor_1km),
