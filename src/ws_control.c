@@ -129,8 +129,16 @@ ws_status ws_autopilot_init(ws_autopilot *ap, const ws_aircraft *ac,
                              "%u (call ws_control_gains_init)",
                              (unsigned)gains->struct_size,
                              (unsigned)sizeof *gains);
-        if (!ws__all_finite(&gains->kE_zdot, 7))
-            return ws__error(err, WS_E_NONFINITE, "non-finite gain");
+        {
+            /* explicit copy: walking a pointer across struct members is
+             * undefined behaviour even when they are all doubles */
+            const double k[7] = {gains->kE_zdot, gains->kE_theta,
+                                 gains->kR_ydot, gains->kR_psi,
+                                 gains->kA_ydot, gains->kA_phi,
+                                 gains->kT_xdot};
+            if (!ws__all_finite(k, 7))
+                return ws__error(err, WS_E_NONFINITE, "non-finite gain");
+        }
         a.gains = *gains;
     } else if (ws_control_gains_table42(ac->name, WS_PHASE_APPROACH,
                                         &a.gains) != WS_OK) {
@@ -188,8 +196,17 @@ ws_status ws_autopilot_update(ws_autopilot *ap, const ws_control_input *in,
         return WS_E_VERSION;
     if (!(dt_s > 0.0) || !isfinite(dt_s))
         return WS_E_RANGE;
-    if (!ws__all_finite(&in->sink_rate_mps, 11))
-        return WS_E_NONFINITE;
+    {
+        /* every input field, copied (no pointer walk across members) */
+        const double v[11] = {in->sink_rate_mps,    in->sink_rate_ref_mps,
+                              in->side_speed_mps,   in->side_speed_ref_mps,
+                              in->euler_rad[0],     in->euler_rad[1],
+                              in->euler_rad[2],     in->airspeed_mps,
+                              in->airspeed_dot_mps2, in->thrust_N,
+                              in->thrust_rate_Nps};
+        if (!ws__all_finite(v, 11))
+            return WS_E_NONFINITE;
+    }
     if (ap->pitch_mode < WS_PITCH_PATH || ap->pitch_mode > WS_PITCH_GO_AROUND)
         return WS_E_OPTION;
     if (ap->thrust_mode < WS_THRUST_LAW || ap->thrust_mode > WS_THRUST_FULL)

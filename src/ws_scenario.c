@@ -171,6 +171,15 @@ ws_status ws__scn_push(ws__traj *t, const double *row)
     return WS_OK;
 }
 
+
+/* All 7 gains finite, field by field (a pointer walk from kE_zdot across
+ * the struct's members would be undefined behaviour). */
+static int gains_finite(const ws_control_gains *g)
+{
+    const double k[7] = {g->kE_zdot, g->kR_ydot, g->kR_psi, g->kA_ydot,
+                         g->kA_phi,  g->kT_xdot, g->kE_theta};
+    return ws__all_finite(k, 7);
+}
 static void traj_clear(ws__traj *t)
 {
     free(t->rows);
@@ -498,7 +507,7 @@ ws_status ws_scenario_create(const ws_scenario_spec *spec,
         }
     } else {
         if (spec->gains.struct_size != sizeof spec->gains ||
-            !ws__all_finite(&spec->gains.kE_zdot, 7)) {
+            !gains_finite(&spec->gains)) {
             free(sc);
             return ws__error(err, WS_E_VERSION,
                              "spec.gains not initialised "
@@ -868,6 +877,24 @@ static void results_reset(ws_scenario_results *r, int32_t phase)
     r->climb_airspeed_mps = r->climb_theta_rad = NAN;
 }
 
+
+/* The 11 RMS values, in the order the frame loop accumulates them (v[0..10]
+ * there), into the named fields: per field, not by walking a pointer from
+ * theta_rad across the struct (undefined behaviour). */
+static void set_cell_sd(ws_cell_sd *c, const double d[11])
+{
+    c->theta_rad = d[0];
+    c->phi_rad = d[1];
+    c->psi_rad = d[2];
+    c->beta_rad = d[3];
+    c->alpha_rad = d[4];
+    c->thrust_ratio = d[5];
+    c->sink_rate_mps = d[6];
+    c->dWx_dx_ps = d[7];
+    c->dWx_dz_ps = d[8];
+    c->dWz_dx_ps = d[9];
+    c->dWz_dz_ps = d[10];
+}
 static ws_status run_approach(ws_scenario *sc)
 {
     const ws_scenario_spec *p = &sc->spec;
@@ -902,14 +929,11 @@ static ws_status run_approach(ws_scenario *sc)
     r->ffactor_peak = ar.F_peak;
     ws__scn_ffactor_1km(&sc->traj[0], &r->ffactor_1km_peak);
     r->cell.n_frames = ar.cell.n;
-    if (ar.cell.n > 0) {
-        double *d = &r->cell.theta_rad;
+    {
+        double d[11];
         for (i = 0; i < 11; i++)
-            d[i] = sqrt(ar.cell.s[i] / ar.cell.n);
-    } else {
-        double *d = &r->cell.theta_rad;
-        for (i = 0; i < 11; i++)
-            d[i] = NAN;
+            d[i] = ar.cell.n > 0 ? sqrt(ar.cell.s[i] / ar.cell.n) : NAN;
+        set_cell_sd(&r->cell, d);
     }
     r->end_time_s = ar.end_t;
     r->end_x_m = ar.end_s;

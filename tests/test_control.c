@@ -336,6 +336,62 @@ static void test_autopilot_errors(void **state)
     assert_int_equal(ws_autopilot_init(&ap, &ac, &g, &err), WS_E_RANGE);
 }
 
+/* Every one of the 7 gains and the 11 input values is checked, each named
+ * field on its own (the checks copy the fields instead of walking a
+ * pointer across the struct, so each must be listed). */
+static void test_each_field_checked(void **state)
+{
+    ws_autopilot ap, keep;
+    ws_aircraft ac;
+    ws_control_input in;
+    ws_controls u;
+    ws_control_gains g;
+    ws_error err;
+    size_t i;
+    (void)state;
+    ap_for("PA", &ap, &ac);
+    for (i = 0; i < 7; i++) {
+        double *k[7];
+        ws_control_gains_init(&g);
+        k[0] = &g.kE_zdot;
+        k[1] = &g.kE_theta;
+        k[2] = &g.kR_ydot;
+        k[3] = &g.kR_psi;
+        k[4] = &g.kA_ydot;
+        k[5] = &g.kA_phi;
+        k[6] = &g.kT_xdot;
+        *k[i] = NAN;
+        assert_int_equal(ws_autopilot_init(&ap, &ac, &g, &err),
+                         WS_E_NONFINITE);
+        *k[i] = INFINITY;
+        assert_int_equal(ws_autopilot_init(&ap, &ac, &g, &err),
+                         WS_E_NONFINITE);
+    }
+    ap_for("PA", &ap, &ac);
+    for (i = 0; i < 11; i++) {
+        double *v[11];
+        in = trimmed_input(&ap);
+        v[0] = &in.sink_rate_mps;
+        v[1] = &in.sink_rate_ref_mps;
+        v[2] = &in.side_speed_mps;
+        v[3] = &in.side_speed_ref_mps;
+        v[4] = &in.euler_rad[0];
+        v[5] = &in.euler_rad[1];
+        v[6] = &in.euler_rad[2];
+        v[7] = &in.airspeed_mps;
+        v[8] = &in.airspeed_dot_mps2;
+        v[9] = &in.thrust_N;
+        v[10] = &in.thrust_rate_Nps;
+        *v[i] = NAN;
+        keep = ap;
+        assert_int_equal(ws_autopilot_update(&ap, &in, 0.1, &u),
+                         WS_E_NONFINITE);
+        assert_memory_equal(&ap, &keep, sizeof ap);
+    }
+    in = trimmed_input(&ap);
+    ws_assert_ok(ws_autopilot_update(&ap, &in, 0.1, &u));
+}
+
 /* On the beam the reference sink is the glide slope's; off it, the rate
  * that reaches the touchdown point. */
 static void test_reference_rates(void **state)
@@ -422,6 +478,7 @@ int main(void)
         cmocka_unit_test(test_level_engine),
         cmocka_unit_test(test_pitch_ramp),
         cmocka_unit_test(test_autopilot_errors),
+        cmocka_unit_test(test_each_field_checked),
         cmocka_unit_test(test_reference_rates),
         cmocka_unit_test(test_cone),
         cmocka_unit_test(test_severity),

@@ -293,6 +293,19 @@ static void test_microburst_monotone(void **state)
         assert_true(r.ns_time_ratio1 >= r.ns_time_ratio2);
         assert_true(r.ffactor_1km_peak <= r.ffactor_peak + 1e-12);
         assert_true(r.cell.n_frames > 0);
+        {
+            /* every RMS field is filled (set field by field) */
+            const double c[11] = {
+                r.cell.theta_rad,     r.cell.phi_rad,   r.cell.psi_rad,
+                r.cell.beta_rad,      r.cell.alpha_rad, r.cell.thrust_ratio,
+                r.cell.sink_rate_mps, r.cell.dWx_dx_ps, r.cell.dWx_dz_ps,
+                r.cell.dWz_dx_ps,     r.cell.dWz_dz_ps};
+            int j;
+            for (j = 0; j < 11; j++)
+                assert_true(isfinite(c[j]) && c[j] >= 0.0);
+            /* a pitch departure and a horizontal shear inside the cell */
+            assert_true(r.cell.theta_rad > 0.0 && r.cell.dWx_dx_ps > 0.0);
+        }
         if (i == 3)
             left_strong = r.left_cone && r.ga_height_m > 300.0 * FT;
         prev_dz = r.max_dz_m;
@@ -534,6 +547,27 @@ static void test_errors(void **state)
     assert_int_equal(ws_scenario_create(&s, &ac, NULL, &sc, &err),
                      WS_E_VERSION);
     assert_null(sc);
+    {
+        /* explicit gains: each of the 7 is checked on its own */
+        int i;
+        for (i = 0; i < 7; i++) {
+            double *k[7];
+            spec_east(&s, 0.0);
+            s.gains_from_table = 0;
+            ws_control_gains_init(&s.gains);
+            k[0] = &s.gains.kE_zdot;
+            k[1] = &s.gains.kE_theta;
+            k[2] = &s.gains.kR_ydot;
+            k[3] = &s.gains.kR_psi;
+            k[4] = &s.gains.kA_ydot;
+            k[5] = &s.gains.kA_phi;
+            k[6] = &s.gains.kT_xdot;
+            *k[i] = NAN;
+            assert_int_equal(ws_scenario_create(&s, &ac, NULL, &sc, &err),
+                             WS_E_VERSION);
+            assert_null(sc);
+        }
+    }
     spec_east(&s, 0.0);
     s.dt_s = 0.0;
     assert_int_equal(ws_scenario_create(&s, &ac, NULL, &sc, &err),
