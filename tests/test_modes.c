@@ -2,8 +2,8 @@
  * test_modes.c -- the real eigenvalue solver and ws_linear_modes
  * (src/ws_modes.c): known spectra, the classical phugoid limit
  * (Lanchester: omega = sqrt(2) g/V, 1/e time (V/g)(CL/CD), the formula of
- * Table 5.6), typical PA modes, the Table 5.6 ordering, and invariance of
- * the air-relative modes under a uniform wind.
+ * Table 5.6), typical PA modes, the Table 5.6 ordering (not its values),
+ * and invariance of the air-relative modes under a uniform wind.
  */
 #include "test_util.h"
 #include "ws_internal.h"
@@ -219,19 +219,31 @@ static void test_pa_modes_typical(void **state)
      * names with the blocks is checked by the counts above */
 }
 
-/* Table 5.6: the PA's phugoid takes the longest to decay and the STOL's
- * the shortest, both by the Table 5.6 formula at our trims and by the
- * eigenvalues; and the table's own arithmetic T = (V0/g)(L/D). */
-static void test_table_5_6(void **state)
+/* Table 5.6 (phugoid 1/e decay time T = (V0/g)(CL0/CD0)) against what the
+ * library gives.  Only the ORDERING PA > EJ > STOL -- Chang's conclusion --
+ * is reproduced, both by Chang's formula at our trims and by the phugoid
+ * eigenvalue (-1/re).  The absolute Table 5.6 values (70.0, 28.5, 11.4 s)
+ * are NOT reproduced, and cannot be: Chang's L/D values are not the L/D of
+ * his own trims (the PA's 9.784 cannot balance a 3 deg glide with the
+ * Table 4.1 thrust; the EJ's is taken from Clark & Kroll data), and the
+ * linear damping with our alpha-dependent drag polars differs from
+ * Lanchester's constant-CD formula (doc/trim-and-modes.md, "Table 5.6").
+ * What is asserted instead, besides the ordering:
+ *   - the trim's CL/CD equals the glide's force balance, computed here
+ *     from the trim thrust, alpha and weight alone (so the formula's input
+ *     is physical, not copied), and for the PA that balance is far from
+ *     Table 5.6's 9.784;
+ *   - the eigenvalue decay is never much faster than Lanchester's. */
+static void test_table_5_6_ordering(void **state)
 {
     static const struct {
         const char *name;
-        double V_fts, gam, T56, LD56;
+        double V_fts, gam; /* Table 4.1 approach conditions */
         int surf;
     } R[] = {
-        {"PA", 230.0, -3.00, 70.0, 9.784, WS_TRIM_STABILIZER},
-        {"EJ", 248.0, -2.96, 28.5, 3.691, WS_TRIM_STABILIZER},
-        {"STOL", 118.0, -3.00, 11.4, 3.1, WS_TRIM_ELEVATOR},
+        {"PA", 230.0, -3.00, WS_TRIM_STABILIZER},
+        {"EJ", 248.0, -2.96, WS_TRIM_STABILIZER},
+        {"STOL", 118.0, -3.00, WS_TRIM_ELEVATOR},
     };
     double Tf[3], Te[3];
     size_t i;
@@ -243,10 +255,18 @@ static void test_table_5_6(void **state)
         ws_trim_result tr;
         ws_error err;
         const ws_mode *ph;
-        ws_assert_near(R[i].V_fts / 32.174 * R[i].LD56, R[i].T56, 0.06, 0);
+        double W, eps, LD_bal;
         ws_assert_ok(ws_aircraft_builtin(R[i].name, &ac, &err));
         modes_of(&ac, R[i].V_fts * FT, R[i].gam * DEG, R[i].surf, NULL, m, &n,
                  &tr);
+        /* steady straight glide in still air, stability axes: thrust at
+         * alpha + i_T to the velocity, flight-path angle gamma (< 0):
+         *   L = W cos g - T sin eps,  D = T cos eps - W sin g */
+        W = ac.mass_kg * 9.80665;
+        eps = tr.alpha_rad + ac.thrust_incidence_rad;
+        LD_bal = (W * cos(R[i].gam * DEG) - tr.thrust_N * sin(eps)) /
+                 (tr.thrust_N * cos(eps) - W * sin(R[i].gam * DEG));
+        ws_assert_near(tr.CL / tr.CD, LD_bal, 0, 5e-3);
         ph = find(m, n, "phugoid");
         assert_non_null(ph);
         assert_true(ph->re < 0.0);
@@ -255,7 +275,10 @@ static void test_table_5_6(void **state)
         /* the eigenvalue decay is never faster than Lanchester's, whose
          * drag does not fall with speed (here it does, dCD/dalpha > 0) */
         assert_true(Te[i] > 0.9 * Tf[i]);
+        if (i == 0) /* PA: the balance gives ~6.6, Table 5.6 says 9.784 */
+            assert_true(tr.CL / tr.CD < 0.8 * 9.784);
     }
+    /* the ordering, by both measures */
     assert_true(Tf[0] > Tf[1] && Tf[1] > Tf[2]);
     assert_true(Te[0] > Te[1] && Te[1] > Te[2]);
 }
@@ -384,7 +407,7 @@ int main(void)
         cmocka_unit_test(test_eig_similarity),
         cmocka_unit_test(test_phugoid_lanchester_limit),
         cmocka_unit_test(test_pa_modes_typical),
-        cmocka_unit_test(test_table_5_6),
+        cmocka_unit_test(test_table_5_6_ordering),
         cmocka_unit_test(test_modes_wind_invariant),
         cmocka_unit_test(test_full_jacobian_decouples),
         cmocka_unit_test(test_errors),
