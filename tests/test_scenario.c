@@ -181,6 +181,25 @@ static int gust_fn(void *ud, double t, const double pos[3],
     return 0;
 }
 
+/* The energy-exchange height of a sudden airspeed change dV at V0: with
+ * the controls fixed and thrust = drag, Lanchester's phugoid trades the
+ * whole kinetic-energy step into height, |(V0 + dV)^2 - V0^2| / (2 g),
+ * before the speed returns to V0.  The closed loop must do much better. */
+static double exchange_height(double V0, double dV)
+{
+    return fabs((V0 + dV) * (V0 + dV) - V0 * V0) / (2.0 * 9.80665);
+}
+
+/* Step gusts, Fig. 4.10 (20 kt longitudinal) and Fig. 4.11 (12 kt lateral).
+ * The figures' curves are not in the text we have (only their captions;
+ * seed text around "Figure 4.10"), so the size of the longitudinal
+ * response is tied to an independent physical scale instead: the peak
+ * glide-slope deviation must be a visible part of the uncontrolled
+ * exchange height dH (> 15 %: the step acts) and well below it (< 60 %:
+ * the Eq. 4.6/4.9 loops absorb most of it; a broken or reversed loop
+ * reaches or exceeds dH).  At 136 kt dH = 79 m for the headwind step and
+ * 68 m for the tailwind; we fly 27 m and 31 m (doc/theory-control.md
+ * sect. 5: 89 ft and 102 ft). */
 static void check_gust(const gust *g, int lateral)
 {
     ws_scenario_spec s;
@@ -188,20 +207,42 @@ static void check_gust(const gust *g, int lateral)
     ws_scenario *sc;
     ws_wind *w;
     const double *t;
-    int32_t n, k;
-    double dz_max = 0, y_max = 0, phi_max = 0, dv_late = 0, dz_late = 0;
-    double phi_late = 0, phi_early = 0;
+    int32_t n, k, k_end;
+    double dz_max = 0, y_max = 0, phi_max = 0, dv_late = 0;
+    double phi_late = 0, phi_early = 0, rate_max = 0;
+    double dz_last = 0, rate_last = 0, t_end;
+    const double V0 = 136.0 * KT, settle_s = 30.0;
     ws_assert_ok(ws_wind_create_callback(gust_fn, (void *)g, &w, NULL));
     spec_east(&s, 0.0);
     s.classify = 0;
     r = fly(&s, w, &sc);
     t = ws_scenario_trajectory(sc, 0, &n);
-    for (k = 0; k < n; k++) {
-        double tt = col(t, k, WS_TRAJ_T), h = col(t, k, WS_TRAJ_HEIGHT);
-        if (h < 100.0 * FT)
+    /* the frames above 100 ft: 0 .. k_end - 1 */
+    for (k_end = 0; k_end < n; k_end++)
+        if (col(t, k_end, WS_TRAJ_HEIGHT) < 100.0 * FT)
             break;
-        if (fabs(col(t, k, WS_TRAJ_DZ)) > dz_max)
-            dz_max = fabs(col(t, k, WS_TRAJ_DZ));
+    assert_true(k_end > 20);
+    t_end = col(t, k_end - 1, WS_TRAJ_T);
+    assert_true(t_end > 20.0 + 2.0 * settle_s);
+    for (k = 0; k < k_end; k++) {
+        double tt = col(t, k, WS_TRAJ_T), dz = col(t, k, WS_TRAJ_DZ);
+        /* d(dz)/dt by a central difference over +-0.5 s (10 Hz frames) */
+        double rate = k >= 5 && k + 5 < n
+                          ? (col(t, k + 5, WS_TRAJ_DZ) -
+                             col(t, k - 5, WS_TRAJ_DZ)) /
+                                (col(t, k + 5, WS_TRAJ_T) -
+                                 col(t, k - 5, WS_TRAJ_T))
+                          : 0.0;
+        if (fabs(dz) > dz_max)
+            dz_max = fabs(dz);
+        if (fabs(rate) > rate_max)
+            rate_max = fabs(rate);
+        if (tt >= t_end - settle_s) {
+            if (fabs(dz) > dz_last)
+                dz_last = fabs(dz);
+            if (fabs(rate) > rate_last)
+                rate_last = fabs(rate);
+        }
         if (fabs(col(t, k, WS_TRAJ_Y_PATH)) > y_max)
             y_max = fabs(col(t, k, WS_TRAJ_Y_PATH));
         if (fabs(col(t, k, WS_TRAJ_PHI)) > phi_max)
@@ -213,19 +254,13 @@ static void check_gust(const gust *g, int lateral)
             fabs(col(t, k, WS_TRAJ_PHI)) > phi_late)
             phi_late = fabs(col(t, k, WS_TRAJ_PHI));
         if (tt > 100.0) { /* 80 s after the step */
-            double dv = fabs(col(t, k, WS_TRAJ_AIRSPEED) - 136.0 * KT);
+            double dv = fabs(col(t, k, WS_TRAJ_AIRSPEED) - V0);
             if (dv > dv_late)
                 dv_late = dv;
-            if (fabs(col(t, k, WS_TRAJ_DZ)) > dz_late)
-                dz_late = fabs(col(t, k, WS_TRAJ_DZ));
         }
     }
-    /* bounded, and settled: back on speed and near the beam */
-    assert_true(dz_max < 40.0);
+    /* back on speed */
     assert_true(dv_late < 1.0 * KT);
-    /* the reference aims at the touchdown point from where the aircraft
-     * is, so an offset left by the gust shrinks to zero at touchdown */
-    assert_true(dz_late <= dz_max);
     assert_true(fabs(r.dZ100_m) < 6.0);
     if (lateral) {
         /* the PA's lateral loop (Table 4.2 gains, rudder Ydot gain CAL) is
@@ -235,6 +270,15 @@ static void check_gust(const gust *g, int lateral)
         assert_true(phi_max < 15.0 * DEG);
         assert_true(phi_late < phi_early);
     } else {
+        /* the longitudinal component of the step changes the airspeed */
+        double dH = exchange_height(V0, -g->dir_ned[1] * g->amp_mps);
+        assert_true(dz_max > 0.15 * dH && dz_max < 0.6 * dH);
+        /* settled: over the last 30 s above 100 ft the deviation is below
+         * half its peak and changes at under a tenth of its peak rate (the
+         * step's phugoid-like swing has died out; what is left is the slow
+         * offset the touchdown-aimed reference removes) */
+        assert_true(dz_last < 0.5 * dz_max);
+        assert_true(rate_last < 0.1 * rate_max);
         assert_true(y_max < 1.0);
         assert_int_equal(r.outcome, WS_OUTCOME_TOUCHDOWN);
     }
@@ -287,10 +331,43 @@ static void test_microburst_monotone(void **state)
         spec_east(&s, 150.0);
         s.start_height_m = 400.0;
         s.classify = 0;
-        r = fly(&s, w, NULL);
+        ws_scenario *sc;
+        r = fly(&s, w, &sc);
         assert_true(r.max_dz_m >= prev_dz);
         assert_true(r.ffactor_peak > prev_F);
-        assert_true(r.ns_time_ratio1 >= r.ns_time_ratio2);
+        {
+            /* the N_S time shares, recounted from the trajectory's N_S
+             * column by the header's definition: approach-mode frames from
+             * the start up to the window station (glide slope at the window
+             * height, s = -h_w / tan(gs)) that are above the window height */
+            int32_t n, k, cnt = 0, c1 = 0, c2 = 0;
+            const double *t = ws_scenario_trajectory(sc, 0, &n);
+            const double s_w = -s.window_height_m / tan(s.glide_slope_rad);
+            double nsmax = 0.0;
+            for (k = 0; k < n; k++) {
+                double ns = fabs(col(t, k, WS_TRAJ_NS));
+                if (col(t, k, WS_TRAJ_MODE) != 0.0)
+                    break; /* go-around: not counted from here on */
+                if (k > 0 && col(t, k - 1, WS_TRAJ_X_PATH) < s_w &&
+                    col(t, k, WS_TRAJ_X_PATH) >= s_w)
+                    break; /* the window */
+                if (col(t, k, WS_TRAJ_HEIGHT) < s.window_height_m)
+                    continue;
+                cnt++;
+                c1 += ns > s.ns_threshold1_ps2;
+                c2 += ns > s.ns_threshold2_ps2;
+                if (ns > nsmax)
+                    nsmax = ns;
+            }
+            assert_true(cnt > 100);
+            ws_assert_near(r.ns_time_ratio1, (double)c1 / cnt, 1e-12, 0);
+            ws_assert_near(r.ns_time_ratio2, (double)c2 / cnt, 1e-12, 0);
+            ws_assert_near(r.ns_max_abs_ps2, nsmax, 1e-15, 1e-12);
+            /* the strongest cell crosses both thresholds for a while */
+            if (i == 3)
+                assert_true(c2 > 0 && c1 > c2);
+        }
+        ws_scenario_free(sc);
         assert_true(r.ffactor_1km_peak <= r.ffactor_peak + 1e-12);
         assert_true(r.cell.n_frames > 0);
         {
