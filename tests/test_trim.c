@@ -1,6 +1,8 @@
 /*
  * test_trim.c -- ws_trim (src/ws_trim.c): Table 4.1 of Chang (1985)
- * reproduced by the solver for the three built-in aircraft, residuals, the
+ * reproduced by the solver for the three built-in aircraft (a calibration
+ * regression check), trims off the calibrated point against the lift
+ * model's prediction, residuals, the
  * trim being an equilibrium of ws_step, constant-wind trims (headwind,
  * crosswind), the PA takeoff climb-out of Fig. 4.8, and error paths.
  */
@@ -34,7 +36,14 @@ static ws_status trim_named(const char *name, double V, double gamma,
 }
 
 /* Table 4.1: alpha within 0.1 deg, thrust within 2 %, the trim surface
- * within 0.1 deg, with the appendix airspeeds. */
+ * within 0.1 deg, with the appendix airspeeds.
+ * CALIBRATION REGRESSION CHECK, not an independent validation: the
+ * built-in aircraft's CL0/Cm0/CD0 (and thrust line) were calibrated so that
+ * the solver lands on exactly these Table 4.1 values (doc/aircraft.md), so
+ * meeting them shows the data and the solver still agree with that
+ * calibration.  The residual, kinematic and engine assertions below are
+ * independent of it; test_trim_off_calibration checks trims away from the
+ * calibrated points. */
 static void test_table_4_1(void **state)
 {
     static const struct {
@@ -70,6 +79,69 @@ static void test_table_4_1(void **state)
         /* RATE engines: no thrust-rate command, no thrust rate */
         ws_assert_near(tr.controls.thrust_cmd, 0.0, 0, 0);
         ws_assert_near(tr.state.thrust_rate_Nps, 0.0, 0, 0);
+    }
+}
+
+/* Away from the calibrated Table 4.1 point the trim is not tuned to
+ * anything, so there it must follow the aircraft file's lift model.  From
+ * the force balance normal to the path, C_L = (W cos g - T sin(alpha + i_T))
+ * / (qbar S), and the file's linear lift (below alpha_star, q = 0)
+ * C_L = CL0 + CLa alpha + CLde de + CLit i_T, the angle of attack at a new
+ * airspeed or weight is predicted from the calibrated trim as
+ *   alpha2 = alpha1 + (CL2 - CL1 - CLit (iT2 - iT1) - CLde (de2 - de1)) / CLa
+ * with CL1, CL2 computed here from W, V, rho, S (the thrust's small normal
+ * component taken from each trim).  Checked at +15 % and -10 % airspeed
+ * (-15 % would pass alpha_star = 12 deg, where the file's CLa2 bends the
+ * lift curve) and +10 % weight: direction (faster: lower alpha; heavier:
+ * higher) and amount (within 0.01 deg of a move of 1.4 to 3.4 deg).  The
+ * solver's own reported CL is compared with the balance too. */
+static void test_trim_off_calibration(void **state)
+{
+    static const struct {
+        double v_scale, m_scale;
+    } C[] = {{1.15, 1.0}, {0.90, 1.0}, {1.0, 1.10}};
+    ws_aircraft ac0;
+    ws_sim_config cfg;
+    ws_trim_spec sp;
+    ws_trim_result t1;
+    ws_error err;
+    const double V1 = 230.0 * FT, gam = -3.0 * DEG, rho = 1.225;
+    double CL1;
+    size_t i;
+    (void)state;
+    ws_assert_ok(ws_aircraft_builtin("PA", &ac0, &err));
+    sl_config(&cfg);
+    ws_trim_spec_init(&sp);
+    sp.airspeed_mps = V1;
+    sp.gamma_rad = gam;
+    sp.trim_surface = WS_TRIM_STABILIZER;
+    ws_assert_ok(ws_trim(&ac0, &cfg, &sp, &t1, &err));
+    CL1 = (ac0.mass_kg * 9.80665 * cos(gam) -
+           t1.thrust_N * sin(t1.alpha_rad + ac0.thrust_incidence_rad)) /
+          (0.5 * rho * V1 * V1 * ac0.wing_area_m2);
+    ws_assert_near(t1.CL, CL1, 0, 1e-6);
+    for (i = 0; i < sizeof C / sizeof C[0]; i++) {
+        ws_aircraft ac = ac0;
+        ws_trim_result t2;
+        double V2 = V1 * C[i].v_scale, CL2, a2, dit, dde;
+        ac.mass_kg *= C[i].m_scale;
+        sp.airspeed_mps = V2;
+        ws_assert_ok(ws_trim(&ac, &cfg, &sp, &t2, &err));
+        assert_true(t2.residual_norm <= 1e-10);
+        CL2 = (ac.mass_kg * 9.80665 * cos(gam) -
+               t2.thrust_N * sin(t2.alpha_rad + ac.thrust_incidence_rad)) /
+              (0.5 * rho * V2 * V2 * ac.wing_area_m2);
+        dit = t2.controls.stabilizer_rad - t1.controls.stabilizer_rad;
+        dde = t2.controls.elevator_rad - t1.controls.elevator_rad;
+        a2 = t1.alpha_rad + (CL2 - CL1 - ac.aero.CLit * dit -
+                             ac.aero.CLde * dde) / ac.aero.CLa;
+        assert_true(t2.alpha_rad < ac.aero.alpha_star_rad); /* linear */
+        /* direction: more lift coefficient needed, more alpha */
+        assert_true((t2.alpha_rad - t1.alpha_rad) * (CL2 - CL1) > 0.0);
+        ws_assert_near(t2.alpha_rad / DEG, a2 / DEG, 0.01, 0);
+        ws_assert_near(t2.CL, CL2, 0, 1e-6);
+        /* the move is not small compared with the tolerance */
+        assert_true(fabs(t2.alpha_rad - t1.alpha_rad) > 0.5 * DEG);
     }
 }
 
@@ -403,6 +475,7 @@ int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_table_4_1),
+        cmocka_unit_test(test_trim_off_calibration),
         cmocka_unit_test(test_trim_is_equilibrium),
         cmocka_unit_test(test_constant_wind),
         cmocka_unit_test(test_surface_choice),
