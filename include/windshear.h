@@ -487,36 +487,39 @@ WS_API ws_status ws_jaws_path_get(const char *name, ws_jaws_path *out);
  * start_ned_m (F_E) with track azimuth heading_rad (from north toward
  * east) and flight-path angle gamma_rad (+ climbing): the point at
  * horizontal distance s_k = k ds_m is start + s_k (cos psi, sin psi,
- * -tan gamma), ds_m >= 1e-3 m.  The aircraft is taken to move along the
- * path at speed airspeed_mps, reaching point k at
- * t_k = t_s + s_k / (V cos gamma).
- * GROUND SPEED: V = airspeed_mps is used as the INERTIAL along-path speed;
- * the ground speed's change by the wind (V_g ~ V + W_x) is ignored, both in
- * the point times t_k and in the shear term V h . G e of dWx/dt below.
- * This is the field-based (look-ahead / radar) convention
- * F = (V/g) dWx/dX - w_h/V; the airborne form uses V_g in the shear term
- * (wind-models.md sect. 4), which is larger by the factor (V + W_x)/V in a
- * tailwind and smaller in a headwind (by 5/70 = 7 % for a 5 m/s tailwind
- * at 70 m/s).  For a frozen field, the V_g form of a point is
- * F_g = F + (W_x / g) (h . G e), with h . G e = (dwx_dt_mps2 - h . dW/dt)/V
- * from the point's own fields (doc/theory-wind-models.md sect. 5).
+ * -tan gamma), ds_m >= 1e-3 m.
+ * GROUND SPEED: the aircraft flies this INERTIAL path at airspeed
+ * V = airspeed_mps, so its inertial speed along e (below) is
+ *   u = e . W + sqrt(V^2 - |W|^2 + (e . W)^2)   (|u e - W| = V),
+ * about V + W_x on a shallow path.  Point k is reached at t_k, with
+ * t_0 = t_s and dt/dl = 1/u along the path length l = s / cos gamma
+ * (trapezoidal steps between the points, the wind at the next point
+ * sampled at a predicted and then at the corrected time; second-order
+ * accurate in ds), and u is the transport speed in dWx/dt.  Where no
+ * u > 0 exists (a wind that V cannot overcome along e) the point gets
+ * status WS_E_RANGE; a step next to a point without a u uses V for that
+ * end.
+ * (Field-based look-ahead forms F = (V/g) dWx/dX - w_h/V use V instead:
+ * for a frozen field, subtract (u - V)(h . G e)/g.)
  * With h = (cos psi, sin psi, 0) the horizontal track direction and
  * e = (cos g cos psi, cos g sin psi, -sin g) the path direction:
  *   tailwind   W_x = h . W                    (+ tailwind)
  *   dWx/dX     = h . G h   (horizontal along-track derivative, frozen)
- *   dWx/dt     = h . dW/dt + V h . G e   (rate seen moving along the path)
+ *   dWx/dt     = h . dW/dt + u h . G e   (rate seen by the aircraft)
  *   w_h        = -W_ZE                        (+ up)
  *   N_S        = (W_ZE / h_agl)(dWx/dX)       Chang Ch. V-2, h_agl = -Z_E
  *                (NaN where h_agl <= 0); > 0 for downdraft over an
  *                increasing tailwind.
- *   F          = (dWx/dt)/g - w_h/V           Bowles' F-factor, g = 9.80665;
+ *   F          = (dWx/dt)/g - w_h/V           Bowles' F-factor, g = 9.80665,
+ *                V the airspeed (wind-models.md sect. 4);
  *                F > 0 is performance-decreasing (increasing tailwind or
  *                downdraft).
  *   F_1km      = mean of F over the points with |s - s_k| <= 500 m
  *                (trapezoidal in s, clipped at the path's ends and at
  *                failed points; f_factor_1km_span_m gives the length used).
- * A point where the wind query fails gets status < 0 and NaN values; the
- * call itself fails only for bad arguments (then out is untouched).
+ * A point where the wind query fails gets status < 0 and NaN values
+ * (t_s and the position are still set); the call itself fails only for
+ * bad arguments (then out is untouched).
  * ---------------------------------------------------------------------- */
 typedef struct ws_path_point {
     double s_m;                 /* horizontal distance from start        */

@@ -35,6 +35,56 @@ static void fill_nan(ws_path_point *p)
     p->f_factor = nanv;
 }
 
+/* Inertial speed u along the path direction e (unit) of an aircraft with
+ * airspeed V in the wind W: the air-relative velocity u e - W has length
+ * V, so u = e.W + sqrt(V^2 - |W|^2 + (e.W)^2) (the larger root: flying
+ * forward through the air).  0 if no positive root exists (a wind that V
+ * cannot overcome along e). */
+static int ground_speed(const double W[3], const double e[3], double V,
+                        double *u)
+{
+    double ew = e[0] * W[0] + e[1] * W[1] + e[2] * W[2];
+    double ww = W[0] * W[0] + W[1] * W[1] + W[2] * W[2];
+    double disc = V * V - ww + ew * ew;
+    if (!(disc >= 0.0))
+        return 0;
+    *u = ew + sqrt(disc);
+    return *u > 0.0;
+}
+
+/* The diagnostics of one sampled point (definitions: header), moving at
+ * the inertial speed u along e with airspeed V. */
+static void point_values(ws_path_point *p, const double h[3],
+                         const double e[3], double cp, double sp, double V,
+                         double u)
+{
+    const double *W = p->wind.wind_ned_mps, *G = p->wind.grad_ned_ps;
+    double hgh = 0.0, hge = 0.0, hdt = 0.0, agl;
+    int i, j;
+    for (i = 0; i < 3; i++) {
+        double gh = 0.0, ge = 0.0;
+        for (j = 0; j < 3; j++) {
+            gh += G[i * 3 + j] * h[j];
+            ge += G[i * 3 + j] * e[j];
+        }
+        hgh += h[i] * gh;
+        hge += h[i] * ge;
+        hdt += h[i] * p->wind.dwdt_ned_mps2[i];
+    }
+    p->tailwind_mps = h[0] * W[0] + h[1] * W[1];
+    p->crosswind_mps = -sp * W[0] + cp * W[1];
+    p->updraft_mps = -W[2];
+    p->dwx_dx_ps = hgh;
+    /* the rate seen by the aircraft: local change plus transport at the
+     * inertial velocity u e (wind-models.md sect. 4, V_g dWx/dx) */
+    p->dwx_dt_mps2 = hdt + u * hge;
+    agl = -p->pos_ned_m[2];
+    /* Chang's N_S = (W_Z / Z)(dW_X/dX), W_Z down-positive, Z height */
+    p->ns_ps2 = agl > 0.0 ? W[2] / agl * hgh : nan("");
+    /* Bowles: F = (dWx/dt)/g - w_h/V, w_h up-positive, V the airspeed */
+    p->f_factor = p->dwx_dt_mps2 / WS_G0 - p->updraft_mps / V;
+}
+
 ws_status ws_path_diagnostics(const ws_wind *wind, double t_s,
                               const double start_ned_m[3], double heading_rad,
                               double gamma_rad, double airspeed_mps,
@@ -74,49 +124,51 @@ ws_status ws_path_diagnostics(const ws_wind *wind, double t_s,
     e[1] = cg * sp;
     e[2] = -sg;
 
-    for (k = 0; k < n; k++) {
-        ws_path_point *p = &out[k];
-        const double *G, *W;
-        double s = ds_m * (double)k, ge[3], hgh = 0.0, hge = 0.0, hdt = 0.0;
-        double agl;
-        int i, j;
-        memset(p, 0, sizeof *p);
-        p->s_m = s;
-        p->t_s = t_s + s / (airspeed_mps * cg);
-        p->pos_ned_m[0] = start_ned_m[0] + s * cp;
-        p->pos_ned_m[1] = start_ned_m[1] + s * sp;
-        p->pos_ned_m[2] = start_ned_m[2] - s * tg;
-        p->status =
-            ws_wind_sample_at(wind, p->t_s, p->pos_ned_m, &p->wind);
-        if (p->status != WS_OK) {
-            fill_nan(p);
-            continue;
+    {
+        /* Point k is reached at t_k; the segment k -> k+1 (path length
+         * ds / cos g) is flown at the inertial speed u, so
+         * dt = (ds / cos g) * mean(1/u) (trapezoid, Heun): predicted with
+         * u_k, the wind at k+1 sampled at the prediction, corrected with
+         * that u, and sampled again at the corrected time, so every
+         * point's wind is the one at its own t_k. */
+        const double dl = ds_m / cg; /* path length per step */
+        double tk = t_s, inv_u_prev = 1.0 / airspeed_mps;
+        int have_prev = 0;
+        for (k = 0; k < n; k++) {
+            ws_path_point *p = &out[k];
+            double s = ds_m * (double)k, u = 0.0;
+            memset(p, 0, sizeof *p);
+            p->s_m = s;
+            p->pos_ned_m[0] = start_ned_m[0] + s * cp;
+            p->pos_ned_m[1] = start_ned_m[1] + s * sp;
+            p->pos_ned_m[2] = start_ned_m[2] - s * tg;
+            if (k > 0) {
+                /* still-air rate where the previous point had none */
+                double inv0 = have_prev ? inv_u_prev : 1.0 / airspeed_mps;
+                double tp = tk + dl * inv0, u1;
+                ws_wind_sample w1;
+                if (ws_wind_sample_at(wind, tp, p->pos_ned_m, &w1) ==
+                        WS_OK &&
+                    ground_speed(w1.wind_ned_mps, e, airspeed_mps, &u1))
+                    tk += dl * 0.5 * (inv0 + 1.0 / u1);
+                else
+                    tk = tp;
+            }
+            p->t_s = tk;
+            p->status =
+                ws_wind_sample_at(wind, p->t_s, p->pos_ned_m, &p->wind);
+            if (p->status == WS_OK &&
+                !ground_speed(p->wind.wind_ned_mps, e, airspeed_mps, &u))
+                p->status = WS_E_RANGE; /* not flyable at V along e */
+            if (p->status != WS_OK) {
+                fill_nan(p);
+                have_prev = 0;
+                continue;
+            }
+            have_prev = 1;
+            inv_u_prev = 1.0 / u;
+            point_values(p, h, e, cp, sp, airspeed_mps, u);
         }
-        W = p->wind.wind_ned_mps;
-        G = p->wind.grad_ned_ps;
-        for (i = 0; i < 3; i++) {
-            ge[i] = 0.0;
-            for (j = 0; j < 3; j++)
-                ge[i] += G[i * 3 + j] * e[j];
-        }
-        for (i = 0; i < 3; i++) {
-            double gh = 0.0;
-            for (j = 0; j < 3; j++)
-                gh += G[i * 3 + j] * h[j];
-            hgh += h[i] * gh;
-            hge += h[i] * ge[i];
-            hdt += h[i] * p->wind.dwdt_ned_mps2[i];
-        }
-        p->tailwind_mps = h[0] * W[0] + h[1] * W[1];
-        p->crosswind_mps = -sp * W[0] + cp * W[1];
-        p->updraft_mps = -W[2];
-        p->dwx_dx_ps = hgh;
-        p->dwx_dt_mps2 = hdt + airspeed_mps * hge;
-        agl = -p->pos_ned_m[2];
-        /* Chang's N_S = (W_Z / Z)(dW_X/dX), W_Z down-positive, Z height */
-        p->ns_ps2 = agl > 0.0 ? W[2] / agl * hgh : nan("");
-        /* Bowles: F = (dWx/dt)/g - w_h/V, w_h up-positive */
-        p->f_factor = p->dwx_dt_mps2 / WS_G0 - p->updraft_mps / airspeed_mps;
     }
 
     /* 1 km centred running mean of F: trapezoids between consecutive valid

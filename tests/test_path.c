@@ -1,9 +1,11 @@
 /*
  * test_path.c -- along-path diagnostics (src/ws_path.c).
  *
- * On a linear, time-varying field W = W0 + G x + D t every quantity has a
- * closed form, computed here independently from the definitions in the
- * header (tailwind, dWx/dX, dWx/dt, N_S, F, the 1 km mean).
+ * On a linear, time-varying field W = W0 + G x + D t the point times are
+ * checked against an RK4 integration of dt/dl = 1/u (u, the inertial
+ * speed at airspeed V, by bisection), and every other quantity against its
+ * closed form at the point's time, from the definitions in the header
+ * (tailwind, dWx/dX, dWx/dt with the ground speed, N_S, F, the 1 km mean).
  */
 #include "test_util.h"
 
@@ -38,6 +40,62 @@ static const linfield LIN = {
     {0.01, -0.02, 0.005},
     1e30};
 
+/* Wind of the linear field at (x, t) */
+static void lin_wind(const linfield *f, const double x[3], double t,
+                     double W[3])
+{
+    int i, j;
+    for (i = 0; i < 3; i++) {
+        W[i] = f->w0[i] + f->d[i] * t;
+        for (j = 0; j < 3; j++)
+            W[i] += f->g[i * 3 + j] * x[j];
+    }
+}
+
+/* Inertial speed u along the unit path direction e at airspeed V: the root
+ * of |u e - W| = V with u > e.W, found by bisection (not the library's
+ * closed form). */
+static double speed_along(const double e[3], const double W[3], double V)
+{
+    double lo = e[0] * W[0] + e[1] * W[1] + e[2] * W[2], hi = lo + 2.0 * V;
+    int it, i;
+    for (it = 0; it < 200; it++) {
+        double m = 0.5 * (lo + hi), r2 = 0.0;
+        for (i = 0; i < 3; i++)
+            r2 += (m * e[i] - W[i]) * (m * e[i] - W[i]);
+        if (r2 > V * V)
+            hi = m;
+        else
+            lo = m;
+    }
+    return 0.5 * (lo + hi);
+}
+
+/* Time along the path: dt/dl = 1 / u(x(l), t) integrated by RK4 in the path
+ * length l from the start, nsub steps per ds. */
+static double path_time(const linfield *f, const double start[3],
+                        const double e[3], double ds, double gam, double t0,
+                        double V, int k, int nsub)
+{
+    double t = t0, dl = ds / cos(gam) / nsub;
+    int m, i;
+    for (m = 0; m < k * nsub; m++) {
+        double l = m * dl, kk[4], x[3], W[3];
+        int q;
+        for (q = 0; q < 4; q++) {
+            double lq = l + (q == 0 ? 0.0 : q == 3 ? dl : 0.5 * dl);
+            double tq = t + (q == 0 ? 0.0 : q == 3 ? dl * kk[2]
+                                                  : 0.5 * dl * kk[q - 1]);
+            for (i = 0; i < 3; i++)
+                x[i] = start[i] + lq * e[i];
+            lin_wind(f, x, tq, W);
+            kk[q] = 1.0 / speed_along(e, W, V);
+        }
+        t += dl / 6.0 * (kk[0] + 2.0 * kk[1] + 2.0 * kk[2] + kk[3]);
+    }
+    return t;
+}
+
 static void test_linear_closed_form(void **state)
 {
     linfield f = LIN;
@@ -55,25 +113,31 @@ static void test_linear_closed_form(void **state)
         const ws_path_point *p = &pts[k];
         double s = k * ds, h[3] = {cos(psi), sin(psi), 0};
         double e[3] = {cos(gam) * cos(psi), cos(gam) * sin(psi), -sin(gam)};
-        double x[3], t, W[3], hgh = 0, hge = 0, hd = 0, agl, wx;
+        double x[3], t, W[3], hgh = 0, hge = 0, hd = 0, agl, wx, u;
         x[0] = start[0] + s * cos(psi);
         x[1] = start[1] + s * sin(psi);
         x[2] = start[2] - s * tan(gam);
-        t = t0 + s / cos(gam) / V; /* path length over speed */
+        /* flown at the ground speed: dt/dl = 1/u along the path */
+        t = path_time(&f, start, e, ds, gam, t0, V, k, 10);
+        /* the point's values follow from the wind at its own time */
+        lin_wind(&f, x, p->t_s, W);
+        u = speed_along(e, W, V);
         for (i = 0; i < 3; i++) {
-            W[i] = f.w0[i] + f.d[i] * t;
             for (j = 0; j < 3; j++) {
-                W[i] += f.g[i * 3 + j] * x[j];
                 hgh += h[i] * f.g[i * 3 + j] * h[j];
                 hge += h[i] * f.g[i * 3 + j] * e[j];
             }
             hd += h[i] * f.d[i];
         }
+        if (k == 200) /* the wind changes the flight time noticeably */
+            assert_true(fabs(t - (t0 + s / cos(gam) / V)) > 1.0);
         agl = -x[2];
         wx = h[0] * W[0] + h[1] * W[1];
         assert_int_equal(p->status, WS_OK);
         ws_assert_near(p->s_m, s, 1e-12, 0);
-        ws_assert_near(p->t_s, t, 1e-9, 0);
+        /* the library's trapezoid (Heun) steps of 25 m against RK4 at
+         * 2.5 m: second order, well under 1 ms over 5 km here */
+        ws_assert_near(p->t_s, t, 1e-4, 0);
         for (i = 0; i < 3; i++)
             ws_assert_near(p->pos_ned_m[i], x[i], 1e-9, 0);
         ws_assert_near(p->tailwind_mps, wx, 1e-10, 0);
@@ -81,21 +145,26 @@ static void test_linear_closed_form(void **state)
                        1e-10, 0);
         ws_assert_near(p->updraft_mps, -W[2], 1e-10, 0);
         ws_assert_near(p->dwx_dx_ps, hgh, 1e-15, 0);
-        ws_assert_near(p->dwx_dt_mps2, hd + V * hge, 1e-13, 0);
+        ws_assert_near(p->dwx_dt_mps2, hd + u * hge, 1e-12, 0);
         ws_assert_near(p->ns_ps2, W[2] / agl * hgh, 1e-15, 1e-12);
-        ws_assert_near(p->f_factor, (hd + V * hge) / 9.80665 + W[2] / V,
-                       1e-13, 0);
+        ws_assert_near(p->f_factor, (hd + u * hge) / 9.80665 + W[2] / V,
+                       1e-12, 0);
     }
-    /* F is linear in s here (dWx/dt constant, w linear), so the centred
-     * 1 km trapezoidal mean equals F at the window's centre: at interior
-     * points F(s_k) itself, near the ends F at the clipped window's middle */
+    /* The centred 1 km mean: the trapezoid over the window of points
+     * (clipped at the ends).  F is nearly linear in s here (the ground
+     * speed varies by a few m/s along the path), so the mean is close to F
+     * at the window's centre too. */
     for (k = 0; k < 201; k++) {
         int lo = k - 20 < 0 ? 0 : k - 20, hi = k + 20 > 200 ? 200 : k + 20;
-        double fmid = 0.5 * (pts[lo].f_factor + pts[hi].f_factor);
-        ws_assert_near(pts[k].f_factor_1km, fmid, 1e-13, 0);
+        double area = 0.0, fmid = 0.5 * (pts[lo].f_factor + pts[hi].f_factor);
+        for (j = lo; j < hi; j++)
+            area += 0.5 * ds * (pts[j].f_factor + pts[j + 1].f_factor);
+        ws_assert_near(pts[k].f_factor_1km, area / ((hi - lo) * ds), 1e-13,
+                       0);
+        ws_assert_near(pts[k].f_factor_1km, fmid, 2e-4, 0);
         ws_assert_near(pts[k].f_factor_1km_span_m, (hi - lo) * ds, 1e-9, 0);
         if (k >= 20 && k <= 180)
-            ws_assert_near(pts[k].f_factor_1km, pts[k].f_factor, 1e-13, 0);
+            ws_assert_near(pts[k].f_factor_1km, pts[k].f_factor, 2e-4, 0);
     }
     ws_wind_free(w);
 }
@@ -116,8 +185,11 @@ static void test_signs(void **state)
     ws_assert_ok(ws_wind_create_callback(lin_fn, &f, &w, NULL));
     ws_assert_ok(ws_path_diagnostics(w, 0, start, 0.0, 0.0, 70.0, 10.0, 3, p,
                                      NULL));
-    ws_assert_near(p[0].f_factor, 0.01 * 70.0 / 9.80665 + 5.0 / 70.0, 1e-14,
-                   0);
+    /* level path through a 5 m/s downdraft at 70 m/s airspeed: the
+     * ground speed is sqrt(70^2 - 5^2) */
+    ws_assert_near(p[0].f_factor,
+                   0.01 * sqrt(70.0 * 70.0 - 25.0) / 9.80665 + 5.0 / 70.0,
+                   1e-14, 0);
     ws_assert_near(p[0].ns_ps2, 5.0 / 300.0 * 0.01, 1e-16, 0);
     assert_true(p[0].f_factor > 0 && p[0].ns_ps2 > 0);
     /* flying south the same field is a growing headwind: F < 0 from shear */
@@ -166,6 +238,58 @@ static void test_failed_points(void **state)
                                          p, NULL));
         assert_true(isnan(p[0].ns_ps2));
         assert_true(isfinite(p[0].f_factor));
+    }
+    ws_wind_free(w);
+}
+
+/* The ground speed: in a uniform 10 m/s tailwind a level path is flown at
+ * 80 m/s over the ground (t_k = s_k / 80, the shear term uses 80 m/s); a
+ * headwind stronger than the airspeed cannot be flown: those points get
+ * WS_E_RANGE and NaN, and the clock runs on at the still-air rate. */
+static void test_ground_speed(void **state)
+{
+    linfield f;
+    ws_wind *w;
+    ws_path_point p[5];
+    const double start[3] = {0, 0, -300};
+    int k;
+    (void)state;
+    memset(&f, 0, sizeof f);
+    f.fail_beyond_n = 1e30;
+    f.w0[0] = 10.0; /* from the south: a tailwind flying north */
+    f.g[1] = 1e-3;  /* dW_N/dE: no change along a northbound track */
+    ws_assert_ok(ws_wind_create_callback(lin_fn, &f, &w, NULL));
+    ws_assert_ok(ws_path_diagnostics(w, 5.0, start, 0.0, 0.0, 70.0, 100.0,
+                                     5, p, NULL));
+    for (k = 0; k < 5; k++) {
+        assert_int_equal(p[k].status, WS_OK);
+        ws_assert_near(p[k].t_s, 5.0 + 100.0 * k / 80.0, 1e-12, 0);
+        ws_assert_near(p[k].tailwind_mps, 10.0, 1e-12, 0);
+        ws_assert_near(p[k].dwx_dt_mps2, 0.0, 1e-15, 0);
+    }
+    ws_wind_free(w);
+    /* a shear along the track, 10 m/s headwind: the rate uses 60 m/s */
+    memset(&f, 0, sizeof f);
+    f.fail_beyond_n = 1e30;
+    f.w0[0] = -10.0;
+    f.g[0] = 1e-4; /* dW_N/dN, small so W stays ~ -10 m/s */
+    ws_assert_ok(ws_wind_create_callback(lin_fn, &f, &w, NULL));
+    ws_assert_ok(ws_path_diagnostics(w, 0.0, start, 0.0, 0.0, 70.0, 10.0,
+                                     2, p, NULL));
+    ws_assert_near(p[0].dwx_dt_mps2, 1e-4 * 60.0, 1e-15, 0);
+    ws_wind_free(w);
+    /* a uniform 80 m/s headwind: not flyable at 70 m/s */
+    memset(&f, 0, sizeof f);
+    f.fail_beyond_n = 1e30;
+    f.w0[0] = -80.0;
+    ws_assert_ok(ws_wind_create_callback(lin_fn, &f, &w, NULL));
+    ws_assert_ok(ws_path_diagnostics(w, 0.0, start, 0.0, 0.0, 70.0, 100.0,
+                                     3, p, NULL));
+    for (k = 0; k < 3; k++) {
+        assert_int_equal(p[k].status, WS_E_RANGE);
+        assert_true(isnan(p[k].f_factor) && isnan(p[k].tailwind_mps));
+        ws_assert_near(p[k].t_s, 100.0 * k / 70.0, 1e-12, 0);
+        assert_true(isnan(p[k].f_factor_1km));
     }
     ws_wind_free(w);
 }
@@ -246,6 +370,7 @@ int main(void)
         cmocka_unit_test(test_linear_closed_form),
         cmocka_unit_test(test_signs),
         cmocka_unit_test(test_failed_points),
+        cmocka_unit_test(test_ground_speed),
         cmocka_unit_test(test_errors),
         cmocka_unit_test(test_microburst_path),
     };
