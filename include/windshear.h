@@ -24,9 +24,10 @@
  *            components and are the integrated state, as in the dissertation.
  *
  * THREADS  No global mutable state.  A ws_sim is used by one thread at a
- *   time; different sims may run in different threads.  A ws_wind or
- *   ws_grid is immutable after creation and may be shared by any number of
- *   sims in any threads (host callbacks inside a ws_wind must then be
+ *   time; different sims may run in different threads.  A ws_wind is
+ *   immutable after creation, and a ws_grid must not be changed
+ *   (ws_grid_set_var) once a wind uses it; both may then be shared by any
+ *   number of sims in any threads (host callbacks inside a ws_wind must then be
  *   thread-safe themselves).  ws_strerror, ws_version_*, ws_to_si and the
  *   pure math helpers are safe from any thread.
  *
@@ -230,7 +231,8 @@ WS_API void ws_grid_desc_init(ws_grid_desc *d);
 /* A zero-filled grid.  times_s[nt]: snapshot times, strictly increasing,
  * finite (s, any epoch; the wind maps sim time t to t + time_offset_s).
  * Errors: WS_E_NULL, WS_E_VERSION (struct_size), WS_E_RANGE (a dimension
- * < 2, nt < 1, spacing <= 0, times not increasing, size overflow),
+ * < 2, nt < 1, spacing <= 0, times not increasing or an interval whose
+ * inverse overflows, extent or size overflow),
  * WS_E_NONFINITE, WS_E_OPTION (storage, has_reflectivity), WS_E_INVALID
  * (name not terminated), WS_E_NOMEM. */
 WS_API ws_status ws_grid_create(const ws_grid_desc *d, const double *times_s,
@@ -272,6 +274,14 @@ WS_API ws_status ws_grid_save(const ws_grid *g, const char *path,
 WS_API ws_status ws_grid_save_buffer(const ws_grid *g, void *buf, size_t cap,
                                      size_t *out_size, ws_error *err);
 WS_API void ws_grid_free(ws_grid *g);           /* NULL is a no-op */
+/* Join n >= 1 grids along time into one new grid (e.g. four snapshot
+ * files into the nt = 4 grid that Eq. 4.4-4.5 interpolate).  All parts
+ * must have the same nx, ny, nz, origin, spacing and has_reflectivity
+ * (WS_E_INVALID otherwise), and their times, in the order given, must be
+ * strictly increasing (WS_E_RANGE).  Name and storage come from parts[0].
+ * The parts are only read. */
+WS_API ws_status ws_grid_join_time(const ws_grid *const *parts, int32_t n,
+                                   ws_grid **out, ws_error *err);
 
 enum ws_interp_kind {
     WS_INTERP_TRILINEAR = 0, /* Eq. 4.1-4.3: C0 winds, gradients constant
@@ -563,7 +573,9 @@ WS_API ws_status ws_atmosphere_isa(double alt_msl_m, double *out_rho_kgpm3,
  *
  * Built-in aerodynamic model (the appendix's stability-derivative form,
  * Eq. 2.11), with qbar = rho V^2 / 2, alpha and beta per Eq. 2.12, rates
- * non-dimensionalised with the RELATIVE rates (Eq. 2.17):
+ * non-dimensionalised with the RELATIVE rates (Eq. 2.17; with
+ * moment_axes = WS_AXES_STABILITY the lateral rate derivatives multiply
+ * the stability-axis rates p_s = p cos a + r sin a, r_s = r cos a - p sin a):
  *   C_L = CL0 + CLa a + CLa2 max(0, a - alpha_star)^2
  *         + (c/2V)(CLadot adot + CLq q_rel) + CLde de + CLit iT
  *   C_D = CD0 + CDa a + CDa2 a^2 + CDde |de|
@@ -637,7 +649,8 @@ WS_API ws_status ws_aircraft_check(const ws_aircraft *ac, ws_error *err);
  * State, controls, air data.
  * ---------------------------------------------------------------------- */
 typedef struct ws_state {
-    double time_s;
+    double time_s;              /* simulation time, s (any epoch; the
+                                   wind fields are queried at it)      */
     double vel_air_body_mps[3]; /* u, v, w: V relative to the air, F_B */
     double omega_body_radps[3]; /* p, q, r: inertial body rates, F_B    */
     double euler_rad[3];        /* phi, theta, psi (3-2-1), F_E -> F_B  */
@@ -650,9 +663,12 @@ typedef struct ws_state {
 
 typedef struct ws_controls {
     double elevator_rad;        /* delta_e, + trailing edge down        */
-    double aileron_rad;         /* delta_a, + gives + roll moment (data) */
-    double rudder_rad;          /* delta_r                              */
-    double stabilizer_rad;      /* i_T, stabilizer incidence            */
+    double aileron_rad;         /* delta_a; its moment sign is the data's:
+                                   C_l = ... + Clda da                  */
+    double rudder_rad;          /* delta_r; sign as the data's Cndr (the
+                                   shipped files: + rudder, - yaw)      */
+    double stabilizer_rad;      /* i_T, stabilizer incidence, + leading
+                                   edge up (nose-down moment for Cmit<0) */
     double thrust_cmd;          /* N/s (WS_ENGINE_RATE) or N (LEVEL)    */
 } ws_controls;                  /* held constant over one ws_step      */
 
@@ -664,7 +680,8 @@ typedef struct ws_air_data {
     double alpha_dot_radps;     /* Eq. 2.13, solved with the forces     */
     double beta_dot_radps;
     double omega_rel_body_radps[3]; /* p, q, r relative to the air (2.17) */
-    double omega_wind_body_radps[3];/* L_BE * (1/2) curl W              */
+    double omega_wind_body_radps[3];/* L_BE * (1/2) curl W, always filled;
+                                   Cases C and E do not subtract it     */
     double rho_kgpm3;
     double qbar_Pa;             /* rho V^2 / 2                          */
     double height_m;            /* -Z_E, above the earth-frame origin   */
@@ -693,8 +710,8 @@ typedef struct ws_force_out {
     double moment_body_Nm[3];
     double dforce_dalphadot[3];   /* N per rad/s  */
     double dmoment_dalphadot[3];  /* N m per rad/s */
-    double dforce_dbetadot[3];
-    double dmoment_dbetadot[3];
+    double dforce_dbetadot[3];    /* N per rad/s  */
+    double dmoment_dbetadot[3];   /* N m per rad/s */
 } ws_force_out;
 
 typedef int (*ws_force_fn)(void *user_data, const ws_force_in *in,
@@ -722,7 +739,8 @@ typedef struct ws_sim_config {
     uint32_t struct_size;       /* set by ws_sim_config_init            */
     int32_t integrator;         /* enum ws_integrator                   */
     double max_substep_s;       /* RK4 substep bound inside one ws_step */
-    double cvode_rtol, cvode_atol;
+    double cvode_rtol, cvode_atol; /* one atol for every state entry (m,
+                                   m/s, rad, N alike): 1e-8 default     */
     int32_t deriv_mode;         /* enum ws_deriv_mode                   */
     int32_t wind_rotation;      /* 1: Eq. 2.17; 0: p_rel = p (Case C, E) */
     int32_t lateral_gradients;  /* 1; 0 zeroes dW/dY_lat (Case D)       */
@@ -807,8 +825,10 @@ typedef struct ws_shear_terms {
     double wind_body_mps[3];        /* W_X, W_Y, W_Z (Eq. 2.3)          */
     double wind_dot_body_mps2[3];   /* Wdot_X, Wdot_Y, Wdot_Z (Eq. 2.5) */
     double wind_dot_ned_mps2[3];    /* Wdot_XE.. (Eq. 2.6)              */
-    double omega_wind_ned_radps[3]; /* (1/2) curl W, F_E (Eq. 2.16)     */
-    double omega_wind_body_radps[3];/* L_BE omega_W (Eq. 2.17)          */
+    double omega_wind_ned_radps[3]; /* (1/2) curl W, F_E (Eq. 2.16); zero
+                                       when cfg drops the rotation (C, E),
+                                       i.e. what the host must subtract */
+    double omega_wind_body_radps[3];/* L_BE omega_W (Eq. 2.17), ditto     */
     double vel_inertial_ned_mps[3]; /* Xdot_E.. (Eq. 2.9)               */
     ws_wind_sample wind;            /* after the cfg options            */
 } ws_shear_terms;
@@ -875,7 +895,7 @@ WS_API ws_status ws_turb_mil_low_altitude(double height_m, double w20_mps,
  * synthesised on a node grid along xi (spectral synthesis with the model
  * PSD: exact Dryden and EXACT von Karman spectra, no rational
  * approximation) and interpolated (C1 cubic Hermite with the exact node
- * derivatives for u, v, w; linear for p, q, r).  The realisation is
+ * derivatives, all six channels).  The realisation is
  * periodic in xi with period period_m.
  *
  * MIL-F-8785C conventions for the rates (spatial, Taylor frozen field):
@@ -903,7 +923,13 @@ enum ws_turb_clock {
                                 (frozen field; the encounter frequency
                                 follows the aircraft's actual speed)    */
     WS_TURB_CLOCK_TIME = 1   /* xi = airspeed * (t - t0), position ignored
-                                (the classic time-series use)           */
+                                (the classic time-series use).  Caveat:
+                                the gust VALUE advances at the nominal
+                                airspeed, but the equations (Eq. 2.6) see
+                                its rate through grad W . Xdot_E, i.e. at
+                                the aircraft's actual along-track ground
+                                speed; the two agree only when these are
+                                equal.  Prefer CLOCK_TRACK, which is exact */
 };
 
 typedef struct ws_turb_params {
@@ -930,7 +956,12 @@ typedef struct ws_turb_params {
     double t0_s;                /* time origin                          */
     double period_m;            /* realisation period along xi (65536) */
     double spacing_m;           /* node spacing; 0 = automatic
-                                   (min(L_u, L_v, L_w, 3b/pi) / 16)     */
+                                   (min(L_u, L_v, L_w, 3b/pi) / 8, e.g.
+                                   4 m at 300 m for a B727).  Gusts
+                                   shorter than 2 spacings are not in
+                                   the field; an RK4 sim integrates them
+                                   to convergence when airspeed *
+                                   max_substep_s <= spacing / 3         */
 } ws_turb_params;
 
 /* Defaults: Dryden, TRACK clock, seed 1, height 300 m (984 ft, the
@@ -982,6 +1013,11 @@ WS_API ws_status ws_turb_gusts_at(const ws_wind *wind, double t_s,
  *   the sphere, A_n^2 = E(|k_n|) dk_n scaled so that the realised field's
  *   variance per component is sigma^2 (exactly, summed over the three
  *   components, in the infinite-domain mean).
+ * Only what a grid cannot hold: to keep the FULL spectrum's densities in a
+ * band (e.g. wavelength_max = 300 m, twice a 150 m grid spacing), build
+ * the band once, read spectrum_gain g (ws_turb_field_get_info), set
+ * sigma_mps /= sqrt(g) and build again: the band then holds exactly its
+ * share 1/g of the full spectrum's sigma^2.
  * There is no k = 0 mode: averaged over space the field adds nothing.
  * The sample is exact: wind, its analytic gradient, and partial dW/dt =
  * -(grad W) advect.  F_E throughout.  Isotropic, so sigma and L are single
@@ -1019,7 +1055,9 @@ typedef struct ws_turb_field_info {
     double k_min_radpm, k_max_radpm;
     int32_t n_modes;
     int32_t reserved_;
-    double spectrum_gain;       /* A_n^2 = spectrum_gain E(k_n) dk_n     */
+    double spectrum_gain;       /* A_n^2 = spectrum_gain E(k_n) dk_n:
+                                   1 / (the band's share of the full
+                                   von Karman energy)                   */
     double grad_rms_ps;         /* sqrt(mean over space of sum_ij
                                    (dW_i/dX_j)^2 / 9) of this realisation */
 } ws_turb_field_info;

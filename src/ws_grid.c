@@ -98,7 +98,7 @@ void ws_grid_free(ws_grid *g)
 }
 
 ws_status ws__grid_alloc(const ws_grid_desc *d, const double *times_s,
-                         ws_grid **out, ws_error *err)
+                         int zero, ws_grid **out, ws_error *err)
 {
     ws_grid *g;
     size_t nnode = 0, nt;
@@ -117,6 +117,14 @@ ws_status ws__grid_alloc(const ws_grid_desc *d, const double *times_s,
                              "t[%ld] = %.17g s after t[%ld] = %.17g s",
                              (long)it, times_s[it], (long)(it - 1),
                              times_s[it - 1]);
+        /* Eq. 4.4-4.5 divide by the interval: it and its inverse must be
+         * finite (no overflowing or subnormal intervals). */
+        if (it > 0 && (!isfinite(times_s[it] - times_s[it - 1]) ||
+                       !isfinite(1.0 / (times_s[it] - times_s[it - 1]))))
+            return ws__error(err, WS_E_RANGE,
+                             "snapshot interval t[%ld] - t[%ld] is not "
+                             "representable (overflows or is subnormal)",
+                             (long)it, (long)(it - 1));
     }
     g = calloc(1, sizeof *g);
     if (!g)
@@ -124,9 +132,15 @@ ws_status ws__grid_alloc(const ws_grid_desc *d, const double *times_s,
     g->desc = *d;
     g->nnode = nnode;
     g->times = malloc(nt * sizeof *g->times);
-    g->uvw = calloc(nt * nnode * 3, sizeof *g->uvw);
+    /* the loader overwrites every value, so it skips the zero fill */
+    /* One float of padding after the last node: the AVX2 path of
+     * ws_grid_interp.c loads 4 floats (u, v, w and the next node's u) per
+     * node; the pad keeps the last node's load in bounds. */
+    g->uvw = zero ? calloc(nt * nnode * 3 + 1, sizeof *g->uvw)
+                  : malloc((nt * nnode * 3 + 1) * sizeof *g->uvw);
     if (d->has_reflectivity)
-        g->dbz = calloc(nt * nnode, sizeof *g->dbz);
+        g->dbz = zero ? calloc(nt * nnode, sizeof *g->dbz)
+                      : malloc(nt * nnode * sizeof *g->dbz);
     if (!g->times || !g->uvw || (d->has_reflectivity && !g->dbz)) {
         ws_grid_free(g);
         return ws__error(err, WS_E_NOMEM,
@@ -134,6 +148,7 @@ ws_status ws__grid_alloc(const ws_grid_desc *d, const double *times_s,
                          (unsigned long)nnode, (unsigned long)nt);
     }
     memcpy(g->times, times_s, nt * sizeof *g->times);
+    g->uvw[nt * nnode * 3] = 0.0f; /* the pad */
     *out = g;
     return WS_OK;
 }
@@ -146,7 +161,7 @@ ws_status ws_grid_create(const ws_grid_desc *d, const double *times_s,
     *out = NULL;
     if (!d || !times_s)
         return ws__error(err, WS_E_NULL, "descriptor or times is NULL");
-    return ws__grid_alloc(d, times_s, out, err);
+    return ws__grid_alloc(d, times_s, 1, out, err);
 }
 
 /* Common argument checks for get_var/set_var. */
@@ -222,5 +237,67 @@ ws_status ws_grid_get_time(const ws_grid *g, int32_t it, double *out_time_s)
     if (it < 0 || it >= g->desc.nt)
         return WS_E_RANGE;
     *out_time_s = g->times[it];
+    return WS_OK;
+}
+
+ws_status ws_grid_join_time(const ws_grid *const *parts, int32_t n,
+                            ws_grid **out, ws_error *err)
+{
+    const ws_grid *p0;
+    ws_grid_desc d;
+    double *times;
+    ws_grid *g = NULL;
+    int32_t k, it, nt = 0, at;
+    size_t per;
+    ws_status rc;
+    if (!out)
+        return ws__error(err, WS_E_NULL, "output pointer is NULL");
+    *out = NULL;
+    if (!parts)
+        return ws__error(err, WS_E_NULL, "parts is NULL");
+    if (n < 1)
+        return ws__error(err, WS_E_RANGE, "need at least one grid, got %ld",
+                         (long)n);
+    for (k = 0; k < n; k++)
+        if (!parts[k])
+            return ws__error(err, WS_E_NULL, "part %ld is NULL", (long)k);
+    p0 = parts[0];
+    for (k = 0; k < n; k++) {
+        const ws_grid_desc *a = &p0->desc, *b = &parts[k]->desc;
+        if (a->nx != b->nx || a->ny != b->ny || a->nz != b->nz ||
+            a->has_reflectivity != b->has_reflectivity ||
+            memcmp(a->origin_m, b->origin_m, sizeof a->origin_m) != 0 ||
+            memcmp(a->spacing_m, b->spacing_m, sizeof a->spacing_m) != 0)
+            return ws__error(err, WS_E_INVALID,
+                             "part %ld has a different lattice (dimensions, "
+                             "origin, spacing or reflectivity) than part 0",
+                             (long)k);
+        if (b->nt > INT32_MAX - nt)
+            return ws__error(err, WS_E_RANGE, "too many snapshots");
+        nt += b->nt;
+    }
+    times = malloc((size_t)nt * sizeof *times);
+    if (!times)
+        return ws__error(err, WS_E_NOMEM, "out of memory");
+    for (k = 0, at = 0; k < n; k++)
+        for (it = 0; it < parts[k]->desc.nt; it++)
+            times[at++] = parts[k]->times[it];
+    d = p0->desc;
+    d.nt = nt;
+    rc = ws__grid_alloc(&d, times, 0, &g, err); /* checks the time order */
+    free(times);
+    if (rc != WS_OK)
+        return rc;
+    per = p0->nnode;
+    for (k = 0, at = 0; k < n; k++) {
+        const ws_grid *q = parts[k];
+        memcpy(g->uvw + (size_t)at * per * 3, q->uvw,
+               (size_t)q->desc.nt * per * 3 * sizeof *g->uvw);
+        if (g->dbz)
+            memcpy(g->dbz + (size_t)at * per, q->dbz,
+                   (size_t)q->desc.nt * per * sizeof *g->dbz);
+        at += q->desc.nt;
+    }
+    *out = g;
     return WS_OK;
 }

@@ -24,6 +24,19 @@
 #include <string.h>
 #if defined(__SSE2__) && !defined(WS_NO_SIMD)
 #include <emmintrin.h>
+#if defined(__GNUC__) && defined(__x86_64__) && !defined(WS_NO_AVX2)
+/* AVX2 + FMA code compiled for that target only and chosen at run time
+ * (ws_wind_create_grid asks the CPU); the rest of the library stays at the
+ * baseline instruction set. */
+#include <immintrin.h>
+#define WS_GRID_AVX2 1
+#endif
+#endif
+
+#if defined(__GNUC__)
+#define WS_INLINE inline __attribute__((always_inline))
+#else
+#define WS_INLINE inline
 #endif
 
 void ws_grid_wind_opts_init(ws_grid_wind_opts *o)
@@ -42,6 +55,7 @@ void ws_grid_wind_opts_init(ws_grid_wind_opts *o)
 typedef struct grid_wind {
     const ws_grid *g;
     int32_t interp, outside, time_clamp;
+    int32_t use_avx2;    /* the CPU has AVX2 and FMA (WS_GRID_AVX2 builds) */
     int32_t n[3];        /* nodes per axis */
     size_t stride[3];    /* node strides: 1, nx, nx*ny */
     size_t snap;         /* floats per snapshot: 3 * nnode */
@@ -136,6 +150,26 @@ static void axis_cubic(axis_st *a, double f, int32_t n, size_t stride,
     }
 }
 
+#if defined(__SSE2__) && !defined(WS_NO_SIMD)
+/* SSE2 (baseline on x86-64) versions of the hot loops work on two lanes at
+ * a time: the pair (u, v) and (w, 0), loaded from the interleaved floats.
+ * Per lane they perform the scalar code's operations in the same order
+ * (intrinsics introduce no FMA contraction).  WS_NO_SIMD selects the
+ * portable scalar code everywhere. */
+#define WS_GRID_SIMD 1
+static WS_INLINE __m128d ld_uv(const float *p)
+{
+    /* 8 bytes (u, v) through the may_alias __m64 type */
+    return _mm_cvtps_pd(_mm_loadl_pi(_mm_setzero_ps(), (const __m64 *)p));
+}
+static WS_INLINE __m128d ld_w(const float *p)
+{
+    return _mm_cvtps_pd(_mm_load_ss(p));
+}
+#define WS_LERP_(x, y, t) _mm_add_pd((x), _mm_mul_pd((t), _mm_sub_pd((y), (x))))
+
+#endif
+
 /* Separable evaluation of the time-blended field.  Every operation is
  * linear in the node values, so the two snapshots are blended per node
  * first (Eq. 4.4: f = f_A + s (f_B - f_A)) and the time derivative
@@ -145,11 +179,6 @@ static void axis_cubic(axis_st *a, double f, int32_t n, size_t stride,
  * out: [0..2] value u v w, [3..11] G[c*3+a] = d u_c / d x_a (ENU),
  * [12..14] d/dt.  The MX, MY, MZ arguments are compile-time constants in
  * the fast paths below, so the loops unroll. */
-#if defined(__GNUC__)
-#define WS_INLINE inline __attribute__((always_inline))
-#else
-#define WS_INLINE inline
-#endif
 
 static WS_INLINE void eval_sep(const axis_st *sx, const axis_st *sy,
                             const axis_st *sz, const int MX, const int MY,
@@ -195,11 +224,167 @@ static WS_INLINE void eval_sep(const axis_st *sx, const axis_st *sy,
     memcpy(out, r, sizeof r);
 }
 
+#if defined(__SSE2__) && !defined(WS_NO_SIMD)
+/* eval_sep for a 4 x 4 x 4 stencil with SSE2 pairs: (u, v) in one
+ * register, (w, 0) in another; same operations per lane as eval_sep. */
+static void eval_cubic4(const axis_st st[3], const float *A, const float *B,
+                        double s, double idt, double out[15])
+{
+    const __m128d vs = _mm_set1_pd(s);
+    /* r*: value, d/dx, d/dy, d/dz, d/dt; suffix p = (u, v), w = (w, 0) */
+    __m128d r0p = _mm_setzero_pd(), r1p = r0p, r2p = r0p, r3p = r0p,
+            r4p = r0p, r0w = r0p, r1w = r0p, r2w = r0p, r3w = r0p, r4w = r0p;
+    int iy, iz, c;
+    double q[2], v[5][3];
+    for (iz = 0; iz < 4; iz++) {
+        __m128d yvp = _mm_setzero_pd(), ygxp = yvp, ygyp = yvp, ytp = yvp,
+                yvw = yvp, ygxw = yvp, ygyw = yvp, ytw = yvp;
+        const __m128d wz = _mm_set1_pd(st[2].wv[iz]),
+                      dz = _mm_set1_pd(st[2].wd[iz]);
+        for (iy = 0; iy < 4; iy++) {
+            const float *ra = A + 3 * (st[1].off[iy] + st[2].off[iz]);
+            const float *rb = B + 3 * (st[1].off[iy] + st[2].off[iz]);
+            const __m128d wy = _mm_set1_pd(st[1].wv[iy]),
+                          dy = _mm_set1_pd(st[1].wd[iy]);
+            __m128d xvp = _mm_setzero_pd(), xgp = xvp, xtp = xvp, xvw = xvp,
+                    xgw = xvp, xtw = xvp;
+#define WS_CNODE_(ix)                                                        \
+    do {                                                                     \
+        const float *pa_ = ra + 3 * st[0].off[ix];                           \
+        const float *pb_ = rb + 3 * st[0].off[ix];                           \
+        const __m128d wx_ = _mm_set1_pd(st[0].wv[ix]);                       \
+        const __m128d dx_ = _mm_set1_pd(st[0].wd[ix]);                       \
+        const __m128d ap_ = ld_uv(pa_), aw_ = ld_w(pa_ + 2);                 \
+        const __m128d dp_ = _mm_sub_pd(ld_uv(pb_), ap_);                     \
+        const __m128d dw_ = _mm_sub_pd(ld_w(pb_ + 2), aw_);                  \
+        const __m128d fp_ = _mm_add_pd(ap_, _mm_mul_pd(vs, dp_));            \
+        const __m128d fw_ = _mm_add_pd(aw_, _mm_mul_pd(vs, dw_));            \
+        xvp = _mm_add_pd(xvp, _mm_mul_pd(wx_, fp_));                         \
+        xgp = _mm_add_pd(xgp, _mm_mul_pd(dx_, fp_));                         \
+        xtp = _mm_add_pd(xtp, _mm_mul_pd(wx_, dp_));                         \
+        xvw = _mm_add_pd(xvw, _mm_mul_pd(wx_, fw_));                         \
+        xgw = _mm_add_pd(xgw, _mm_mul_pd(dx_, fw_));                         \
+        xtw = _mm_add_pd(xtw, _mm_mul_pd(wx_, dw_));                         \
+    } while (0)
+            WS_CNODE_(0);
+            WS_CNODE_(1);
+            WS_CNODE_(2);
+            WS_CNODE_(3);
+#undef WS_CNODE_
+            yvp = _mm_add_pd(yvp, _mm_mul_pd(wy, xvp));
+            ygxp = _mm_add_pd(ygxp, _mm_mul_pd(wy, xgp));
+            ygyp = _mm_add_pd(ygyp, _mm_mul_pd(dy, xvp));
+            ytp = _mm_add_pd(ytp, _mm_mul_pd(wy, xtp));
+            yvw = _mm_add_pd(yvw, _mm_mul_pd(wy, xvw));
+            ygxw = _mm_add_pd(ygxw, _mm_mul_pd(wy, xgw));
+            ygyw = _mm_add_pd(ygyw, _mm_mul_pd(dy, xvw));
+            ytw = _mm_add_pd(ytw, _mm_mul_pd(wy, xtw));
+        }
+        r0p = _mm_add_pd(r0p, _mm_mul_pd(wz, yvp));
+        r1p = _mm_add_pd(r1p, _mm_mul_pd(wz, ygxp));
+        r2p = _mm_add_pd(r2p, _mm_mul_pd(wz, ygyp));
+        r3p = _mm_add_pd(r3p, _mm_mul_pd(dz, yvp));
+        r4p = _mm_add_pd(r4p, _mm_mul_pd(wz, ytp));
+        r0w = _mm_add_pd(r0w, _mm_mul_pd(wz, yvw));
+        r1w = _mm_add_pd(r1w, _mm_mul_pd(wz, ygxw));
+        r2w = _mm_add_pd(r2w, _mm_mul_pd(wz, ygyw));
+        r3w = _mm_add_pd(r3w, _mm_mul_pd(dz, yvw));
+        r4w = _mm_add_pd(r4w, _mm_mul_pd(wz, ytw));
+    }
+#define WS_UNPACK_(k, rp, rw)                                                \
+    do {                                                                     \
+        _mm_storeu_pd(q, rp);                                                \
+        v[k][0] = q[0];                                                      \
+        v[k][1] = q[1];                                                      \
+        v[k][2] = _mm_cvtsd_f64(rw);                                         \
+    } while (0)
+    WS_UNPACK_(0, r0p, r0w);
+    WS_UNPACK_(1, r1p, r1w);
+    WS_UNPACK_(2, r2p, r2w);
+    WS_UNPACK_(3, r3p, r3w);
+    WS_UNPACK_(4, r4p, r4w);
+#undef WS_UNPACK_
+    /* the eval_sep layout: [c], [3 + 3c + axis], [12 + c] */
+    for (c = 0; c < 3; c++) {
+        out[c] = v[0][c];
+        out[3 + 3 * c + 0] = v[1][c];
+        out[3 + 3 * c + 1] = v[2][c];
+        out[3 + 3 * c + 2] = v[3][c];
+        out[12 + c] = v[4][c] * idt;
+    }
+}
+#else
 static void eval_cubic4(const axis_st st[3], const float *A, const float *B,
                         double s, double idt, double out[15])
 {
     eval_sep(&st[0], &st[1], &st[2], 4, 4, 4, A, B, s, idt, out);
 }
+#endif
+
+#ifdef WS_GRID_AVX2
+/* eval_cubic4 with (u, v, w, next node's u) in one 4-lane register and
+ * fused multiply-adds (the fourth lane is discarded). */
+__attribute__((target("avx2,fma"))) static void
+eval_cubic4_avx2(const axis_st st[3], const float *A, const float *B,
+                 double s, double idt, double out[15])
+{
+    const __m256d vs = _mm256_set1_pd(s);
+    __m256d r0 = _mm256_setzero_pd(), r1 = r0, r2 = r0, r3 = r0, r4 = r0;
+    double q[5][4];
+    int iy, iz, c;
+    for (iz = 0; iz < 4; iz++) {
+        __m256d yv = _mm256_setzero_pd(), ygx = yv, ygy = yv, yt = yv;
+        const __m256d wz = _mm256_set1_pd(st[2].wv[iz]),
+                      dz = _mm256_set1_pd(st[2].wd[iz]);
+        for (iy = 0; iy < 4; iy++) {
+            const float *ra = A + 3 * (st[1].off[iy] + st[2].off[iz]);
+            const float *rb = B + 3 * (st[1].off[iy] + st[2].off[iz]);
+            const __m256d wy = _mm256_set1_pd(st[1].wv[iy]),
+                          dy = _mm256_set1_pd(st[1].wd[iy]);
+            __m256d xv = _mm256_setzero_pd(), xg = xv, xt = xv;
+#define WS_CNODE4_(ix)                                                       \
+    do {                                                                     \
+        const __m256d fa_ =                                                  \
+            _mm256_cvtps_pd(_mm_loadu_ps(ra + 3 * st[0].off[ix]));           \
+        const __m256d d_ = _mm256_sub_pd(                                    \
+            _mm256_cvtps_pd(_mm_loadu_ps(rb + 3 * st[0].off[ix])), fa_);     \
+        const __m256d f_ = _mm256_fmadd_pd(vs, d_, fa_);                     \
+        const __m256d wx_ = _mm256_set1_pd(st[0].wv[ix]);                    \
+        xv = _mm256_fmadd_pd(wx_, f_, xv);                                   \
+        xg = _mm256_fmadd_pd(_mm256_set1_pd(st[0].wd[ix]), f_, xg);          \
+        xt = _mm256_fmadd_pd(wx_, d_, xt);                                   \
+    } while (0)
+            WS_CNODE4_(0);
+            WS_CNODE4_(1);
+            WS_CNODE4_(2);
+            WS_CNODE4_(3);
+#undef WS_CNODE4_
+            yv = _mm256_fmadd_pd(wy, xv, yv);
+            ygx = _mm256_fmadd_pd(wy, xg, ygx);
+            ygy = _mm256_fmadd_pd(dy, xv, ygy);
+            yt = _mm256_fmadd_pd(wy, xt, yt);
+        }
+        r0 = _mm256_fmadd_pd(wz, yv, r0);
+        r1 = _mm256_fmadd_pd(wz, ygx, r1);
+        r2 = _mm256_fmadd_pd(wz, ygy, r2);
+        r3 = _mm256_fmadd_pd(dz, yv, r3);
+        r4 = _mm256_fmadd_pd(wz, yt, r4);
+    }
+    _mm256_storeu_pd(q[0], r0);
+    _mm256_storeu_pd(q[1], r1);
+    _mm256_storeu_pd(q[2], r2);
+    _mm256_storeu_pd(q[3], r3);
+    _mm256_storeu_pd(q[4], r4);
+    /* the eval_sep layout: [c], [3 + 3c + axis], [12 + c] */
+    for (c = 0; c < 3; c++) {
+        out[c] = q[0][c];
+        out[3 + 3 * c + 0] = q[1][c];
+        out[3 + 3 * c + 1] = q[2][c];
+        out[3 + 3 * c + 2] = q[3][c];
+        out[12 + c] = q[4][c] * idt;
+    }
+}
+#endif
 
 static void eval_any(const axis_st st[3], const float *A, const float *B,
                      double s, double idt, double out[15])
@@ -303,22 +488,8 @@ static WS_INLINE void tri_ned(const size_t co[8], const float *a,
 }
 #endif
 
-#if defined(__SSE2__) && !defined(WS_NO_SIMD)
-/* The same arithmetic as tri_one, two lanes at a time: lane pair (u, v)
- * and (w, 0), on SSE2 (baseline on x86-64).  Bit-for-bit the scalar
- * operations per lane (no FMA contraction is introduced by intrinsics). */
-#define WS_GRID_SIMD 1
-static WS_INLINE __m128d ld_uv(const float *p)
-{
-    /* 8 bytes (u, v) through the may_alias __m64 type */
-    return _mm_cvtps_pd(_mm_loadl_pi(_mm_setzero_ps(), (const __m64 *)p));
-}
-static WS_INLINE __m128d ld_w(const float *p)
-{
-    return _mm_cvtps_pd(_mm_load_ss(p));
-}
-#define WS_LERP_(x, y, t) _mm_add_pd((x), _mm_mul_pd((t), _mm_sub_pd((y), (x))))
-
+#ifdef WS_GRID_SIMD
+/* tri_one on two lanes (see above). */
 static WS_INLINE void tri_two(const size_t co[8], const float *a,
                               const float *b, int w_lane, __m128d s,
                               const __m128d t[3], const __m128d ih[3],
@@ -422,8 +593,14 @@ static ws_status eval_inside(const grid_wind *gw, double tg,
         for (k = 0; k < 3; k++)
             axis_cubic(&st[k], (p[k] - gw->lo[k]) * gw->inv_h[k], gw->n[k],
                        gw->stride[k], gw->inv_h[k]);
-        if (st[0].m == 4 && st[1].m == 4 && st[2].m == 4)
-            eval_cubic4(st, A, B, s, inv_dt, r);
+        if (st[0].m == 4 && st[1].m == 4 && st[2].m == 4) {
+#ifdef WS_GRID_AVX2
+            if (gw->use_avx2)
+                eval_cubic4_avx2(st, A, B, s, inv_dt, r);
+            else
+#endif
+                eval_cubic4(st, A, B, s, inv_dt, r);
+        }
         else
             eval_any(st, A, B, s, inv_dt, r);
     } else {
@@ -448,6 +625,82 @@ static ws_status eval_inside(const grid_wind *gw, double tg,
     return WS_OK;
 }
 
+#ifdef WS_GRID_AVX2
+/* tri_one with all three components in one 4-lane register (u, v, w, and
+ * the next node's u, whose results are discarded), fused multiply-adds.
+ * Writes the F_E sample directly. */
+__attribute__((target("avx2,fma"))) static void
+tri_avx2(const size_t co[8], const float *a, const float *b,
+         const double t[3], const double ih[3], double s, double idt,
+         ws_wind_sample *out)
+{
+    const __m256d vs = _mm256_set1_pd(s), t0 = _mm256_set1_pd(t[0]),
+                  t1 = _mm256_set1_pd(t[1]), t2 = _mm256_set1_pd(t[2]);
+    __m256d f[8], d[8], ex0, ex1, ex2, ex3, c00, c10, c01, c11, h0, h1, c0,
+        c1, g0, g1, e0, e1, r[5];
+    double q[5][4];
+    int k;
+#define WS_LERP4_(x, y, tt) _mm256_fmadd_pd((tt), _mm256_sub_pd((y), (x)), (x))
+#define WS_NODE4_(k)                                                         \
+    do {                                                                     \
+        const __m256d fa_ = _mm256_cvtps_pd(_mm_loadu_ps(a + co[k]));        \
+        const __m256d fb_ = _mm256_cvtps_pd(_mm_loadu_ps(b + co[k]));        \
+        d[k] = _mm256_sub_pd(fb_, fa_);                                      \
+        f[k] = _mm256_fmadd_pd(vs, d[k], fa_);                               \
+    } while (0)
+    WS_NODE4_(0);
+    WS_NODE4_(1);
+    WS_NODE4_(2);
+    WS_NODE4_(3);
+    WS_NODE4_(4);
+    WS_NODE4_(5);
+    WS_NODE4_(6);
+    WS_NODE4_(7);
+#undef WS_NODE4_
+    ex0 = _mm256_sub_pd(f[1], f[0]);
+    ex1 = _mm256_sub_pd(f[3], f[2]);
+    ex2 = _mm256_sub_pd(f[5], f[4]);
+    ex3 = _mm256_sub_pd(f[7], f[6]);
+    c00 = _mm256_fmadd_pd(t0, ex0, f[0]);
+    c10 = _mm256_fmadd_pd(t0, ex1, f[2]);
+    c01 = _mm256_fmadd_pd(t0, ex2, f[4]);
+    c11 = _mm256_fmadd_pd(t0, ex3, f[6]);
+    g0 = WS_LERP4_(ex0, ex1, t1);
+    g1 = WS_LERP4_(ex2, ex3, t1);
+    h0 = _mm256_sub_pd(c10, c00);
+    h1 = _mm256_sub_pd(c11, c01);
+    c0 = _mm256_fmadd_pd(t1, h0, c00);
+    c1 = _mm256_fmadd_pd(t1, h1, c01);
+    r[0] = WS_LERP4_(c0, c1, t2);
+    r[1] = _mm256_mul_pd(WS_LERP4_(g0, g1, t2), _mm256_set1_pd(ih[0]));
+    r[2] = _mm256_mul_pd(WS_LERP4_(h0, h1, t2), _mm256_set1_pd(ih[1]));
+    r[3] = _mm256_mul_pd(_mm256_sub_pd(c1, c0), _mm256_set1_pd(ih[2]));
+    e0 = WS_LERP4_(WS_LERP4_(d[0], d[1], t0), WS_LERP4_(d[2], d[3], t0), t1);
+    e1 = WS_LERP4_(WS_LERP4_(d[4], d[5], t0), WS_LERP4_(d[6], d[7], t0), t1);
+    r[4] = _mm256_mul_pd(WS_LERP4_(e0, e1, t2), _mm256_set1_pd(idt));
+#undef WS_LERP4_
+    for (k = 0; k < 5; k++)
+        _mm256_storeu_pd(q[k], r[k]);
+    /* (u, v, w) -> NED rows 1, 0, 2 (w with -1); site x, y, z -> NED
+     * columns 1, 0, 2 (z with -1) */
+    out->wind_ned_mps[0] = q[0][1];
+    out->wind_ned_mps[1] = q[0][0];
+    out->wind_ned_mps[2] = -q[0][2];
+    out->grad_ned_ps[0] = q[2][1];
+    out->grad_ned_ps[1] = q[1][1];
+    out->grad_ned_ps[2] = -q[3][1];
+    out->grad_ned_ps[3] = q[2][0];
+    out->grad_ned_ps[4] = q[1][0];
+    out->grad_ned_ps[5] = -q[3][0];
+    out->grad_ned_ps[6] = -q[2][2];
+    out->grad_ned_ps[7] = -q[1][2];
+    out->grad_ned_ps[8] = q[3][2];
+    out->dwdt_ned_mps2[0] = q[4][1];
+    out->dwdt_ned_mps2[1] = q[4][0];
+    out->dwdt_ned_mps2[2] = -q[4][2];
+}
+#endif
+
 /* The common case, kept short: trilinear, strictly inside the box. */
 static ws_status trilinear_inside(const grid_wind *gw, double tg,
                                   const double p[3], ws_wind_sample *out)
@@ -469,6 +722,12 @@ static ws_status trilinear_inside(const grid_wind *gw, double tg,
     }
     A += 3 * base;
     B += 3 * base;
+#ifdef WS_GRID_AVX2
+    if (gw->use_avx2) {
+        tri_avx2(gw->corner, A, B, t, gw->inv_h, s, idt, out);
+        return WS_OK;
+    }
+#endif
 #ifdef WS_GRID_SIMD
     {
         const __m128d vt[3] = {_mm_set1_pd(t[0]), _mm_set1_pd(t[1]),
@@ -477,32 +736,33 @@ static ws_status trilinear_inside(const grid_wind *gw, double tg,
                                 _mm_set1_pd(gw->inv_h[1]),
                                 _mm_set1_pd(gw->inv_h[2])};
         const __m128d vs = _mm_set1_pd(s), vidt = _mm_set1_pd(idt);
+        const __m128d neg = _mm_set1_pd(-0.0);
         __m128d uv[5], w0[5];
-        double q[2];
         tri_two(gw->corner, A, B, 0, vs, vt, vih, vidt, uv);
         tri_two(gw->corner, A + 2, B + 2, 1, vs, vt, vih, vidt, w0);
         /* lanes: uv = (u, v) -> NED rows 1, 0; w -> row 2 with sign -1;
-         * site x, y, z -> NED columns 1, 0, 2 (z with -1) */
-        _mm_storeu_pd(q, uv[0]);
-        out->wind_ned_mps[0] = q[1];
-        out->wind_ned_mps[1] = q[0];
-        out->wind_ned_mps[2] = -_mm_cvtsd_f64(w0[0]);
-        _mm_storeu_pd(q, uv[1]); /* d/dx */
-        out->grad_ned_ps[1] = q[1];
-        out->grad_ned_ps[4] = q[0];
-        out->grad_ned_ps[7] = -_mm_cvtsd_f64(w0[1]);
-        _mm_storeu_pd(q, uv[2]); /* d/dy */
-        out->grad_ned_ps[0] = q[1];
-        out->grad_ned_ps[3] = q[0];
-        out->grad_ned_ps[6] = -_mm_cvtsd_f64(w0[2]);
-        _mm_storeu_pd(q, uv[3]); /* d/dz */
-        out->grad_ned_ps[2] = -q[1];
-        out->grad_ned_ps[5] = -q[0];
-        out->grad_ned_ps[8] = _mm_cvtsd_f64(w0[3]);
-        _mm_storeu_pd(q, uv[4]); /* d/dt */
-        out->dwdt_ned_mps2[0] = q[1];
-        out->dwdt_ned_mps2[1] = q[0];
-        out->dwdt_ned_mps2[2] = -_mm_cvtsd_f64(w0[4]);
+         * site x, y, z -> NED columns 1, 0, 2 (z with -1).  Halves are
+         * stored straight into the sample (storel: lane 0, storeh: 1). */
+        w0[0] = _mm_xor_pd(w0[0], neg);
+        w0[1] = _mm_xor_pd(w0[1], neg);
+        w0[2] = _mm_xor_pd(w0[2], neg);
+        w0[4] = _mm_xor_pd(w0[4], neg);
+        uv[3] = _mm_xor_pd(uv[3], neg);
+        _mm_storeh_pd(&out->wind_ned_mps[0], uv[0]);
+        _mm_storel_pd(&out->wind_ned_mps[1], uv[0]);
+        _mm_storel_pd(&out->wind_ned_mps[2], w0[0]);
+        _mm_storeh_pd(&out->grad_ned_ps[1], uv[1]); /* d/dx */
+        _mm_storel_pd(&out->grad_ned_ps[4], uv[1]);
+        _mm_storel_pd(&out->grad_ned_ps[7], w0[1]);
+        _mm_storeh_pd(&out->grad_ned_ps[0], uv[2]); /* d/dy */
+        _mm_storel_pd(&out->grad_ned_ps[3], uv[2]);
+        _mm_storel_pd(&out->grad_ned_ps[6], w0[2]);
+        _mm_storeh_pd(&out->grad_ned_ps[2], uv[3]); /* -d/dz */
+        _mm_storel_pd(&out->grad_ned_ps[5], uv[3]);
+        _mm_storel_pd(&out->grad_ned_ps[8], w0[3]);
+        _mm_storeh_pd(&out->dwdt_ned_mps2[0], uv[4]); /* d/dt */
+        _mm_storel_pd(&out->dwdt_ned_mps2[1], uv[4]);
+        _mm_storel_pd(&out->dwdt_ned_mps2[2], w0[4]);
     }
 #else
     tri_ned(gw->corner, A + 0, B + 0, t, gw->inv_h, s, idt, 1, 1.0, out);
@@ -563,7 +823,10 @@ static ws_status grid_sample(const void *impl, double t_s,
                     grad[k] = 0.0;
             } else {
                 double b = sb * sb * (3.0 - 2.0 * sb);
-                double db = 6.0 * sb * (1.0 - sb) * gw->inv_blend / d;
+                /* d can underflow to 0 a subnormal distance outside; then
+                 * b = b' = 0 and the point is on the face */
+                double db = d > 0.0 ? 6.0 * sb * (1.0 - sb) * gw->inv_blend / d
+                                    : 0.0;
                 for (i = 0; i < 3; i++) {
                     double diff = gw->amb_enu[i] - val[i];
                     for (j = 0; j < 3; j++)
@@ -642,6 +905,13 @@ ws_status ws_wind_create_grid(const ws_grid *g, const ws_grid_wind_opts *opts,
     if (!gw)
         return ws__error(err, WS_E_NOMEM, "out of memory");
     gw->g = g;
+#ifdef WS_GRID_AVX2
+    __builtin_cpu_init();
+    gw->use_avx2 = __builtin_cpu_supports("avx2") &&
+                   __builtin_cpu_supports("fma");
+#else
+    gw->use_avx2 = 0;
+#endif
     gw->interp = o.interp;
     gw->outside = o.outside;
     gw->time_clamp = o.time_clamp;
