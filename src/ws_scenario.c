@@ -11,6 +11,7 @@
 #include "ws_scenario_int.h"
 
 #include <ctype.h>
+#include <locale.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -170,6 +171,15 @@ ws_status ws__scn_push(ws__traj *t, const double *row)
     return WS_OK;
 }
 
+
+/* All 7 gains finite, field by field (a pointer walk from kE_zdot across
+ * the struct's members would be undefined behaviour). */
+static int gains_finite(const ws_control_gains *g)
+{
+    const double k[7] = {g->kE_zdot, g->kR_ydot, g->kR_psi, g->kA_ydot,
+                         g->kA_phi,  g->kT_xdot, g->kE_theta};
+    return ws__all_finite(k, 7);
+}
 static void traj_clear(ws__traj *t)
 {
     free(t->rows);
@@ -497,7 +507,7 @@ ws_status ws_scenario_create(const ws_scenario_spec *spec,
         }
     } else {
         if (spec->gains.struct_size != sizeof spec->gains ||
-            !ws__all_finite(&spec->gains.kE_zdot, 7)) {
+            !gains_finite(&spec->gains)) {
             free(sc);
             return ws__error(err, WS_E_VERSION,
                              "spec.gains not initialised "
@@ -870,6 +880,24 @@ static void results_reset(ws_scenario_results *r, int32_t phase)
     r->climb_airspeed_mps = r->climb_theta_rad = NAN;
 }
 
+
+/* The 11 RMS values, in the order the frame loop accumulates them (v[0..10]
+ * there), into the named fields: per field, not by walking a pointer from
+ * theta_rad across the struct (undefined behaviour). */
+static void set_cell_sd(ws_cell_sd *c, const double d[11])
+{
+    c->theta_rad = d[0];
+    c->phi_rad = d[1];
+    c->psi_rad = d[2];
+    c->beta_rad = d[3];
+    c->alpha_rad = d[4];
+    c->thrust_ratio = d[5];
+    c->sink_rate_mps = d[6];
+    c->dWx_dx_ps = d[7];
+    c->dWx_dz_ps = d[8];
+    c->dWz_dx_ps = d[9];
+    c->dWz_dz_ps = d[10];
+}
 static ws_status run_approach(ws_scenario *sc)
 {
     const ws_scenario_spec *p = &sc->spec;
@@ -904,14 +932,11 @@ static ws_status run_approach(ws_scenario *sc)
     r->ffactor_peak = ar.F_peak;
     ws__scn_ffactor_1km(&sc->traj[0], &r->ffactor_1km_peak);
     r->cell.n_frames = ar.cell.n;
-    if (ar.cell.n > 0) {
-        double *d = &r->cell.theta_rad;
+    {
+        double d[11];
         for (i = 0; i < 11; i++)
-            d[i] = sqrt(ar.cell.s[i] / ar.cell.n);
-    } else {
-        double *d = &r->cell.theta_rad;
-        for (i = 0; i < 11; i++)
-            d[i] = NAN;
+            d[i] = ar.cell.n > 0 ? sqrt(ar.cell.s[i] / ar.cell.n) : NAN;
+        set_cell_sd(&r->cell, d);
     }
     r->end_time_s = ar.end_t;
     r->end_x_m = ar.end_s;
@@ -1037,39 +1062,88 @@ static ws_status check_flight(const ws_scenario *sc, int32_t flight,
     return WS_OK;
 }
 
+/* "%.10g" of v into buf, with '.' as the decimal point whatever the
+ * host's LC_NUMERIC (a decimal comma would break the CSV): the locale's
+ * decimal point string, possibly several bytes, is replaced by '.'.  %g
+ * never groups digits, so the point is the only locale-dependent part.
+ * Never calls setlocale.  Returns the length, or -1. */
+static int fmt_c_locale(char *buf, size_t cap, double v)
+{
+    const char *dp = localeconv()->decimal_point;
+    int len = snprintf(buf, cap, "%.10g", v);
+    if (len < 0 || (size_t)len >= cap)
+        return -1;
+    if (dp && dp[0] && strcmp(dp, ".") != 0) {
+        char *at = strstr(buf, dp);
+        if (at) {
+            size_t dl = strlen(dp);
+            *at = '.';
+            memmove(at + 1, at + dl, strlen(at + dl) + 1);
+            len -= (int)(dl - 1);
+        }
+    }
+    return len;
+}
+
+/* Written to "<path>.tmp" and renamed over path only when every byte was
+ * written and the file closed cleanly: a failed write (disk full, file
+ * size limit) removes the partial file and leaves an existing path
+ * untouched, as ws_grid_export_netcdf does. */
 ws_status ws_scenario_write_csv(const ws_scenario *sc, int32_t flight,
                                 const char *path, ws_error *err)
 {
     FILE *fp;
     int32_t i, j;
+    int bad = 0;
+    char *tmp;
+    size_t plen;
     ws_status rc = check_flight(sc, flight, path, err);
     const ws__traj *t;
     if (rc != WS_OK)
         return rc;
     t = &sc->traj[flight];
-    fp = fopen(path, "w");
-    if (!fp)
+    plen = strlen(path);
+    tmp = malloc(plen + 5);
+    if (!tmp)
+        return ws__error(err, WS_E_NOMEM, "out of memory");
+    memcpy(tmp, path, plen);
+    memcpy(tmp + plen, ".tmp", 5);
+    fp = fopen(tmp, "w");
+    if (!fp) {
+        free(tmp);
         return ws__error(err, WS_E_IO, "cannot open '%s' for writing", path);
-    for (j = 0; j < WS_TRAJ_NCOLS; j++) {
-        fwrite(COLS[j], 1, strlen(COLS[j]), fp);
-        fputc(j + 1 < WS_TRAJ_NCOLS ? ',' : '\n', fp);
     }
-    for (i = 0; i < t->n; i++) {
+    for (j = 0; j < WS_TRAJ_NCOLS && !bad; j++) {
+        size_t cl = strlen(COLS[j]);
+        bad |= fwrite(COLS[j], 1, cl, fp) != cl;
+        bad |= fputc(j + 1 < WS_TRAJ_NCOLS ? ',' : '\n', fp) == EOF;
+    }
+    for (i = 0; i < t->n && !bad; i++) {
         const double *row = t->rows + (size_t)i * WS_TRAJ_NCOLS;
-        for (j = 0; j < WS_TRAJ_NCOLS; j++) {
+        for (j = 0; j < WS_TRAJ_NCOLS && !bad; j++) {
             char buf[40];
-            int len = snprintf(buf, sizeof buf, "%.10g%c", row[j],
-                               j + 1 < WS_TRAJ_NCOLS ? ',' : '\n');
-            if (len > 0)
-                fwrite(buf, 1, (size_t)len, fp);
+            int len = fmt_c_locale(buf, sizeof buf - 1, row[j]);
+            if (len < 0) {
+                bad = 1;
+                break;
+            }
+            buf[len++] = j + 1 < WS_TRAJ_NCOLS ? ',' : '\n';
+            bad |= fwrite(buf, 1, (size_t)len, fp) != (size_t)len;
         }
     }
-    if (ferror(fp)) {
-        fclose(fp);
+    bad |= ferror(fp) != 0;
+    bad |= fclose(fp) != 0;
+    if (bad) {
+        remove(tmp);
+        free(tmp);
         return ws__error(err, WS_E_IO, "write error on '%s'", path);
     }
-    if (fclose(fp) != 0)
-        return ws__error(err, WS_E_IO, "cannot close '%s'", path);
+    if (rename(tmp, path) != 0) {
+        remove(tmp);
+        free(tmp);
+        return ws__error(err, WS_E_IO, "cannot replace '%s'", path);
+    }
+    free(tmp);
     return WS_OK;
 }
 
