@@ -55,6 +55,7 @@ int main(void)
     double step[31], der[31], wnd[31];
     int r, n, N = getenv("WS_BENCH_N") ? atoi(getenv("WS_BENCH_N")) : 20000;
     volatile double sink = 0.0;
+    long bad = 0;
 
     ws_sim_config_init(&cfg);
     ws_aircraft_generic(&ac);
@@ -68,12 +69,25 @@ int main(void)
     x0.thrust_N = 60000.0;
     memset(&u, 0, sizeof u);
     u.thrust_cmd = 60000.0;
+  for (int variant = 0; variant < 2; variant++) {
+    if (variant == 1) {
+        /* the same with a constant density: no pow() per evaluation */
+        ws_sim_free(sim);
+        cfg.density_mode = WS_DENSITY_CONSTANT;
+        ws_sim_create(&cfg, &ac, w, &sim, NULL);
+    }
     for (r = 0; r < 31; r++) {
         double t0;
         ws_sim_set_state(sim, &x0);
         t0 = now_ns();
-        for (n = 0; n < N; n++)
-            ws_step(sim, 0.02, &u);    /* max_substep 0.02: one RK4 step */
+        /* 10 s flights (500 steps) from the same start: every step must
+         * succeed, or a failing (cheap) step would flatter the figure */
+        for (n = 0; n < N; n++) {
+            if (n % 500 == 0)
+                ws_sim_set_state(sim, &x0);
+            if (ws_step(sim, 0.02, &u) != WS_OK)  /* one RK4 step */
+                bad++;
+        }
         step[r] = (now_ns() - t0) / N;
         ws_sim_get_state(sim, &x);
         sink += x.pos_ned_m[0];
@@ -94,6 +108,13 @@ int main(void)
         wnd[r] = (now_ns() - t0) / N;
     }
     x0.time_s = 0.0;
+    if (variant == 1) {
+        qsort(step, 31, sizeof(double), cmp);
+        qsort(der, 31, sizeof(double), cmp);
+        printf("bench_step: with WS_DENSITY_CONSTANT: RK4 ws_step median %.0f ns, "
+               "ws_derivatives median %.0f ns\n", step[15], der[15]);
+        break;
+    }
     qsort(step, 31, sizeof(double), cmp);
     qsort(der, 31, sizeof(double), cmp);
     qsort(wnd, 31, sizeof(double), cmp);
@@ -103,7 +124,12 @@ int main(void)
            der[15]);
     printf("bench_step: of which the wind callback (1 sample):  median %.0f ns "
            "(4 per RK4 step)\n", wnd[15]);
+  }
     ws_sim_free(sim);
     ws_wind_free(w);
+    if (bad) {
+        fprintf(stderr, "bench_step: %ld steps failed: figures invalid\n", bad);
+        return 1;
+    }
     return sink == 12345.0;
 }

@@ -58,6 +58,7 @@ static int cmp(const void *a, const void *b)
 }
 
 static volatile double sink;
+static long failed_steps;   /* bench program only: not library state */
 
 static double bench_sample(const ws_wind *w, int N)
 {
@@ -107,8 +108,14 @@ static double time_steps(ws_sim *sim, const ws_state *x0,
     int n;
     ws_sim_set_state(sim, x0);
     t0 = now_ns();
-    for (n = 0; n < N; n++)
-        ws_step(sim, 0.02, u); /* max_substep 0.02: one RK4 step */
+    /* 10 s flights from the same start: a failing step (below ground,
+     * outside the grid) is cheap and would flatter the figure */
+    for (n = 0; n < N; n++) {
+        if (n % 500 == 499)
+            ws_sim_set_state(sim, x0);
+        if (ws_step(sim, 0.02, u) != WS_OK) /* one RK4 step */
+            failed_steps++;
+    }
     t0 = (now_ns() - t0) / N;
     ws_sim_get_state(sim, &x);
     sink += x.pos_ned_m[0];
@@ -362,5 +369,10 @@ int main(int argc, char **argv)
     ws_wind_free(zc);
     ws_wind_free(grd);
     ws_grid_free(grid);
+    if (failed_steps) {
+        fprintf(stderr, "bench_turb: %ld steps failed: step figures invalid\n",
+                failed_steps);
+        return 1;
+    }
     return sink == 12345.0;
 }
