@@ -339,8 +339,6 @@ class ws_turb_info(Structure):
 class ws_turb_field_params(Structure):
     _fields_ = [("struct_size", c_uint32),
                 ("n_modes", c_int32),
-                ("keep_spectrum", c_int32),
-                ("reserved_", c_int32),
                 ("seed", c_uint64),
                 ("sigma_mps", c_double),
                 ("scale_m", c_double),
@@ -358,7 +356,6 @@ class ws_turb_field_info(Structure):
                 ("n_modes", c_int32),
                 ("reserved_", c_int32),
                 ("spectrum_gain", c_double),
-                ("sigma_band_mps", c_double),
                 ("grad_rms_ps", c_double)]
 
 
