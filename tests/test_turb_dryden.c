@@ -177,6 +177,11 @@ static void test_errors(void **st)
     p.spacing_m = 1e-3; /* 65536 m / 1 mm: too many nodes */
     assert_int_equal(ws_wind_create_turb_mil(&p, &w, &e), WS_E_RANGE);
     ws_turb_params_init(&p);
+    p.use_custom = 1; /* absurdly short scales: automatic spacing underflows */
+    p.sigma_mps[0] = p.sigma_mps[1] = p.sigma_mps[2] = 1.0;
+    p.scale_m[0] = p.scale_m[1] = p.scale_m[2] = 1e-320;
+    assert_int_equal(ws_wind_create_turb_mil(&p, &w, &e), WS_E_RANGE);
+    ws_turb_params_init(&p);
     p.use_custom = 1; /* scales left at 0 */
     assert_int_equal(ws_wind_create_turb_mil(&p, &w, &e), WS_E_RANGE);
     /* not a MIL wind */
@@ -467,8 +472,8 @@ static void check_spectra(int form)
         assert_true(info.band_gain[ch] >= 1.0);
         assert_true(info.band_gain[ch] < 1.06);
     }
-    /* Bands of 8 bins from bin 2 up to Omega = 0.2 rad/m (0.4 for u, v, w:
-     * where node interpolation and host aliasing stay < 2 %).  Each bin of
+    /* Bands of 8 bins from bin 2 up to Omega = 0.4 rad/m (where the node
+     * interpolation and host aliasing stay < 2 %).  Each bin of
      * a Hann-windowed segment is a chi^2_2 / 2 variable; Hann makes
      * neighbours correlated, so count 8 bins as 4 independent: the band
      * mean over K = nseg * NSEED segments has relative sd
@@ -479,7 +484,7 @@ static void check_spectra(int form)
         double sd = 1.0 / sqrt(4.0 * K), tol = 4 * sd + 0.03;
         double dom = 2 * PI / (M * dxi);
         for (ch = 0; ch < 6; ch++) {
-            double ommax = ch < 3 ? 0.4 : 0.2;
+            double ommax = 0.4;
             int j0;
             for (j0 = 2; (j0 + 8) * dom <= ommax; j0 += 8) {
                 double est = 0, mod = 0, gain = 1.0;
@@ -671,6 +676,93 @@ static void test_rates_in_air_data(void **st)
     ws_wind_free(w);
 }
 
+/* Host frame rate: the same turbulent flight flown by a 50 Hz and a 20 Hz
+ * host.  With max_substep_s = 0.01 both hosts take the same RK4 substeps
+ * (2 per 0.02 s frame, 5 per 0.05 s frame), and since the turbulence is a
+ * pure function of (t, X) the two flights coincide at the shared instants
+ * to the rounding of t (a stepped shaping filter, drawing its noise once
+ * per host frame, could not pass this).  The turbulence-induced deviation
+ * from the flight without turbulence is compared so the check is sharp. */
+static void fly_rate(const ws_wind *w, double dt, double substep, int n_out,
+                     double every, double *out)
+{
+    ws_sim_config cfg;
+    ws_aircraft ac;
+    ws_sim *sim;
+    ws_state x0, x;
+    ws_controls u;
+    int i, k = 0, per = (int)(every / dt + 0.5);
+    ws_sim_config_init(&cfg);
+    cfg.max_substep_s = substep;
+    ws_aircraft_generic(&ac);
+    ws_assert_ok(ws_sim_create(&cfg, &ac, w, &sim, NULL));
+    memset(&x0, 0, sizeof x0);
+    x0.vel_air_body_mps[0] = 70.0;
+    x0.vel_air_body_mps[2] = 5.0;
+    x0.euler_rad[1] = 0.07;
+    x0.euler_rad[2] = 0.7;
+    x0.pos_ned_m[2] = -300.0;
+    x0.thrust_N = 50000.0;
+    memset(&u, 0, sizeof u);
+    u.thrust_cmd = 50000.0;
+    ws_assert_ok(ws_sim_set_state(sim, &x0));
+    for (i = 1; k < n_out; i++) {
+        ws_assert_ok(ws_step(sim, dt, &u));
+        if (i % per == 0) {
+            ws_assert_ok(ws_sim_get_state(sim, &x));
+            out[4 * k + 0] = x.vel_air_body_mps[2];
+            out[4 * k + 1] = x.omega_body_radps[0];
+            out[4 * k + 2] = x.omega_body_radps[1];
+            out[4 * k + 3] = x.pos_ned_m[2];
+            k++;
+        }
+    }
+    ws_sim_free(sim);
+}
+
+static void test_flight_frame_rate(void **st)
+{
+    enum { NOUT = 30 }; /* 6 s, compared every 0.2 s */
+    const double SUB = 0.01;
+    ws_turb_params p;
+    ws_wind *t, *c, *sum;
+    const ws_wind *parts[2];
+    double zero[3] = {0, 0, 0};
+    double a50[4 * NOUT], a20[4 * NOUT], b50[4 * NOUT], b20[4 * NOUT];
+    int ch, k;
+    (void)st;
+    base_params(&p, WS_TURB_DRYDEN, 17);
+    p.clock = WS_TURB_CLOCK_TRACK;
+    p.spacing_m = 1.0;
+    ws_assert_ok(ws_wind_create_turb_mil(&p, &t, NULL));
+    ws_assert_ok(ws_wind_create_constant(zero, &c, NULL));
+    parts[0] = c;
+    parts[1] = t;
+    ws_assert_ok(ws_wind_create_sum(parts, 2, &sum, NULL));
+    fly_rate(sum, 0.02, SUB, NOUT, 0.2, a50);
+    fly_rate(sum, 0.05, SUB, NOUT, 0.2, a20);
+    fly_rate(c, 0.02, SUB, NOUT, 0.2, b50);
+    fly_rate(c, 0.05, SUB, NOUT, 0.2, b20);
+    for (ch = 0; ch < 4; ch++) {
+        double d2 = 0, e2 = 0;
+        for (k = 0; k < NOUT; k++) {
+            double d50 = a50[4 * k + ch] - b50[4 * k + ch];
+            double d20 = a20[4 * k + ch] - b20[4 * k + ch];
+            d2 += d50 * d50;
+            e2 += (d50 - d20) * (d50 - d20);
+        }
+        /* a real response (not a trivially zero one), reproduced by the
+         * other host rate to ~1e-9 of itself */
+        assert_true(sqrt(d2 / NOUT) > (ch == 2 ? 1e-4 : 1e-2));
+        if (!(sqrt(e2) <= 1e-9 * sqrt(d2)))
+            fail_msg("channel %d: rms deviation %.3g, 50/20 Hz mismatch %.3g",
+                     ch, sqrt(d2 / NOUT), sqrt(e2 / NOUT));
+    }
+    ws_wind_free(sum);
+    ws_wind_free(c);
+    ws_wind_free(t);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -685,6 +777,7 @@ int main(void)
         cmocka_unit_test(test_spectra_von_karman),
         cmocka_unit_test(test_flights),
         cmocka_unit_test(test_rates_in_air_data),
+        cmocka_unit_test(test_flight_frame_rate),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -39,10 +39,13 @@ __all__ = [
     "Autopilot", "reference_rates", "outside_cone", "outcome_name",
     "severity_name", "severity_classify", "path_preset", "ScenarioSpec",
     "Scenario", "traj_column_names", "TrimResult", "trim", "linear_modes",
-    "parallel_map", "turb_w20", "turb_mil_low_altitude", "TurbParams", "TurbFieldParams",
+    "parallel_map", "turb_w20", "turb_mil_low_altitude", "TurbParams",
+    "TurbFieldParams",
     "make_state", "state_dict", "shear_terms", "STATE_NAMES",
     "STATE_INDEX", "STATUS", "UNITS", "struct_to_dict",
 ]
+
+__version__ = "0.1.0"   # = WS_VERSION_STRING of the header it binds
 
 STATE_INDEX = {n: i for i, n in enumerate(STATE_NAMES)}
 NSTATE_ALL = WS_NSTATE + 1  # with time
@@ -547,16 +550,28 @@ class Wind(_Handle):
         pos = np.asarray(pos_ned_m, dtype=float)
         if pos.ndim == 1:
             return self._sample1(float(t_s), pos)
-        pos = pos.reshape(-1, 3)
+        pos = np.ascontiguousarray(pos, dtype=np.float64).reshape(-1, 3)
         n = pos.shape[0]
         ts = np.broadcast_to(np.asarray(t_s, dtype=float), (n,))
-        W = np.empty((n, 3))
-        G = np.empty((n, 3, 3))
-        D = np.empty((n, 3))
+        out = np.empty(n, dtype=_dtype(ws_wind_sample))
+        fn, h = _L().ws_wind_sample_at, self.handle
+        PD = ctypes.POINTER(ctypes.c_double)
+        pbase, obase = pos.ctypes.data, out.ctypes.data
+        osz = ctypes.sizeof(ws_wind_sample)
         for k in range(n):
-            s = self._sample1(float(ts[k]), pos[k])
-            W[k], G[k], D[k] = s
-        return WindSample(W, G, D)
+            # the library writes each sample straight into its row
+            rc = fn(h, float(ts[k]), ctypes.cast(pbase + 24 * k, PD),
+                    ws_wind_sample.from_address(obase + k * osz))
+            if rc < 0:
+                self._reraise_callback(rc, "ws_wind_sample_at")
+                p = pos[k]
+                raise WindshearError(rc, "%s at point %d: t = %g s, pos_ned"
+                                     " = (%g, %g, %g) m" % (
+                                         strerror(rc), k, ts[k], p[0], p[1],
+                                         p[2]), "ws_wind_sample_at")
+        return WindSample(out["wind_ned_mps"].copy(),
+                          out["grad_ned_ps"].reshape(n, 3, 3).copy(),
+                          out["dwdt_ned_mps2"].copy())
 
     def _sample1(self, t, p):
         s = ws_wind_sample()
@@ -640,6 +655,15 @@ class Grid(_Handle):
         data = bytes(data)
         buf = ctypes.create_string_buffer(data, len(data))
         return cls._load("ws_grid_load_buffer", buf, len(data))
+
+    @classmethod
+    def join_time(cls, *parts):
+        """One grid with the snapshots of parts (same lattice, increasing
+        times), e.g. the four 5AU18xx files for time interpolation."""
+        if len(parts) == 1 and isinstance(parts[0], (list, tuple)):
+            parts = tuple(parts[0])
+        arr = (ctypes.c_void_p * len(parts))(*[p.handle for p in parts])
+        return cls._load("ws_grid_join_time", arr, len(parts))
 
     @classmethod
     def import_netcdf(cls, path):
@@ -884,6 +908,14 @@ def _jaws_analytic(cls):
     return cls._create("ws_jaws_wind_create_analytic")
 
 
+def _wind_grid(cls, grid, **opts):
+    """Wind.grid(grid_or_path, **opts): a gridded wind from a Grid or a
+    grid file (loaded and kept alive by the wind); opts as Grid.wind."""
+    g = grid if isinstance(grid, Grid) else Grid.load(grid)
+    return g.wind(**opts)
+
+
+Wind.grid = classmethod(_wind_grid)
 Wind.microburst = classmethod(_microburst)
 Wind.jaws_analytic = classmethod(_jaws_analytic)
 
@@ -939,15 +971,21 @@ class Trajectory:
 
     t      (n,) s
     x      (n, 15) states in ws_state order (x[:, 0] == t)
+    xdot   (n, 15) d(state)/dt at each state with the controls held over
+           the step that follows it (ws_derivatives; xdot[:, 0] == 1);
+           None when run(..., air=False)
     air    (n,) structured array with ws_air_data's fields at each state
            (air['alpha_rad'], air['wind']['wind_ned_mps'] (n, 3), ...);
            None when run(..., air=False)
+    shear  (n,) structured array of ws_shear_terms at each state
+           (run(..., shear=True); else None)
     status the last ws_step status (0, or a WS_EVENT_* that ended the run)
     traj['u'], traj['z'], ... give state columns by STATE_NAMES.
     """
 
-    def __init__(self, t, x, air, status):
+    def __init__(self, t, x, air, status, xdot=None, shear=None):
         self.t, self.x, self.air, self.status = t, x, air, status
+        self.xdot, self.shear = xdot, shear
 
     def __getitem__(self, name):
         return self.x[:, STATE_INDEX[name]]
@@ -1082,15 +1120,20 @@ class Sim(_Handle):
         return self._check(_L().ws_step(self.handle, float(dt_s), u),
                            "ws_step")
 
-    def run(self, n, dt_s, controls=None, air=True, stop_on_event=True):
+    def run(self, n, dt_s, controls=None, air=True, stop_on_event=True,
+            shear=False):
         """n steps of dt_s.  controls: None, one set (Controls, dict, 5
         numbers), an (n, 5) schedule, or a function f(t, x) -> controls
         called before each step.  Returns a Trajectory of the n + 1
-        states (fewer if an event stopped the run).  If a step fails
-        (e.g. WS_E_OUTSIDE when a grid wind is left), the WindshearError
-        has a .trajectory attribute with the states flown so far (its last
-        state is the sim's state; if only the air data failed there, that
-        row of .air is NaN)."""
+        states (fewer if an event stopped the run) with, for air=True,
+        the derivatives and air data at each state (one ws_derivatives
+        call per state, with the controls of the step that follows; the
+        last state uses the last controls) and, for shear=True, the
+        ws_shear_terms_at record at each state.  If a call fails (e.g.
+        WS_E_OUTSIDE when a grid wind is left), the WindshearError has a
+        .trajectory attribute with the states flown so far (its last state
+        is the sim's state; if only its evaluation failed, that row of
+        .air/.xdot/.shear is NaN)."""
         n = int(n)
         if callable(controls) and not isinstance(controls, ws_controls):
             get_u = lambda k, t, x: _to_ccontrols(controls(t, x))  # noqa
@@ -1104,61 +1147,94 @@ class Sim(_Handle):
                         raise ValueError("control schedule must be (n, 5)")
                     sched = [_to_ccontrols(r) for r in a]
             if sched is not None:
-                get_u = lambda k, t, x: sched[k]  # noqa
+                get_u = lambda k, t, x: sched[min(k, n - 1)]  # noqa
             else:
                 u0 = _to_ccontrols(controls)
                 get_u = lambda k, t, x: u0  # noqa
-        xs = np.empty((n + 1, NSTATE_ALL))
-        adt = _dtype(ws_air_data)
-        airs = np.zeros(n + 1, dtype=adt) if air else None
         L = _L()
         h = self.handle
-        step, get_state, get_air = L.ws_step, L.ws_sim_get_state, \
-            L.ws_sim_air_data
+        xs = np.empty((n + 1, NSTATE_ALL))
+        xds = np.full((n + 1, NSTATE_ALL), np.nan) if air else None
+        adt = _dtype(ws_air_data)
+        airs = np.zeros(n + 1, dtype=adt) if air else None
+        sdt = _dtype(ws_shear_terms)
+        shs = np.zeros(n + 1, dtype=sdt) if shear else None
+        whandle = self._wind.handle if self._wind is not None else None
         # The library writes straight into the numpy rows (same layout as
-        # the mirrors: ws_state is 15 doubles, airs has ws_air_data's dtype).
-        xbase, xsz = xs.ctypes.data, ctypes.sizeof(ws_state)
+        # the mirrors: ws_state is 15 doubles, the structured arrays have
+        # the mirrors' dtypes).
+        xsz = ctypes.sizeof(ws_state)
+        xbase = xs.ctypes.data
+        xdbase = xds.ctypes.data if air else 0
         abase = airs.ctypes.data if air else 0
         asz = ctypes.sizeof(ws_air_data)
-        self._check(get_state(h, ws_state.from_address(xbase)),
-                    "ws_sim_get_state")
+        sbase = shs.ctypes.data if shear else 0
+        ssz = ctypes.sizeof(ws_shear_terms)
+        dsz = ctypes.sizeof(ctypes.c_double)
+        PD = ctypes.POINTER(ctypes.c_double)
+        step, get_state, deriv = L.ws_step, L.ws_sim_get_state, \
+            L.ws_derivatives
+        shear_at = L.ws_shear_terms_at
+        dt = float(dt_s)
         status = 0
         k = 0
-        dt = float(dt_s)
-        if air:
-            u = get_u(0, xs[0, 0], xs[0])
-            self._check(get_air(h, u, ws_air_data.from_address(abase)),
-                        "ws_sim_air_data")
 
-        def fail(rc, func):
-            # attach what was flown up to the failing step
+        def fail(rc, func, nan_row=False):
+            if nan_row:
+                for arr in (airs, shs):
+                    if arr is not None:
+                        arr[k:k + 1].view(np.float64)[:] = np.nan
             try:
                 self._check(rc, func)
             except WindshearError as e:
-                e.trajectory = Trajectory(xs[:k + 1, 0].copy(), xs[:k + 1],
-                                          airs[:k + 1] if air else None, rc)
+                e.trajectory = Trajectory(
+                    xs[:k + 1, 0].copy(), xs[:k + 1],
+                    airs[:k + 1] if air else None, rc,
+                    xds[:k + 1] if air else None,
+                    shs[:k + 1] if shear else None)
                 raise
 
+        def evaluate(k, u):
+            xa = xbase + k * xsz
+            if air:
+                rc = deriv(h, ws_state.from_address(xa), u,
+                           ws_state.from_address(xdbase + k * xsz),
+                           ws_air_data.from_address(abase + k * asz))
+                if rc < 0:
+                    fail(rc, "ws_derivatives", True)
+            if shear:
+                x = xs[k]
+                rc = shear_at(whandle, self.config, x[0],
+                              ctypes.cast(xa + 10 * dsz, PD),
+                              ctypes.cast(xa + 1 * dsz, PD),
+                              ctypes.cast(xa + 7 * dsz, PD),
+                              ctypes.cast(xa + 4 * dsz, PD),
+                              ws_shear_terms.from_address(sbase + k * ssz))
+                if rc < 0:
+                    if self._wind is not None:
+                        self._wind._reraise_callback(rc, "ws_shear_terms_at")
+                    fail(rc, "ws_shear_terms_at", True)
+
+        self._check(get_state(h, ws_state.from_address(xbase)),
+                    "ws_sim_get_state")
         while k < n:
             u = get_u(k, xs[k, 0], xs[k])
+            evaluate(k, u)
             status = step(h, dt, u)
             if status < 0:
                 fail(status, "ws_step")
             k += 1
             get_state(h, ws_state.from_address(xbase + k * xsz))
-            if air:
-                rc = get_air(h, u, ws_air_data.from_address(abase + k * asz))
-                if rc < 0:
-                    # the step succeeded (the sim is at state k) but the
-                    # air data there failed: keep the state, NaN its air
-                    airs[k:k + 1].view(np.float64)[:] = np.nan
-                    fail(rc, "ws_sim_air_data")
             if status > 0 and stop_on_event:
                 break
+        if k == n or (status > 0 and stop_on_event):
+            # the last state: evaluated with the controls that would come
+            # next (the schedule's last row, or f(t, x))
+            evaluate(k, get_u(k, xs[k, 0], xs[k]))
         xs = xs[:k + 1]
-        if air:
-            airs = airs[:k + 1]
-        return Trajectory(xs[:, 0].copy(), xs, airs, status)
+        return Trajectory(xs[:, 0].copy(), xs, airs[:k + 1] if air else None,
+                          status, xds[:k + 1] if air else None,
+                          shs[:k + 1] if shear else None)
 
     # -- evaluation
     def derivatives(self, x=None, controls=None, air=False):

@@ -182,3 +182,35 @@ def test_create_and_set_var_errors():
     with pytest.raises(ws.WindshearError) as e:
         g.get_var("u", 5)
     assert e.value.code == ws.STATUS["WS_E_RANGE"]
+
+
+def test_wind_from_grid_file_keeps_the_grid(tmp_path):
+    import gc
+    path = tmp_path / "lin.wsg"
+    linear_grid().save(path)
+    w = ws.Wind.grid(str(path), outside="clamp")
+    gc.collect()                       # the loaded Grid lives in the wind
+    site = np.array([0.0, 200.0, 50.0])
+    s = w.sample(0.0, [site[1], site[0], -site[2]])
+    enu = B + A @ site
+    assert np.allclose(s.wind, [enu[1], enu[0], -enu[2]], atol=2e-6)
+    assert ws.Wind.grid(linear_grid()).kind == "grid"
+
+
+@needs("ws_grid_join_time")
+def test_join_time_stacks_snapshots():
+    a = linear_grid()
+    X, Y, Z = enu_nodes()
+    z = np.zeros_like(X)
+    b = ws.Grid.from_arrays(z + 1.0, z, z, [90.0], ORIGIN, SPACING)
+    j = ws.Grid.join_time(a, b)
+    assert j.desc["nt"] == 2 and j.times.tolist() == [0.0, 90.0]
+    assert np.array_equal(j.get_var("u", 0), a.get_var("u"))
+    assert np.array_equal(j.get_var("u", 1), b.get_var("u"))
+    with pytest.raises(ws.WindshearError) as e:
+        ws.Grid.join_time(b, a)                  # times not increasing
+    assert e.value.code == ws.STATUS["WS_E_RANGE"] and e.value.message
+    c = ws.Grid.create((3, 3, 3), [200.0])
+    with pytest.raises(ws.WindshearError) as e:
+        ws.Grid.join_time(a, c)                  # different lattice
+    assert e.value.code == ws.STATUS["WS_E_INVALID"]
