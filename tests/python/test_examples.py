@@ -55,3 +55,30 @@ def test_python_approach_example(tmp_path):
     assert "severity:" in r.stdout
     assert out.stat().st_size > 10000
     assert out.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+
+
+def test_scenario_from_python_matches_ws_fly_cli():
+    # Two front ends of the same library: the C CLI (tools/ws-fly.c) and
+    # a ScenarioSpec/Scenario built through the ctypes mirrors must report
+    # the same flight.
+    import windshear as ws
+    from conftest import exported
+    cli = os.path.join(header.REPO, "build", "bin", "ws-fly")
+    grid = os.path.join(header.REPO, "data", "5AU1847.wsg")
+    if not (os.path.exists(cli) and os.path.exists(grid)):
+        pytest.skip("build/bin/ws-fly or data/5AU1847.wsg missing")
+    if not exported("ws_scenario_create"):
+        pytest.skip("no scenario runner")
+    out = subprocess.run([cli, "approach", "--wind", grid, "--path", "AB"],
+                         capture_output=True, text=True, timeout=120).stdout
+    sev = re.search(r"^severity\s+(.+)$", out, re.M).group(1).strip()
+    ff = float(re.search(r"F-factor\s+peak ([0-9.]+)", out).group(1))
+    thrust_lbf = float(re.search(r"thrust ([0-9.]+) lbf", out).group(1))
+    sc = ws.Scenario(ws.ScenarioSpec("approach", path="AB", classify=1),
+                     ws.Aircraft.builtin("PA"),
+                     ws.Wind.grid(grid, outside="clamp"))
+    r = sc.run()
+    assert r["severity_name"] == sev
+    assert round(r["ffactor_peak"], 3) == ff
+    assert ws.from_si(r["trim_thrust_N"], "lbf") == pytest.approx(
+        thrust_lbf, abs=0.5)
