@@ -81,7 +81,7 @@ LIB_OBJS  := $(patsubst src/%.c,$(BUILD)/obj/%.o,$(LIB_SRCS))
 STATIC    := $(BUILD)/libwindshear.a
 SHARED    := $(BUILD)/libwindshear.so.$(VERSION)
 SONAME    := libwindshear.so.$(MAJOR)
-LIBS      := $(FEATURE_LIBS) -lm
+LIBS      := $(FEATURE_LIBS) -lm -lpthread
 
 TOOL_SRCS := $(wildcard tools/*.c)
 TOOLS     := $(patsubst tools/%.c,$(BUILD)/bin/%,$(TOOL_SRCS))

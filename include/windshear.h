@@ -1541,7 +1541,65 @@ WS_API const char *ws_scenario_errmsg(const ws_scenario *sc);
 /* ==== END SCENARIO SECTION ============================================ */
 
 /* ==== BEGIN STUDY SECTION (Chapter V studies, parallel sweeps) ========
- * ==== END STUDY SECTION =============================================== */
+ * Parallel sweeps: run many independent scenarios (ws_scenario_create +
+ * ws_scenario_run + ws_scenario_get_results) on a pool of POSIX threads.
+ * Each worker thread makes its own ws_scenario handle per job (one handle
+ * per thread at any time, freed before the next job); aircraft and winds
+ * are only read (a ws_wind is immutable and thread-shareable, see THREADS
+ * above), so several jobs may point at the same ones.  There is no shared
+ * mutable state besides the job counter: job i's results depend only on
+ * jobs[i], never on the thread count or the order in which the threads
+ * take the jobs, so a sweep is bit-for-bit the same with 1 or N threads.
+ * The Chapter V studies that use it are the ws-study tool (doc/studies.md,
+ * doc/validation.md).  The library needs -lpthread (windshear.pc lists it
+ * in Libs.private).
+ * ---------------------------------------------------------------------- */
+typedef struct ws_sweep_job {
+    uint32_t struct_size;         /* set by ws_sweep_job_init; must equal
+                                     sizeof (else WS_E_VERSION for the job) */
+    int32_t reserved_;
+    ws_scenario_spec spec;        /* the flight; copied by the worker     */
+    const ws_aircraft *aircraft;  /* borrowed, read only; NULL is
+                                     WS_E_NULL for this job              */
+    const ws_wind *wind;          /* borrowed, immutable; NULL = still air */
+    void *user_data;              /* handed to the on_done callback       */
+} ws_sweep_job;
+
+/* Zero *job, set struct_size and ws_scenario_spec_init(&job->spec, phase). */
+WS_API void ws_sweep_job_init(ws_sweep_job *job, int32_t phase);
+
+/* Optional per-job hook, called in the worker thread right after job
+ * `index` ran successfully, while its scenario still exists: the host may
+ * read trajectories (ws_scenario_trajectory) or write files.  It must only
+ * touch data of this index (it runs concurrently with other jobs' hooks).
+ * Return 0; non-zero makes the job's status WS_E_CALLBACK. */
+typedef int (*ws_sweep_done_fn)(void *user_data, int32_t index,
+                                const ws_scenario *sc,
+                                const ws_scenario_results *results);
+
+/* Run jobs[0..n-1] on n_threads threads (<= 0: ws_sweep_default_threads();
+ * never more threads than jobs; at most 256).  For every i:
+ *   status_out[i]  WS_OK, or the error of ws_scenario_create/run (a bad
+ *                  spec, WS_E_NULL aircraft, WS_E_VERSION struct_size,
+ *                  WS_E_CALLBACK from on_done); a failing job does not
+ *                  disturb the others;
+ *   out[i]         the results (struct_size set by the sweep); on a failed
+ *                  job zero with struct_size and phase set, outcome NONE;
+ *   job_errors[i]  (array may be NULL) the message of a failed job, or
+ *                  code 0 and "".
+ * on_done may be NULL.  Returns WS_OK when every job was attempted
+ * (whatever their statuses), WS_E_NULL (jobs, out or status_out NULL with
+ * n > 0), WS_E_RANGE (n < 0), WS_E_NOMEM (no mutex).  The calling thread
+ * is one of the workers; if some threads cannot be started the others take
+ * their jobs (same results, slower).  err may be NULL. */
+WS_API ws_status ws_sweep_run(const ws_sweep_job *jobs, int32_t n,
+                              int32_t n_threads, ws_sweep_done_fn on_done,
+                              ws_scenario_results *out, ws_status *status_out,
+                              ws_error *job_errors, ws_error *err);
+
+/* Online processors (sysconf), at least 1: the default pool size. */
+WS_API int32_t ws_sweep_default_threads(void);
+/* ==== END STUDY SECTION =============================================== */
 
 #ifdef __cplusplus
 }

@@ -1,0 +1,972 @@
+/*
+ * ws-study -- the Chapter V studies of Chang (1985) on the bundled
+ * SYNTHETIC JAWS-like data set (data/5AU18xx.wsg), over the public API,
+ * each spread over all cores with ws_sweep_run.
+ *
+ *   ws-study [options] STUDY...
+ *   STUDY: table51 table52 sweep-cd sweep-ab cases ns wagon aircraft time
+ *          turb all
+ *   -j N         threads (default: all online processors)
+ *   -o DIR       CSV output directory (default build/study)
+ *   -d DIR       data directory (default data)
+ *   --seeds N    turbulence seeds per severity (default 8)
+ *   --dt S       host frame of every flight (default 0.05 s)
+ *
+ * Every study writes <study>.csv (one row per flight; window values in the
+ * dissertation's ft / kt as well as SI) and, where a figure shows time
+ * histories, <study>_traj.csv (every 5th frame, 0.25 s).  The plots are
+ * drawn by scripts/study_plots.py from those files.  Definitions and the
+ * choices the text leaves open: doc/validation.md.
+ *
+ * THE FIELD IS SYNTHETIC: the JAWS measurements are not available; the
+ * grids are sampled from documented analytic cells (doc/theory-wind-
+ * models.md).  Numbers from this tool are not JAWS results.
+ */
+#define _POSIX_C_SOURCE 200809L
+
+#include <windshear.h>
+
+#include <errno.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <time.h>
+
+#define FT 0.3048
+#define KT (1852.0 / 3600.0)
+#define DEG (3.14159265358979323846 / 180.0)
+#define TRAJ_EVERY 5
+#define MAX_FLIGHTS_KEPT 3
+
+/* ---- context --------------------------------------------------------- */
+typedef struct ctx {
+    int32_t threads;
+    const char *outdir;
+    const char *datadir;
+    int seeds;
+    double dt;
+    ws_grid *grid[5];          /* 1845 1847 1850 1852, 4-snapshot */
+    ws_wind *wind[5];
+    ws_aircraft pa, pa_to, ej, stol;
+    double wall_s;             /* accumulated sweep wall time */
+    long n_flown;
+} ctx;
+
+typedef struct flight {
+    ws_sweep_job job;
+    ws_scenario_results r;
+    ws_status st;
+    ws_error e;
+    int keep;                  /* keep decimated trajectories */
+    double *traj[MAX_FLIGHTS_KEPT];
+    int32_t nrows[MAX_FLIGHTS_KEPT];
+    /* labels */
+    char study[16];
+    char path[8];
+    char variant[24];
+    char aircraft[32];
+    int index;                 /* flight number within its group */
+    double z0_ft;
+    double heading_deg;
+    int seed;
+    /* derived (takeoff) */
+    double to_min_climb_mps, to_height_loss_m;
+    char to_class[12];
+} flight;
+
+static double now_s(void)
+{
+    struct timespec t;
+    clock_gettime(CLOCK_MONOTONIC, &t);
+    return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
+}
+
+static void die(const char *what, const ws_error *e)
+{
+    fprintf(stderr, "ws-study: %s: %s\n", what, e ? e->message : "");
+    exit(1);
+}
+
+/* Copy every TRAJ_EVERY-th row of each flown trajectory (worker thread;
+ * touches only this flight). */
+static int keep_traj(void *ud, int32_t index, const ws_scenario *sc,
+                     const ws_scenario_results *res)
+{
+    flight *f = (flight *)ud;
+    int k;
+    (void)index;
+    if (!f->keep)
+        return 0;
+    for (k = 0; k < res->n_flights && k < MAX_FLIGHTS_KEPT; k++) {
+        int32_t n = 0, i, m;
+        const double *t = ws_scenario_trajectory(sc, k, &n);
+        if (!t || n <= 0)
+            continue;
+        m = (n + TRAJ_EVERY - 1) / TRAJ_EVERY + 1;
+        f->traj[k] = malloc((size_t)m * WS_TRAJ_NCOLS * sizeof(double));
+        if (!f->traj[k])
+            return 1;
+        f->nrows[k] = 0;
+        for (i = 0; i < n; i += TRAJ_EVERY)
+            memcpy(f->traj[k] + (size_t)(f->nrows[k]++) * WS_TRAJ_NCOLS,
+                   t + (size_t)i * WS_TRAJ_NCOLS,
+                   WS_TRAJ_NCOLS * sizeof(double));
+        if ((n - 1) % TRAJ_EVERY != 0) /* always keep the last frame */
+            memcpy(f->traj[k] + (size_t)(f->nrows[k]++) * WS_TRAJ_NCOLS,
+                   t + (size_t)(n - 1) * WS_TRAJ_NCOLS,
+                   WS_TRAJ_NCOLS * sizeof(double));
+    }
+    return 0;
+}
+
+/* Fly flights[0..n-1] on the pool. */
+static void fly(ctx *c, flight *fl, int n, const char *name)
+{
+    ws_sweep_job *jobs = calloc((size_t)n, sizeof *jobs);
+    ws_scenario_results *res = calloc((size_t)n, sizeof *res);
+    ws_status *st = calloc((size_t)n, sizeof *st);
+    ws_error *er = calloc((size_t)n, sizeof *er);
+    ws_error e;
+    double t0;
+    int i, nfail = 0;
+    if (!jobs || !res || !st || !er) {
+        fprintf(stderr, "ws-study: out of memory\n");
+        exit(1);
+    }
+    for (i = 0; i < n; i++) {
+        jobs[i] = fl[i].job;
+        jobs[i].user_data = &fl[i];
+    }
+    t0 = now_s();
+    if (ws_sweep_run(jobs, n, c->threads, keep_traj, res, st, er, &e) !=
+        WS_OK)
+        die("sweep", &e);
+    t0 = now_s() - t0;
+    c->wall_s += t0;
+    c->n_flown += n;
+    for (i = 0; i < n; i++) {
+        fl[i].r = res[i];
+        fl[i].st = st[i];
+        fl[i].e = er[i];
+        if (st[i] != WS_OK) {
+            nfail++;
+            fprintf(stderr, "ws-study: %s flight %d (%s %s): %s\n", name, i,
+                    fl[i].path, fl[i].variant, er[i].message);
+        }
+    }
+    fprintf(stderr, "ws-study: %-9s %4d flights  %6.2f s wall  (%d failed)\n",
+            name, n, t0, nfail);
+    free(jobs);
+    free(res);
+    free(st);
+    free(er);
+}
+
+static void free_flights(flight *fl, int n)
+{
+    int i, k;
+    for (i = 0; i < n; i++)
+        for (k = 0; k < MAX_FLIGHTS_KEPT; k++)
+            free(fl[i].traj[k]);
+    free(fl);
+}
+
+static flight *new_flights(int n)
+{
+    flight *fl = calloc((size_t)n, sizeof *fl);
+    if (!fl) {
+        fprintf(stderr, "ws-study: out of memory\n");
+        exit(1);
+    }
+    return fl;
+}
+
+/* An approach job for the PA (or another aircraft) along a named path. */
+static void approach_job(flight *f, const ws_aircraft *ac, const ws_wind *w,
+                         const char *path, double z0_ft, double dt)
+{
+    ws_sweep_job_init(&f->job, WS_PHASE_APPROACH);
+    if (path)
+        (void)ws_path_preset(path, WS_PHASE_APPROACH, &f->job.spec.path);
+    f->job.spec.path.z0_m = z0_ft * FT;
+    f->job.spec.dt_s = dt;
+    f->job.spec.classify = 0;
+    f->job.spec.go_around = 0;
+    f->job.aircraft = ac;
+    f->job.wind = w;
+    snprintf(f->path, sizeof f->path, "%s", path ? path : "-");
+    snprintf(f->aircraft, sizeof f->aircraft, "%s", ac->name);
+    f->z0_ft = z0_ft;
+    f->heading_deg = f->job.spec.path.heading_rad / DEG;
+}
+
+/* Table 4.1 trim airspeed and glide slope for an aircraft. */
+static void set_aircraft_trim(flight *f, const char *name)
+{
+    if (!strcmp(name, "EJ")) {
+        f->job.spec.airspeed_mps = 147.0 * KT;
+        f->job.spec.glide_slope_rad = 2.96 * DEG;
+    } else if (!strcmp(name, "STOL")) {
+        f->job.spec.airspeed_mps = 70.0 * KT;
+        f->job.spec.glide_slope_rad = 3.0 * DEG;
+    } else {
+        f->job.spec.airspeed_mps = 136.0 * KT;
+        f->job.spec.glide_slope_rad = 3.0 * DEG;
+    }
+}
+
+/* ---- output ---------------------------------------------------------- */
+static FILE *open_out(const ctx *c, const char *name)
+{
+    char p[1024];
+    FILE *fp;
+    snprintf(p, sizeof p, "%s/%s", c->outdir, name);
+    fp = fopen(p, "w");
+    if (!fp) {
+        fprintf(stderr, "ws-study: cannot write %s: %s\n", p,
+                strerror(errno));
+        exit(1);
+    }
+    return fp;
+}
+
+static void csv_header(FILE *fp)
+{
+    fprintf(fp,
+            "study,path,variant,aircraft,index,z0_ft,heading_deg,seed,status,"
+            "outcome,severity,left_cone,ga15,ga20,window_reached,window_met,"
+            "dZ100_ft,dU100_kt,dY100_ft,dV100_kt,max_dz_ft,"
+            "ns_tr1,ns_tr2,ns_max,ffactor_peak,ffactor_1km_peak,"
+            "cell_n,sd_theta_deg,sd_phi_deg,sd_psi_deg,sd_beta_deg,"
+            "sd_alpha_deg,sd_thrust_ratio,sd_sink_fps,sd_dWxdx,sd_dWxdz,"
+            "sd_dWzdx,sd_dWzdz,end_time_s,end_x_m,end_height_m,min_height_m,"
+            "liftoff_distance_ft,liftoff_airspeed_kt,climb_angle_deg,"
+            "climb_rate_fpm,to_min_climb_fpm,to_height_loss_ft,to_class\n");
+}
+
+static void csv_row(FILE *fp, const flight *f)
+{
+    const ws_scenario_results *r = &f->r;
+    const ws_cell_sd *s = &r->cell;
+    fprintf(fp,
+            "%s,%s,%s,%s,%d,%.1f,%.2f,%d,%d,%s,%s,%d,%s,%s,%d,%d,"
+            "%.3f,%.3f,%.3f,%.3f,%.2f,"
+            "%.5f,%.5f,%.4e,%.4f,%.4f,"
+            "%d,%.4f,%.4f,%.4f,%.4f,%.4f,%.5f,%.4f,%.5f,%.5f,%.5f,%.5f,"
+            "%.2f,%.1f,%.2f,%.2f,%.1f,%.2f,%.3f,%.1f,%.1f,%.2f,%s\n",
+            f->study, f->path, f->variant, f->aircraft, f->index, f->z0_ft,
+            f->heading_deg, f->seed, (int)f->st, ws_outcome_name(r->outcome),
+            ws_severity_name(r->severity), r->left_cone,
+            ws_outcome_name(r->ga15_outcome), ws_outcome_name(r->ga20_outcome),
+            r->window_reached, r->window_met, r->dZ100_m / FT,
+            r->dU100_mps / KT, r->dY100_m / FT, r->dV100_mps / KT,
+            r->max_dz_m / FT, r->ns_time_ratio1, r->ns_time_ratio2,
+            r->ns_max_abs_ps2, r->ffactor_peak, r->ffactor_1km_peak,
+            s->n_frames, s->theta_rad / DEG, s->phi_rad / DEG,
+            s->psi_rad / DEG, s->beta_rad / DEG, s->alpha_rad / DEG,
+            s->thrust_ratio, s->sink_rate_mps / FT, s->dWx_dx_ps,
+            s->dWx_dz_ps, s->dWz_dx_ps, s->dWz_dz_ps, r->end_time_s,
+            r->end_x_m, r->end_height_m, r->min_height_m,
+            r->liftoff_distance_m / FT, r->liftoff_airspeed_mps / KT,
+            r->climb_angle_rad / DEG, r->climb_rate_mps / FT * 60.0,
+            f->to_min_climb_mps / FT * 60.0, f->to_height_loss_m / FT,
+            f->to_class[0] ? f->to_class : "-");
+}
+
+static void write_csv(const ctx *c, const char *name, const flight *fl,
+                      int n)
+{
+    FILE *fp = open_out(c, name);
+    int i;
+    csv_header(fp);
+    for (i = 0; i < n; i++)
+        csv_row(fp, &fl[i]);
+    fclose(fp);
+}
+
+static const int TRAJ_COLS[] = {
+    WS_TRAJ_T, WS_TRAJ_X_PATH, WS_TRAJ_Y_PATH, WS_TRAJ_HEIGHT, WS_TRAJ_DZ,
+    WS_TRAJ_AIRSPEED, WS_TRAJ_SINK_RATE, WS_TRAJ_ALPHA, WS_TRAJ_BETA,
+    WS_TRAJ_PHI, WS_TRAJ_THETA, WS_TRAJ_PSI, WS_TRAJ_THRUST,
+    WS_TRAJ_WIND_X, WS_TRAJ_WIND_Y, WS_TRAJ_WIND_Z, WS_TRAJ_FFACTOR,
+    WS_TRAJ_NS, WS_TRAJ_MODE, WS_TRAJ_X_NED, WS_TRAJ_Y_NED};
+
+static void write_traj(const ctx *c, const char *name, const flight *fl,
+                       int n)
+{
+    FILE *fp = open_out(c, name);
+    size_t nc = sizeof TRAJ_COLS / sizeof TRAJ_COLS[0], j;
+    int i, k, row;
+    fprintf(fp, "path,variant,aircraft,index,z0_ft,seed,flight");
+    for (j = 0; j < nc; j++)
+        fprintf(fp, ",%s", ws_traj_column_name(TRAJ_COLS[j]));
+    fprintf(fp, "\n");
+    for (i = 0; i < n; i++)
+        for (k = 0; k < MAX_FLIGHTS_KEPT; k++) {
+            if (!fl[i].traj[k])
+                continue;
+            for (row = 0; row < fl[i].nrows[k]; row++) {
+                const double *t = fl[i].traj[k] + (size_t)row * WS_TRAJ_NCOLS;
+                fprintf(fp, "%s,%s,%s,%d,%.1f,%d,%d", fl[i].path,
+                        fl[i].variant, fl[i].aircraft, fl[i].index,
+                        fl[i].z0_ft, fl[i].seed, k);
+                for (j = 0; j < nc; j++)
+                    fprintf(fp, ",%.6g", t[TRAJ_COLS[j]]);
+                fprintf(fp, "\n");
+            }
+        }
+    fclose(fp);
+}
+
+/* ---- studies --------------------------------------------------------- */
+
+/* Tables 5.1: PA approaches with the go-around classification. */
+static void study_table51(ctx *c)
+{
+    static const char *paths[] = {"AB", "YZ", "CD", "GH"};
+    static const char *diss[] = {"severe", "severe", "moderate", "light"};
+    flight *fl = new_flights(4);
+    int i;
+    for (i = 0; i < 4; i++) {
+        ws_path p;
+        (void)ws_path_preset(paths[i], WS_PHASE_APPROACH, &p);
+        approach_job(&fl[i], &c->pa, c->wind[1], paths[i], p.z0_m / FT,
+                     c->dt);
+        fl[i].job.spec.classify = 1;
+        fl[i].keep = 1;
+        snprintf(fl[i].study, sizeof fl[i].study, "table51");
+        snprintf(fl[i].variant, sizeof fl[i].variant, "A");
+        fl[i].index = i + 1;
+    }
+    fly(c, fl, 4, "table51");
+    printf("\nTable 5.1 (PA approach, SYNTHETIC 5AU1847-like field)\n");
+    printf("%-4s %7s %7s %6s %6s  %-12s %-12s  %8s %8s\n", "path", "x0[m]",
+           "y0[m]", "z0[ft]", "th[deg]", "ours", "dissertation",
+           "maxdz[ft]", "primary");
+    for (i = 0; i < 4; i++) {
+        const ws_path *p = &fl[i].job.spec.path;
+        printf("%-4s %7.0f %7.0f %6.0f %6.1f  %-12s %-12s  %8.0f %s\n",
+               paths[i], p->x0_m, p->y0_m, p->z0_m / FT, p->heading_rad / DEG,
+               ws_severity_name(fl[i].r.severity), diss[i],
+               fl[i].r.max_dz_m / FT, ws_outcome_name(fl[i].r.outcome));
+    }
+    write_csv(c, "table51.csv", fl, 4);
+    write_traj(c, "table51_traj.csv", fl, 4);
+    free_flights(fl, 4);
+}
+
+/* Takeoff class (the text gives examples, not a rule; doc/validation.md):
+ * severe: no climb-out, or the height falls by more than 10 ft after
+ * liftoff; moderate: the climb rate drops below half the still-air
+ * climb-out rate at some point above 35 ft; light otherwise. */
+static void classify_takeoff(flight *f, double still_climb_mps)
+{
+    int32_t k;
+    double hmax = 0.0, loss = 0.0, cmin = INFINITY;
+    const double *t = f->traj[0];
+    f->to_min_climb_mps = NAN;
+    f->to_height_loss_m = NAN;
+    if (!t) {
+        snprintf(f->to_class, sizeof f->to_class, "-");
+        return;
+    }
+    for (k = 0; k < f->nrows[0]; k++) {
+        const double *row = t + (size_t)k * WS_TRAJ_NCOLS;
+        double h = row[WS_TRAJ_HEIGHT];
+        if (row[WS_TRAJ_MODE] != 2.0)
+            continue;
+        if (h > hmax)
+            hmax = h;
+        if (hmax - h > loss)
+            loss = hmax - h;
+        if (h > 35.0 * FT && -row[WS_TRAJ_SINK_RATE] < cmin)
+            cmin = -row[WS_TRAJ_SINK_RATE];
+    }
+    f->to_min_climb_mps = cmin;
+    f->to_height_loss_m = loss;
+    if (f->r.outcome != WS_OUTCOME_CLIMB_OUT || loss > 10.0 * FT)
+        snprintf(f->to_class, sizeof f->to_class, "severe");
+    else if (cmin < 0.5 * still_climb_mps)
+        snprintf(f->to_class, sizeof f->to_class, "moderate");
+    else
+        snprintf(f->to_class, sizeof f->to_class, "light");
+}
+
+/* Table 5.2: PA takeoffs (PA-TO data), plus a still-air reference and the
+ * three CD positions of Fig. 5.7 (330, 164, -33 ft). */
+static void study_table52(ctx *c)
+{
+    static const char *paths[] = {"AB", "CD", "IJ", "KL"};
+    static const char *diss[] = {"severe", "severe", "moderate", "light"};
+    static const double fig57[] = {330.0, 164.0, -33.0};
+    enum { N = 8 };
+    flight *fl = new_flights(N);
+    int i;
+    for (i = 0; i < N; i++) {
+        const char *pname = i < 4 ? paths[i] : "CD";
+        ws_sweep_job_init(&fl[i].job, WS_PHASE_TAKEOFF);
+        (void)ws_path_preset(pname, WS_PHASE_TAKEOFF, &fl[i].job.spec.path);
+        if (i >= 5)
+            fl[i].job.spec.path.z0_m = fig57[i - 5] * FT;
+        fl[i].job.spec.dt_s = c->dt;
+        fl[i].job.aircraft = &c->pa_to;
+        fl[i].job.wind = i == 4 ? NULL : c->wind[1];
+        fl[i].keep = 1;
+        snprintf(fl[i].study, sizeof fl[i].study, "table52");
+        snprintf(fl[i].path, sizeof fl[i].path, "%s", pname);
+        snprintf(fl[i].variant, sizeof fl[i].variant, "%s",
+                 i == 4 ? "still-air" : i >= 5 ? "fig5.7" : "A");
+        snprintf(fl[i].aircraft, sizeof fl[i].aircraft, "PA-TO");
+        fl[i].index = i + 1;
+        fl[i].z0_ft = fl[i].job.spec.path.z0_m / FT;
+        fl[i].heading_deg = fl[i].job.spec.path.heading_rad / DEG;
+    }
+    fly(c, fl, N, "table52");
+    for (i = 0; i < N; i++)
+        classify_takeoff(&fl[i], fl[4].r.climb_rate_mps);
+    printf("\nTable 5.2 (PA takeoff, SYNTHETIC 5AU1847-like field)\n");
+    printf("%-4s %-9s %6s  %-9s %-12s %9s %9s %10s %10s\n", "path",
+           "variant", "z0[ft]", "ours", "dissertation", "liftoff", "h-loss",
+           "minclimb", "outcome");
+    printf("%-4s %-9s %6s  %-9s %-12s %9s %9s %10s\n", "", "", "", "", "",
+           "[ft]", "[ft]", "[ft/min]");
+    for (i = 0; i < N; i++)
+        printf("%-4s %-9s %6.0f  %-9s %-12s %9.0f %9.1f %10.0f %s\n",
+               fl[i].path, fl[i].variant, fl[i].z0_ft, fl[i].to_class,
+               i < 4 ? diss[i] : "-", fl[i].r.liftoff_distance_m / FT,
+               fl[i].to_height_loss_m / FT,
+               fl[i].to_min_climb_mps / FT * 60.0,
+               ws_outcome_name(fl[i].r.outcome));
+    write_csv(c, "table52.csv", fl, N);
+    write_traj(c, "table52_traj.csv", fl, N);
+    free_flights(fl, N);
+}
+
+/* The 11 centre heights of Fig. 5.9/5.13: -492 ft .. 1148 ft in steps of
+ * 164 ft (3129 ft of runway shift on a 3 deg slope: "approximately 3000
+ * feet"); flight 4 is z0 = 0. */
+static double sweep_z0_ft(int k) { return -492.0 + 164.0 * k; }
+
+static void study_sweep(ctx *c, const char *path)
+{
+    flight *fl = new_flights(11);
+    char name[32];
+    int i;
+    for (i = 0; i < 11; i++) {
+        approach_job(&fl[i], &c->pa, c->wind[1], path, sweep_z0_ft(i), c->dt);
+        fl[i].keep = 1;
+        snprintf(fl[i].study, sizeof fl[i].study, "sweep");
+        snprintf(fl[i].variant, sizeof fl[i].variant, "A");
+        fl[i].index = i + 1;
+    }
+    snprintf(name, sizeof name, "sweep-%s", path);
+    fly(c, fl, 11, name);
+    printf("\n11-path sweep along %s (PA, Case A, SYNTHETIC field): CAT II "
+           "window\n", path);
+    printf("%3s %7s %9s %9s %9s %9s %7s %9s  %s\n", "#", "z0[ft]",
+           "dZ100[ft]", "dU100[kt]", "dY100[ft]", "dV100[kt]", "in-win",
+           "maxdz[ft]", "outcome");
+    for (i = 0; i < 11; i++)
+        printf("%3d %7.0f %9.1f %9.2f %9.1f %9.2f %7d %9.0f  %s\n", i + 1,
+               fl[i].z0_ft, fl[i].r.dZ100_m / FT, fl[i].r.dU100_mps / KT,
+               fl[i].r.dY100_m / FT, fl[i].r.dV100_mps / KT,
+               fl[i].r.window_met, fl[i].r.max_dz_m / FT,
+               ws_outcome_name(fl[i].r.outcome));
+    snprintf(name, sizeof name, "sweep_%s.csv", path);
+    write_csv(c, name, fl, 11);
+    snprintf(name, sizeof name, "sweep_%s_traj.csv", path);
+    write_traj(c, name, fl, 11);
+    free_flights(fl, 11);
+}
+
+typedef struct stat2 {
+    double sum, sum2;
+    int n;
+} stat2;
+static void st_add(stat2 *s, double v)
+{
+    if (!isfinite(v))
+        return;
+    s->sum += v;
+    s->sum2 += v * v;
+    s->n++;
+}
+static double st_mean(const stat2 *s) { return s->n ? s->sum / s->n : NAN; }
+/* sample standard deviation (n - 1) */
+static double st_sd(const stat2 *s)
+{
+    double m;
+    if (s->n < 2)
+        return NAN;
+    m = s->sum / s->n;
+    return sqrt(fmax(0.0, (s->sum2 - s->n * m * m) / (s->n - 1)));
+}
+
+/* Cases A-E (Table 5.3) over 44 flights: AB, CD, YZ, IJ x the 11 heights.
+ * With only_a, just the reference case (for the N_S study). */
+static void study_cases(ctx *c, int only_a)
+{
+    static const char *paths[] = {"AB", "CD", "YZ", "IJ"};
+    static const char cases[] = "ABCDE";
+    int ncase = only_a ? 1 : 5, n = 44 * ncase, i, k, cs;
+    flight *fl = new_flights(n);
+    for (cs = 0; cs < ncase; cs++)
+        for (i = 0; i < 4; i++)
+            for (k = 0; k < 11; k++) {
+                flight *f = &fl[cs * 44 + i * 11 + k];
+                approach_job(f, &c->pa, c->wind[1], paths[i], sweep_z0_ft(k),
+                             c->dt);
+                (void)ws_sim_config_case(&f->job.spec.sim, cases[cs]);
+                /* Case D: "lateral" is across the intended track */
+                f->job.spec.sim.lateral_track_rad =
+                    ws_jaws_azimuth_from_theta(f->job.spec.path.heading_rad);
+                snprintf(f->study, sizeof f->study, "%s",
+                         only_a ? "ns" : "cases");
+                snprintf(f->variant, sizeof f->variant, "%c", cases[cs]);
+                f->index = k + 1;
+            }
+    fly(c, fl, n, only_a ? "ns" : "cases");
+
+    if (!only_a) {
+        stat2 a[4];
+        memset(a, 0, sizeof a);
+        for (i = 0; i < 44; i++) {
+            st_add(&a[0], fl[i].r.dZ100_m / FT);
+            st_add(&a[1], fl[i].r.dU100_mps / KT);
+            st_add(&a[2], fl[i].r.dY100_m / FT);
+            st_add(&a[3], fl[i].r.dV100_mps / KT);
+        }
+        printf("\nTable 5.4 (reference Case A, %d of 44 flights reached the "
+               "window; SYNTHETIC field)\n", a[0].n);
+        printf("%-22s %10s %10s %10s %10s\n", "", "dZ100[ft]", "dU100[kt]",
+               "dY100[ft]", "dV100[kt]");
+        printf("%-22s %10.2f %10.3f %10.2f %10.3f\n", "mean", st_mean(&a[0]),
+               st_mean(&a[1]), st_mean(&a[2]), st_mean(&a[3]));
+        printf("%-22s %10.2f %10.3f %10.2f %10.3f\n", "standard deviation",
+               st_sd(&a[0]), st_sd(&a[1]), st_sd(&a[2]), st_sd(&a[3]));
+        printf("\nTable 5.5 (case X - Case A at the window, flights where "
+               "both reached it)\n");
+        for (cs = 1; cs < 5; cs++) {
+            stat2 d[4];
+            char lab[40];
+            memset(d, 0, sizeof d);
+            for (i = 0; i < 44; i++) {
+                const ws_scenario_results *x = &fl[cs * 44 + i].r,
+                                          *r = &fl[i].r;
+                st_add(&d[0], (x->dZ100_m - r->dZ100_m) / FT);
+                st_add(&d[1], (x->dU100_mps - r->dU100_mps) / KT);
+                st_add(&d[2], (x->dY100_m - r->dY100_m) / FT);
+                st_add(&d[3], (x->dV100_mps - r->dV100_mps) / KT);
+            }
+            snprintf(lab, sizeof lab, "%c-A mean (n=%d)", cases[cs], d[0].n);
+            printf("%-22s %10.2f %10.3f %10.2f %10.3f\n", lab, st_mean(&d[0]),
+                   st_mean(&d[1]), st_mean(&d[2]), st_mean(&d[3]));
+            snprintf(lab, sizeof lab, "%c-A standard deviation", cases[cs]);
+            printf("%-22s %10.2f %10.3f %10.2f %10.3f\n", lab, st_sd(&d[0]),
+                   st_sd(&d[1]), st_sd(&d[2]), st_sd(&d[3]));
+        }
+    }
+    {
+        printf("\nN_S time ratios (Case A, 44 flights; Figs. 5.17-5.18)\n");
+        printf("%-4s %3s %7s %9s %8s %8s  %s\n", "path", "#", "z0[ft]",
+               "dZ100[ft]", "TR>5e-5", "TR>1e-4", "outcome");
+        for (i = 0; i < 44; i++)
+            printf("%-4s %3d %7.0f %9.1f %8.3f %8.3f  %s\n", fl[i].path,
+                   fl[i].index, fl[i].z0_ft, fl[i].r.dZ100_m / FT,
+                   fl[i].r.ns_time_ratio1, fl[i].r.ns_time_ratio2,
+                   ws_outcome_name(fl[i].r.outcome));
+    }
+    write_csv(c, "ns.csv", fl, 44);
+    if (!only_a)
+        write_csv(c, "cases.csv", fl, n);
+    free_flights(fl, n);
+}
+
+/* The wagon wheel (Fig. 5.23): 12 approaches through the main centre
+ * (5250, 5850) at 984 ft, headings 0, 30, ..., 330 deg. */
+#define WW_X0 5250.0
+#define WW_Y0 5850.0
+static void wagon_job(flight *f, const ctx *c, const ws_wind *w, int spoke,
+                      const char *variant)
+{
+    approach_job(f, &c->pa, w, NULL, 984.0, c->dt);
+    f->job.spec.path.x0_m = WW_X0;
+    f->job.spec.path.y0_m = WW_Y0;
+    f->job.spec.path.heading_rad = 30.0 * spoke * DEG;
+    f->heading_deg = 30.0 * spoke;
+    snprintf(f->path, sizeof f->path, "S%02d", spoke + 1);
+    snprintf(f->variant, sizeof f->variant, "%s", variant);
+    f->index = spoke + 1;
+    /* "without the gradient terms" is Case E (Eq. 5.2-5.4: "the
+     * simulations do not consider the effect of any wind gradient term");
+     * "twice" is the reference case with every gradient term doubled
+     * (Fig. 5.22): gradient_scale = 2. */
+    if (!strcmp(variant, "none"))
+        (void)ws_sim_config_case(&f->job.spec.sim, 'E');
+    else if (!strcmp(variant, "twice"))
+        f->job.spec.sim.gradient_scale = 2.0;
+}
+
+static const char *SD_NAMES[11] = {
+    "theta[deg]", "phi[deg]", "psi[deg]", "beta[deg]", "alpha[deg]",
+    "thrust-ratio", "sink[ft/s]", "dWx/dx[1/s]", "dWx/dz[1/s]",
+    "dWz/dx[1/s]", "dWz/dz[1/s]"};
+static void sd_values(const ws_cell_sd *s, double v[11])
+{
+    v[0] = s->theta_rad / DEG;
+    v[1] = s->phi_rad / DEG;
+    v[2] = s->psi_rad / DEG;
+    v[3] = s->beta_rad / DEG;
+    v[4] = s->alpha_rad / DEG;
+    v[5] = s->thrust_ratio;
+    v[6] = s->sink_rate_mps / FT;
+    v[7] = s->dWx_dx_ps;
+    v[8] = s->dWx_dz_ps;
+    v[9] = s->dWz_dx_ps;
+    v[10] = s->dWz_dz_ps;
+}
+
+/* mean over spokes of each SD, and counts; prints one table row */
+static void wagon_summary(const char *label, const flight *fl, int n)
+{
+    double acc[11] = {0}, v[11];
+    int i, j, nw = 0, ng = 0, nr = 0;
+    for (i = 0; i < n; i++) {
+        if (fl[i].st != WS_OK)
+            continue;
+        nr++;
+        sd_values(&fl[i].r.cell, v);
+        for (j = 0; j < 11; j++)
+            acc[j] += v[j];
+        nw += fl[i].r.window_met;
+        ng += fl[i].r.outcome == WS_OUTCOME_GROUND_CONTACT;
+    }
+    printf("%-16s", label);
+    for (j = 0; j < 11; j++)
+        printf(j < 7 ? " %7.3f" : " %8.5f", nr ? acc[j] / nr : NAN);
+    printf("  %2d/%-2d %2d\n", nw, nr, ng);
+}
+
+static void wagon_header(void)
+{
+    int j;
+    printf("%-16s", "variant");
+    for (j = 0; j < 11; j++)
+        printf(j < 7 ? " %7.7s" : " %8.8s", SD_NAMES[j]);
+    printf("  %5s %2s\n", "inwin", "gc");
+}
+
+static void study_wagon(ctx *c)
+{
+    static const char *var[3] = {"none", "grad", "twice"};
+    flight *fl = new_flights(36);
+    int v, s;
+    for (v = 0; v < 3; v++)
+        for (s = 0; s < 12; s++) {
+            flight *f = &fl[v * 12 + s];
+            wagon_job(f, c, c->wind[1], s, var[v]);
+            snprintf(f->study, sizeof f->study, "wagon");
+            f->keep = 1;
+        }
+    fly(c, fl, 36, "wagon");
+    printf("\nWagon wheel (12 spokes through (5250, 5850) m at 984 ft, PA; "
+           "SYNTHETIC field)\n");
+    printf("Fig. 5.24-5.25: spoke-mean of the standard deviations from trim "
+           "inside the 18000 ft cell\n");
+    wagon_header();
+    for (v = 0; v < 3; v++)
+        wagon_summary(var[v], fl + 12 * v, 12);
+    printf("\nper spoke: SD phi [deg] / dZ100 [ft] / outcome\n");
+    for (s = 0; s < 12; s++) {
+        printf("spoke %2d %5.0f deg:", s + 1, 30.0 * s);
+        for (v = 0; v < 3; v++) {
+            const flight *f = &fl[v * 12 + s];
+            printf("  %-5s %6.2f %7.1f %-14s", var[v],
+                   f->r.cell.phi_rad / DEG, f->r.dZ100_m / FT,
+                   ws_outcome_name(f->r.outcome));
+        }
+        printf("\n");
+    }
+    write_csv(c, "wagon.csv", fl, 36);
+    write_traj(c, "wagon_traj.csv", fl, 36);
+    free_flights(fl, 36);
+}
+
+/* Issue 6 item 4: the wagon wheel again with light / moderate / severe
+ * SPATIAL turbulence (von Karman random Fourier modes, MIL-F-8785C
+ * low-altitude intensity at 984 ft) summed onto the grid wind, seeds
+ * 1..n each, reference Case A. */
+static void study_turb(ctx *c)
+{
+    static const char *sev_name[4] = {"none", "light", "moderate", "severe"};
+    int ns = c->seeds, n = 3 * ns * 12, sev, sd, s, i;
+    flight *fl = new_flights(n);
+    ws_wind **tw = calloc((size_t)(3 * ns), sizeof *tw);
+    ws_wind **sum = calloc((size_t)(3 * ns), sizeof *sum);
+    ws_turb_field_params tp;
+    ws_turb_field_info info[4];
+    ws_error e;
+    if (!tw || !sum)
+        die("out of memory", NULL);
+    memset(info, 0, sizeof info);
+    for (sev = 1; sev <= 3; sev++)
+        for (sd = 0; sd < ns; sd++) {
+            int k = (sev - 1) * ns + sd;
+            const ws_wind *parts[2];
+            ws_turb_field_params_init(&tp);
+            if (ws_turb_field_preset(&tp, sev, 984.0 * FT) != WS_OK)
+                die("turbulence preset", NULL);
+            tp.seed = (uint64_t)(1000 * sev + sd + 1);
+            if (ws_wind_create_turb_field(&tp, &tw[k], &e) != WS_OK)
+                die("turbulence field", &e);
+            if (sd == 0)
+                (void)ws_turb_field_get_info(tw[k], &info[sev]);
+            parts[0] = c->wind[1];
+            parts[1] = tw[k];
+            if (ws_wind_create_sum(parts, 2, &sum[k], &e) != WS_OK)
+                die("sum", &e);
+            for (s = 0; s < 12; s++) {
+                flight *f = &fl[k * 12 + s];
+                wagon_job(f, c, sum[k], s, sev_name[sev]);
+                snprintf(f->study, sizeof f->study, "turb");
+                f->seed = (int)tp.seed;
+            }
+        }
+    fly(c, fl, n, "turb");
+    printf("\nWagon wheel with SPATIAL turbulence (Case A, %d seeds x 12 "
+           "spokes per severity; SYNTHETIC field)\n", ns);
+    for (sev = 1; sev <= 3; sev++)
+        printf("  %-8s sigma %.3f m/s  L %.0f m  %d modes  lambda %.0f..%.0f"
+               " m  gradient rms %.4f 1/s\n", sev_name[sev],
+               info[sev].sigma_mps, info[sev].scale_m, info[sev].n_modes,
+               2.0 * 3.14159265358979 / info[sev].k_max_radpm,
+               2.0 * 3.14159265358979 / info[sev].k_min_radpm,
+               info[sev].grad_rms_ps);
+    wagon_header();
+    for (sev = 1; sev <= 3; sev++)
+        wagon_summary(sev_name[sev], fl + (sev - 1) * ns * 12, ns * 12);
+    /* spread over seeds of the spoke-mean SD phi and dZ100 */
+    printf("\nseed-to-seed spread (SD over seeds of the 12-spoke means)\n");
+    for (sev = 1; sev <= 3; sev++) {
+        stat2 p, z;
+        memset(&p, 0, sizeof p);
+        memset(&z, 0, sizeof z);
+        for (sd = 0; sd < ns; sd++) {
+            double mp = 0.0, mz = 0.0;
+            int nz = 0;
+            for (s = 0; s < 12; s++) {
+                const flight *f = &fl[((sev - 1) * ns + sd) * 12 + s];
+                mp += f->r.cell.phi_rad / DEG / 12.0;
+                if (isfinite(f->r.dZ100_m)) {
+                    mz += fabs(f->r.dZ100_m) / FT;
+                    nz++;
+                }
+            }
+            st_add(&p, mp);
+            st_add(&z, nz ? mz / nz : NAN);
+        }
+        printf("  %-8s SD(phi) %.3f +- %.3f deg   |dZ100| %.1f +- %.1f ft\n",
+               sev_name[sev], st_mean(&p), st_sd(&p), st_mean(&z),
+               st_sd(&z));
+    }
+    write_csv(c, "turb.csv", fl, n);
+    free_flights(fl, n);
+    for (i = 0; i < 3 * ns; i++) {
+        ws_wind_free(sum[i]);
+        ws_wind_free(tw[i]);
+    }
+    free(sum);
+    free(tw);
+}
+
+/* Figs. 5.26-5.27: PA, EJ, STOL along AB and CD through the centre at
+ * 820 ft (Table 4.1 trim speeds and glide slopes). */
+static void study_aircraft(ctx *c)
+{
+    const ws_aircraft *acs[3] = {&c->pa, &c->ej, &c->stol};
+    static const char *paths[2] = {"AB", "CD"};
+    static const double diss_ab[3] = {350.0, 200.0, 100.0};
+    flight *fl = new_flights(6);
+    int p, a;
+    for (p = 0; p < 2; p++)
+        for (a = 0; a < 3; a++) {
+            flight *f = &fl[p * 3 + a];
+            approach_job(f, acs[a], c->wind[1], paths[p], 820.0, c->dt);
+            set_aircraft_trim(f, acs[a]->name);
+            snprintf(f->study, sizeof f->study, "aircraft");
+            snprintf(f->variant, sizeof f->variant, "A");
+            f->keep = 1;
+            f->index = a + 1;
+        }
+    fly(c, fl, 6, "aircraft");
+    printf("\nPA, EJ, STOL through the centre at 820 ft (SYNTHETIC field)\n");
+    printf("%-4s %-5s %12s %12s %9s %9s  %s\n", "path", "ac", "maxdev[ft]",
+           "diss.[ft]", "dZ100[ft]", "dU100[kt]", "outcome");
+    for (p = 0; p < 2; p++)
+        for (a = 0; a < 3; a++) {
+            const flight *f = &fl[p * 3 + a];
+            char d[16];
+            if (p == 0)
+                snprintf(d, sizeof d, "%.0f", diss_ab[a]);
+            else
+                snprintf(d, sizeof d, "-");
+            printf("%-4s %-5s %12.0f %12s %9.1f %9.2f  %s\n", paths[p],
+                   f->aircraft, f->r.max_dz_m / FT, d, f->r.dZ100_m / FT,
+                   f->r.dU100_mps / KT, ws_outcome_name(f->r.outcome));
+        }
+    write_csv(c, "aircraft.csv", fl, 6);
+    write_traj(c, "aircraft_traj.csv", fl, 6);
+    free_flights(fl, 6);
+}
+
+/* Figs. 5.28-5.29: AB at z0 = 656 ft through each single snapshot and
+ * through the time-interpolated 4-snapshot field starting at 18:47. */
+static void study_time(ctx *c)
+{
+    static const char *lab[5] = {"5AU1845", "5AU1847", "5AU1850", "5AU1852",
+                                 "TD-1847"};
+    flight *fl = new_flights(5);
+    int i;
+    for (i = 0; i < 5; i++) {
+        approach_job(&fl[i], &c->pa, c->wind[i], "AB", 656.0, c->dt);
+        snprintf(fl[i].study, sizeof fl[i].study, "time");
+        snprintf(fl[i].variant, sizeof fl[i].variant, "%s", lab[i]);
+        fl[i].keep = 1;
+        fl[i].index = i + 1;
+    }
+    fly(c, fl, 5, "time");
+    printf("\nTime-varying field (AB, z0 = 656 ft, PA; SYNTHETIC field)\n");
+    printf("%-8s %9s %9s %9s %9s  %s\n", "field", "maxdz[ft]", "dZ100[ft]",
+           "dU100[kt]", "end t[s]", "outcome");
+    for (i = 0; i < 5; i++)
+        printf("%-8s %9.0f %9.1f %9.2f %9.1f  %s\n", lab[i],
+               fl[i].r.max_dz_m / FT, fl[i].r.dZ100_m / FT,
+               fl[i].r.dU100_mps / KT, fl[i].r.end_time_s,
+               ws_outcome_name(fl[i].r.outcome));
+    write_csv(c, "time.csv", fl, 5);
+    write_traj(c, "time_traj.csv", fl, 5);
+    free_flights(fl, 5);
+}
+
+/* ---- setup ----------------------------------------------------------- */
+static void load_fields(ctx *c)
+{
+    static const char *files[5] = {"5AU1845.wsg", "5AU1847.wsg",
+                                   "5AU1850.wsg", "5AU1852.wsg",
+                                   "jaws_synthetic_4snap.wsg"};
+    ws_grid_wind_opts o;
+    ws_error e;
+    int i;
+    for (i = 0; i < 5; i++) {
+        char p[1024];
+        snprintf(p, sizeof p, "%s/%s", c->datadir, files[i]);
+        if (ws_grid_load(p, &c->grid[i], &e) != WS_OK)
+            die(p, &e);
+        ws_grid_wind_opts_init(&o);
+        /* Outside the 12 x 12 km box (the start of some wagon-wheel
+         * spokes) hold the wind of the nearest face point; the flights
+         * never leave the box by more than ~1 km. */
+        o.outside = WS_OUTSIDE_CLAMP;
+        o.time_clamp = 1;
+        if (i == 4)
+            o.time_offset_s = ws_jaws_snapshot_time(1); /* start 18:47 */
+        if (ws_wind_create_grid(c->grid[i], &o, &c->wind[i], &e) != WS_OK)
+            die(p, &e);
+    }
+    if (ws_aircraft_builtin("PA", &c->pa, &e) != WS_OK ||
+        ws_aircraft_builtin("PA-TO", &c->pa_to, &e) != WS_OK ||
+        ws_aircraft_builtin("EJ", &c->ej, &e) != WS_OK ||
+        ws_aircraft_builtin("STOL", &c->stol, &e) != WS_OK)
+        die("aircraft", &e);
+}
+
+static void usage(void)
+{
+    fprintf(stderr,
+            "usage: ws-study [-j N] [-o DIR] [-d DATADIR] [--seeds N] "
+            "[--dt S] STUDY...\n"
+            "  STUDY: table51 table52 sweep-cd sweep-ab cases ns wagon "
+            "aircraft time turb all\n");
+    exit(2);
+}
+
+int main(int argc, char **argv)
+{
+    ctx c;
+    int i, nstudy = 0;
+    const char *studies[32];
+    double t0;
+    memset(&c, 0, sizeof c);
+    c.threads = 0;
+    c.outdir = "build/study";
+    c.datadir = "data";
+    c.seeds = 8;
+    c.dt = 0.05;
+    for (i = 1; i < argc; i++) {
+        if (!strcmp(argv[i], "-j") && i + 1 < argc)
+            c.threads = atoi(argv[++i]);
+        else if (!strcmp(argv[i], "-o") && i + 1 < argc)
+            c.outdir = argv[++i];
+        else if (!strcmp(argv[i], "-d") && i + 1 < argc)
+            c.datadir = argv[++i];
+        else if (!strcmp(argv[i], "--seeds") && i + 1 < argc)
+            c.seeds = atoi(argv[++i]);
+        else if (!strcmp(argv[i], "--dt") && i + 1 < argc)
+            c.dt = atof(argv[++i]);
+        else if (argv[i][0] == '-')
+            usage();
+        else if (nstudy < 32)
+            studies[nstudy++] = argv[i];
+    }
+    if (nstudy == 0 || c.seeds < 1 || !(c.dt > 0.0))
+        usage();
+    if (mkdir(c.outdir, 0777) != 0 && errno != EEXIST) {
+        fprintf(stderr, "ws-study: cannot create %s: %s\n", c.outdir,
+                strerror(errno));
+        return 1;
+    }
+    t0 = now_s();
+    load_fields(&c);
+    printf("ws-study: %d threads, dt %.3f s, output %s/  (the wind field is "
+           "SYNTHETIC, not JAWS data)\n",
+           c.threads > 0 ? c.threads : ws_sweep_default_threads(), c.dt,
+           c.outdir);
+    for (i = 0; i < nstudy; i++) {
+        const char *s = studies[i];
+        int all = !strcmp(s, "all");
+        int hit = all;
+        if (all || !strcmp(s, "table51"))
+            study_table51(&c), hit = 1;
+        if (all || !strcmp(s, "table52"))
+            study_table52(&c), hit = 1;
+        if (all || !strcmp(s, "sweep-cd"))
+            study_sweep(&c, "CD"), hit = 1;
+        if (all || !strcmp(s, "sweep-ab"))
+            study_sweep(&c, "AB"), hit = 1;
+        if (all || !strcmp(s, "cases"))
+            study_cases(&c, 0), hit = 1;
+        if (!all && !strcmp(s, "ns")) /* "cases" prints it too */
+            study_cases(&c, 1), hit = 1;
+        if (all || !strcmp(s, "wagon"))
+            study_wagon(&c), hit = 1;
+        if (all || !strcmp(s, "aircraft"))
+            study_aircraft(&c), hit = 1;
+        if (all || !strcmp(s, "time"))
+            study_time(&c), hit = 1;
+        if (all || !strcmp(s, "turb"))
+            study_turb(&c), hit = 1;
+        if (!hit) {
+            fprintf(stderr, "ws-study: unknown study '%s'\n", s);
+            usage();
+        }
+    }
+    printf("\nws-study: %ld flights in %.2f s of sweeps, %.2f s wall in "
+           "total\n", c.n_flown, c.wall_s, now_s() - t0);
+    for (i = 0; i < 5; i++) {
+        ws_wind_free(c.wind[i]);
+        ws_grid_free(c.grid[i]);
+    }
+    return 0;
+}
