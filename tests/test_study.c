@@ -1,0 +1,136 @@
+/*
+ * test_study.c -- invariants of the Chapter V studies (tools/ws-study.c)
+ * checked on an analytic field where the answer is known without the
+ * code's own output:
+ *   - wagon wheel: for an AXISYMMETRIC microburst in calm air, spokes
+ *     through the centre at headings 0, 90, 180, 270 deg are the same
+ *     flight rotated, so every window value and cell standard deviation
+ *     agrees across spokes (to rounding);
+ *   - "twice the gradients" (gradient_scale 2, Fig. 5.22) doubles the
+ *     gradients the aircraft meets (their cell SDs, Fig. 5.25) and, since
+ *     the aircraft then feels twice the rate of change of the wind
+ *     (Eq. 2.6), its airspeed and sink-rate excursions grow.
+ * Short flights (start 250 m, dt 0.1 s) keep it fast under valgrind.
+ */
+#include "test_util.h"
+
+#define DEG (3.14159265358979323846 / 180.0)
+
+static ws_wind *axisymmetric_cell(void)
+{
+    ws_microburst_cell c;
+    ws_wind *w = NULL;
+    ws_microburst_cell_init(&c, WS_MB_OSEGUERA_BOWLES);
+    ws_jaws_ned_from_dissertation(5250.0, 5850.0, c.center_ned_m);
+    c.peak_outflow_mps = 10.0;
+    c.radius_m = 800.0;
+    ws_assert_ok(ws_wind_create_microburst(&c, 1, NULL, &w, NULL));
+    return w;
+}
+
+static void spoke(ws_sweep_job *j, const ws_aircraft *ac, const ws_wind *w,
+                  double heading_deg, double gradient_scale)
+{
+    ws_sweep_job_init(j, WS_PHASE_APPROACH);
+    j->spec.path.x0_m = 5250.0;
+    j->spec.path.y0_m = 5850.0;
+    j->spec.path.heading_rad = heading_deg * DEG;
+    j->spec.path.z0_m = 90.0;
+    j->spec.start_height_m = 250.0;
+    j->spec.dt_s = 0.1;
+    j->spec.classify = 0;
+    j->spec.go_around = 0;
+    j->spec.sim.gradient_scale = gradient_scale;
+    j->aircraft = ac;
+    j->wind = w;
+}
+
+static void near_rel(double a, double b, const char *what, int k)
+{
+    if (isnan(a) && isnan(b))
+        return;
+    if (!(fabs(a - b) <= 1e-7 + 1e-5 * fabs(b)))
+        fail_msg("spoke %d: %s = %.12g differs from spoke 0's %.12g", k,
+                 what, a, b);
+}
+
+static void wagon_wheel_spokes_symmetric(void **state)
+{
+    ws_aircraft ac;
+    ws_wind *w = axisymmetric_cell();
+    ws_sweep_job jobs[4];
+    ws_scenario_results r[4];
+    ws_status s[4];
+    int k;
+    (void)state;
+    ws_assert_ok(ws_aircraft_builtin("PA", &ac, NULL));
+    for (k = 0; k < 4; k++)
+        spoke(&jobs[k], &ac, w, 90.0 * k, 1.0);
+    ws_assert_ok(ws_sweep_run(jobs, 4, 2, NULL, r, s, NULL, NULL));
+    for (k = 0; k < 4; k++)
+        assert_int_equal(s[k], WS_OK);
+    /* the flights did meet the cell */
+    assert_true(r[0].cell.n_frames > 100);
+    assert_true(r[0].cell.dWx_dx_ps > 1e-4);
+    for (k = 1; k < 4; k++) {
+        const ws_scenario_results *a = &r[k], *b = &r[0];
+        assert_int_equal(a->outcome, b->outcome);
+        assert_int_equal(a->window_reached, b->window_reached);
+        near_rel(a->dZ100_m, b->dZ100_m, "dZ100", k);
+        near_rel(a->dU100_mps, b->dU100_mps, "dU100", k);
+        near_rel(a->max_dz_m, b->max_dz_m, "max_dz", k);
+        near_rel(a->min_height_m, b->min_height_m, "min_height", k);
+        near_rel(a->cell.theta_rad, b->cell.theta_rad, "SD theta", k);
+        near_rel(a->cell.alpha_rad, b->cell.alpha_rad, "SD alpha", k);
+        near_rel(a->cell.thrust_ratio, b->cell.thrust_ratio, "SD thrust", k);
+        near_rel(a->cell.sink_rate_mps, b->cell.sink_rate_mps, "SD sink", k);
+        near_rel(a->cell.dWx_dx_ps, b->cell.dWx_dx_ps, "SD dWx/dx", k);
+        near_rel(a->cell.dWz_dz_ps, b->cell.dWz_dz_ps, "SD dWz/dz", k);
+        near_rel(a->ns_max_abs_ps2, b->ns_max_abs_ps2, "N_S max", k);
+        near_rel(a->ffactor_peak, b->ffactor_peak, "F peak", k);
+        /* the lateral motion stays zero-ish on every spoke alike: no
+         * spoke may roll more than another by more than rounding */
+        if (!(fabs(a->cell.phi_rad - b->cell.phi_rad) <= 1e-6))
+            fail_msg("spoke %d: SD phi %.3g vs %.3g", k, a->cell.phi_rad,
+                     b->cell.phi_rad);
+    }
+    ws_wind_free(w);
+}
+
+static void twice_the_gradients_ordering(void **state)
+{
+    ws_aircraft ac;
+    ws_wind *w = axisymmetric_cell();
+    ws_sweep_job jobs[2];
+    ws_scenario_results r[2];
+    ws_status s[2];
+    double ratio;
+    (void)state;
+    ws_assert_ok(ws_aircraft_builtin("PA", &ac, NULL));
+    spoke(&jobs[0], &ac, w, 30.0, 1.0);
+    spoke(&jobs[1], &ac, w, 30.0, 2.0);
+    ws_assert_ok(ws_sweep_run(jobs, 2, 2, NULL, r, s, NULL, NULL));
+    assert_int_equal(s[0], WS_OK);
+    assert_int_equal(s[1], WS_OK);
+    /* the gradients met are doubled up to the change of the trajectory */
+    ratio = r[1].cell.dWx_dx_ps / r[0].cell.dWx_dx_ps;
+    if (!(ratio > 1.6 && ratio < 2.4))
+        fail_msg("SD dWx/dx ratio twice/once = %.3f", ratio);
+    ratio = r[1].cell.dWz_dx_ps / r[0].cell.dWz_dx_ps;
+    if (!(ratio > 1.6 && ratio < 2.4))
+        fail_msg("SD dWz/dx ratio twice/once = %.3f", ratio);
+    /* twice the felt shear: larger excursions from trim */
+    assert_true(r[1].cell.sink_rate_mps > r[0].cell.sink_rate_mps);
+    assert_true(r[1].cell.alpha_rad > r[0].cell.alpha_rad);
+    assert_true(r[1].max_dz_m > r[0].max_dz_m);
+    ws_wind_free(w);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(wagon_wheel_spokes_symmetric),
+        cmocka_unit_test(twice_the_gradients_ordering),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
