@@ -658,6 +658,29 @@ static void wagon_header(void)
     printf("  %5s %2s\n", "inwin", "gc");
 }
 
+/* Horizontal wind at 820 ft (the grid's second level, Fig. 5.23) in the
+ * dissertation's frame (x east, y south from the NW corner), for the
+ * wagon-wheel and path figures: u_x east, u_y south, w up, m/s. */
+static void write_field_slice(const ctx *c, const char *name, int k)
+{
+    FILE *fp = open_out(c, name);
+    double x, y;
+    fprintf(fp, "x_m,y_m,u_east_mps,u_south_mps,w_up_mps\n");
+    for (y = 0.0; y <= 12000.0; y += 300.0)
+        for (x = 0.0; x <= 12000.0; x += 300.0) {
+            double pos[3];
+            ws_wind_sample ws;
+            ws_jaws_ned_from_dissertation(x, y, pos);
+            pos[2] = -820.0 * FT;
+            if (ws_wind_sample_at(c->wind[k], 0.0, pos, &ws) != WS_OK)
+                continue;
+            fprintf(fp, "%.0f,%.0f,%.4f,%.4f,%.4f\n", x, y,
+                    ws.wind_ned_mps[1], -ws.wind_ned_mps[0],
+                    -ws.wind_ned_mps[2]);
+        }
+    fclose(fp);
+}
+
 static void study_wagon(ctx *c)
 {
     static const char *var[3] = {"none", "grad", "twice"};
@@ -690,6 +713,7 @@ static void study_wagon(ctx *c)
         printf("\n");
     }
     write_csv(c, "wagon.csv", fl, 36);
+    write_field_slice(c, "field_820ft_1847.csv", 1);
     write_traj(c, "wagon_traj.csv", fl, 36);
     free_flights(fl, 36);
 }
