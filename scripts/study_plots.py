@@ -302,9 +302,10 @@ def fig_turb(d, out):
     t = read(os.path.join(d, "turb.csv"))
     groups = [("none", w, "no grad."), ("grad", w, "grad."),
               ("twice", w, "2x grad."), ("light", t, "light"),
-              ("moderate", t, "moderate"), ("severe", t, "severe")]
+              ("moderate", t, "moderate"), ("severe", t, "severe"),
+              ("moderate-L2b", t, "mod. >=2b")]
     items = SDS + GSDS
-    fig, ax = plt.subplots(3, 4, figsize=(15, 9))
+    fig, ax = plt.subplots(3, 4, figsize=(16, 10))
     for j, (k, lab) in enumerate(items):
         a = ax[j // 4, j % 4]
         means, errs = [], []
@@ -316,7 +317,7 @@ def fig_turb(d, out):
             means.append(np.mean(per))
             errs.append(np.std(per, ddof=1) if len(per) > 1 else 0.0)
         a.bar(range(len(groups)), means, yerr=errs, color=[
-            "0.7", "C0", "C3", "C2", "C1", "C4"])
+            "0.7", "C0", "C3", "C2", "C1", "C4", "C5"])
         a.set_xticks(range(len(groups)))
         a.set_xticklabels([g[2] for g in groups], rotation=45, fontsize=7)
         a.set_title(lab, fontsize=9)

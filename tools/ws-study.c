@@ -5,12 +5,19 @@
  *
  *   ws-study [options] STUDY...
  *   STUDY: table51 table52 sweep-cd sweep-ab cases ns wagon aircraft time
- *          turb all
+ *          turb, or all (the Chapter V set: every study but turb), or
+ *          full (all + turb)
  *   -j N         threads (default: all online processors)
  *   -o DIR       CSV output directory (default build/study)
  *   -d DIR       data directory (default data)
- *   --seeds N    turbulence seeds per severity (default 8)
+ *   --seeds N    turbulence seeds per set (default 4)
  *   --dt S       host frame of every flight (default 0.05 s)
+ *   --synth      make the grids with ws_jaws_synth (the library's
+ *                parameter block) instead of reading data/ (same bits
+ *                when the files are up to date)
+ *   --field-scale K, --w-scale K   diagnostic experiments only: multiply
+ *                the loaded winds (all, or w alone) by K
+ *   --thrust-scale K   diagnostic only: PA thrust_max times K
  *
  * Every study writes <study>.csv (one row per flight; window values in the
  * dissertation's ft / kt as well as SI) and, where a figure shows time
@@ -47,6 +54,12 @@ typedef struct ctx {
     const char *datadir;
     int seeds;
     double dt;
+    double field_scale;        /* diagnostic: multiplies u, v, w */
+    double thrust_scale;       /* diagnostic: PA thrust_max multiplier */
+    int synth;                 /* grids from ws_jaws_synth (the built-in
+                                  parameter block) instead of files */
+    double w_scale;            /* diagnostic: multiplies w only (breaks
+                                  continuity; for cause-finding only) */
     ws_grid *grid[5];          /* 1845 1847 1850 1852, 4-snapshot */
     ws_wind *wind[5];
     ws_aircraft pa, pa_to, ej, stol;
@@ -360,7 +373,8 @@ static void study_table51(ctx *c)
 /* Takeoff class (the text gives examples, not a rule; doc/validation.md):
  * severe: no climb-out, or the height falls by more than 10 ft after
  * liftoff; moderate: the climb rate drops below half the still-air
- * climb-out rate at some point above 35 ft; light otherwise. */
+ * climb-out rate at some point between 300 ft and the end of the climb-out
+ * (below 300 ft it is still building up after rotation); light otherwise. */
 static void classify_takeoff(flight *f, double still_climb_mps)
 {
     int32_t k;
@@ -381,7 +395,7 @@ static void classify_takeoff(flight *f, double still_climb_mps)
             hmax = h;
         if (hmax - h > loss)
             loss = hmax - h;
-        if (h > 35.0 * FT && -row[WS_TRAJ_SINK_RATE] < cmin)
+        if (h > 300.0 * FT && -row[WS_TRAJ_SINK_RATE] < cmin)
             cmin = -row[WS_TRAJ_SINK_RATE];
     }
     f->to_min_climb_mps = cmin;
@@ -722,82 +736,100 @@ static void study_wagon(ctx *c)
  * SPATIAL turbulence (von Karman random Fourier modes, MIL-F-8785C
  * low-altitude intensity at 984 ft) summed onto the grid wind, seeds
  * 1..n each, reference Case A. */
+/* Turbulence sets: severity and the shortest wavelength of the spatial
+ * field.  10 m is the field's default (well below the 150 m grid); 2 b
+ * (65.8 m, twice the PA span) drops the scales the wing averages out. */
+typedef struct turb_set {
+    int32_t severity;
+    double lambda_min_m;
+    const char *name;
+} turb_set;
+#define N_TURB_SETS 4
+static const turb_set TURB_SETS[N_TURB_SETS] = {
+    {WS_TURB_LIGHT, 10.0, "light"},
+    {WS_TURB_MODERATE, 10.0, "moderate"},
+    {WS_TURB_SEVERE, 10.0, "severe"},
+    {WS_TURB_MODERATE, 65.8, "moderate-L2b"}};
+
 static void study_turb(ctx *c)
 {
-    static const char *sev_name[4] = {"none", "light", "moderate", "severe"};
-    int ns = c->seeds, n = 3 * ns * 12, sev, sd, s, i;
+    int ns = c->seeds, n = N_TURB_SETS * ns * 12, ts, sd, s, i;
     flight *fl = new_flights(n);
-    ws_wind **tw = calloc((size_t)(3 * ns), sizeof *tw);
-    ws_wind **sum = calloc((size_t)(3 * ns), sizeof *sum);
+    ws_wind **tw = calloc((size_t)(N_TURB_SETS * ns), sizeof *tw);
+    ws_wind **sum = calloc((size_t)(N_TURB_SETS * ns), sizeof *sum);
     ws_turb_field_params tp;
-    ws_turb_field_info info[4];
+    ws_turb_field_info info[N_TURB_SETS];
     ws_error e;
     if (!tw || !sum)
         die("out of memory", NULL);
     memset(info, 0, sizeof info);
-    for (sev = 1; sev <= 3; sev++)
+    for (ts = 0; ts < N_TURB_SETS; ts++)
         for (sd = 0; sd < ns; sd++) {
-            int k = (sev - 1) * ns + sd;
+            int k = ts * ns + sd;
             const ws_wind *parts[2];
             ws_turb_field_params_init(&tp);
-            if (ws_turb_field_preset(&tp, sev, 984.0 * FT) != WS_OK)
+            if (ws_turb_field_preset(&tp, TURB_SETS[ts].severity,
+                                     984.0 * FT) != WS_OK)
                 die("turbulence preset", NULL);
-            tp.seed = (uint64_t)(1000 * sev + sd + 1);
+            tp.wavelength_min_m = TURB_SETS[ts].lambda_min_m;
+            /* the same seeds for every set: paired comparisons */
+            tp.seed = (uint64_t)(sd + 1);
             if (ws_wind_create_turb_field(&tp, &tw[k], &e) != WS_OK)
                 die("turbulence field", &e);
             if (sd == 0)
-                (void)ws_turb_field_get_info(tw[k], &info[sev]);
+                (void)ws_turb_field_get_info(tw[k], &info[ts]);
             parts[0] = c->wind[1];
             parts[1] = tw[k];
             if (ws_wind_create_sum(parts, 2, &sum[k], &e) != WS_OK)
                 die("sum", &e);
             for (s = 0; s < 12; s++) {
                 flight *f = &fl[k * 12 + s];
-                wagon_job(f, c, sum[k], s, sev_name[sev]);
+                wagon_job(f, c, sum[k], s, TURB_SETS[ts].name);
                 snprintf(f->study, sizeof f->study, "turb");
                 f->seed = (int)tp.seed;
             }
         }
     fly(c, fl, n, "turb");
     printf("\nWagon wheel with SPATIAL turbulence (Case A, %d seeds x 12 "
-           "spokes per severity; SYNTHETIC field)\n", ns);
-    for (sev = 1; sev <= 3; sev++)
-        printf("  %-8s sigma %.3f m/s  L %.0f m  %d modes  lambda %.0f..%.0f"
-               " m  gradient rms %.4f 1/s\n", sev_name[sev],
-               info[sev].sigma_mps, info[sev].scale_m, info[sev].n_modes,
-               2.0 * 3.14159265358979 / info[sev].k_max_radpm,
-               2.0 * 3.14159265358979 / info[sev].k_min_radpm,
-               info[sev].grad_rms_ps);
+           "spokes per set; SYNTHETIC field)\n", ns);
+    for (ts = 0; ts < N_TURB_SETS; ts++)
+        printf("  %-12s sigma %.3f m/s  L %.0f m  %d modes  lambda %.1f..%.0f"
+               " m  gradient rms %.4f 1/s\n", TURB_SETS[ts].name,
+               info[ts].sigma_mps, info[ts].scale_m, info[ts].n_modes,
+               2.0 * 3.14159265358979 / info[ts].k_max_radpm,
+               2.0 * 3.14159265358979 / info[ts].k_min_radpm,
+               info[ts].grad_rms_ps);
     wagon_header();
-    for (sev = 1; sev <= 3; sev++)
-        wagon_summary(sev_name[sev], fl + (sev - 1) * ns * 12, ns * 12);
-    /* spread over seeds of the spoke-mean SD phi and dZ100 */
-    printf("\nseed-to-seed spread (SD over seeds of the 12-spoke means)\n");
-    for (sev = 1; sev <= 3; sev++) {
-        stat2 p, z;
+    for (ts = 0; ts < N_TURB_SETS; ts++)
+        wagon_summary(TURB_SETS[ts].name, fl + ts * ns * 12, ns * 12);
+    /* spread over seeds of the spoke-mean SDs */
+    printf("\nseed-to-seed spread (mean +- SD over seeds of the 12-spoke "
+           "means)\n");
+    for (ts = 0; ts < N_TURB_SETS; ts++) {
+        stat2 p, a, z;
         memset(&p, 0, sizeof p);
+        memset(&a, 0, sizeof a);
         memset(&z, 0, sizeof z);
         for (sd = 0; sd < ns; sd++) {
-            double mp = 0.0, mz = 0.0;
-            int nz = 0;
+            double mp = 0.0, ma = 0.0, mz = 0.0;
             for (s = 0; s < 12; s++) {
-                const flight *f = &fl[((sev - 1) * ns + sd) * 12 + s];
+                const flight *f = &fl[(ts * ns + sd) * 12 + s];
                 mp += f->r.cell.phi_rad / DEG / 12.0;
-                if (isfinite(f->r.dZ100_m)) {
-                    mz += fabs(f->r.dZ100_m) / FT;
-                    nz++;
-                }
+                ma += f->r.cell.alpha_rad / DEG / 12.0;
+                mz += f->r.cell.sink_rate_mps / FT / 12.0;
             }
             st_add(&p, mp);
-            st_add(&z, nz ? mz / nz : NAN);
+            st_add(&a, ma);
+            st_add(&z, mz);
         }
-        printf("  %-8s SD(phi) %.3f +- %.3f deg   |dZ100| %.1f +- %.1f ft\n",
-               sev_name[sev], st_mean(&p), st_sd(&p), st_mean(&z),
+        printf("  %-12s SD phi %.2f +- %.2f deg  SD alpha %.2f +- %.2f deg"
+               "  SD sink %.1f +- %.1f ft/s\n", TURB_SETS[ts].name,
+               st_mean(&p), st_sd(&p), st_mean(&a), st_sd(&a), st_mean(&z),
                st_sd(&z));
     }
     write_csv(c, "turb.csv", fl, n);
     free_flights(fl, n);
-    for (i = 0; i < 3 * ns; i++) {
+    for (i = 0; i < N_TURB_SETS * ns; i++) {
         ws_wind_free(sum[i]);
         ws_wind_free(tw[i]);
     }
@@ -875,6 +907,33 @@ static void study_time(ctx *c)
 }
 
 /* ---- setup ----------------------------------------------------------- */
+/* Diagnostic experiments (doc/validation.md, "field or aircraft"): scale
+ * the loaded grid's winds.  The files are not changed. */
+static void scale_grid(ws_grid *g, double k, double kw)
+{
+    ws_grid_desc d;
+    float *buf;
+    size_t n, j;
+    int32_t it, v;
+    if (ws_grid_get_desc(g, &d) != WS_OK)
+        die("grid desc", NULL);
+    n = (size_t)d.nx * (size_t)d.ny * (size_t)d.nz;
+    buf = malloc(n * sizeof *buf);
+    if (!buf)
+        die("out of memory", NULL);
+    for (it = 0; it < d.nt; it++)
+        for (v = WS_VAR_U; v <= WS_VAR_W; v++) {
+            double f = k * (v == WS_VAR_W ? kw : 1.0);
+            if (ws_grid_get_var(g, v, it, buf) != WS_OK)
+                die("grid get", NULL);
+            for (j = 0; j < n; j++)
+                buf[j] = (float)(f * buf[j]);
+            if (ws_grid_set_var(g, v, it, buf) != WS_OK)
+                die("grid set", NULL);
+        }
+    free(buf);
+}
+
 static void load_fields(ctx *c)
 {
     static const char *files[5] = {"5AU1845.wsg", "5AU1847.wsg",
@@ -885,9 +944,16 @@ static void load_fields(ctx *c)
     int i;
     for (i = 0; i < 5; i++) {
         char p[1024];
+        static const char *snap[5] = {"5AU1845", "5AU1847", "5AU1850",
+                                      "5AU1852", "ALL"};
         snprintf(p, sizeof p, "%s/%s", c->datadir, files[i]);
-        if (ws_grid_load(p, &c->grid[i], &e) != WS_OK)
+        if (c->synth) {
+            if (ws_jaws_synth(snap[i], &c->grid[i], &e) != WS_OK)
+                die(snap[i], &e);
+        } else if (ws_grid_load(p, &c->grid[i], &e) != WS_OK)
             die(p, &e);
+        if (c->field_scale != 1.0 || c->w_scale != 1.0)
+            scale_grid(c->grid[i], c->field_scale, c->w_scale);
         ws_grid_wind_opts_init(&o);
         /* Outside the 12 x 12 km box (the start of some wagon-wheel
          * spokes) hold the wind of the nearest face point; the flights
@@ -904,15 +970,17 @@ static void load_fields(ctx *c)
         ws_aircraft_builtin("EJ", &c->ej, &e) != WS_OK ||
         ws_aircraft_builtin("STOL", &c->stol, &e) != WS_OK)
         die("aircraft", &e);
+    c->pa.thrust_max_N *= c->thrust_scale;
 }
 
 static void usage(void)
 {
     fprintf(stderr,
             "usage: ws-study [-j N] [-o DIR] [-d DATADIR] [--seeds N] "
-            "[--dt S] STUDY...\n"
+            "[--dt S] [--synth] [--field-scale K] [--w-scale K] [--thrust-scale K] STUDY...\n"
             "  STUDY: table51 table52 sweep-cd sweep-ab cases ns wagon "
-            "aircraft time turb all\n");
+            "aircraft time turb all full\n"
+            "  all = the Chapter V set (all but turb); full = all + turb\n");
     exit(2);
 }
 
@@ -926,8 +994,11 @@ int main(int argc, char **argv)
     c.threads = 0;
     c.outdir = "build/study";
     c.datadir = "data";
-    c.seeds = 8;
+    c.seeds = 4;
     c.dt = 0.05;
+    c.field_scale = 1.0;
+    c.w_scale = 1.0;
+    c.thrust_scale = 1.0;
     for (i = 1; i < argc; i++) {
         if (!strcmp(argv[i], "-j") && i + 1 < argc)
             c.threads = atoi(argv[++i]);
@@ -939,6 +1010,14 @@ int main(int argc, char **argv)
             c.seeds = atoi(argv[++i]);
         else if (!strcmp(argv[i], "--dt") && i + 1 < argc)
             c.dt = atof(argv[++i]);
+        else if (!strcmp(argv[i], "--synth"))
+            c.synth = 1;
+        else if (!strcmp(argv[i], "--field-scale") && i + 1 < argc)
+            c.field_scale = atof(argv[++i]);
+        else if (!strcmp(argv[i], "--thrust-scale") && i + 1 < argc)
+            c.thrust_scale = atof(argv[++i]);
+        else if (!strcmp(argv[i], "--w-scale") && i + 1 < argc)
+            c.w_scale = atof(argv[++i]);
         else if (argv[i][0] == '-')
             usage();
         else if (nstudy < 32)
@@ -959,7 +1038,8 @@ int main(int argc, char **argv)
            c.outdir);
     for (i = 0; i < nstudy; i++) {
         const char *s = studies[i];
-        int all = !strcmp(s, "all");
+        int full = !strcmp(s, "full");
+        int all = full || !strcmp(s, "all");
         int hit = all;
         if (all || !strcmp(s, "table51"))
             study_table51(&c), hit = 1;
@@ -979,7 +1059,7 @@ int main(int argc, char **argv)
             study_aircraft(&c), hit = 1;
         if (all || !strcmp(s, "time"))
             study_time(&c), hit = 1;
-        if (all || !strcmp(s, "turb"))
+        if (full || !strcmp(s, "turb"))
             study_turb(&c), hit = 1;
         if (!hit) {
             fprintf(stderr, "ws-study: unknown study '%s'\n", s);
