@@ -1584,7 +1584,7 @@ WS_API const char *ws_scenario_errmsg(const ws_scenario *sc);
  * mutable state besides the job counter: job i's results depend only on
  * jobs[i], never on the thread count or the order in which the threads
  * take the jobs, so a sweep is bit-for-bit the same with 1 or N threads.
- * The Chapter V studies that use it are the ws-study tool (doc/studies.md,
+ * The Chapter V studies that use it are the ws-study tool (tools/ws-study.c,
  * doc/validation.md).  The library needs -lpthread (windshear.pc lists it
  * in Libs.private).
  * ---------------------------------------------------------------------- */
