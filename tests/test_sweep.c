@@ -2,7 +2,7 @@
  * test_sweep.c -- ws_sweep_run (src/ws_sweep.c): results independent of
  * the thread count (bit for bit), each job equal to the same scenario run
  * alone, bad jobs reported without disturbing the others, the on_done
- * hook, argument errors.  Flights are short (start at 250 m, dt 0.1 s) to
+ * hook, argument errors.  Flights are short (start at 200 m, dt 0.1 s) to
  * stay fast under valgrind.
  */
 #include "test_util.h"
@@ -35,7 +35,7 @@ static void short_job(ws_sweep_job *j, const ws_aircraft *ac,
     j->spec.path.y0_m = 5850.0;
     j->spec.path.heading_rad = heading_deg * 3.14159265358979323846 / 180.0;
     j->spec.path.z0_m = z0_m;
-    j->spec.start_height_m = 250.0;
+    j->spec.start_height_m = 200.0;
     j->spec.dt_s = 0.1;
     j->spec.classify = 0;
     j->spec.go_around = 0;
@@ -195,9 +195,9 @@ static void on_done_hook(void **state)
     assert_int_equal(s[2], WS_OK);
     for (i = 0; i < 3; i++) {
         /* the hook ran with the flight's own trajectory: it starts at
-         * 250 m and ends far below it */
+         * 200 m and ends far below it */
         assert_true(hd[i].rows > 10);
-        assert_true(hd[i].last_height < 200.0);
+        assert_true(hd[i].last_height < 150.0);
     }
     /* a failing hook keeps the (valid) results of its flight */
     assert_true(r[1].outcome != WS_OUTCOME_NONE);
