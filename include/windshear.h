@@ -431,7 +431,10 @@ WS_API ws_status ws_microburst_envelope(const ws_microburst_cell *cell,
  * The JAWS 5 Aug 1982 multi-Doppler grids are not available; these grids
  * are SYNTHETIC, sampled from documented analytic cells built to show the
  * dissertation's figures.  Grid: 81 x 81 x 9 nodes, 150 x 150 x 250 m,
- * z = 0..2000 m, Q16 storage, name "SYNTHETIC JAWS-like 5AU18xx".
+ * z = 0..2000 m, Q16 storage, name "SYNTHETIC JAWS-like 5AU18xx".  The
+ * z = 0 level carries the near-surface outflow with w = 0; the downdraft
+ * aloft follows from continuity.  The committed data/ files are exactly
+ * what this returns (data/README.md).
  *
  * Frames.  The dissertation measures (x0, y0) from the data set's
  * north-west corner, x east and y SOUTH (the origin is (-7.05, -18.05) km
@@ -453,7 +456,10 @@ WS_API ws_status ws_jaws_synth(const char *snapshot, ws_grid **out,
  * 1852); NaN for other k. */
 WS_API double ws_jaws_snapshot_time(int32_t k);
 /* The analytic field the grids sample (time-varying; its cells are
- * evaluated with the same arithmetic as the synthesis). */
+ * evaluated with the same deterministic arithmetic as the synthesis, about
+ * 0.5-1.5 us per query).  Its ground is Z_E = 0 (w = 0 there, as in radar
+ * syntheses; below it WS_E_BELOW_GROUND); it is defined everywhere above,
+ * also outside the 12 km box. */
 WS_API ws_status ws_jaws_wind_create_analytic(ws_wind **out, ws_error *err);
 /* Convert the dissertation's (x0, y0) [m from the NW corner, y south] to
  * F_E (X_E, Y_E), and a heading theta (rad from +x toward +y) to the F_E
@@ -910,7 +916,7 @@ typedef struct ws_turb_params {
     double t0_s;                /* time origin                          */
     double period_m;            /* realisation period along xi (65536) */
     double spacing_m;           /* node spacing; 0 = automatic
-                                   (min(L_u, L_v, L_w, 3b/pi) / 64)     */
+                                   (min(L_u, L_v, L_w, 3b/pi) / 16)     */
 } ws_turb_params;
 
 /* Defaults: Dryden, TRACK clock, seed 1, height 300 m (984 ft, the
@@ -1112,7 +1118,8 @@ WS_API ws_status ws_trim(const ws_aircraft *ac, const ws_sim_config *cfg,
  * larger |lambda| is the short period; "short period 1/2" or
  * "phugoid 1/2" when a pair splits into real roots), "dutch roll",
  * "roll", "spiral" (lateral: the complex pair and the faster and slower
- * real roots; "lateral pair" if roll and spiral couple).
+ * real roots; "lateral pair" if roll and spiral couple; unusual splits
+ * are "longitudinal pair"/"longitudinal real 1", "dutch roll 1", ...).
  * period_s = 2 pi/im (0 for a real root); t_half_s = ln 2 / (-re):
  * time to half amplitude, NEGATIVE for an unstable mode (|t| is the time
  * to double), INFINITY if re = 0; damping_ratio = -re/|lambda|.
@@ -1390,13 +1397,14 @@ typedef struct ws_scenario_spec {
                                  -1: from the aircraft (stabilizer if
                                  Cm_iT != 0, else elevator)               */
     ws_control_gains gains;
-    double rudder_ydot_scale; /* multiplies kR_ydot.  < 0: automatic, 0.1
-                                 for the PA columns, 1 otherwise.  CAL: the
-                                 Table 4.2 PA value (-0.03 rad per ft/s,
-                                 a heading gain of ~7 rad/rad at 230 ft/s)
-                                 makes the Dutch roll loop unstable with
-                                 the bundled GUESS-quality PA lateral data
-                                 (doc/theory-control.md)                 */
+    double rudder_ydot_scale; /* multiplies kR_ydot.  < 0: automatic, 0.05
+                                 for the PA columns (-0.0015 rad per ft/s,
+                                 near the EJ column's -0.002), 1 otherwise.
+                                 CAL: the Table 4.2 PA value (-0.03 rad per
+                                 ft/s, a heading gain of ~7 rad/rad at 230
+                                 ft/s) drives the lightly damped Dutch roll
+                                 of the bundled GUESS-quality PA lateral
+                                 data unstable (doc/theory-control.md)   */
     /* approach */
     double glide_slope_rad;   /* 3 deg                                    */
     double start_height_m;    /* 600 m (1968 ft), trimmed there          */

@@ -211,3 +211,51 @@ def test_offsets_match_c_compiler(tmp_path):
     bad = [(k, n, e, int(g)) for (k, n, e), g in zip(expect, got)
            if int(g) != e]
     assert bad == [], "C layout differs from the ctypes mirrors"
+
+
+def test_grown_library_struct_is_caught_not_overrun(monkeypatch):
+    # A library whose struct is larger than the mirror (header newer than
+    # the bindings) must give WS_E_VERSION, not write past the mirror.
+    # Stand-in: ws_sim_config_init (a larger struct) writing into the
+    # scratch buffer for a ws_grid_desc mirror.
+    import windshear as ws
+    L = _lib.lib()
+    raw = L.cdll["ws_sim_config_init"]   # a new, unchecked function object
+    raw.argtypes = None
+    monkeypatch.setattr(L, "ws_sim_config_init", raw)
+    obj = _lib.ws_grid_desc()
+    assert ctypes.sizeof(_lib.ws_sim_config) != ctypes.sizeof(obj)
+    with pytest.raises(ws.WindshearError) as e:
+        ws._scratch_call(obj, "ws_sim_config_init")
+    assert e.value.code == ws.STATUS["WS_E_VERSION"]
+    assert "struct_size" in e.value.message
+    assert bytes(obj) == bytes(ctypes.sizeof(obj))   # untouched
+
+
+# Extra arguments for *_init functions that take more than the struct.
+INIT_EXTRA = {"ws_microburst_cell_init": (1,), "ws_scenario_spec_init": (0,),
+              "ws_gear_init": (60000.0,)}
+
+
+def _struct_size_inits():
+    out = []
+    for name, (ret, params) in header.functions().items():
+        if not name.endswith("_init") or not params:
+            continue
+        base = params[0][0].replace("const", "").replace("*", "").strip()
+        cls = _lib.STRUCTS.get(base)
+        if cls is not None and cls._fields_[0][0] == "struct_size" and \
+                len(params) == 1 + len(INIT_EXTRA.get(name, ())):
+            out.append((name, base))
+    return out
+
+
+@pytest.mark.parametrize("fname,sname", _struct_size_inits())
+def test_every_init_writes_its_mirror_size(fname, sname):
+    import windshear as ws
+    if fname in _lib.lib().missing:
+        pytest.skip(fname + " not exported by this build")
+    obj = _lib.STRUCTS[sname]()
+    # raises WS_E_VERSION if struct_size != sizeof(mirror)
+    ws._scratch_call(obj, fname, *INIT_EXTRA.get(fname, ()))
+    assert obj.struct_size == ctypes.sizeof(obj)
