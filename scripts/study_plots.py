@@ -301,9 +301,10 @@ def fig_turb(d, out):
     w = read(os.path.join(d, "wagon.csv"))
     t = read(os.path.join(d, "turb.csv"))
     groups = [("none", w, "no grad."), ("grad", w, "grad."),
-              ("twice", w, "2x grad."), ("light", t, "light"),
-              ("moderate", t, "moderate"), ("severe", t, "severe"),
-              ("moderate-L2b", t, "mod. >=2b")]
+              ("twice", w, "2x grad."), ("light-sub", t, "light sub"),
+              ("moderate-sub", t, "moderate sub"),
+              ("severe-sub", t, "severe sub"),
+              ("moderate-full", t, "moderate full")]
     items = SDS + GSDS
     fig, ax = plt.subplots(3, 4, figsize=(16, 10))
     for j, (k, lab) in enumerate(items):

@@ -736,20 +736,25 @@ static void study_wagon(ctx *c)
  * SPATIAL turbulence (von Karman random Fourier modes, MIL-F-8785C
  * low-altitude intensity at 984 ft) summed onto the grid wind, seeds
  * 1..n each, reference Case A. */
-/* Turbulence sets: severity and the shortest wavelength of the spatial
- * field.  10 m is the field's default (well below the 150 m grid); 2 b
- * (65.8 m, twice the PA span) drops the scales the wing averages out. */
+/* Turbulence sets.  The sub-grid sets follow doc/theory-turbulence.md
+ * section 5: only the part of the von Karman spectrum the 150 x 150 x 250 m
+ * grid cannot hold (wavelengths 30 m, about the span, to 300 m, the grid's
+ * Nyquist length), with the true spectral densities (keep_spectrum), so the
+ * quasi-mean winds stay those of the grid.  The full set is the whole
+ * spectrum (10 m to 20 L) scaled to the MIL sigma: it also adds gusts at the
+ * grid's own scales. */
 typedef struct turb_set {
     int32_t severity;
-    double lambda_min_m;
+    int32_t keep_spectrum;
+    double lambda_min_m, lambda_max_m;
     const char *name;
 } turb_set;
 #define N_TURB_SETS 4
 static const turb_set TURB_SETS[N_TURB_SETS] = {
-    {WS_TURB_LIGHT, 10.0, "light"},
-    {WS_TURB_MODERATE, 10.0, "moderate"},
-    {WS_TURB_SEVERE, 10.0, "severe"},
-    {WS_TURB_MODERATE, 65.8, "moderate-L2b"}};
+    {WS_TURB_LIGHT, 1, 30.0, 300.0, "light-sub"},
+    {WS_TURB_MODERATE, 1, 30.0, 300.0, "moderate-sub"},
+    {WS_TURB_SEVERE, 1, 30.0, 300.0, "severe-sub"},
+    {WS_TURB_MODERATE, 0, 10.0, 0.0, "moderate-full"}};
 
 static void study_turb(ctx *c)
 {
@@ -772,6 +777,8 @@ static void study_turb(ctx *c)
                                      984.0 * FT) != WS_OK)
                 die("turbulence preset", NULL);
             tp.wavelength_min_m = TURB_SETS[ts].lambda_min_m;
+            tp.wavelength_max_m = TURB_SETS[ts].lambda_max_m;
+            tp.keep_spectrum = TURB_SETS[ts].keep_spectrum;
             /* the same seeds for every set: paired comparisons */
             tp.seed = (uint64_t)(sd + 1);
             if (ws_wind_create_turb_field(&tp, &tw[k], &e) != WS_OK)
@@ -793,9 +800,10 @@ static void study_turb(ctx *c)
     printf("\nWagon wheel with SPATIAL turbulence (Case A, %d seeds x 12 "
            "spokes per set; SYNTHETIC field)\n", ns);
     for (ts = 0; ts < N_TURB_SETS; ts++)
-        printf("  %-12s sigma %.3f m/s  L %.0f m  %d modes  lambda %.1f..%.0f"
-               " m  gradient rms %.4f 1/s\n", TURB_SETS[ts].name,
-               info[ts].sigma_mps, info[ts].scale_m, info[ts].n_modes,
+        printf("  %-13s sigma %.3f m/s (band %.3f)  L %.0f m  %d modes  "
+               "lambda %.1f..%.0f m  gradient rms %.4f 1/s\n",
+               TURB_SETS[ts].name, info[ts].sigma_mps,
+               info[ts].sigma_band_mps, info[ts].scale_m, info[ts].n_modes,
                2.0 * 3.14159265358979 / info[ts].k_max_radpm,
                2.0 * 3.14159265358979 / info[ts].k_min_radpm,
                info[ts].grad_rms_ps);
@@ -822,7 +830,7 @@ static void study_turb(ctx *c)
             st_add(&a, ma);
             st_add(&z, mz);
         }
-        printf("  %-12s SD phi %.2f +- %.2f deg  SD alpha %.2f +- %.2f deg"
+        printf("  %-13s SD phi %.2f +- %.2f deg  SD alpha %.2f +- %.2f deg"
                "  SD sink %.1f +- %.1f ft/s\n", TURB_SETS[ts].name,
                st_mean(&p), st_sd(&p), st_mean(&a), st_sd(&a), st_mean(&z),
                st_sd(&z));
