@@ -739,13 +739,14 @@ static void study_wagon(ctx *c)
 /* Turbulence sets.  The sub-grid sets follow doc/theory-turbulence.md
  * section 5: only the part of the von Karman spectrum the 150 x 150 x 250 m
  * grid cannot hold (wavelengths 30 m, about the span, to 300 m, the grid's
- * Nyquist length), with the true spectral densities (keep_spectrum), so the
+ * Nyquist length), with the true spectral densities (sigma scaled by
+ * 1/sqrt(spectrum_gain), the header's recipe), so the
  * quasi-mean winds stay those of the grid.  The full set is the whole
  * spectrum (10 m to 20 L) scaled to the MIL sigma: it also adds gusts at the
  * grid's own scales. */
 typedef struct turb_set {
     int32_t severity;
-    int32_t keep_spectrum;
+    int32_t keep_spectrum;     /* 1: full-spectrum densities in the band */
     double lambda_min_m, lambda_max_m;
     const char *name;
 } turb_set;
@@ -778,11 +779,21 @@ static void study_turb(ctx *c)
                 die("turbulence preset", NULL);
             tp.wavelength_min_m = TURB_SETS[ts].lambda_min_m;
             tp.wavelength_max_m = TURB_SETS[ts].lambda_max_m;
-            tp.keep_spectrum = TURB_SETS[ts].keep_spectrum;
             /* the same seeds for every set: paired comparisons */
             tp.seed = (uint64_t)(sd + 1);
             if (ws_wind_create_turb_field(&tp, &tw[k], &e) != WS_OK)
                 die("turbulence field", &e);
+            if (TURB_SETS[ts].keep_spectrum) {
+                /* keep the full spectrum's densities in the band (header,
+                 * TURBULENCE SECTION): sigma / sqrt(spectrum_gain) */
+                ws_turb_field_info fi;
+                if (ws_turb_field_get_info(tw[k], &fi) != WS_OK)
+                    die("turbulence info", NULL);
+                ws_wind_free(tw[k]);
+                tp.sigma_mps /= sqrt(fi.spectrum_gain);
+                if (ws_wind_create_turb_field(&tp, &tw[k], &e) != WS_OK)
+                    die("turbulence field", &e);
+            }
             if (sd == 0)
                 (void)ws_turb_field_get_info(tw[k], &info[ts]);
             parts[0] = c->wind[1];
@@ -800,10 +811,10 @@ static void study_turb(ctx *c)
     printf("\nWagon wheel with SPATIAL turbulence (Case A, %d seeds x 12 "
            "spokes per set; SYNTHETIC field)\n", ns);
     for (ts = 0; ts < N_TURB_SETS; ts++)
-        printf("  %-13s sigma %.3f m/s (band %.3f)  L %.0f m  %d modes  "
+        printf("  %-13s sigma in band %.3f m/s  L %.0f m  %d modes  "
                "lambda %.1f..%.0f m  gradient rms %.4f 1/s\n",
                TURB_SETS[ts].name, info[ts].sigma_mps,
-               info[ts].sigma_band_mps, info[ts].scale_m, info[ts].n_modes,
+               info[ts].scale_m, info[ts].n_modes,
                2.0 * 3.14159265358979 / info[ts].k_max_radpm,
                2.0 * 3.14159265358979 / info[ts].k_min_radpm,
                info[ts].grad_rms_ps);
