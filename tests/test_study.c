@@ -10,9 +10,21 @@
  *     gradients the aircraft meets (their cell SDs, Fig. 5.25) and, since
  *     the aircraft then feels twice the rate of change of the wind
  *     (Eq. 2.6), its airspeed and sink-rate excursions grow.
- * Short flights (start 250 m, dt 0.1 s) keep it fast under valgrind.
+ *   - the ws-study tool (run as a program, like test_cli): the CSV it writes
+ *     is byte-identical at 1 and 2 threads, has one row per flight of the
+ *     study with classes from the defined set, and bad usage exits 2.
+ * Short flights (start 250 m, dt 0.1 s) keep it fast under valgrind (the
+ * tool runs outside valgrind, as a child process).
  */
+#define _POSIX_C_SOURCE 200809L
+
 #include "test_util.h"
+
+#include <stdlib.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+static char g_tool[512];
 
 #define DEG (3.14159265358979323846 / 180.0)
 
@@ -126,11 +138,111 @@ static void twice_the_gradients_ordering(void **state)
     ws_wind_free(w);
 }
 
-int main(void)
+/* exit status of the tool with args (output discarded) */
+static int run_tool(const char *args)
+{
+    char cmd[2048];
+    int st;
+    snprintf(cmd, sizeof cmd, "'%s' %s >/dev/null 2>&1", g_tool, args);
+    st = system(cmd);
+    return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+}
+
+static char *slurp(const char *path, size_t *len)
+{
+    FILE *f = fopen(path, "rb");
+    char *buf;
+    long n;
+    if (!f)
+        return NULL;
+    fseek(f, 0, SEEK_END);
+    n = ftell(f);
+    fseek(f, 0, SEEK_SET);
+    buf = malloc((size_t)n + 1);
+    if (buf && fread(buf, 1, (size_t)n, f) != (size_t)n) {
+        free(buf);
+        buf = NULL;
+    }
+    fclose(f);
+    if (buf) {
+        buf[n] = '\0';
+        *len = (size_t)n;
+    }
+    return buf;
+}
+
+static void tool_csv_deterministic_and_complete(void **state)
+{
+    char d1[64], d2[64], args[512], p1[128], p2[128];
+    size_t n1 = 0, n2 = 0;
+    char *a, *b, *line;
+    int rows = 0;
+    static const char *paths[4] = {"AB", "YZ", "CD", "GH"};
+    (void)state;
+    snprintf(d1, sizeof d1, "/tmp/ws_test_study_%ld_1", (long)getpid());
+    snprintf(d2, sizeof d2, "/tmp/ws_test_study_%ld_2", (long)getpid());
+    snprintf(args, sizeof args, "-j 1 --dt 0.1 -o %s table51", d1);
+    assert_int_equal(run_tool(args), 0);
+    snprintf(args, sizeof args, "-j 2 --dt 0.1 -o %s table51", d2);
+    assert_int_equal(run_tool(args), 0);
+    snprintf(p1, sizeof p1, "%s/table51.csv", d1);
+    snprintf(p2, sizeof p2, "%s/table51.csv", d2);
+    a = slurp(p1, &n1);
+    b = slurp(p2, &n2);
+    assert_non_null(a);
+    assert_non_null(b);
+    assert_int_equal(n1, n2);
+    assert_memory_equal(a, b, n1);
+    /* header + one row per Table 5.1 path, in order, with a defined class */
+    line = strtok(a, "\n");
+    assert_non_null(line);
+    assert_non_null(strstr(line, "severity"));
+    while ((line = strtok(NULL, "\n")) != NULL) {
+        char want[16];
+        assert_true(rows < 4);
+        snprintf(want, sizeof want, "table51,%s,", paths[rows]);
+        assert_true(strncmp(line, want, strlen(want)) == 0);
+        assert_true(strstr(line, ",light,") || strstr(line, ",moderate,") ||
+                    strstr(line, ",moderate (20 deg go-around),") ||
+                    strstr(line, ",severe,"));
+        rows++;
+    }
+    assert_int_equal(rows, 4);
+    free(a);
+    free(b);
+    snprintf(args, sizeof args, "rm -rf '%s' '%s'", d1, d2);
+    assert_int_equal(system(args), 0);
+}
+
+static void tool_usage_errors(void **state)
+{
+    (void)state;
+    assert_int_equal(run_tool(""), 2);
+    assert_int_equal(run_tool("-o /tmp nosuchstudy"), 2);
+    assert_int_equal(run_tool("--seeds 0 turb"), 2);
+    assert_int_equal(run_tool("--bogus all"), 2);
+    /* a missing data directory is a clean failure, not a crash */
+    assert_int_equal(run_tool("-o /tmp -d /nonexistent table51"), 1);
+}
+
+int main(int argc, char **argv)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(wagon_wheel_spokes_symmetric),
         cmocka_unit_test(twice_the_gradients_ordering),
+        cmocka_unit_test(tool_csv_deterministic_and_complete),
+        cmocka_unit_test(tool_usage_errors),
     };
+    /* $(BUILD)/tests/test_study -> $(BUILD)/bin/ws-study */
+    const char *slash = argc > 0 ? strrchr(argv[0], '/') : NULL;
+    if (slash)
+        snprintf(g_tool, sizeof g_tool, "%.*s/../bin/ws-study",
+                 (int)(slash - argv[0]), argv[0]);
+    else
+        snprintf(g_tool, sizeof g_tool, "../bin/ws-study");
+    if (access(g_tool, X_OK) != 0) {
+        fprintf(stderr, "test_study: %s not found (make tools)\n", g_tool);
+        return 1;
+    }
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
