@@ -24,6 +24,13 @@
 #include <string.h>
 #if defined(__SSE2__) && !defined(WS_NO_SIMD)
 #include <emmintrin.h>
+#if defined(__GNUC__) && defined(__x86_64__) && !defined(WS_NO_AVX2)
+/* AVX2 + FMA code compiled for that target only and chosen at run time
+ * (ws_wind_create_grid asks the CPU); the rest of the library stays at the
+ * baseline instruction set. */
+#include <immintrin.h>
+#define WS_GRID_AVX2 1
+#endif
 #endif
 
 #if defined(__GNUC__)
@@ -48,6 +55,7 @@ void ws_grid_wind_opts_init(ws_grid_wind_opts *o)
 typedef struct grid_wind {
     const ws_grid *g;
     int32_t interp, outside, time_clamp;
+    int32_t use_avx2;    /* the CPU has AVX2 and FMA (WS_GRID_AVX2 builds) */
     int32_t n[3];        /* nodes per axis */
     size_t stride[3];    /* node strides: 1, nx, nx*ny */
     size_t snap;         /* floats per snapshot: 3 * nnode */
@@ -313,6 +321,71 @@ static void eval_cubic4(const axis_st st[3], const float *A, const float *B,
 }
 #endif
 
+#ifdef WS_GRID_AVX2
+/* eval_cubic4 with (u, v, w, next node's u) in one 4-lane register and
+ * fused multiply-adds (the fourth lane is discarded). */
+__attribute__((target("avx2,fma"))) static void
+eval_cubic4_avx2(const axis_st st[3], const float *A, const float *B,
+                 double s, double idt, double out[15])
+{
+    const __m256d vs = _mm256_set1_pd(s);
+    __m256d r0 = _mm256_setzero_pd(), r1 = r0, r2 = r0, r3 = r0, r4 = r0;
+    double q[5][4];
+    int iy, iz, c;
+    for (iz = 0; iz < 4; iz++) {
+        __m256d yv = _mm256_setzero_pd(), ygx = yv, ygy = yv, yt = yv;
+        const __m256d wz = _mm256_set1_pd(st[2].wv[iz]),
+                      dz = _mm256_set1_pd(st[2].wd[iz]);
+        for (iy = 0; iy < 4; iy++) {
+            const float *ra = A + 3 * (st[1].off[iy] + st[2].off[iz]);
+            const float *rb = B + 3 * (st[1].off[iy] + st[2].off[iz]);
+            const __m256d wy = _mm256_set1_pd(st[1].wv[iy]),
+                          dy = _mm256_set1_pd(st[1].wd[iy]);
+            __m256d xv = _mm256_setzero_pd(), xg = xv, xt = xv;
+#define WS_CNODE4_(ix)                                                       \
+    do {                                                                     \
+        const __m256d fa_ =                                                  \
+            _mm256_cvtps_pd(_mm_loadu_ps(ra + 3 * st[0].off[ix]));           \
+        const __m256d d_ = _mm256_sub_pd(                                    \
+            _mm256_cvtps_pd(_mm_loadu_ps(rb + 3 * st[0].off[ix])), fa_);     \
+        const __m256d f_ = _mm256_fmadd_pd(vs, d_, fa_);                     \
+        const __m256d wx_ = _mm256_set1_pd(st[0].wv[ix]);                    \
+        xv = _mm256_fmadd_pd(wx_, f_, xv);                                   \
+        xg = _mm256_fmadd_pd(_mm256_set1_pd(st[0].wd[ix]), f_, xg);          \
+        xt = _mm256_fmadd_pd(wx_, d_, xt);                                   \
+    } while (0)
+            WS_CNODE4_(0);
+            WS_CNODE4_(1);
+            WS_CNODE4_(2);
+            WS_CNODE4_(3);
+#undef WS_CNODE4_
+            yv = _mm256_fmadd_pd(wy, xv, yv);
+            ygx = _mm256_fmadd_pd(wy, xg, ygx);
+            ygy = _mm256_fmadd_pd(dy, xv, ygy);
+            yt = _mm256_fmadd_pd(wy, xt, yt);
+        }
+        r0 = _mm256_fmadd_pd(wz, yv, r0);
+        r1 = _mm256_fmadd_pd(wz, ygx, r1);
+        r2 = _mm256_fmadd_pd(wz, ygy, r2);
+        r3 = _mm256_fmadd_pd(dz, yv, r3);
+        r4 = _mm256_fmadd_pd(wz, yt, r4);
+    }
+    _mm256_storeu_pd(q[0], r0);
+    _mm256_storeu_pd(q[1], r1);
+    _mm256_storeu_pd(q[2], r2);
+    _mm256_storeu_pd(q[3], r3);
+    _mm256_storeu_pd(q[4], r4);
+    /* the eval_sep layout: [c], [3 + 3c + axis], [12 + c] */
+    for (c = 0; c < 3; c++) {
+        out[c] = q[0][c];
+        out[3 + 3 * c + 0] = q[1][c];
+        out[3 + 3 * c + 1] = q[2][c];
+        out[3 + 3 * c + 2] = q[3][c];
+        out[12 + c] = q[4][c] * idt;
+    }
+}
+#endif
+
 static void eval_any(const axis_st st[3], const float *A, const float *B,
                      double s, double idt, double out[15])
 {
@@ -520,8 +593,14 @@ static ws_status eval_inside(const grid_wind *gw, double tg,
         for (k = 0; k < 3; k++)
             axis_cubic(&st[k], (p[k] - gw->lo[k]) * gw->inv_h[k], gw->n[k],
                        gw->stride[k], gw->inv_h[k]);
-        if (st[0].m == 4 && st[1].m == 4 && st[2].m == 4)
-            eval_cubic4(st, A, B, s, inv_dt, r);
+        if (st[0].m == 4 && st[1].m == 4 && st[2].m == 4) {
+#ifdef WS_GRID_AVX2
+            if (gw->use_avx2)
+                eval_cubic4_avx2(st, A, B, s, inv_dt, r);
+            else
+#endif
+                eval_cubic4(st, A, B, s, inv_dt, r);
+        }
         else
             eval_any(st, A, B, s, inv_dt, r);
     } else {
@@ -546,6 +625,82 @@ static ws_status eval_inside(const grid_wind *gw, double tg,
     return WS_OK;
 }
 
+#ifdef WS_GRID_AVX2
+/* tri_one with all three components in one 4-lane register (u, v, w, and
+ * the next node's u, whose results are discarded), fused multiply-adds.
+ * Writes the F_E sample directly. */
+__attribute__((target("avx2,fma"))) static void
+tri_avx2(const size_t co[8], const float *a, const float *b,
+         const double t[3], const double ih[3], double s, double idt,
+         ws_wind_sample *out)
+{
+    const __m256d vs = _mm256_set1_pd(s), t0 = _mm256_set1_pd(t[0]),
+                  t1 = _mm256_set1_pd(t[1]), t2 = _mm256_set1_pd(t[2]);
+    __m256d f[8], d[8], ex0, ex1, ex2, ex3, c00, c10, c01, c11, h0, h1, c0,
+        c1, g0, g1, e0, e1, r[5];
+    double q[5][4];
+    int k;
+#define WS_LERP4_(x, y, tt) _mm256_fmadd_pd((tt), _mm256_sub_pd((y), (x)), (x))
+#define WS_NODE4_(k)                                                         \
+    do {                                                                     \
+        const __m256d fa_ = _mm256_cvtps_pd(_mm_loadu_ps(a + co[k]));        \
+        const __m256d fb_ = _mm256_cvtps_pd(_mm_loadu_ps(b + co[k]));        \
+        d[k] = _mm256_sub_pd(fb_, fa_);                                      \
+        f[k] = _mm256_fmadd_pd(vs, d[k], fa_);                               \
+    } while (0)
+    WS_NODE4_(0);
+    WS_NODE4_(1);
+    WS_NODE4_(2);
+    WS_NODE4_(3);
+    WS_NODE4_(4);
+    WS_NODE4_(5);
+    WS_NODE4_(6);
+    WS_NODE4_(7);
+#undef WS_NODE4_
+    ex0 = _mm256_sub_pd(f[1], f[0]);
+    ex1 = _mm256_sub_pd(f[3], f[2]);
+    ex2 = _mm256_sub_pd(f[5], f[4]);
+    ex3 = _mm256_sub_pd(f[7], f[6]);
+    c00 = _mm256_fmadd_pd(t0, ex0, f[0]);
+    c10 = _mm256_fmadd_pd(t0, ex1, f[2]);
+    c01 = _mm256_fmadd_pd(t0, ex2, f[4]);
+    c11 = _mm256_fmadd_pd(t0, ex3, f[6]);
+    g0 = WS_LERP4_(ex0, ex1, t1);
+    g1 = WS_LERP4_(ex2, ex3, t1);
+    h0 = _mm256_sub_pd(c10, c00);
+    h1 = _mm256_sub_pd(c11, c01);
+    c0 = _mm256_fmadd_pd(t1, h0, c00);
+    c1 = _mm256_fmadd_pd(t1, h1, c01);
+    r[0] = WS_LERP4_(c0, c1, t2);
+    r[1] = _mm256_mul_pd(WS_LERP4_(g0, g1, t2), _mm256_set1_pd(ih[0]));
+    r[2] = _mm256_mul_pd(WS_LERP4_(h0, h1, t2), _mm256_set1_pd(ih[1]));
+    r[3] = _mm256_mul_pd(_mm256_sub_pd(c1, c0), _mm256_set1_pd(ih[2]));
+    e0 = WS_LERP4_(WS_LERP4_(d[0], d[1], t0), WS_LERP4_(d[2], d[3], t0), t1);
+    e1 = WS_LERP4_(WS_LERP4_(d[4], d[5], t0), WS_LERP4_(d[6], d[7], t0), t1);
+    r[4] = _mm256_mul_pd(WS_LERP4_(e0, e1, t2), _mm256_set1_pd(idt));
+#undef WS_LERP4_
+    for (k = 0; k < 5; k++)
+        _mm256_storeu_pd(q[k], r[k]);
+    /* (u, v, w) -> NED rows 1, 0, 2 (w with -1); site x, y, z -> NED
+     * columns 1, 0, 2 (z with -1) */
+    out->wind_ned_mps[0] = q[0][1];
+    out->wind_ned_mps[1] = q[0][0];
+    out->wind_ned_mps[2] = -q[0][2];
+    out->grad_ned_ps[0] = q[2][1];
+    out->grad_ned_ps[1] = q[1][1];
+    out->grad_ned_ps[2] = -q[3][1];
+    out->grad_ned_ps[3] = q[2][0];
+    out->grad_ned_ps[4] = q[1][0];
+    out->grad_ned_ps[5] = -q[3][0];
+    out->grad_ned_ps[6] = -q[2][2];
+    out->grad_ned_ps[7] = -q[1][2];
+    out->grad_ned_ps[8] = q[3][2];
+    out->dwdt_ned_mps2[0] = q[4][1];
+    out->dwdt_ned_mps2[1] = q[4][0];
+    out->dwdt_ned_mps2[2] = -q[4][2];
+}
+#endif
+
 /* The common case, kept short: trilinear, strictly inside the box. */
 static ws_status trilinear_inside(const grid_wind *gw, double tg,
                                   const double p[3], ws_wind_sample *out)
@@ -567,6 +722,12 @@ static ws_status trilinear_inside(const grid_wind *gw, double tg,
     }
     A += 3 * base;
     B += 3 * base;
+#ifdef WS_GRID_AVX2
+    if (gw->use_avx2) {
+        tri_avx2(gw->corner, A, B, t, gw->inv_h, s, idt, out);
+        return WS_OK;
+    }
+#endif
 #ifdef WS_GRID_SIMD
     {
         const __m128d vt[3] = {_mm_set1_pd(t[0]), _mm_set1_pd(t[1]),
@@ -575,32 +736,33 @@ static ws_status trilinear_inside(const grid_wind *gw, double tg,
                                 _mm_set1_pd(gw->inv_h[1]),
                                 _mm_set1_pd(gw->inv_h[2])};
         const __m128d vs = _mm_set1_pd(s), vidt = _mm_set1_pd(idt);
+        const __m128d neg = _mm_set1_pd(-0.0);
         __m128d uv[5], w0[5];
-        double q[2];
         tri_two(gw->corner, A, B, 0, vs, vt, vih, vidt, uv);
         tri_two(gw->corner, A + 2, B + 2, 1, vs, vt, vih, vidt, w0);
         /* lanes: uv = (u, v) -> NED rows 1, 0; w -> row 2 with sign -1;
-         * site x, y, z -> NED columns 1, 0, 2 (z with -1) */
-        _mm_storeu_pd(q, uv[0]);
-        out->wind_ned_mps[0] = q[1];
-        out->wind_ned_mps[1] = q[0];
-        out->wind_ned_mps[2] = -_mm_cvtsd_f64(w0[0]);
-        _mm_storeu_pd(q, uv[1]); /* d/dx */
-        out->grad_ned_ps[1] = q[1];
-        out->grad_ned_ps[4] = q[0];
-        out->grad_ned_ps[7] = -_mm_cvtsd_f64(w0[1]);
-        _mm_storeu_pd(q, uv[2]); /* d/dy */
-        out->grad_ned_ps[0] = q[1];
-        out->grad_ned_ps[3] = q[0];
-        out->grad_ned_ps[6] = -_mm_cvtsd_f64(w0[2]);
-        _mm_storeu_pd(q, uv[3]); /* d/dz */
-        out->grad_ned_ps[2] = -q[1];
-        out->grad_ned_ps[5] = -q[0];
-        out->grad_ned_ps[8] = _mm_cvtsd_f64(w0[3]);
-        _mm_storeu_pd(q, uv[4]); /* d/dt */
-        out->dwdt_ned_mps2[0] = q[1];
-        out->dwdt_ned_mps2[1] = q[0];
-        out->dwdt_ned_mps2[2] = -_mm_cvtsd_f64(w0[4]);
+         * site x, y, z -> NED columns 1, 0, 2 (z with -1).  Halves are
+         * stored straight into the sample (storel: lane 0, storeh: 1). */
+        w0[0] = _mm_xor_pd(w0[0], neg);
+        w0[1] = _mm_xor_pd(w0[1], neg);
+        w0[2] = _mm_xor_pd(w0[2], neg);
+        w0[4] = _mm_xor_pd(w0[4], neg);
+        uv[3] = _mm_xor_pd(uv[3], neg);
+        _mm_storeh_pd(&out->wind_ned_mps[0], uv[0]);
+        _mm_storel_pd(&out->wind_ned_mps[1], uv[0]);
+        _mm_storel_pd(&out->wind_ned_mps[2], w0[0]);
+        _mm_storeh_pd(&out->grad_ned_ps[1], uv[1]); /* d/dx */
+        _mm_storel_pd(&out->grad_ned_ps[4], uv[1]);
+        _mm_storel_pd(&out->grad_ned_ps[7], w0[1]);
+        _mm_storeh_pd(&out->grad_ned_ps[0], uv[2]); /* d/dy */
+        _mm_storel_pd(&out->grad_ned_ps[3], uv[2]);
+        _mm_storel_pd(&out->grad_ned_ps[6], w0[2]);
+        _mm_storeh_pd(&out->grad_ned_ps[2], uv[3]); /* -d/dz */
+        _mm_storel_pd(&out->grad_ned_ps[5], uv[3]);
+        _mm_storel_pd(&out->grad_ned_ps[8], w0[3]);
+        _mm_storeh_pd(&out->dwdt_ned_mps2[0], uv[4]); /* d/dt */
+        _mm_storel_pd(&out->dwdt_ned_mps2[1], uv[4]);
+        _mm_storel_pd(&out->dwdt_ned_mps2[2], w0[4]);
     }
 #else
     tri_ned(gw->corner, A + 0, B + 0, t, gw->inv_h, s, idt, 1, 1.0, out);
@@ -743,6 +905,13 @@ ws_status ws_wind_create_grid(const ws_grid *g, const ws_grid_wind_opts *opts,
     if (!gw)
         return ws__error(err, WS_E_NOMEM, "out of memory");
     gw->g = g;
+#ifdef WS_GRID_AVX2
+    __builtin_cpu_init();
+    gw->use_avx2 = __builtin_cpu_supports("avx2") &&
+                   __builtin_cpu_supports("fma");
+#else
+    gw->use_avx2 = 0;
+#endif
     gw->interp = o.interp;
     gw->outside = o.outside;
     gw->time_clamp = o.time_clamp;
