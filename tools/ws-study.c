@@ -85,7 +85,7 @@ typedef struct flight {
     double heading_deg;
     int seed;
     /* derived (takeoff) */
-    double to_min_climb_mps, to_height_loss_m;
+    double to_min_climb_mps, to_height_loss_m, to_climb_ratio;
     char to_class[12];
 } flight;
 
@@ -256,7 +256,8 @@ static void csv_header(FILE *fp)
             "sd_alpha_deg,sd_thrust_ratio,sd_sink_fps,sd_dWxdx,sd_dWxdz,"
             "sd_dWzdx,sd_dWzdz,end_time_s,end_x_m,end_height_m,min_height_m,"
             "liftoff_distance_ft,liftoff_airspeed_kt,climb_angle_deg,"
-            "climb_rate_fpm,to_min_climb_fpm,to_height_loss_ft,to_class\n");
+            "climb_rate_fpm,to_min_climb_fpm,to_height_loss_ft,to_climb_ratio,"
+            "to_class\n");
 }
 
 static void csv_row(FILE *fp, const flight *f)
@@ -268,7 +269,7 @@ static void csv_row(FILE *fp, const flight *f)
             "%.3f,%.3f,%.3f,%.3f,%.2f,"
             "%.5f,%.5f,%.4e,%.4f,%.4f,"
             "%d,%.4f,%.4f,%.4f,%.4f,%.4f,%.5f,%.4f,%.5f,%.5f,%.5f,%.5f,"
-            "%.2f,%.1f,%.2f,%.2f,%.1f,%.2f,%.3f,%.1f,%.1f,%.2f,%s\n",
+            "%.2f,%.1f,%.2f,%.2f,%.1f,%.2f,%.3f,%.1f,%.1f,%.2f,%.3f,%s\n",
             f->study, f->path, f->variant, f->aircraft, f->index, f->z0_ft,
             f->heading_deg, f->seed, (int)f->st, ws_outcome_name(r->outcome),
             ws_severity_name(r->severity), r->left_cone,
@@ -285,7 +286,7 @@ static void csv_row(FILE *fp, const flight *f)
             r->liftoff_distance_m / FT, r->liftoff_airspeed_mps / KT,
             r->climb_angle_rad / DEG, r->climb_rate_mps / FT * 60.0,
             f->to_min_climb_mps / FT * 60.0, f->to_height_loss_m / FT,
-            f->to_class[0] ? f->to_class : "-");
+            f->to_climb_ratio, f->to_class[0] ? f->to_class : "-");
 }
 
 static void write_csv(const ctx *c, const char *name, const flight *fl,
@@ -370,15 +371,39 @@ static void study_table51(ctx *c)
     free_flights(fl, 4);
 }
 
-/* Takeoff class (the text gives examples, not a rule; doc/validation.md):
- * severe: no climb-out, or the height falls by more than 10 ft after
- * liftoff; moderate: the climb rate drops below half the still-air
- * climb-out rate at some point between 300 ft and the end of the climb-out
- * (below 300 ft it is still building up after rotation); light otherwise. */
-static void classify_takeoff(flight *f, double still_climb_mps)
+/* Still-air climb rate at height h (m/s), linear in the still-air
+ * climb-out (mode 2), whose height increases; NaN outside it. */
+static double still_climb_at(const flight *still, double h)
 {
     int32_t k;
-    double hmax = 0.0, loss = 0.0, cmin = INFINITY;
+    const double *t = still->traj[0];
+    double h0 = NAN, c0 = NAN;
+    if (!t)
+        return NAN;
+    for (k = 0; k < still->nrows[0]; k++) {
+        const double *row = t + (size_t)k * WS_TRAJ_NCOLS;
+        double hk = row[WS_TRAJ_HEIGHT], ck = -row[WS_TRAJ_SINK_RATE];
+        if (row[WS_TRAJ_MODE] != 2.0)
+            continue;
+        if (isfinite(h0) && h0 <= h && h <= hk && hk > h0)
+            return c0 + (ck - c0) * (h - h0) / (hk - h0);
+        h0 = hk;
+        c0 = ck;
+    }
+    return NAN;
+}
+
+/* Takeoff class (the text gives examples, not a rule; doc/validation.md):
+ * severe: no climb-out, or the height falls by more than 10 ft after
+ * liftoff; moderate: somewhere between 50 ft and 1500 ft the climb rate is
+ * below half the still-air climb rate AT THE SAME HEIGHT (Fig. 5.7: "climbs
+ * out normally to approximately 200 feet altitude and then cannot climb");
+ * light otherwise.  to_climb_ratio is that smallest ratio and
+ * to_min_climb_mps the climb rate where it occurs. */
+static void classify_takeoff(flight *f, const flight *still)
+{
+    int32_t k;
+    double hmax = 0.0, loss = 0.0, rmin = INFINITY, cmin = NAN;
     const double *t = f->traj[0];
     f->to_min_climb_mps = NAN;
     f->to_height_loss_m = NAN;
@@ -388,21 +413,27 @@ static void classify_takeoff(flight *f, double still_climb_mps)
     }
     for (k = 0; k < f->nrows[0]; k++) {
         const double *row = t + (size_t)k * WS_TRAJ_NCOLS;
-        double h = row[WS_TRAJ_HEIGHT];
+        double h = row[WS_TRAJ_HEIGHT], c = -row[WS_TRAJ_SINK_RATE], ref;
         if (row[WS_TRAJ_MODE] != 2.0)
             continue;
         if (h > hmax)
             hmax = h;
         if (hmax - h > loss)
             loss = hmax - h;
-        if (h > 300.0 * FT && -row[WS_TRAJ_SINK_RATE] < cmin)
-            cmin = -row[WS_TRAJ_SINK_RATE];
+        if (h < 50.0 * FT || h > 1500.0 * FT)
+            continue;
+        ref = still_climb_at(still, h);
+        if (isfinite(ref) && ref > 0.0 && c / ref < rmin) {
+            rmin = c / ref;
+            cmin = c;
+        }
     }
     f->to_min_climb_mps = cmin;
     f->to_height_loss_m = loss;
+    f->to_climb_ratio = rmin;
     if (f->r.outcome != WS_OUTCOME_CLIMB_OUT || loss > 10.0 * FT)
         snprintf(f->to_class, sizeof f->to_class, "severe");
-    else if (cmin < 0.5 * still_climb_mps)
+    else if (rmin < 0.5)
         snprintf(f->to_class, sizeof f->to_class, "moderate");
     else
         snprintf(f->to_class, sizeof f->to_class, "light");
@@ -439,18 +470,18 @@ static void study_table52(ctx *c)
     }
     fly(c, fl, N, "table52");
     for (i = 0; i < N; i++)
-        classify_takeoff(&fl[i], fl[4].r.climb_rate_mps);
+        classify_takeoff(&fl[i], &fl[4]);
     printf("\nTable 5.2 (PA takeoff, SYNTHETIC 5AU1847-like field)\n");
-    printf("%-4s %-9s %6s  %-9s %-12s %9s %9s %10s %10s\n", "path",
+    printf("%-4s %-9s %6s  %-9s %-12s %9s %9s %9s %10s  %s\n", "path",
            "variant", "z0[ft]", "ours", "dissertation", "liftoff", "h-loss",
-           "minclimb", "outcome");
-    printf("%-4s %-9s %6s  %-9s %-12s %9s %9s %10s\n", "", "", "", "", "",
-           "[ft]", "[ft]", "[ft/min]");
+           "climb/", "climb", "outcome");
+    printf("%-4s %-9s %6s  %-9s %-12s %9s %9s %9s %10s\n", "", "", "", "", "",
+           "[ft]", "[ft]", "still", "[ft/min]");
     for (i = 0; i < N; i++)
-        printf("%-4s %-9s %6.0f  %-9s %-12s %9.0f %9.1f %10.0f %s\n",
+        printf("%-4s %-9s %6.0f  %-9s %-12s %9.0f %9.1f %9.2f %10.0f  %s\n",
                fl[i].path, fl[i].variant, fl[i].z0_ft, fl[i].to_class,
                i < 4 ? diss[i] : "-", fl[i].r.liftoff_distance_m / FT,
-               fl[i].to_height_loss_m / FT,
+               fl[i].to_height_loss_m / FT, fl[i].to_climb_ratio,
                fl[i].to_min_climb_mps / FT * 60.0,
                ws_outcome_name(fl[i].r.outcome));
     write_csv(c, "table52.csv", fl, N);
