@@ -39,7 +39,7 @@ __all__ = [
     "Autopilot", "reference_rates", "outside_cone", "outcome_name",
     "severity_name", "severity_classify", "path_preset", "ScenarioSpec",
     "Scenario", "traj_column_names", "TrimResult", "trim", "linear_modes",
-    "parallel_map", "turb_w20", "turb_mil_low_altitude", "TurbParams",
+    "parallel_map", "sweep", "sweep_default_threads", "turb_w20", "turb_mil_low_altitude", "TurbParams",
     "TurbFieldParams",
     "make_state", "state_dict", "shear_terms", "STATE_NAMES",
     "STATE_INDEX", "STATUS", "UNITS", "struct_to_dict",
@@ -1690,3 +1690,90 @@ def parallel_map(fn, items, workers=None):
         return [fn(it) for it in items]
     with ThreadPoolExecutor(max_workers=min(workers, len(items))) as ex:
         return list(ex.map(fn, items))
+
+
+# ---------------------------------------------------------- C sweeps
+class _BorrowedScenario(Scenario):
+    """A scenario handle owned by the library (valid only inside a sweep's
+    on_done hook); never freed from Python."""
+
+    def __init__(self, ptr):   # noqa: skip Scenario.__init__
+        _Handle.__init__(self, ptr)
+        self._wind = None
+
+    def close(self):
+        self._ptr = None
+
+
+def sweep_default_threads():
+    """Online processors: the default thread count of sweep()."""
+    return int(_L().ws_sweep_default_threads())
+
+
+def sweep(jobs, threads=0, on_done=None):
+    """Run many scenarios on the library's POSIX thread pool (ws_sweep_run).
+
+    jobs: a list of (spec, aircraft, wind) tuples (spec a ScenarioSpec or
+    ws_scenario_spec; aircraft an Aircraft; wind a Wind or None).
+    threads <= 0: ws_sweep_default_threads().  on_done(index, scenario,
+    results) is called in the worker thread after each successful job,
+    while its scenario exists (scenario.trajectory(k), .columns(k) work
+    there); an exception in it makes that job WS_E_CALLBACK.
+    Returns a list of dicts, one per job: the results (as Scenario.results)
+    plus 'status' and 'error' (the job's message, "" if it ran)."""
+    jobs = list(jobs)
+    n = len(jobs)
+    arr = (_lib.ws_sweep_job * max(n, 1))()
+    keep = []
+    for i, (spec, ac, wind) in enumerate(jobs):
+        ph = spec.phase
+        _L().ws_sweep_job_init(arr[i], ph)
+        if arr[i].struct_size != ctypes.sizeof(_lib.ws_sweep_job):
+            raise WindshearError(STATUS["WS_E_VERSION"], "ws_sweep_job_init "
+                                 "wrote struct_size %d, mirror has %d" % (
+                                     arr[i].struct_size,
+                                     ctypes.sizeof(_lib.ws_sweep_job)),
+                                 "ws_sweep_job_init")
+        ctypes.memmove(ctypes.addressof(arr[i].spec), ctypes.addressof(spec),
+                       ctypes.sizeof(_lib.ws_scenario_spec))
+        arr[i].aircraft = ctypes.cast(ctypes.pointer(ac),
+                                      ctypes.POINTER(_lib.ws_aircraft))
+        arr[i].wind = wind.handle if wind is not None else None
+        keep.append((spec, ac, wind))
+    out = (_lib.ws_scenario_results * max(n, 1))()
+    status = (ctypes.c_int32 * max(n, 1))()
+    job_err = (ws_error * max(n, 1))()
+    err = ws_error()
+    hook = ctypes.cast(None, _lib.ws_sweep_done_fn)
+    errors = {}
+    if on_done is not None:
+        def trampoline(user, index, sc, res):
+            try:
+                r = struct_to_dict(res[0])
+                r["outcome_name"] = outcome_name(res[0].outcome)
+                r["severity_name"] = severity_name(res[0].severity)
+                on_done(int(index), _BorrowedScenario(sc), r)
+                return 0
+            except BaseException as e:  # never unwind through C
+                errors[int(index)] = e
+                return 1
+        hook = _lib.ws_sweep_done_fn(trampoline)
+    rc = _L().ws_sweep_run(arr, n, int(threads), hook, out, status, job_err,
+                           ctypes.byref(err))
+    if rc < 0:
+        _raise_err(rc, err, "ws_sweep_run")
+    res = []
+    for i in range(n):
+        d = struct_to_dict(out[i])
+        d.pop("struct_size", None)
+        d["outcome_name"] = outcome_name(out[i].outcome)
+        d["severity_name"] = severity_name(out[i].severity)
+        d["status"] = int(status[i])
+        msg = job_err[i].message.decode("utf-8", "replace")
+        if i in errors:
+            e = errors[i]
+            msg = "on_done raised %s: %s" % (type(e).__name__, e)
+        d["error"] = msg
+        res.append(d)
+    del keep
+    return res

@@ -594,6 +594,16 @@ class ws_scenario_results(Structure):
                 ("climb_theta_rad", c_double)]
 
 
+# ---- STUDY section
+class ws_sweep_job(Structure):
+    _fields_ = [("struct_size", c_uint32),
+                ("reserved_", c_int32),
+                ("spec", ws_scenario_spec),
+                ("aircraft", POINTER(ws_aircraft)),
+                ("wind", c_void_p),
+                ("user_data", c_void_p)]
+
+
 # Every mirror, by its C name (tests iterate over this).
 STRUCTS = {cls.__name__: cls for cls in (
     ws_error, ws_wind_sample, ws_grid_desc, ws_grid_wind_opts,
@@ -603,7 +613,8 @@ STRUCTS = {cls.__name__: cls for cls in (
     ws_control_gains, ws_autopilot, ws_control_input, ws_path, ws_gear,
     ws_scenario_spec, ws_cell_sd, ws_scenario_results,
     ws_turb_mil_scales, ws_turb_params, ws_turb_info, ws_turb_field_params,
-    ws_turb_field_info, ws_trim_spec, ws_trim_result, ws_mode)}
+    ws_turb_field_info, ws_trim_spec, ws_trim_result, ws_mode,
+    ws_sweep_job)}
 
 # ------------------------------------------------------------- callbacks
 # typedef int (*ws_wind_fn)(void *, double, const double[3], ws_wind_sample *)
@@ -613,7 +624,13 @@ ws_wind_fn = CFUNCTYPE(c_int, c_void_p, c_double, POINTER(c_double),
 ws_force_fn = CFUNCTYPE(c_int, c_void_p, POINTER(ws_force_in),
                         POINTER(ws_force_out))
 
-CALLBACKS = {"ws_wind_fn": ws_wind_fn, "ws_force_fn": ws_force_fn}
+# typedef int (*ws_sweep_done_fn)(void *, int32_t, const ws_scenario *,
+#                                 const ws_scenario_results *)
+ws_sweep_done_fn = CFUNCTYPE(c_int, c_void_p, c_int32, c_void_p,
+                             POINTER(ws_scenario_results))
+
+CALLBACKS = {"ws_wind_fn": ws_wind_fn, "ws_force_fn": ws_force_fn,
+             "ws_sweep_done_fn": ws_sweep_done_fn}
 
 # Opaque handle types (passed as void pointers).
 OPAQUE = ("ws_wind", "ws_grid", "ws_sim", "ws_scenario")
@@ -732,6 +749,13 @@ FUNCTIONS = {
     "ws_linear_modes": (c_int32, [POINTER(ws_aircraft), POINTER(ws_sim_config),
                                   POINTER(ws_trim_result), POINTER(ws_mode),
                                   c_int32, POINTER(c_int32), _perr]),
+    # STUDY section: parallel sweeps
+    "ws_sweep_job_init": (None, [POINTER(ws_sweep_job), c_int32]),
+    "ws_sweep_run": (c_int32, [POINTER(ws_sweep_job), c_int32, c_int32,
+                               ws_sweep_done_fn,
+                               POINTER(ws_scenario_results),
+                               POINTER(c_int32), _perr, _perr]),
+    "ws_sweep_default_threads": (c_int32, []),
     # SCENARIO section: control laws, paths, gear, scenarios
     "ws_control_gains_init": (None, [POINTER(ws_control_gains)]),
     "ws_control_gains_table42": (c_int32, [c_char_p, c_int32,
