@@ -1,0 +1,437 @@
+"""Shared pieces of the windshear package: errors, units, numpy and
+ctypes helpers, the state vector, controls, aircraft and configuration,
+and the handle base class."""
+import ctypes
+
+import numpy as np
+
+from . import _lib
+from ._lib import (STATUS, STATUS_NAME, STATE_NAMES, WS_NSTATE, UNITS,
+                   ws_state, ws_controls, ws_error)
+
+
+__version__ = "0.1.0"   # = WS_VERSION_STRING of the header it binds
+
+STATE_INDEX = {n: i for i, n in enumerate(STATE_NAMES)}
+NSTATE_ALL = WS_NSTATE + 1  # with time
+
+
+def _L():
+    return _lib.lib()
+
+
+class WindshearError(Exception):
+    """A libwindshear call failed.
+
+    code     the ws_status value (negative)
+    name     its enum name, e.g. "WS_E_RANGE"
+    message  the library's detail message (or ws_strerror text)
+    """
+
+    def __init__(self, code, message=None, func=None):
+        self.code = int(code)
+        self.name = STATUS_NAME.get(self.code, "WS_E_?%d" % self.code)
+        self.message = message or strerror(self.code)
+        self.func = func
+        where = "%s: " % func if func else ""
+        super().__init__("%s%s (%s, %d)" % (where, self.message, self.name,
+                                            self.code))
+
+
+def _msg_from_err(err):
+    m = err.message.decode("utf-8", "replace")
+    return m or None
+
+
+def _raise_err(rc, err, func):
+    raise WindshearError(rc, _msg_from_err(err), func)
+
+
+def strerror(code):
+    """Static English text of a status code."""
+    return _L().ws_strerror(int(code)).decode()
+
+
+def version():
+    return _L().ws_version_string().decode()
+
+
+def version_number():
+    return int(_L().ws_version_number())
+
+
+_FEATURES = {"cvode": _lib.WS_FEATURE_CVODE, "netcdf": _lib.WS_FEATURE_NETCDF}
+
+
+def has_feature(name):
+    """True if the build has 'cvode' or 'netcdf' (or an int feature id)."""
+    f = _FEATURES[name.lower()] if isinstance(name, str) else int(name)
+    return bool(_L().ws_has_feature(f))
+
+
+def _unit(unit):
+    if isinstance(unit, str):
+        try:
+            return UNITS[unit]
+        except KeyError:
+            raise ValueError("unknown unit %r (known: %s)" %
+                             (unit, ", ".join(UNITS))) from None
+    return int(unit)
+
+
+def to_si(value, unit):
+    """value in `unit` ('ft', 'kt', 'deg', ... see UNITS) to SI.
+
+    Works on scalars and arrays.  The library's conversion is
+    value * factor, so multiplying by ws_to_si(1, unit) is bit-identical.
+    """
+    f = _L().ws_to_si(1.0, _unit(unit))
+    if np.isnan(f):
+        raise ValueError("unit %r unknown to the library" % (unit,))
+    out = np.asarray(value, dtype=float) * f
+    return float(out) if out.ndim == 0 else out
+
+
+def from_si(value_si, unit):
+    """SI value to `unit` (the library divides by the same factor)."""
+    f = _L().ws_to_si(1.0, _unit(unit))
+    if np.isnan(f):
+        raise ValueError("unit %r unknown to the library" % (unit,))
+    out = np.asarray(value_si, dtype=float) / f
+    return float(out) if out.ndim == 0 else out
+
+
+def _dvec(values, n, what):
+    a = np.ascontiguousarray(values, dtype=np.float64).reshape(-1)
+    if a.size != n:
+        raise ValueError("%s needs %d numbers, got %d" % (what, n, a.size))
+    return (ctypes.c_double * n)(*a)
+
+
+def _arr(carray):
+    return np.array(carray[:], dtype=np.float64)
+
+
+def struct_to_dict(s):
+    """Recursively turn a ctypes Structure into a dict of floats, ints,
+    numpy arrays (for fixed arrays) and nested dicts.  Pointers and
+    reserved_ fields are left out."""
+    out = {}
+    for name, ctype in s._fields_:
+        if name.endswith("reserved_"):
+            continue
+        v = getattr(s, name)
+        if isinstance(v, ctypes.Structure):
+            out[name] = struct_to_dict(v)
+        elif isinstance(v, ctypes.Array):
+            if ctype._type_ is ctypes.c_char:
+                out[name] = v.value.decode("utf-8", "replace")
+            else:
+                out[name] = np.array(v[:])
+        elif isinstance(v, bytes):
+            out[name] = v.decode("utf-8", "replace")
+        elif isinstance(v, (int, float)):
+            out[name] = v
+    return out
+
+
+def _dtype(cstruct):
+    """numpy dtype with ws_* struct layout (numpy reads ctypes structs,
+    padding included; the library writes into arrays of it directly)."""
+    dt = np.dtype(cstruct)
+    if dt.itemsize != ctypes.sizeof(cstruct):
+        raise TypeError("numpy dtype of %s has itemsize %d != sizeof %d" %
+                        (cstruct.__name__, dt.itemsize,
+                         ctypes.sizeof(cstruct)))
+    return dt
+
+
+def _mirror_of(obj):
+    """The _lib mirror class an object's class derives from."""
+    for c in type(obj).__mro__:
+        if _lib.STRUCTS.get(c.__name__) is c:
+            return c
+    raise TypeError("%r is not a libwindshear struct" % type(obj))
+
+
+def _scratch_call(obj, fname, *args):
+    """Call fname(ptr, *args) where ptr points to a scratch buffer larger
+    than obj's mirror, check the struct_size the library wrote, copy the
+    result into obj.  If the library's struct grew (header newer than these
+    mirrors) it then cannot write past obj: the mismatch is raised as
+    WS_E_VERSION instead.  Returns the call's result."""
+    size = ctypes.sizeof(obj)
+    scratch = ctypes.create_string_buffer(size + 4096)
+    rc = getattr(_L(), fname)(ctypes.cast(scratch,
+                                          ctypes.POINTER(_mirror_of(obj))),
+                              *args)
+    if rc is None or rc >= 0:
+        got = ctypes.c_uint32.from_buffer(scratch).value
+        if got != size:
+            raise WindshearError(STATUS["WS_E_VERSION"],
+                                 "%s wrote struct_size %d but the Python "
+                                 "mirror %s has %d bytes: bindings and "
+                                 "library differ" % (fname, got,
+                                                     type(obj).__name__,
+                                                     size), fname)
+        ctypes.memmove(ctypes.addressof(obj), scratch, size)
+    return rc
+
+
+def _safe_init(obj, init_name, *args):
+    """A struct_size-writing *_init function through _scratch_call."""
+    _scratch_call(obj, init_name, *args)
+    return obj
+
+
+def isa(alt_msl_m):
+    """1976 US Standard Atmosphere at geometric altitude (m MSL).
+    Returns (rho kg/m^3, T K, p Pa, a m/s)."""
+    rho, T, p, a = (ctypes.c_double() for _ in range(4))
+    rc = _L().ws_atmosphere_isa(float(alt_msl_m), ctypes.byref(rho),
+                                ctypes.byref(T), ctypes.byref(p),
+                                ctypes.byref(a))
+    if rc < 0:
+        raise WindshearError(rc, "altitude %g m outside the ISA range" %
+                             alt_msl_m, "ws_atmosphere_isa")
+    return rho.value, T.value, p.value, a.value
+
+
+def dcm_body_from_ned(euler_rad):
+    """L_BE (3x3): body components = L_BE @ earth components."""
+    out = (ctypes.c_double * 9)()
+    _L().ws_dcm_body_from_ned(_dvec(euler_rad, 3, "euler_rad"), out)
+    return _arr(out).reshape(3, 3)
+
+
+def make_state(t=0.0, vel=(0.0, 0.0, 0.0), omega=(0.0, 0.0, 0.0),
+               euler=(0.0, 0.0, 0.0), pos=(0.0, 0.0, 0.0), thrust=0.0,
+               thrust_rate=0.0):
+    """A 15-vector in ws_state order from named parts (SI, F_B/F_E)."""
+    x = np.empty(NSTATE_ALL)
+    x[0] = t
+    x[1:4] = vel
+    x[4:7] = omega
+    x[7:10] = euler
+    x[10:13] = pos
+    x[13] = thrust
+    x[14] = thrust_rate
+    return x
+
+
+def state_dict(x):
+    """Named view of a 15-vector (or of an (n, 15) history: columns)."""
+    x = np.asarray(x, dtype=float)
+    return {n: x[..., i] for i, n in enumerate(STATE_NAMES)}
+
+
+def _to_cstate(x):
+    if isinstance(x, ws_state):
+        return x
+    a = np.ascontiguousarray(x, dtype=np.float64).reshape(-1)
+    if a.size != NSTATE_ALL:
+        raise ValueError("a state has %d numbers (t + %d), got %d" %
+                         (NSTATE_ALL, WS_NSTATE, a.size))
+    s = ws_state()
+    ctypes.memmove(ctypes.byref(s), a.ctypes.data, ctypes.sizeof(s))
+    return s
+
+
+def _from_cstate(s):
+    return np.frombuffer(bytes(s), dtype=np.float64).copy()
+
+
+class Controls(ws_controls):
+    """ws_controls with keyword construction:
+    Controls(elevator_rad=0, aileron_rad=0, rudder_rad=0,
+             stabilizer_rad=0, thrust_cmd=0)."""
+
+    def __init__(self, elevator_rad=0.0, aileron_rad=0.0, rudder_rad=0.0,
+                 stabilizer_rad=0.0, thrust_cmd=0.0):
+        super().__init__(elevator_rad, aileron_rad, rudder_rad,
+                         stabilizer_rad, thrust_cmd)
+
+    def __repr__(self):
+        return "Controls(%s)" % ", ".join(
+            "%s=%g" % (n, getattr(self, n)) for n, _ in self._fields_)
+
+
+def _to_ccontrols(u):
+    if u is None:
+        return ws_controls()
+    if isinstance(u, ws_controls):
+        return u
+    if isinstance(u, dict):
+        return Controls(**u)
+    a = np.asarray(u, dtype=float).reshape(-1)
+    if a.size != 5:
+        raise ValueError("controls need 5 numbers (de, da, dr, iT, "
+                         "thrust_cmd), got %d" % a.size)
+    return Controls(*a)
+
+
+class Aircraft(_lib.ws_aircraft):
+    """ws_aircraft (SI) with helpers.  Fields as in the header:
+    ac.mass_kg, ac.aero.CLa, ..."""
+
+    @classmethod
+    def generic(cls):
+        """The library's generic test transport (ws_aircraft_generic)."""
+        ac = cls()
+        _L().ws_aircraft_generic(ac)
+        return ac
+
+    @classmethod
+    def _filled(cls, fname, *args):
+        ac = cls()
+        err = ws_error()
+        rc = getattr(_L(), fname)(*args, ac, ctypes.byref(err))
+        if rc < 0:
+            _raise_err(rc, err, fname)
+        return ac
+
+    @classmethod
+    def builtin(cls, name):
+        """A bundled aircraft: "PA", "PA-TO", "EJ", "STOL"."""
+        return cls._filled("ws_aircraft_builtin", name.encode())
+
+    @classmethod
+    def load(cls, path):
+        """An aircraft file (doc/aircraft-format.md)."""
+        return cls._filled("ws_aircraft_load", str(path).encode())
+
+    @classmethod
+    def parse(cls, text):
+        """Aircraft-file text (str or bytes)."""
+        b = text.encode() if isinstance(text, str) else bytes(text)
+        return cls._filled("ws_aircraft_parse", b, len(b))
+
+    def trim(self, config=None, **spec):
+        """ws_trim for this aircraft; see windshear.trim."""
+        from .sim import trim   # sim imports this module
+        return trim(self, config, **spec)
+
+    def check(self):
+        """Raise WindshearError if ws_aircraft_check rejects it."""
+        err = ws_error()
+        rc = _L().ws_aircraft_check(self, ctypes.byref(err))
+        if rc < 0:
+            _raise_err(rc, err, "ws_aircraft_check")
+        return self
+
+    def copy(self):
+        c = type(self)()
+        ctypes.memmove(ctypes.addressof(c), ctypes.addressof(self),
+                       ctypes.sizeof(c))
+        return c
+
+    def to_dict(self):
+        return struct_to_dict(self)
+
+    def __repr__(self):
+        return "Aircraft(%r, mass_kg=%g)" % (self.name.decode(),
+                                             self.mass_kg)
+
+
+class Config(_lib.ws_sim_config):
+    """ws_sim_config initialised by ws_sim_config_init.
+
+    Config(case='B', max_substep_s=0.01, ...): the case preset (Table 5.3)
+    is applied first, then the keyword fields."""
+
+    def __init__(self, case=None, **fields):
+        super().__init__()
+        _safe_init(self, "ws_sim_config_init")
+        if case is not None:
+            self.set_case(case)
+        for k, v in fields.items():
+            if k not in dict(self._fields_):
+                raise AttributeError("ws_sim_config has no field %r" % k)
+            setattr(self, k, v)
+
+    def set_case(self, case):
+        c = case.encode() if isinstance(case, str) else bytes([case])
+        if len(c) != 1:
+            raise ValueError("model case is one letter 'A'..'E'")
+        rc = _L().ws_sim_config_case(self, c)
+        if rc < 0:
+            raise WindshearError(rc, "model case %r is not one of A-E" %
+                                 case, "ws_sim_config_case")
+        return self
+
+    def to_dict(self):
+        return struct_to_dict(self)
+
+
+class _Handle:
+    """Owns one library handle; frees it once (close() or GC)."""
+
+    _free_name = None
+
+    def __init__(self, ptr):
+        self._ptr = ptr
+
+    @property
+    def handle(self):
+        if self._ptr is None:
+            raise ValueError("%s is closed" % type(self).__name__)
+        return self._ptr
+
+    def close(self):
+        p, self._ptr = getattr(self, "_ptr", None), None
+        if p:
+            getattr(_L(), self._free_name)(p)
+
+    def __del__(self):
+        try:
+            self.close()
+        except Exception:
+            pass
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exc):
+        self.close()
+
+
+GRID_VARS = {"u": _lib.WS_VAR_U, "v": _lib.WS_VAR_V, "w": _lib.WS_VAR_W,
+             "dbz": _lib.WS_VAR_DBZ}
+
+
+INTERP = {"trilinear": _lib.WS_INTERP_TRILINEAR,
+          "tricubic": _lib.WS_INTERP_TRICUBIC}
+
+
+OUTSIDE = {"error": _lib.WS_OUTSIDE_ERROR, "clamp": _lib.WS_OUTSIDE_CLAMP,
+           "ambient": _lib.WS_OUTSIDE_AMBIENT}
+
+
+STORAGE = {"f32": _lib.WS_STORE_F32, "q16": _lib.WS_STORE_Q16}
+
+
+def _enum(table, v, what):
+    if isinstance(v, str):
+        try:
+            return table[v.lower()]
+        except KeyError:
+            raise ValueError("unknown %s %r (known: %s)" %
+                             (what, v, ", ".join(table))) from None
+    return int(v)
+
+
+def _struct_init(obj, init_name, *args):
+    getattr(_L(), init_name)(obj, *args)
+    return obj
+
+
+def _set_fields(obj, fields, what):
+    names = dict(obj._fields_)
+    for k, v in fields.items():
+        if k not in names:
+            raise AttributeError("%s has no field %r" % (what, k))
+        cur = getattr(obj, k)
+        if isinstance(cur, ctypes.Array):
+            cur[:] = [float(x) for x in v]
+        else:
+            setattr(obj, k, v)

@@ -1,0 +1,309 @@
+"""Control laws, paths, approach/takeoff scenarios and the library's
+parallel scenario sweeps."""
+import ctypes
+
+import numpy as np
+
+from . import _lib
+from ._lib import (STATUS, ws_error)
+from ._core import (_L, WindshearError, _raise_err, struct_to_dict,
+                    _scratch_call, _safe_init, Controls, Aircraft, _Handle,
+                    _enum, _set_fields)
+
+
+PHASES = {"approach": _lib.WS_PHASE_APPROACH, "takeoff": _lib.WS_PHASE_TAKEOFF}
+
+
+OUTCOMES = {v: k for k, v in vars(_lib).items()
+            if k.startswith("WS_OUTCOME_")}
+
+
+def control_gains(aircraft_name=None, phase="approach"):
+    """Table 4.2 gains (SI) as a ws_control_gains: for an aircraft name
+    ("PA", "EJ", "STOL"; prefix match) and phase, or the PA landing
+    column when aircraft_name is None."""
+    g = _safe_init(_lib.ws_control_gains(), "ws_control_gains_init")
+    if aircraft_name is None:
+        return g
+    rc = _L().ws_control_gains_table42(aircraft_name.encode(),
+                                       _enum(PHASES, phase, "phase"), g)
+    if rc < 0:
+        raise WindshearError(rc, "no Table 4.2 column for %r (%s)" %
+                             (aircraft_name, phase),
+                             "ws_control_gains_table42")
+    return g
+
+
+class ControlInput(_lib.ws_control_input):
+    """ws_control_input (ws_control_input_init) with keyword fields."""
+
+    def __init__(self, **fields):
+        super().__init__()
+        _safe_init(self, "ws_control_input_init")
+        _set_fields(self, fields, "ws_control_input")
+
+
+class Autopilot(_lib.ws_autopilot):
+    """The control laws of Eq. 4.6-4.9 (ws_autopilot).
+
+    Autopilot(aircraft=None, gains=None, **fields): gains None takes the
+    Table 4.2 column for the aircraft's name; fields (trim, theta_ref_rad,
+    airspeed_ref_mps, ...) are set after ws_autopilot_init."""
+
+    def __init__(self, aircraft=None, gains=None, **fields):
+        super().__init__()
+        ac = aircraft if aircraft is not None else Aircraft.generic()
+        err = ws_error()
+        rc = _scratch_call(self, "ws_autopilot_init", ac, gains,
+                           ctypes.byref(err))
+        if rc < 0:
+            _raise_err(rc, err, "ws_autopilot_init")
+        _set_fields(self, fields, "ws_autopilot")
+
+    def reset(self):
+        _L().ws_autopilot_reset(self)
+
+    def update(self, control_input, dt_s):
+        """One frame: returns the Controls to hold over the next step."""
+        out = Controls()
+        rc = _L().ws_autopilot_update(self, control_input, float(dt_s), out)
+        if rc < 0:
+            raise WindshearError(rc, None, "ws_autopilot_update")
+        return out
+
+
+def reference_rates(height_m, lateral_m, dist_to_go_m, ground_speed_mps,
+                    d_min_m):
+    """(Zdot_R, Ydot_R) toward the touchdown point (m/s)."""
+    z, y = ctypes.c_double(), ctypes.c_double()
+    _L().ws_reference_rates(float(height_m), float(lateral_m),
+                            float(dist_to_go_m), float(ground_speed_mps),
+                            float(d_min_m), ctypes.byref(z),
+                            ctypes.byref(y))
+    return z.value, y.value
+
+
+def outside_cone(height_m, lateral_m, dist_to_go_m, gamma_rad, cone_rad,
+                 min_height_m):
+    return bool(_L().ws_outside_cone(float(height_m), float(lateral_m),
+                                     float(dist_to_go_m), float(gamma_rad),
+                                     float(cone_rad), float(min_height_m)))
+
+
+def outcome_name(outcome):
+    return _L().ws_outcome_name(int(outcome)).decode()
+
+
+def severity_name(severity):
+    return _L().ws_severity_name(int(severity)).decode()
+
+
+def severity_classify(left_cone, ga15_outcome, ga20_outcome):
+    return int(_L().ws_severity_classify(int(left_cone), int(ga15_outcome),
+                                         int(ga20_outcome)))
+
+
+def path_preset(name, phase="approach"):
+    """ws_path of a Table 5.1-5.2 path ("AB", "CD", ...)."""
+    p = _safe_init(_lib.ws_path(), "ws_path_init")
+    rc = _L().ws_path_preset(name.encode(), _enum(PHASES, phase, "phase"), p)
+    if rc < 0:
+        raise WindshearError(rc, "no path preset %r" % name,
+                             "ws_path_preset")
+    return p
+
+
+class ScenarioSpec(_lib.ws_scenario_spec):
+    """ws_scenario_spec from ws_scenario_spec_init(phase), then fields:
+    ScenarioSpec('approach', path='CD', dt_s=0.05, classify=1).
+    path may be a preset name or a ws_path; sim a Config."""
+
+    def __init__(self, phase="approach", path=None, **fields):
+        super().__init__()
+        ph = _enum(PHASES, phase, "phase")
+        _safe_init(self, "ws_scenario_spec_init", ph)
+        if path is not None:
+            self.path = path_preset(path, ph) if isinstance(path, str) \
+                else path
+        _set_fields(self, fields, "ws_scenario_spec")
+
+
+def traj_column_names():
+    return [_L().ws_traj_column_name(i).decode()
+            for i in range(_lib.WS_TRAJ_NCOLS)]
+
+
+class Scenario(_Handle):
+    """An approach or takeoff (ws_scenario) flown by the library's control
+    laws: Scenario(spec, aircraft=None, wind=None); run(); results (dict);
+    trajectory(flight) -> (n, WS_TRAJ_NCOLS) array; columns(flight) ->
+    dict of named columns."""
+
+    _free_name = "ws_scenario_free"
+
+    def __init__(self, spec=None, aircraft=None, wind=None):
+        super().__init__(None)
+        self.spec = spec if spec is not None else ScenarioSpec()
+        self.aircraft = aircraft if aircraft is not None \
+            else Aircraft.generic()
+        self._wind = wind
+        out = ctypes.c_void_p()
+        err = ws_error()
+        rc = _L().ws_scenario_create(
+            self.spec, self.aircraft,
+            wind.handle if wind is not None else None, ctypes.byref(out),
+            ctypes.byref(err))
+        if rc < 0:
+            if wind is not None:
+                wind._reraise_callback(rc, "ws_scenario_create")
+            _raise_err(rc, err, "ws_scenario_create")
+        self._ptr = out.value
+
+    @property
+    def errmsg(self):
+        m = _L().ws_scenario_errmsg(self.handle)
+        return m.decode("utf-8", "replace") if m else ""
+
+    def _check(self, rc, func):
+        if rc < 0:
+            if self._wind is not None:
+                self._wind._reraise_callback(rc, func)
+            raise WindshearError(rc, self.errmsg or None, func)
+        return rc
+
+    def run(self):
+        """Fly (primary flight, and go-around re-runs when classifying).
+        Returns the results dict."""
+        self._check(_L().ws_scenario_run(self.handle), "ws_scenario_run")
+        return self.results
+
+    @property
+    def results(self):
+        r = _lib.ws_scenario_results()
+        r.struct_size = ctypes.sizeof(r)
+        self._check(_L().ws_scenario_get_results(self.handle, r),
+                    "ws_scenario_get_results")
+        d = struct_to_dict(r)
+        d.pop("struct_size", None)
+        d["outcome_name"] = outcome_name(r.outcome)
+        d["severity_name"] = severity_name(r.severity)
+        return d
+
+    def trajectory(self, flight=0):
+        """Flight 0 (primary), 1 (15 deg go-around) or 2 (20 deg): a copy
+        of the (n, WS_TRAJ_NCOLS) table, or None if not flown."""
+        n = ctypes.c_int32()
+        p = _L().ws_scenario_trajectory(self.handle, int(flight),
+                                        ctypes.byref(n))
+        if not p:
+            return None
+        return np.ctypeslib.as_array(p, shape=(n.value, _lib.WS_TRAJ_NCOLS)
+                                     ).copy()
+
+    def columns(self, flight=0):
+        """The trajectory as {column name: (n,) array}."""
+        t = self.trajectory(flight)
+        if t is None:
+            return None
+        return {name: t[:, i] for i, name in enumerate(traj_column_names())}
+
+    def write_csv(self, path, flight=0):
+        err = ws_error()
+        rc = _L().ws_scenario_write_csv(self.handle, int(flight),
+                                        str(path).encode(), ctypes.byref(err))
+        if rc < 0:
+            _raise_err(rc, err, "ws_scenario_write_csv")
+
+    def write_netcdf(self, path, flight=0):
+        err = ws_error()
+        rc = _L().ws_scenario_write_netcdf(self.handle, int(flight),
+                                           str(path).encode(),
+                                           ctypes.byref(err))
+        if rc < 0:
+            _raise_err(rc, err, "ws_scenario_write_netcdf")
+
+
+class _BorrowedScenario(Scenario):
+    """A scenario handle owned by the library (valid only inside a sweep's
+    on_done hook); never freed from Python."""
+
+    def __init__(self, ptr):   # noqa: skip Scenario.__init__
+        _Handle.__init__(self, ptr)
+        self._wind = None
+
+    def close(self):
+        self._ptr = None
+
+
+def sweep_default_threads():
+    """Online processors: the default thread count of sweep()."""
+    return int(_L().ws_sweep_default_threads())
+
+
+def sweep(jobs, threads=0, on_done=None):
+    """Run many scenarios on the library's POSIX thread pool (ws_sweep_run).
+
+    jobs: a list of (spec, aircraft, wind) tuples (spec a ScenarioSpec or
+    ws_scenario_spec; aircraft an Aircraft; wind a Wind or None).
+    threads <= 0: ws_sweep_default_threads().  on_done(index, scenario,
+    results) is called in the worker thread after each successful job,
+    while its scenario exists (scenario.trajectory(k), .columns(k) work
+    there); an exception in it makes that job WS_E_CALLBACK.
+    Returns a list of dicts, one per job: the results (as Scenario.results)
+    plus 'status' and 'error' (the job's message, "" if it ran)."""
+    jobs = list(jobs)
+    n = len(jobs)
+    arr = (_lib.ws_sweep_job * max(n, 1))()
+    keep = []
+    for i, (spec, ac, wind) in enumerate(jobs):
+        ph = spec.phase
+        _L().ws_sweep_job_init(arr[i], ph)
+        if arr[i].struct_size != ctypes.sizeof(_lib.ws_sweep_job):
+            raise WindshearError(STATUS["WS_E_VERSION"], "ws_sweep_job_init "
+                                 "wrote struct_size %d, mirror has %d" % (
+                                     arr[i].struct_size,
+                                     ctypes.sizeof(_lib.ws_sweep_job)),
+                                 "ws_sweep_job_init")
+        ctypes.memmove(ctypes.addressof(arr[i].spec), ctypes.addressof(spec),
+                       ctypes.sizeof(_lib.ws_scenario_spec))
+        arr[i].aircraft = ctypes.cast(ctypes.pointer(ac),
+                                      ctypes.POINTER(_lib.ws_aircraft))
+        arr[i].wind = wind.handle if wind is not None else None
+        keep.append((spec, ac, wind))
+    out = (_lib.ws_scenario_results * max(n, 1))()
+    status = (ctypes.c_int32 * max(n, 1))()
+    job_err = (ws_error * max(n, 1))()
+    err = ws_error()
+    hook = ctypes.cast(None, _lib.ws_sweep_done_fn)
+    errors = {}
+    if on_done is not None:
+        def trampoline(user, index, sc, res):
+            try:
+                r = struct_to_dict(res[0])
+                r["outcome_name"] = outcome_name(res[0].outcome)
+                r["severity_name"] = severity_name(res[0].severity)
+                on_done(int(index), _BorrowedScenario(sc), r)
+                return 0
+            except BaseException as e:  # never unwind through C
+                errors[int(index)] = e
+                return 1
+        hook = _lib.ws_sweep_done_fn(trampoline)
+    rc = _L().ws_sweep_run(arr, n, int(threads), hook, out, status, job_err,
+                           ctypes.byref(err))
+    if rc < 0:
+        _raise_err(rc, err, "ws_sweep_run")
+    res = []
+    for i in range(n):
+        d = struct_to_dict(out[i])
+        d.pop("struct_size", None)
+        d["outcome_name"] = outcome_name(out[i].outcome)
+        d["severity_name"] = severity_name(out[i].severity)
+        d["status"] = int(status[i])
+        msg = job_err[i].message.decode("utf-8", "replace")
+        if i in errors:
+            e = errors[i]
+            msg = "on_done raised %s: %s" % (type(e).__name__, e)
+        d["error"] = msg
+        res.append(d)
+    del keep
+    return res

@@ -1,0 +1,406 @@
+"""The simulation handle, trajectories, trim and linear modes, and a
+thread-pool map for sweeps."""
+import ctypes
+import weakref
+
+import numpy as np
+
+from . import _lib
+from ._lib import (STATUS_NAME, ws_state, ws_controls, ws_air_data,
+                   ws_shear_terms, ws_error)
+from ._core import (_L, STATE_INDEX, NSTATE_ALL, WindshearError, _raise_err,
+                    strerror, struct_to_dict, _dtype, _safe_init, _to_cstate,
+                    _from_cstate, Controls, _to_ccontrols, Aircraft, Config,
+                    _Handle, _enum)
+from .wind import shear_terms
+
+
+class Trajectory:
+    """What Sim.run returns.
+
+    t      (n,) s
+    x      (n, 15) states in ws_state order (x[:, 0] == t)
+    xdot   (n, 15) d(state)/dt at each state with the controls held over
+           the step that follows it (ws_derivatives; xdot[:, 0] == 1);
+           None when run(..., air=False)
+    air    (n,) structured array with ws_air_data's fields at each state
+           (air['alpha_rad'], air['wind']['wind_ned_mps'] (n, 3), ...);
+           None when run(..., air=False)
+    shear  (n,) structured array of ws_shear_terms at each state
+           (run(..., shear=True); else None)
+    status the last ws_step status (0, or a WS_EVENT_* that ended the run)
+    traj['u'], traj['z'], ... give state columns by STATE_NAMES.
+    """
+
+    def __init__(self, t, x, air, status, xdot=None, shear=None):
+        self.t, self.x, self.air, self.status = t, x, air, status
+        self.xdot, self.shear = xdot, shear
+
+    def __getitem__(self, name):
+        return self.x[:, STATE_INDEX[name]]
+
+    def __len__(self):
+        return self.x.shape[0]
+
+    @property
+    def event(self):
+        return STATUS_NAME.get(self.status) if self.status > 0 else None
+
+    def __repr__(self):
+        return "Trajectory(%d states, t = %g..%g s, status %s)" % (
+            len(self), self.t[0], self.t[-1],
+            STATUS_NAME.get(self.status, self.status))
+
+
+class Sim(_Handle):
+    """A simulation handle (ws_sim).
+
+    Sim(aircraft=None, wind=None, config=None, state=None)
+      aircraft  Aircraft / ws_aircraft (None: the generic transport); copied
+      wind      Wind or None (still air); borrowed, kept alive here
+      config    Config / ws_sim_config (None: ws_sim_config_init defaults)
+    """
+
+    _free_name = "ws_sim_free"
+
+    def __init__(self, aircraft=None, wind=None, config=None, state=None):
+        super().__init__(None)
+        self.aircraft = aircraft if aircraft is not None \
+            else Aircraft.generic()
+        self.config = config if config is not None else Config()
+        self._wind = wind
+        self._force = None
+        out = ctypes.c_void_p()
+        err = ws_error()
+        rc = _L().ws_sim_create(self.config, self.aircraft,
+                                wind.handle if wind is not None else None,
+                                ctypes.byref(out), ctypes.byref(err))
+        if rc < 0:
+            _raise_err(rc, err, "ws_sim_create")
+        self._ptr = out.value
+        if state is not None:
+            self.set_state(state)
+
+    # -- errors
+    @property
+    def errmsg(self):
+        m = _L().ws_sim_errmsg(self.handle)
+        return m.decode("utf-8", "replace") if m else ""
+
+    def _check(self, rc, func):
+        if rc < 0:
+            msg = self.errmsg or None
+            if self._wind is not None:
+                self._wind._reraise_callback(rc, func + ": " + (msg or ""))
+            e, self._force_error = getattr(self, "_force_error", None), None
+            if e is not None:
+                raise WindshearError(rc, "%s (Python force model raised %s:"
+                                     " %s)" % (msg or strerror(rc),
+                                               type(e).__name__, e),
+                                     func) from e
+            raise WindshearError(rc, msg, func)
+        return rc
+
+    # -- wind and force model
+    @property
+    def wind(self):
+        return self._wind
+
+    def set_wind(self, wind):
+        self._check(_L().ws_sim_set_wind(
+            self.handle, wind.handle if wind is not None else None),
+            "ws_sim_set_wind")
+        self._wind = wind
+
+    def set_force_model(self, fn):
+        """fn(fin, fout) with fin a ws_force_in (fin.air[0].alpha_rad,
+        fin.state[0], fin.controls[0], fin.aircraft[0]) and fout a
+        ws_force_out to fill (body axes, N and N m, gravity excluded);
+        return None or 0 for success.  builtin_force(fin, fout) calls the
+        library's model.  fn=None restores the built-in model."""
+        if fn is None:
+            self._check(_L().ws_sim_set_force_model(
+                self.handle, ctypes.cast(None, _lib.ws_force_fn), None),
+                "ws_sim_set_force_model")
+            self._force = None
+            return
+
+        me = weakref.ref(self)   # no Sim <-> callback reference cycle
+
+        def trampoline(user, fin, fout):
+            try:
+                r = fn(fin[0], fout[0])
+                return 0 if r is None else int(r)
+            except BaseException as e:  # never unwind through C
+                sim = me()
+                if sim is not None:
+                    sim._force_error = e
+                return 1
+
+        cfn = _lib.ws_force_fn(trampoline)
+        self._check(_L().ws_sim_set_force_model(self.handle, cfn, None),
+                    "ws_sim_set_force_model")
+        self._force = (cfn, fn)
+
+    # -- state
+    def set_state(self, x):
+        """Set the 15-vector state (validated by the library)."""
+        self._check(_L().ws_sim_set_state(self.handle, _to_cstate(x)),
+                    "ws_sim_set_state")
+
+    def get_state(self):
+        s = ws_state()
+        self._check(_L().ws_sim_get_state(self.handle, s),
+                    "ws_sim_get_state")
+        return _from_cstate(s)
+
+    state = property(get_state, set_state)
+
+    @property
+    def time(self):
+        return float(self.get_state()[0])
+
+    # -- stepping
+    def step(self, dt_s, controls=None):
+        """One ws_step of dt_s.  Returns 0 or a positive event code
+        (WS_EVENT_GROUND, ...); raises WindshearError on error (the state
+        is then unchanged)."""
+        u = _to_ccontrols(controls)
+        return self._check(_L().ws_step(self.handle, float(dt_s), u),
+                           "ws_step")
+
+    def run(self, n, dt_s, controls=None, air=True, stop_on_event=True,
+            shear=False):
+        """n steps of dt_s.  controls: None, one set (Controls, dict, 5
+        numbers), an (n, 5) schedule, or a function f(t, x) -> controls
+        called before each step.  Returns a Trajectory of the n + 1
+        states (fewer if an event stopped the run) with, for air=True,
+        the derivatives and air data at each state (one ws_derivatives
+        call per state, with the controls of the step that follows; the
+        last state uses the last controls) and, for shear=True, the
+        ws_shear_terms_at record at each state.  If a call fails (e.g.
+        WS_E_OUTSIDE when a grid wind is left), the WindshearError has a
+        .trajectory attribute with the states flown so far (its last state
+        is the sim's state; if only its evaluation failed, that row of
+        .air/.xdot/.shear is NaN)."""
+        n = int(n)
+        if callable(controls) and not isinstance(controls, ws_controls):
+            get_u = lambda k, t, x: _to_ccontrols(controls(t, x))  # noqa
+        else:
+            sched = None
+            if controls is not None and not isinstance(
+                    controls, (ws_controls, dict)):
+                a = np.asarray(controls, dtype=float)
+                if a.ndim == 2:
+                    if a.shape != (n, 5):
+                        raise ValueError("control schedule must be (n, 5)")
+                    sched = [_to_ccontrols(r) for r in a]
+            if sched is not None:
+                get_u = lambda k, t, x: sched[min(k, n - 1)]  # noqa
+            else:
+                u0 = _to_ccontrols(controls)
+                get_u = lambda k, t, x: u0  # noqa
+        L = _L()
+        h = self.handle
+        xs = np.empty((n + 1, NSTATE_ALL))
+        xds = np.full((n + 1, NSTATE_ALL), np.nan) if air else None
+        adt = _dtype(ws_air_data)
+        airs = np.zeros(n + 1, dtype=adt) if air else None
+        sdt = _dtype(ws_shear_terms)
+        shs = np.zeros(n + 1, dtype=sdt) if shear else None
+        whandle = self._wind.handle if self._wind is not None else None
+        # The library writes straight into the numpy rows (same layout as
+        # the mirrors: ws_state is 15 doubles, the structured arrays have
+        # the mirrors' dtypes).
+        xsz = ctypes.sizeof(ws_state)
+        xbase = xs.ctypes.data
+        xdbase = xds.ctypes.data if air else 0
+        abase = airs.ctypes.data if air else 0
+        asz = ctypes.sizeof(ws_air_data)
+        sbase = shs.ctypes.data if shear else 0
+        ssz = ctypes.sizeof(ws_shear_terms)
+        dsz = ctypes.sizeof(ctypes.c_double)
+        PD = ctypes.POINTER(ctypes.c_double)
+        step, get_state, deriv = L.ws_step, L.ws_sim_get_state, \
+            L.ws_derivatives
+        shear_at = L.ws_shear_terms_at
+        dt = float(dt_s)
+        status = 0
+        k = 0
+
+        def fail(rc, func, nan_row=False):
+            if nan_row:
+                for arr in (airs, shs):
+                    if arr is not None:
+                        arr[k:k + 1].view(np.float64)[:] = np.nan
+            try:
+                self._check(rc, func)
+            except WindshearError as e:
+                e.trajectory = Trajectory(
+                    xs[:k + 1, 0].copy(), xs[:k + 1],
+                    airs[:k + 1] if air else None, rc,
+                    xds[:k + 1] if air else None,
+                    shs[:k + 1] if shear else None)
+                raise
+
+        def evaluate(k, u):
+            xa = xbase + k * xsz
+            if air:
+                rc = deriv(h, ws_state.from_address(xa), u,
+                           ws_state.from_address(xdbase + k * xsz),
+                           ws_air_data.from_address(abase + k * asz))
+                if rc < 0:
+                    fail(rc, "ws_derivatives", True)
+            if shear:
+                x = xs[k]
+                rc = shear_at(whandle, self.config, x[0],
+                              ctypes.cast(xa + 10 * dsz, PD),
+                              ctypes.cast(xa + 1 * dsz, PD),
+                              ctypes.cast(xa + 7 * dsz, PD),
+                              ctypes.cast(xa + 4 * dsz, PD),
+                              ws_shear_terms.from_address(sbase + k * ssz))
+                if rc < 0:
+                    if self._wind is not None:
+                        self._wind._reraise_callback(rc, "ws_shear_terms_at")
+                    fail(rc, "ws_shear_terms_at", True)
+
+        self._check(get_state(h, ws_state.from_address(xbase)),
+                    "ws_sim_get_state")
+        while k < n:
+            u = get_u(k, xs[k, 0], xs[k])
+            evaluate(k, u)
+            status = step(h, dt, u)
+            if status < 0:
+                fail(status, "ws_step")
+            k += 1
+            get_state(h, ws_state.from_address(xbase + k * xsz))
+            if status > 0 and stop_on_event:
+                break
+        if k == n or (status > 0 and stop_on_event):
+            # the last state: evaluated with the controls that would come
+            # next (the schedule's last row, or f(t, x))
+            evaluate(k, get_u(k, xs[k, 0], xs[k]))
+        xs = xs[:k + 1]
+        return Trajectory(xs[:, 0].copy(), xs, airs[:k + 1] if air else None,
+                          status, xds[:k + 1] if air else None,
+                          shs[:k + 1] if shear else None)
+
+    # -- evaluation
+    def derivatives(self, x=None, controls=None, air=False):
+        """d(state)/dt at (x, controls) (x defaults to the current state).
+        Returns the 15-vector xdot (xdot[0] == 1), and the air data dict
+        too when air=True."""
+        xs = _to_cstate(self.get_state() if x is None else x)
+        u = _to_ccontrols(controls)
+        xdot = ws_state()
+        ad = ws_air_data()
+        self._check(_L().ws_derivatives(self.handle, xs, u, xdot,
+                                        ad if air else None),
+                    "ws_derivatives")
+        d = _from_cstate(xdot)
+        return (d, struct_to_dict(ad)) if air else d
+
+    def air_data(self, controls=None):
+        """ws_sim_air_data at the current state, as a dict."""
+        ad = ws_air_data()
+        self._check(_L().ws_sim_air_data(self.handle,
+                                         _to_ccontrols(controls), ad),
+                    "ws_sim_air_data")
+        return struct_to_dict(ad)
+
+    def shear_terms(self, x=None):
+        """ws_shear_terms_at with this sim's wind and config at state x
+        (default: the current state)."""
+        x = self.get_state() if x is None else np.asarray(x, dtype=float)
+        return shear_terms(self._wind, x[0], x[10:13], x[1:4], x[7:10],
+                           x[4:7], self.config)
+
+
+def builtin_force(fin, fout):
+    """The library's built-in force model (ws_force_builtin) from inside a
+    Python force model.  Returns its int result."""
+    return _L().ws_force_builtin(None, ctypes.byref(fin), ctypes.byref(fout))
+
+
+TRIM_SURFACES = {"stabilizer": _lib.WS_TRIM_STABILIZER,
+                 "elevator": _lib.WS_TRIM_ELEVATOR}
+
+
+class TrimResult(_lib.ws_trim_result):
+    """ws_trim_result; .x is the trimmed state as a 15-vector and .u the
+    trimmed Controls."""
+
+    @property
+    def x(self):
+        return _from_cstate(self.state)
+
+    @property
+    def u(self):
+        c = Controls()
+        ctypes.memmove(ctypes.addressof(c), ctypes.addressof(self.controls),
+                       ctypes.sizeof(c))
+        return c
+
+    def to_dict(self):
+        return struct_to_dict(self)
+
+
+def trim(aircraft, config=None, airspeed_mps=None, gamma_rad=None,
+         track_rad=None, pos_ned_m=None, wind_ned_mps=None,
+         trim_surface=None, fixed_surface_rad=None, max_iter=None, tol=None):
+    """Steady straight flight on an inertial path (ws_trim).  Arguments
+    left at None keep ws_trim_spec_init's defaults (70 m/s, -3 deg, track
+    0, origin, still air, stabilizer).  trim_surface 'stabilizer' or
+    'elevator'.  Returns a TrimResult; raises WS_E_NOCONVERGE etc."""
+    sp = _safe_init(_lib.ws_trim_spec(), "ws_trim_spec_init")
+    for k, v in (("airspeed_mps", airspeed_mps), ("gamma_rad", gamma_rad),
+                 ("track_rad", track_rad),
+                 ("fixed_surface_rad", fixed_surface_rad),
+                 ("max_iter", max_iter), ("tol", tol)):
+        if v is not None:
+            setattr(sp, k, v)
+    if pos_ned_m is not None:
+        sp.pos_ned_m[:] = [float(v) for v in pos_ned_m]
+    if wind_ned_mps is not None:
+        sp.wind_ned_mps[:] = [float(v) for v in wind_ned_mps]
+    if trim_surface is not None:
+        sp.trim_surface = _enum(TRIM_SURFACES, trim_surface, "trim surface")
+    cfg = config if config is not None else Config()
+    out = TrimResult()
+    err = ws_error()
+    rc = _L().ws_trim(aircraft, cfg, sp, out, ctypes.byref(err))
+    if rc < 0:
+        _raise_err(rc, err, "ws_trim")
+    return out
+
+
+def linear_modes(aircraft, trim_result, config=None):
+    """Modes of the linearised motion about a trim (ws_linear_modes): a
+    list of dicts (name, re, im, period_s, t_half_s, damping_ratio)."""
+    cap = 16
+    modes = (_lib.ws_mode * cap)()
+    n = ctypes.c_int32()
+    err = ws_error()
+    cfg = config if config is not None else Config()
+    rc = _L().ws_linear_modes(aircraft, cfg, trim_result, modes, cap,
+                              ctypes.byref(n), ctypes.byref(err))
+    if rc < 0:
+        _raise_err(rc, err, "ws_linear_modes")
+    return [struct_to_dict(modes[i]) for i in range(n.value)]
+
+
+def parallel_map(fn, items, workers=None):
+    """[fn(item) for item in items] on a thread pool (default: one thread
+    per core).  ctypes releases the GIL during library calls, so work that
+    is mostly inside the library (Sim.run on C winds, Scenario.run) runs
+    in parallel.  fn must build its own Sim/Scenario (one handle per
+    thread); Wind and Grid objects may be shared.  Results keep the order
+    of items; the first exception is re-raised."""
+    import os
+    from concurrent.futures import ThreadPoolExecutor
+    items = list(items)
+    workers = workers or os.cpu_count() or 1
+    if workers <= 1 or len(items) <= 1:
+        return [fn(it) for it in items]
+    with ThreadPoolExecutor(max_workers=min(workers, len(items))) as ex:
+        return list(ex.map(fn, items))
