@@ -17,7 +17,7 @@ FUZZ_CFLAGS  ?= -g -O1 -fsanitize=fuzzer,address,undefined \
                 -fno-sanitize-recover=all -fno-omit-frame-pointer
 FUZZ_SRCS    := $(filter-out $(OPT_SRCS),$(sort $(wildcard src/*.c)))
 
-.PHONY: fuzz-build fuzz-run
+.PHONY: fuzz-build fuzz-run fuzz-run-aircraft
 
 $(FUZZ_BUILD)/fuzz_grid_load: tests/fuzz/fuzz_grid_load.c $(FUZZ_SRCS) \
                               $(wildcard src/*.h) include/windshear.h
@@ -25,7 +25,14 @@ $(FUZZ_BUILD)/fuzz_grid_load: tests/fuzz/fuzz_grid_load.c $(FUZZ_SRCS) \
 	$(FUZZ_CC) $(FUZZ_CFLAGS) -std=c99 -Iinclude -Isrc \
 	    tests/fuzz/fuzz_grid_load.c $(FUZZ_SRCS) -o $@ -lm
 
-fuzz-build: $(FUZZ_BUILD)/fuzz_grid_load
+# The aircraft-file parser (ws_aircraft_parse), seeded with data/aircraft/.
+$(FUZZ_BUILD)/fuzz_aircraft_parse: tests/fuzz/fuzz_aircraft_parse.c $(FUZZ_SRCS) \
+                                   $(wildcard src/*.h) include/windshear.h
+	@mkdir -p $(FUZZ_BUILD)
+	$(FUZZ_CC) $(FUZZ_CFLAGS) -std=c99 -Iinclude -Isrc \
+	    tests/fuzz/fuzz_aircraft_parse.c $(FUZZ_SRCS) -o $@ -lm
+
+fuzz-build: $(FUZZ_BUILD)/fuzz_grid_load $(FUZZ_BUILD)/fuzz_aircraft_parse
 
 fuzz-run: $(FUZZ_BUILD)/fuzz_grid_load
 	@mkdir -p $(FUZZ_BUILD)/corpus
@@ -34,3 +41,14 @@ fuzz-run: $(FUZZ_BUILD)/fuzz_grid_load
 	    -max_len=$(FUZZ_MAX_LEN) -timeout=10 -rss_limit_mb=2048 \
 	    -artifact_prefix=$(FUZZ_BUILD)/ -print_final_stats=1 \
 	    $(FUZZ_BUILD)/corpus
+	$(MAKE) --no-print-directory -f Makefile -f tests/fuzz/Makefile.inc \
+	    fuzz-run-aircraft FUZZ_SECONDS=$(FUZZ_SECONDS)
+
+# Half the grid loader's time: the parser is smaller.
+fuzz-run-aircraft: $(FUZZ_BUILD)/fuzz_aircraft_parse
+	@mkdir -p $(FUZZ_BUILD)/corpus-aircraft
+	cp data/aircraft/*.txt $(FUZZ_BUILD)/corpus-aircraft/
+	./$(FUZZ_BUILD)/fuzz_aircraft_parse -max_total_time=$$(( ($(FUZZ_SECONDS) + 1) / 2 )) \
+	    -max_len=16384 -timeout=10 -rss_limit_mb=2048 \
+	    -artifact_prefix=$(FUZZ_BUILD)/aircraft- -print_final_stats=1 \
+	    $(FUZZ_BUILD)/corpus-aircraft
