@@ -328,7 +328,9 @@ WS_API ws_status ws_wind_create_grid(const ws_grid *g,
                                      const ws_grid_wind_opts *opts,
                                      ws_wind **out, ws_error *err);
 
-/* NetCDF interop (WS_E_UNSUPPORTED without WITH_NETCDF).  Import reads
+/* NetCDF interop (WS_E_UNSUPPORTED without WITH_NETCDF).  NOT thread-safe:
+ * NetCDF-C is not, so call these from one thread at a time (see
+ * doc/netcdf.md); the grids they return are as shareable as any.  Import reads
  * CF-style u, v, w on (time?, z, y, x) with 1-D coordinate variables. */
 WS_API ws_status ws_grid_import_netcdf(const char *path, ws_grid **out,
                                        ws_error *err);
