@@ -1634,7 +1634,8 @@ WS_API const char *ws_traj_column_name(int32_t col);
  * with '.' as the decimal point whatever LC_NUMERIC is).  The file is
  * written as "<path>.tmp" and renamed: on WS_E_IO no partial file is left
  * and an existing file at path is unchanged.  NetCDF needs a WITH_NETCDF
- * build (WS_E_UNSUPPORTED otherwise). */
+ * build (WS_E_UNSUPPORTED otherwise) and, like every NetCDF call, one
+ * thread at a time (NetCDF-C is not thread-safe). */
 WS_API ws_status ws_scenario_write_csv(const ws_scenario *sc, int32_t flight,
                                        const char *path, ws_error *err);
 WS_API ws_status ws_scenario_write_netcdf(const ws_scenario *sc,
