@@ -88,12 +88,33 @@ ws_status ws__wind_effective(const ws_wind *wind, const ws_sim_config *cfg,
     return WS_OK;
 }
 
-/* omega_W = (1/2) curl W in F_E (Eq. 2.16) from G[i][j] = dW_i/dX_j. */
-static void half_curl(const double G[9], double out[3])
+void ws__shear_kinematics(const double L[9], const ws_wind_sample *w,
+                          const double V[3], const double om[3],
+                          ws__shear *out)
 {
-    out[0] = 0.5 * (G[2 * 3 + 1] - G[1 * 3 + 2]);
-    out[1] = 0.5 * (G[0 * 3 + 2] - G[2 * 3 + 0]);
-    out[2] = 0.5 * (G[1 * 3 + 0] - G[0 * 3 + 1]);
+    const double *G = w->grad_ned_ps;
+    double tmp[3];
+    int i;
+    /* Eq. 2.3: W_B = L_BE W_E.  Eq. 2.9: Xdot_E = L_BE^T V + W_E. */
+    ws__mat3_vec(L, w->wind_ned_mps, out->wind_body);
+    ws__mat3t_vec(L, V, out->vel_inertial_ned);
+    for (i = 0; i < 3; i++)
+        out->vel_inertial_ned[i] += w->wind_ned_mps[i];
+    /* Eq. 2.6: total derivative of W_E following the aircraft. */
+    ws__mat3_vec(G, out->vel_inertial_ned, tmp);
+    for (i = 0; i < 3; i++)
+        out->wind_dot_ned[i] = w->dwdt_ned_mps2[i] + tmp[i];
+    ws__mat3_vec(L, out->wind_dot_ned, out->l_wind_dot);
+    /* Eq. 2.5: W_B-dot = L_BE Wdot_E + Ldot_BE W_E = L_BE Wdot_E - om x W_B */
+    ws__cross(om, out->wind_body, tmp);
+    for (i = 0; i < 3; i++)
+        out->wind_dot_body[i] = out->l_wind_dot[i] - tmp[i];
+    /* Eq. 2.16: omega_W = (1/2) curl W in F_E from G[i][j] = dW_i/dX_j;
+     * Eq. 2.17 takes it to body axes. */
+    out->omega_wind_ned[0] = 0.5 * (G[2 * 3 + 1] - G[1 * 3 + 2]);
+    out->omega_wind_ned[1] = 0.5 * (G[0 * 3 + 2] - G[2 * 3 + 0]);
+    out->omega_wind_ned[2] = 0.5 * (G[1 * 3 + 0] - G[0 * 3 + 1]);
+    ws__mat3_vec(L, out->omega_wind_ned, out->omega_wind_body);
 }
 
 /* Eq. 2.13 (and 5.3, with the corrected u^2 + w^2) as linear functionals
@@ -144,8 +165,9 @@ ws_status ws__eom_eval(const ws__eom *e, double t, const ws_state *x,
     const ws_aircraft *ac = e->ac;
     const double *V = x->vel_air_body_mps;
     const double *om = x->omega_body_radps;
-    double L[9], WB[3], VE[3], VEb[3], WdotE[3], LWdot[3], wdotB[3];
-    double omW[3], omWB[3], gB[3], gE[3], tmp[3], a0[3], aA[3], aB[3];
+    double L[9], VEb[3], gB[3], gE[3], tmp[3], a0[3], aA[3], aB[3];
+    const double *WB, *VE, *LWdot;
+    ws__shear sk;
     double adot, bdot, uw2, Vt;
     ws_air_data ad;
     ws_force_in fin;
@@ -162,30 +184,20 @@ ws_status ws__eom_eval(const ws__eom *e, double t, const ws_state *x,
     if (rc != WS_OK)
         return rc;
 
-    /* Eq. 2.3: W_B = L_BE W_E.  Eq. 2.9: Xdot_E = L_BE^T V + W_E. */
-    ws__mat3_vec(L, ad.wind.wind_ned_mps, WB);
-    ws__mat3t_vec(L, V, VE);
-    for (i = 0; i < 3; i++)
-        VE[i] += ad.wind.wind_ned_mps[i];
+    ws__shear_kinematics(L, &ad.wind, V, om, &sk);
+    WB = sk.wind_body;
+    VE = sk.vel_inertial_ned;
+    LWdot = sk.l_wind_dot;
 
-    /* Eq. 2.6: total derivative of W_E following the aircraft. */
-    ws__mat3_vec(ad.wind.grad_ned_ps, VE, tmp);
-    for (i = 0; i < 3; i++)
-        WdotE[i] = ad.wind.dwdt_ned_mps2[i] + tmp[i];
-    ws__mat3_vec(L, WdotE, LWdot);
-    /* Eq. 2.5: W_B-dot = L_BE Wdot_E + Ldot_BE W_E = L_BE Wdot_E - om x W_B */
-    ws__cross(om, WB, tmp);
-    for (i = 0; i < 3; i++)
-        wdotB[i] = LWdot[i] - tmp[i];
-
-    /* Eq. 2.15-2.17: the air mass rotates at (1/2) curl W; the
-     * aerodynamic rates are relative to it.  Cases C and E drop it. */
-    half_curl(ad.wind.grad_ned_ps, omW);
-    ws__mat3_vec(L, omW, omWB);
-    for (i = 0; i < 3; i++) {
+    /* Eq. 2.15-2.17: the aerodynamic rates are relative to the rotating
+     * air mass.  Cases C and E drop the rotation. */
+    {
         int rot = cfg->wind_rotation && cfg->gradient_terms;
-        ad.omega_wind_body_radps[i] = omWB[i];
-        ad.omega_rel_body_radps[i] = rot ? om[i] - omWB[i] : om[i];
+        for (i = 0; i < 3; i++) {
+            ad.omega_wind_body_radps[i] = sk.omega_wind_body[i];
+            ad.omega_rel_body_radps[i] =
+                rot ? om[i] - sk.omega_wind_body[i] : om[i];
+        }
     }
 
     /* Eq. 2.12 */
@@ -204,8 +216,8 @@ ws_status ws__eom_eval(const ws__eom *e, double t, const ws_state *x,
         return ws__error(err, rc, "altitude %.1f m MSL outside the standard "
                          "atmosphere table", cfg->field_elevation_m + ad.height_m);
     ad.qbar_Pa = 0.5 * ad.rho_kgpm3 * Vt * Vt;
-    memcpy(ad.wind_body_mps, WB, sizeof WB);
-    memcpy(ad.wind_dot_body_mps2, wdotB, sizeof wdotB);
+    memcpy(ad.wind_body_mps, sk.wind_body, sizeof sk.wind_body);
+    memcpy(ad.wind_dot_body_mps2, sk.wind_dot_body, sizeof sk.wind_dot_body);
 
     /* Forces with alpha-dot = beta-dot = 0 plus their (linear) sensitivity
      * to the rates: the rates can then be solved exactly (Case A). */
@@ -323,7 +335,7 @@ ws_status ws__eom_eval(const ws__eom *e, double t, const ws_state *x,
         xdot->euler_rad[2] = qr / cth;
     }
     /* Eq. 2.9 (third row corrected). */
-    memcpy(xdot->pos_ned_m, VE, sizeof VE);
+    memcpy(xdot->pos_ned_m, VE, 3 * sizeof(double));
 
     /* Eq. 4.10-4.11: engine lag, with the thrust held inside its limits. */
     if (ac->engine_mode == WS_ENGINE_LEVEL) {

@@ -137,12 +137,6 @@ ws_status ws__cvode_advance(ws_sim *sim, double dt, const ws_controls *u,
 void ws__cvode_reset(ws__cvode *cv) { (void)cv; }
 #endif
 
-static void bind_eom(ws_sim *s)
-{
-    s->eom.cfg = &s->cfg;
-    s->eom.ac = &s->ac;
-}
-
 ws_status ws_sim_create(const ws_sim_config *cfg, const ws_aircraft *ac,
                         const ws_wind *wind, ws_sim **out, ws_error *err)
 {
@@ -163,7 +157,8 @@ ws_status ws_sim_create(const ws_sim_config *cfg, const ws_aircraft *ac,
     s->cfg = *cfg;
     s->ac = *ac;
     s->ac.name[sizeof s->ac.name - 1] = '\0';
-    bind_eom(s);
+    s->eom.cfg = &s->cfg;   /* the equations read the sim's own copies */
+    s->eom.ac = &s->ac;
     s->eom.wind = wind;
     s->eom.thrust_dir[0] = cos(s->ac.thrust_incidence_rad);
     s->eom.thrust_dir[1] = sin(s->ac.thrust_incidence_rad);
@@ -477,17 +472,18 @@ ws_status ws_shear_terms_at(const ws_wind *wind, const ws_sim_config *cfg,
 {
     ws_sim_config def;
     ws_shear_terms r;
-    double L[9], tmp[3], in[13];
+    ws__shear sk;
+    double L[9], in[13];
     ws_status rc;
-    int i;
+    int i, rot;
 
     if (!pos || !vel_air_body || !euler || !om || !out)
         return WS_E_NULL;
     if (!cfg) {
         ws_sim_config_init(&def);
         cfg = &def;
-    } else if (check_config(cfg, NULL) != WS_OK) {
-        return check_config(cfg, NULL);
+    } else if ((rc = check_config(cfg, NULL)) != WS_OK) {
+        return rc;
     }
     for (i = 0; i < 3; i++) {
         in[i] = pos[i];
@@ -503,23 +499,16 @@ ws_status ws_shear_terms_at(const ws_wind *wind, const ws_sim_config *cfg,
     if (rc != WS_OK)
         return rc;
     ws_dcm_body_from_ned(euler, L);
-    ws__mat3_vec(L, r.wind.wind_ned_mps, r.wind_body_mps);
-    ws__mat3t_vec(L, vel_air_body, r.vel_inertial_ned_mps);
-    for (i = 0; i < 3; i++)
-        r.vel_inertial_ned_mps[i] += r.wind.wind_ned_mps[i];
-    ws__mat3_vec(r.wind.grad_ned_ps, r.vel_inertial_ned_mps, tmp);
-    for (i = 0; i < 3; i++)
-        r.wind_dot_ned_mps2[i] = r.wind.dwdt_ned_mps2[i] + tmp[i];
-    ws__mat3_vec(L, r.wind_dot_ned_mps2, r.wind_dot_body_mps2);
-    ws__cross(om, r.wind_body_mps, tmp);
-    for (i = 0; i < 3; i++)
-        r.wind_dot_body_mps2[i] -= tmp[i];
-    if (cfg->wind_rotation && cfg->gradient_terms) {
-        const double *G = r.wind.grad_ned_ps;
-        r.omega_wind_ned_radps[0] = 0.5 * (G[7] - G[5]);
-        r.omega_wind_ned_radps[1] = 0.5 * (G[2] - G[6]);
-        r.omega_wind_ned_radps[2] = 0.5 * (G[3] - G[1]);
-        ws__mat3_vec(L, r.omega_wind_ned_radps, r.omega_wind_body_radps);
+    ws__shear_kinematics(L, &r.wind, vel_air_body, om, &sk);
+    /* what the host must subtract: nothing when cfg drops the rotation */
+    rot = cfg->wind_rotation && cfg->gradient_terms;
+    for (i = 0; i < 3; i++) {
+        r.wind_body_mps[i] = sk.wind_body[i];
+        r.wind_dot_body_mps2[i] = sk.wind_dot_body[i];
+        r.wind_dot_ned_mps2[i] = sk.wind_dot_ned[i];
+        r.vel_inertial_ned_mps[i] = sk.vel_inertial_ned[i];
+        r.omega_wind_ned_radps[i] = rot ? sk.omega_wind_ned[i] : 0.0;
+        r.omega_wind_body_radps[i] = rot ? sk.omega_wind_body[i] : 0.0;
     }
     *out = r;
     return WS_OK;
