@@ -130,7 +130,7 @@ $(BUILD)/examples/%: examples/%.c $(STATIC)
 	@mkdir -p $(dir $@)
 	$(CC) $(CFLAGS) $(WS_CFLAGS) $< -o $@ $(STATIC) $(LDFLAGS) $(LIBS)
 
-$(BUILD)/bench/%: bench/%.c $(STATIC)
+$(BUILD)/bench/%: bench/%.c $(wildcard bench/*.h) $(STATIC)
 	@mkdir -p $(dir $@)
 	$(CC) $(CFLAGS) $(WS_CFLAGS) $< -o $@ $(STATIC) $(LDFLAGS) $(LIBS) -lpthread
 
