@@ -887,6 +887,20 @@ static int def_field(int ncid, const char *name, const int dims[4],
     return s;
 }
 
+/* Close the finished temporary file and move it over path: a failed
+ * write never leaves a partial file at path.  *ncid is closed either way. */
+static ws_status commit_file(int *ncid, const char *tmp, const char *path,
+                             ws_error *err)
+{
+    int s_ = nc_close(*ncid);
+    *ncid = -1;
+    if (s_ != NC_NOERR)
+        return nc_status(err, s_, WS_E_IO, "close", path);
+    if (rename(tmp, path) != 0)
+        return ws__error(err, WS_E_IO, "%s: cannot replace the file", path);
+    return WS_OK;
+}
+
 ws_status ws_grid_export_netcdf(const ws_grid *g, const char *path,
                                 ws_error *err)
 {
@@ -997,18 +1011,8 @@ ws_status ws_grid_export_netcdf(const ws_grid *g, const char *path,
             NCX(nc_put_vara_float(ncid, vf[k], start, count, vals),
                 "write data");
         }
-    {
-        int s_ = nc_close(ncid);
-        ncid = -1;
-        if (s_ != NC_NOERR) {
-            rc = nc_status(err, s_, WS_E_IO, "close", path);
-            goto fail;
-        }
-    }
-    if (rename(tmp, path) != 0) {
-        rc = ws__error(err, WS_E_IO, "%s: cannot replace the file", path);
+    if ((rc = commit_file(&ncid, tmp, path, err)) != WS_OK)
         goto fail;
-    }
     free(tmp);
     free(coord);
     free(vals);
@@ -1083,18 +1087,8 @@ ws_status ws__netcdf_write_table(const char *path, int32_t ncols,
         NCX(nc_put_vara_double(ncid, varids[c], &start, &count, col),
             "write column");
     }
-    {
-        int s_ = nc_close(ncid);
-        ncid = -1;
-        if (s_ != NC_NOERR) {
-            rc = nc_status(err, s_, WS_E_IO, "close", path);
-            goto fail;
-        }
-    }
-    if (rename(tmp, path) != 0) {
-        rc = ws__error(err, WS_E_IO, "%s: cannot replace the file", path);
+    if ((rc = commit_file(&ncid, tmp, path, err)) != WS_OK)
         goto fail;
-    }
     free(tmp);
     free(varids);
     free(col);
