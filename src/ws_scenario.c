@@ -154,6 +154,22 @@ void ws__scn_fail(ws_scenario *sc, const char *fmt, ...)
     memcpy(sc->errmsg, e.message, sizeof sc->errmsg);
 }
 
+ws_status ws__scn_start(ws_scenario *sc, ws_sim *sim, const ws_state *x,
+                        ws_autopilot *ap)
+{
+    ws_error err;
+    ws_status rc;
+    if ((rc = ws_sim_set_state(sim, x)) != WS_OK) {
+        ws__scn_fail(sc, "initial state: %s", ws_sim_errmsg(sim));
+        return rc;
+    }
+    if ((rc = ws_autopilot_init(ap, &sc->ac, &sc->gains, &err)) != WS_OK) {
+        ws__scn_fail(sc, "autopilot: %s", err.message);
+        return rc;
+    }
+    return WS_OK;
+}
+
 ws_status ws__scn_push(ws__traj *t, const double *row)
 {
     if (t->n == t->cap) {
@@ -649,13 +665,7 @@ static ws_status fly_approach(ws_scenario *sc, int flight, approach_run *ar)
     x.time_s = 0.0;
     memcpy(x.pos_ned_m, sc->start, sizeof x.pos_ned_m);
     x.thrust_rate_Nps = 0.0;
-    if ((rc = ws_sim_set_state(sim, &x)) != WS_OK) {
-        ws__scn_fail(sc, "initial state: %s", ws_sim_errmsg(sim));
-        ws_sim_free(sim);
-        return rc;
-    }
-    if ((rc = ws_autopilot_init(&ap, &sc->ac, &sc->gains, &err)) != WS_OK) {
-        ws__scn_fail(sc, "autopilot: %s", err.message);
+    if ((rc = ws__scn_start(sc, sim, &x, &ap)) != WS_OK) {
         ws_sim_free(sim);
         return rc;
     }

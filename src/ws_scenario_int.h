@@ -60,6 +60,11 @@ WS_HIDDEN void ws__scn_fill_row(const ws_state *x, const ws_air_data *air,
                                 double dz, int mode, double *row);
 WS_HIDDEN void ws__scn_fail(ws_scenario *sc, const char *fmt, ...)
     WS_PRINTF(2, 3);
+/* Set a flight's initial state and initialise its autopilot from the
+ * scenario's aircraft and gains; on failure the scenario's message says
+ * which (the caller frees the sim). */
+WS_HIDDEN ws_status ws__scn_start(ws_scenario *sc, ws_sim *sim,
+                                  const ws_state *x, ws_autopilot *ap);
 WS_HIDDEN void ws__scn_ffactor_1km(const ws__traj *t, double *out_peak);
 
 /* ws_takeoff.c */

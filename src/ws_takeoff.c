@@ -234,6 +234,7 @@ ws_status ws__takeoff_fly(ws_scenario *sc)
     }
     if ((rc = ws_sim_set_force_model(sim, ws__gear_force,
                                      (void *)gear)) != WS_OK) {
+        ws__scn_fail(sc, "gear force model: %s", ws_strerror(rc));
         ws_sim_free(sim);
         return rc;
     }
@@ -264,18 +265,11 @@ ws_status ws__takeoff_fly(ws_scenario *sc)
         memcpy(x.vel_air_body_mps, VA, sizeof VA);
     }
     x.thrust_N = sc->ac.thrust_min_N;
-    if ((rc = ws_sim_set_state(sim, &x)) != WS_OK) {
-        ws__scn_fail(sc, "initial state: %s", ws_sim_errmsg(sim));
-        ws_sim_free(sim);
-        return rc;
-    }
-    if ((rc = ws_autopilot_init(&ap, &sc->ac, &sc->gains, &err)) != WS_OK) {
-        ws__scn_fail(sc, "autopilot: %s", err.message);
+    if ((rc = ws__scn_start(sc, sim, &x, &ap)) != WS_OK) {
         ws_sim_free(sim);
         return rc;
     }
     ap.trim = sc->trim.controls;
-    ap.trim.elevator_rad = sc->trim.controls.elevator_rad;
     ap.theta_ref_rad = p->rotate_pitch_rad;
     ap.phi_ref_rad = 0.0;
     ap.psi_ref_rad = sc->psi_track;
