@@ -47,7 +47,7 @@ ws_status ws__wind_effective(const ws_wind *wind, const ws_sim_config *cfg,
                              double t, const double pos[3],
                              ws_wind_sample *out, ws_error *err)
 {
-    ws_wind_sample s;
+    ws_wind_sample *s = out;  /* sampled in place: untouched on error */
     ws_status rc;
     int i;
 
@@ -55,7 +55,7 @@ ws_status ws__wind_effective(const ws_wind *wind, const ws_sim_config *cfg,
         memset(out, 0, sizeof *out);
         return WS_OK;
     }
-    rc = ws_wind_sample_at(wind, t, pos, &s);
+    rc = ws_wind_sample_at(wind, t, pos, s);
     if (rc != WS_OK)
         return ws__error(err, rc,
                          "wind field at t=%.3f s, X_E=(%.1f, %.1f, %.1f) m: %s",
@@ -69,22 +69,21 @@ ws_status ws__wind_effective(const ws_wind *wind, const ws_sim_config *cfg,
         n[1] = cos(cfg->lateral_track_rad);
         n[2] = 0.0;
         for (i = 0; i < 3; i++)
-            gn[i] = s.grad_ned_ps[i * 3 + 0] * n[0]
-                    + s.grad_ned_ps[i * 3 + 1] * n[1];
+            gn[i] = s->grad_ned_ps[i * 3 + 0] * n[0]
+                    + s->grad_ned_ps[i * 3 + 1] * n[1];
         for (i = 0; i < 3; i++) {
-            s.grad_ned_ps[i * 3 + 0] -= gn[i] * n[0];
-            s.grad_ned_ps[i * 3 + 1] -= gn[i] * n[1];
+            s->grad_ned_ps[i * 3 + 0] -= gn[i] * n[0];
+            s->grad_ned_ps[i * 3 + 1] -= gn[i] * n[1];
         }
     }
     if (cfg && cfg->gradient_scale != 1.0) {
         /* Fig. 5.22's "twice the gradients": every wind-gradient term of
          * the equations, i.e. the 9 spatial terms and the 3 time terms. */
         for (i = 0; i < 9; i++)
-            s.grad_ned_ps[i] *= cfg->gradient_scale;
+            s->grad_ned_ps[i] *= cfg->gradient_scale;
         for (i = 0; i < 3; i++)
-            s.dwdt_ned_mps2[i] *= cfg->gradient_scale;
+            s->dwdt_ned_mps2[i] *= cfg->gradient_scale;
     }
-    *out = s;
     return WS_OK;
 }
 
