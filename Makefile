@@ -28,7 +28,8 @@ PYTHON       ?= python3
 
 WS_WARN   = -Wall -Wextra -Wpedantic -Wshadow -Wstrict-prototypes \
             -Wmissing-prototypes -Wwrite-strings
-WS_CFLAGS = -std=c99 $(WS_WARN) -Iinclude -Isrc -fPIC -fvisibility=hidden
+WS_CFLAGS = -std=c99 $(WS_WARN) -Iinclude -Isrc -fPIC -fvisibility=hidden \
+            -fno-math-errno
 
 VERSION := $(shell sed -n 's/^\#define WS_VERSION_STRING "\(.*\)"/\1/p' include/windshear.h)
 MAJOR   := $(firstword $(subst ., ,$(VERSION)))

@@ -12,16 +12,19 @@
 static int wavy(void *ud, double t, const double X[3], ws_wind_sample *o)
 {
     const double k = 2.0 * 3.14159265358979323846 / 2500.0;
+    /* each sine and cosine once, as a host would write it */
+    double ax = k * X[0] + 0.03 * t, sx = sin(ax), cx = cos(ax);
+    double sy = sin(k * X[1]), cy = cos(k * X[1]);
     (void)ud;
-    o->wind_ned_mps[0] = 8.0 * sin(k * X[0] + 0.03 * t) + 0.01 * X[2];
+    o->wind_ned_mps[0] = 8.0 * sx + 0.01 * X[2];
     o->wind_ned_mps[1] = 0.004 * X[0];
-    o->wind_ned_mps[2] = 4.0 * cos(k * X[1]);
+    o->wind_ned_mps[2] = 4.0 * cy;
     memset(o->grad_ned_ps, 0, sizeof o->grad_ned_ps);
-    o->grad_ned_ps[0] = 8.0 * k * cos(k * X[0] + 0.03 * t);
+    o->grad_ned_ps[0] = 8.0 * k * cx;
     o->grad_ned_ps[2] = 0.01;
     o->grad_ned_ps[3] = 0.004;
-    o->grad_ned_ps[7] = -4.0 * k * sin(k * X[1]);
-    o->dwdt_ned_mps2[0] = 0.24 * cos(k * X[0] + 0.03 * t);
+    o->grad_ned_ps[7] = -4.0 * k * sy;
+    o->dwdt_ned_mps2[0] = 0.24 * cx;
     o->dwdt_ned_mps2[1] = 0.0;
     o->dwdt_ned_mps2[2] = 0.0;
     return 0;

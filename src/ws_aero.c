@@ -6,7 +6,6 @@
  */
 #include "ws_sim.h"
 
-#include <string.h>
 
 /* ce, se: cos and sin of the thrust incidence (precomputed by a sim). */
 static void builtin(const ws_force_in *in, ws_force_out *out, double ce,
@@ -18,16 +17,16 @@ static void builtin(const ws_force_in *in, ws_force_out *out, double ce,
     const ws_controls *u = in->controls;
     double V = a->airspeed_mps, al = a->alpha_rad, be = a->beta_rad;
     double qS = a->qbar_Pa * ac->wing_area_m2;
-    double cs = ac->chord_m / (2.0 * V), bs = ac->span_m / (2.0 * V);
+    double ih = 0.5 / V, cs = ac->chord_m * ih, bs = ac->span_m * ih;
     double pr = a->omega_rel_body_radps[0], qr = a->omega_rel_body_radps[1];
     double rr = a->omega_rel_body_radps[2];
     const double *Vb = in->state->vel_air_body_mps;
-    double nuw = sqrt(Vb[0] * Vb[0] + Vb[2] * Vb[2]);
+    double inuw = 1.0 / sqrt(Vb[0] * Vb[0] + Vb[2] * Vb[2]);
     /* cos(alpha), sin(alpha) from (u, w) directly: alpha = atan2(w, u) */
-    double ca = Vb[0] / nuw, sa = Vb[2] / nuw, ex, CL, CD, CY, Cl, Cm, Cn;
+    double ca = Vb[0] * inuw, sa = Vb[2] * inuw, ex, CL, CD, CY, Cl, Cm, Cn;
     double L, D, Y, T, dL_dad;
 
-    memset(out, 0, sizeof *out);
+    /* every field of out is written below (no memset: hot path) */
     ex = al - k->alpha_star_rad;
     if (ex < 0.0)
         ex = 0.0;
@@ -74,10 +73,16 @@ static void builtin(const ws_force_in *in, ws_force_out *out, double ce,
     /* d/d(alpha-dot): lift and pitching moment */
     dL_dad = qS * cs * k->CLadot;
     out->dforce_dalphadot[0] = dL_dad * sa;
+    out->dforce_dalphadot[1] = 0.0;
     out->dforce_dalphadot[2] = -dL_dad * ca;
+    out->dmoment_dalphadot[0] = 0.0;
     out->dmoment_dalphadot[1] = qS * ac->chord_m * cs * k->Cmadot;
+    out->dmoment_dalphadot[2] = 0.0;
     /* d/d(beta-dot): side force, rolling and yawing moments */
+    out->dforce_dbetadot[0] = 0.0;
     out->dforce_dbetadot[1] = qS * bs * k->CYbdot;
+    out->dforce_dbetadot[2] = 0.0;
+    out->dmoment_dbetadot[1] = 0.0;
     {
         double dl = qS * ac->span_m * bs * k->Clbdot;
         double dn = qS * ac->span_m * bs * k->Cnbdot;

@@ -35,3 +35,45 @@ ws_status ws_atmosphere_isa(double alt_msl_m, double *rho, double *temp,
         *sound = sqrt(ISA_GAMMA * ISA_R * T);
     return WS_OK;
 }
+
+/* ---- the table behind the equations of motion ----------------------- */
+#define ISA_TAB_LO -500.0
+#define ISA_TAB_DH 50.0
+
+void ws__isa_table_init(ws__isa_table *t)
+{
+    /* rho = p / (R T) with p = p0 (T/T0)^n, n = -g0 / (R lapse):
+     * d rho / dH = rho (n - 1) lapse / T, and dH/dh = R0^2 / (R0 + h)^2. */
+    const double n = -WS_G0 / (ISA_R * ISA_LAPSE);
+    int i;
+    for (i = 0; i < WS_ISA_TAB_N; i++) {
+        double h = ISA_TAB_LO + ISA_TAB_DH * i, rho = 0.0, T = 0.0, g;
+        ws_atmosphere_isa(h, &rho, &T, NULL, NULL);  /* in range: OK */
+        g = ISA_R0 / (ISA_R0 + h);
+        t->rho[i] = rho;
+        t->drho[i] = rho * (n - 1.0) * ISA_LAPSE / T * g * g;
+    }
+}
+
+ws_status ws__isa_table_rho(const ws__isa_table *t, double alt_msl_m,
+                            double *rho)
+{
+    double u, s, s2, a, b;
+    int i;
+    if (!isfinite(alt_msl_m))
+        return WS_E_NONFINITE;
+    if (alt_msl_m < -500.0 || alt_msl_m > 11000.0)
+        return WS_E_RANGE;
+    u = (alt_msl_m - ISA_TAB_LO) / ISA_TAB_DH;
+    i = (int)u;
+    if (i > WS_ISA_TAB_N - 2)
+        i = WS_ISA_TAB_N - 2;
+    s = u - i;
+    s2 = s * s;
+    /* cubic Hermite on [i, i+1]: values and slopes (per cell: times DH) */
+    a = s2 * (3.0 - 2.0 * s);            /* h01; h00 = 1 - h01 */
+    b = s * (1.0 - s) * (1.0 - s);       /* h10 */
+    *rho = t->rho[i] + a * (t->rho[i + 1] - t->rho[i])
+           + ISA_TAB_DH * (b * t->drho[i] + s2 * (s - 1.0) * t->drho[i + 1]);
+    return WS_OK;
+}

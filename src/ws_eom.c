@@ -127,10 +127,12 @@ typedef struct rate_fn {
     double by, bx, bz;      /* beta_dot  = by ay - bx ax - bz az      */
 } rate_fn;
 
-static void rate_fn_init(const double V[3], double uw2, rate_fn *r)
+static void rate_fn_init(const double V[3], double uw2, double V2,
+                         rate_fn *r)
 {
-    double V2 = uw2 + V[1] * V[1], iuw2 = 1.0 / uw2;
-    double ib = 1.0 / (V2 * sqrt(uw2));
+    /* one division for 1/uw2 and 1/(V^2 sqrt(uw2)) */
+    double suw = sqrt(uw2), ip = 1.0 / (uw2 * V2 * suw);
+    double iuw2 = V2 * suw * ip, ib = uw2 * ip;
     r->au = V[0] * iuw2;
     r->aw = V[2] * iuw2;
     r->by = uw2 * ib;
@@ -145,14 +147,18 @@ static void rates_from_accel(const rate_fn *r, const double a[3],
     *bdot = r->by * a[1] - r->bx * a[0] - r->bz * a[2];
 }
 
-static double air_density(const ws_sim_config *cfg, double height_m,
-                          ws_status *rc)
+static double air_density(const ws__eom *e, double height_m, ws_status *rc)
 {
+    const ws_sim_config *cfg = e->cfg;
     double rho = 0.0;
     if (cfg->density_mode == WS_DENSITY_CONSTANT)
         return cfg->density_kgpm3;
-    *rc = ws_atmosphere_isa(cfg->field_elevation_m + height_m, &rho, NULL,
-                            NULL, NULL);
+    if (e->isa)
+        *rc = ws__isa_table_rho(e->isa, cfg->field_elevation_m + height_m,
+                                &rho);
+    else
+        *rc = ws_atmosphere_isa(cfg->field_elevation_m + height_m, &rho, NULL,
+                                NULL, NULL);
     return rho;
 }
 
@@ -160,24 +166,34 @@ ws_status ws__eom_eval(const ws__eom *e, double t, const ws_state *x,
                        const ws_controls *u, ws_state *xdot,
                        ws_air_data *air_out, ws_error *err)
 {
+    ws__trig tr;
+    ws__trig_of(x->euler_rad, &tr);
+    return ws__eom_eval_trig(e, t, x, &tr, u, xdot, air_out, err);
+}
+
+ws_status ws__eom_eval_trig(const ws__eom *e, double t, const ws_state *x,
+                            const ws__trig *tr, const ws_controls *u,
+                            ws_state *xdot, ws_air_data *air_out,
+                            ws_error *err)
+{
     const ws_sim_config *cfg = e->cfg;
     const ws_aircraft *ac = e->ac;
     const double *V = x->vel_air_body_mps;
     const double *om = x->omega_body_radps;
-    double L[9], VEb[3], gB[3], gE[3], tmp[3], a0[3], aA[3], aB[3];
+    double L[9], VEb[3], gB[3], tmp[3], a0[3], aA[3], aB[3];
     const double *WB, *VE, *LWdot;
     ws__shear sk;
-    double adot, bdot, uw2, Vt;
+    double adot, bdot, uw2, V2, Vt;
     ws_air_data ad;
     ws_force_in fin;
     ws_force_out fo;
     ws_status rc = WS_OK;
-    double im = 1.0 / ac->mass_kg;
+    double im = e->inv_mass;
     rate_fn rf;
     int i;
 
     /* every field of ad is assigned below (no memset: hot path) */
-    ws_dcm_body_from_ned(x->euler_rad, L);
+    ws__dcm_from_trig(tr, L);
 
     rc = ws__wind_effective(e->wind, cfg, t, x->pos_ned_m, &ad.wind, err);
     if (rc != WS_OK)
@@ -201,7 +217,8 @@ ws_status ws__eom_eval(const ws__eom *e, double t, const ws_state *x,
 
     /* Eq. 2.12 */
     uw2 = V[0] * V[0] + V[2] * V[2];
-    Vt = sqrt(uw2 + V[1] * V[1]);
+    V2 = uw2 + V[1] * V[1];
+    Vt = sqrt(V2);
     if (!(Vt > 1e-3) || !(uw2 > 0.0))
         return ws__error(err, WS_E_RANGE,
                          "airspeed %.3g m/s too small for alpha and beta", Vt);
@@ -210,13 +227,16 @@ ws_status ws__eom_eval(const ws__eom *e, double t, const ws_state *x,
     ad.alpha_rad = V[0] > 0.0 ? atan(V[2] / V[0]) : atan2(V[2], V[0]);
     ad.beta_rad = asin(V[1] / Vt);
     ad.height_m = -x->pos_ned_m[2];
-    ad.rho_kgpm3 = air_density(cfg, ad.height_m, &rc);
+    ad.rho_kgpm3 = air_density(e, ad.height_m, &rc);
     if (rc != WS_OK)
         return ws__error(err, rc, "altitude %.1f m MSL outside the standard "
                          "atmosphere table", cfg->field_elevation_m + ad.height_m);
-    ad.qbar_Pa = 0.5 * ad.rho_kgpm3 * Vt * Vt;
+    ad.qbar_Pa = 0.5 * ad.rho_kgpm3 * V2;
     memcpy(ad.wind_body_mps, sk.wind_body, sizeof sk.wind_body);
     memcpy(ad.wind_dot_body_mps2, sk.wind_dot_body, sizeof sk.wind_dot_body);
+    /* the force model sees zero rates (ws_force_in); solved below */
+    ad.alpha_dot_radps = 0.0;
+    ad.beta_dot_radps = 0.0;
 
     /* Forces with alpha-dot = beta-dot = 0 plus their (linear) sensitivity
      * to the rates: the rates can then be solved exactly (Case A). */
@@ -232,11 +252,10 @@ ws_status ws__eom_eval(const ws__eom *e, double t, const ws_state *x,
     /* A non-finite force or sensitivity reaches xdot, which is checked
      * at the end: one check on the hot path instead of two. */
 
-    /* gravity in body axes: L_BE (0, 0, g) */
-    gE[0] = 0.0;
-    gE[1] = 0.0;
-    gE[2] = cfg->gravity_mps2;
-    ws__mat3_vec(L, gE, gB);
+    /* gravity in body axes: L_BE (0, 0, g), the third column of L_BE */
+    gB[0] = L[2] * cfg->gravity_mps2;
+    gB[1] = L[5] * cfg->gravity_mps2;
+    gB[2] = L[8] * cfg->gravity_mps2;
 
     /* a0: the acceleration the rates are computed from, at zero rates.
      * Case A/B/C/D: Vdot of (a).  Case E: the inertial body acceleration
@@ -264,8 +283,8 @@ ws_status ws__eom_eval(const ws__eom *e, double t, const ws_state *x,
         bdot = e->held_beta_dot;
     } else {
         /* Solve  r = f(a0) + f(aA) adot + f(aB) bdot  for r = (adot, bdot). */
-        double f0a, f0b, fAa, fAb, fBa, fBb, m11, m12, m21, m22, det;
-        rate_fn_init(V, uw2, &rf);
+        double f0a, f0b, fAa, fAb, fBa, fBb, m11, m12, m21, m22, det, idet;
+        rate_fn_init(V, uw2, V2, &rf);
         rates_from_accel(&rf, a0, &f0a, &f0b);
         rates_from_accel(&rf, aA, &fAa, &fAb);
         rates_from_accel(&rf, aB, &fBa, &fBb);
@@ -278,60 +297,69 @@ ws_status ws__eom_eval(const ws__eom *e, double t, const ws_state *x,
             return ws__error(err, WS_E_RANGE,
                              "alpha-dot/beta-dot system singular (det %.3g): "
                              "force sensitivity to the rates too large", det);
-        adot = (f0a * m22 - m12 * f0b) / det;
-        bdot = (m11 * f0b - m21 * f0a) / det;
+        idet = 1.0 / det;
+        adot = (f0a * m22 - m12 * f0b) * idet;
+        bdot = (m11 * f0b - m21 * f0a) * idet;
     }
     ad.alpha_dot_radps = adot;
     ad.beta_dot_radps = bdot;
 
     {
-        double F[3], M[3], Ixx = ac->Ixx_kgm2, Iyy = ac->Iyy_kgm2;
+        double M[3], Ixx = ac->Ixx_kgm2, Iyy = ac->Iyy_kgm2;
         double Izz = ac->Izz_kgm2, Izx = ac->Izx_kgm2, Iom[3], h[3], rhs[3];
-        double det, p = om[0], q = om[1], r = om[2];
-        for (i = 0; i < 3; i++) {
-            F[i] = fo.force_body_N[i] + fo.dforce_dalphadot[i] * adot
-                   + fo.dforce_dbetadot[i] * bdot;
+        double p = om[0], q = om[1], r = om[2];
+        for (i = 0; i < 3; i++)
             M[i] = fo.moment_body_Nm[i] + fo.dmoment_dalphadot[i] * adot
                    + fo.dmoment_dbetadot[i] * bdot;
-        }
-        /* Translation: (a), or with Case B's held W_B-dot in Eq. 2.14. */
-        if (cfg->deriv_mode == WS_DERIV_BACKWARD) {
+        /* Translation: (a), i.e. a0 plus the rate terms, or with Case B's
+         * held W_B-dot in Eq. 2.14, or Case E's Eq. 5.2 */
+        if (cfg->deriv_mode == WS_DERIV_BACKWARD || !cfg->gradient_terms) {
+            double F[3];
             for (i = 0; i < 3; i++)
-                VEb[i] = V[i] + WB[i];
-            ws__cross(om, VEb, tmp);
-            for (i = 0; i < 3; i++)
-                xdot->vel_air_body_mps[i] =
-                    F[i] * im + gB[i] - tmp[i] - e->held_wbdot[i];
+                F[i] = fo.force_body_N[i] + fo.dforce_dalphadot[i] * adot
+                       + fo.dforce_dbetadot[i] * bdot;
+            if (cfg->deriv_mode == WS_DERIV_BACKWARD) {
+                for (i = 0; i < 3; i++)
+                    VEb[i] = V[i] + WB[i];
+                ws__cross(om, VEb, tmp);
+                for (i = 0; i < 3; i++)
+                    xdot->vel_air_body_mps[i] =
+                        F[i] * im + gB[i] - tmp[i] - e->held_wbdot[i];
+            } else {
+                ws__cross(om, V, tmp);
+                for (i = 0; i < 3; i++)
+                    xdot->vel_air_body_mps[i] =
+                        F[i] * im + gB[i] - tmp[i] - LWdot[i];
+            }
         } else {
-            ws__cross(om, V, tmp);
             for (i = 0; i < 3; i++)
-                xdot->vel_air_body_mps[i] = F[i] * im + gB[i] - tmp[i] - LWdot[i];
+                xdot->vel_air_body_mps[i] = a0[i] + aA[i] * adot + aB[i] * bdot;
         }
 
         /* Eq. 2.10: I omega-dot = M - omega x (I omega), with
-         * I = [Ixx 0 -Izx; 0 Iyy 0; -Izx 0 Izz]. */
+         * I = [Ixx 0 -Izx; 0 Iyy 0; -Izx 0 Izz]; e->inv_inertia holds
+         * Izz/det, Izx/det, Ixx/det, 1/Iyy with det = Ixx Izz - Izx^2. */
         Iom[0] = Ixx * p - Izx * r;
         Iom[1] = Iyy * q;
         Iom[2] = Izz * r - Izx * p;
         ws__cross(om, Iom, h);
         for (i = 0; i < 3; i++)
             rhs[i] = M[i] - h[i];
-        det = Ixx * Izz - Izx * Izx;
-        xdot->omega_body_radps[0] = (Izz * rhs[0] + Izx * rhs[2]) / det;
-        xdot->omega_body_radps[1] = rhs[1] / Iyy;
-        xdot->omega_body_radps[2] = (Izx * rhs[0] + Ixx * rhs[2]) / det;
+        xdot->omega_body_radps[0] = e->inv_inertia[0] * rhs[0]
+                                    + e->inv_inertia[1] * rhs[2];
+        xdot->omega_body_radps[1] = e->inv_inertia[3] * rhs[1];
+        xdot->omega_body_radps[2] = e->inv_inertia[1] * rhs[0]
+                                    + e->inv_inertia[2] * rhs[2];
     }
 
-    /* Eq. 2.8: Euler kinematics (3-2-1).  The sines and cosines are read
-     * back from L_BE (L[2] = -s(th), L[5] = s(ph)c(th), L[8] = c(ph)c(th))
-     * rather than recomputed: this is the hot path. */
+    /* Eq. 2.8: Euler kinematics (3-2-1), from the same sines and cosines
+     * as L_BE. */
     {
-        double cth = sqrt(L[5] * L[5] + L[8] * L[8]);
-        double sph = L[5] / cth, cph = L[8] / cth, tth = -L[2] / cth;
+        double sph = tr->s[0], cph = tr->c[0], icth = 1.0 / tr->c[1];
         double qr = om[1] * sph + om[2] * cph;
-        xdot->euler_rad[0] = om[0] + qr * tth;
+        xdot->euler_rad[0] = om[0] + qr * tr->s[1] * icth;
         xdot->euler_rad[1] = om[1] * cph - om[2] * sph;
-        xdot->euler_rad[2] = qr / cth;
+        xdot->euler_rad[2] = qr * icth;
     }
     /* Eq. 2.9 (third row corrected). */
     memcpy(xdot->pos_ned_m, VE, 3 * sizeof(double));

@@ -32,14 +32,22 @@ WS_HIDDEN ws_status ws__error(ws_error *err, ws_status code, const char *fmt,
 WS_HIDDEN ws_status ws__verror(ws_error *err, ws_status code, const char *fmt,
                                va_list ap);
 /* 1 if all n values are finite.  x * 0 is 0 for finite x and NaN for
- * NaN or Inf, so one sum tells; inline because it guards the hot path. */
+ * NaN or Inf, so one sum tells; inline because it guards the hot path,
+ * and four partial sums so the additions do not wait on each other. */
 static inline int ws__all_finite(const double *v, int n)
 {
-    double acc = 0.0;
+    double a0 = 0.0, a1 = 0.0, a2 = 0.0, a3 = 0.0;
     int i;
-    for (i = 0; i < n; i++)
-        acc += v[i] * 0.0;
-    return acc == acc;
+    for (i = 0; i + 4 <= n; i += 4) {
+        a0 += v[i] * 0.0;
+        a1 += v[i + 1] * 0.0;
+        a2 += v[i + 2] * 0.0;
+        a3 += v[i + 3] * 0.0;
+    }
+    for (; i < n; i++)
+        a0 += v[i] * 0.0;
+    a0 += a1 + (a2 + a3);
+    return a0 == a0;
 }
 
 /* ---- wind fields (ws_wind.c) ---------------------------------------- */
@@ -65,13 +73,78 @@ WS_HIDDEN ws_status ws__wind_new(const char *kind, ws__wind_sample_fn sample,
                                  ws__wind_destroy_fn destroy, void *impl,
                                  ws_wind **out, ws_error *err);
 
-/* ---- small linear algebra (ws_math.c) ------------------------------- */
-WS_HIDDEN void ws__mat3_vec(const double m[9], const double v[3],
-                            double out[3]);
-WS_HIDDEN void ws__mat3t_vec(const double m[9], const double v[3],
-                             double out[3]);
-WS_HIDDEN void ws__cross(const double a[3], const double b[3],
-                         double out[3]);
+/* ---- small linear algebra ------------------------------------------ */
+/* Row-major 3x3 helpers.  Inline: the equations of motion call them a
+ * dozen times per evaluation (they were 11 % of an RK4 step as calls).
+ * out may alias v (the results are formed before they are stored). */
+static inline void ws__mat3_vec(const double m[9], const double v[3],
+                                double out[3])
+{
+    double a = m[0] * v[0] + m[1] * v[1] + m[2] * v[2];
+    double b = m[3] * v[0] + m[4] * v[1] + m[5] * v[2];
+    double c = m[6] * v[0] + m[7] * v[1] + m[8] * v[2];
+    out[0] = a;
+    out[1] = b;
+    out[2] = c;
+}
+
+/* out = m^T v */
+static inline void ws__mat3t_vec(const double m[9], const double v[3],
+                                 double out[3])
+{
+    double a = m[0] * v[0] + m[3] * v[1] + m[6] * v[2];
+    double b = m[1] * v[0] + m[4] * v[1] + m[7] * v[2];
+    double c = m[2] * v[0] + m[5] * v[1] + m[8] * v[2];
+    out[0] = a;
+    out[1] = b;
+    out[2] = c;
+}
+
+/* out = a x b (out may alias a or b) */
+static inline void ws__cross(const double a[3], const double b[3],
+                             double out[3])
+{
+    double x = a[1] * b[2] - a[2] * b[1];
+    double y = a[2] * b[0] - a[0] * b[2];
+    double z = a[0] * b[1] - a[1] * b[0];
+    out[0] = x;
+    out[1] = y;
+    out[2] = z;
+}
+
+/* ---- attitude (ws_math.c) ------------------------------------------- */
+/* Sines and cosines of the Euler angles (phi, theta, psi): what L_BE
+ * (Eq. 2.4) and the Euler kinematics (Eq. 2.8) are made of. */
+typedef struct ws__trig {
+    double s[3], c[3];
+} ws__trig;
+
+WS_HIDDEN void ws__trig_of(const double euler_rad[3], ws__trig *tr);
+/* The trig of euler_rad = (base angles) + d from base's, by the angle-sum
+ * formulas and a Taylor series of d: an RK4 stage moves the angles by a
+ * small d, and this costs a fraction of three sin/cos calls.  An element
+ * with |d| > 1/8 rad (or NaN) falls back to sin/cos of euler_rad. */
+WS_HIDDEN void ws__trig_advance(const ws__trig *base,
+                                const double euler_rad[3], const double d[3],
+                                ws__trig *out);
+WS_HIDDEN void ws__dcm_from_trig(const ws__trig *tr, double L[9]);
+
+/* ---- standard atmosphere (ws_atmos.c) ------------------------------ */
+/* Density of ws_atmosphere_isa tabulated every 50 m from -500 to 11000 m
+ * MSL, with its exact derivative, for cubic Hermite interpolation: the
+ * equations of motion read density at every evaluation and pow() was a
+ * tenth of one.  Relative error below 1e-12 (tests/test_atmos.c). */
+#define WS_ISA_TAB_N 231
+typedef struct ws__isa_table {
+    double rho[WS_ISA_TAB_N];      /* kg/m^3 at -500 + 50 i m MSL */
+    double drho[WS_ISA_TAB_N];     /* d rho / d h, kg/m^4         */
+} ws__isa_table;
+
+WS_HIDDEN void ws__isa_table_init(ws__isa_table *t);
+/* WS_E_NONFINITE or WS_E_RANGE (outside -500 .. 11000 m) as
+ * ws_atmosphere_isa; *rho untouched then. */
+WS_HIDDEN ws_status ws__isa_table_rho(const ws__isa_table *t,
+                                      double alt_msl_m, double *rho);
 
 /* ---- gridded winds (ws_grid.c, ws_grid_io.c, ws_grid_interp.c) ------ */
 /* In memory every snapshot is float32 (Q16 files are dequantised on load).

@@ -1,47 +1,16 @@
 /*
- * ws_math.c -- 3-vector and 3x3 helpers (row-major matrices) and the
- * direction cosine matrix L_BE of Eq. 2.4 (corrected form, see
+ * ws_math.c -- the direction cosine matrix L_BE of Eq. 2.4 (corrected form, see
  * doc/theory.md section "Frames").
  */
 #include "ws_internal.h"
 
-void ws__mat3_vec(const double m[9], const double v[3], double out[3])
-{
-    double a = m[0] * v[0] + m[1] * v[1] + m[2] * v[2];
-    double b = m[3] * v[0] + m[4] * v[1] + m[5] * v[2];
-    double c = m[6] * v[0] + m[7] * v[1] + m[8] * v[2];
-    out[0] = a;
-    out[1] = b;
-    out[2] = c;
-}
-
-void ws__mat3t_vec(const double m[9], const double v[3], double out[3])
-{
-    double a = m[0] * v[0] + m[3] * v[1] + m[6] * v[2];
-    double b = m[1] * v[0] + m[4] * v[1] + m[7] * v[2];
-    double c = m[2] * v[0] + m[5] * v[1] + m[8] * v[2];
-    out[0] = a;
-    out[1] = b;
-    out[2] = c;
-}
-
-void ws__cross(const double a[3], const double b[3], double out[3])
-{
-    double x = a[1] * b[2] - a[2] * b[1];
-    double y = a[2] * b[0] - a[0] * b[2];
-    double z = a[0] * b[1] - a[1] * b[0];
-    out[0] = x;
-    out[1] = y;
-    out[2] = z;
-}
-
 /* Eq. 2.4 with the scan's row 3, column 2 corrected to
  * c(ph)s(th)s(ps) - s(ph)c(ps). */
-void ws_dcm_body_from_ned(const double euler_rad[3], double L[9])
+void ws__dcm_from_trig(const ws__trig *tr, double L[9])
 {
-    double sph = sin(euler_rad[0]), cph = cos(euler_rad[0]);
-    double sth = sin(euler_rad[1]), cth = cos(euler_rad[1]);
-    double sps = sin(euler_rad[2]), cps = cos(euler_rad[2]);
+    double sph = tr->s[0], cph = tr->c[0];
+    double sth = tr->s[1], cth = tr->c[1];
+    double sps = tr->s[2], cps = tr->c[2];
     L[0] = cth * cps;
     L[1] = cth * sps;
     L[2] = -sth;
@@ -51,4 +20,47 @@ void ws_dcm_body_from_ned(const double euler_rad[3], double L[9])
     L[6] = cph * sth * cps + sph * sps;
     L[7] = cph * sth * sps - sph * cps;
     L[8] = cph * cth;
+}
+
+void ws__trig_of(const double euler_rad[3], ws__trig *tr)
+{
+    int i;
+    for (i = 0; i < 3; i++) {
+        tr->s[i] = sin(euler_rad[i]);
+        tr->c[i] = cos(euler_rad[i]);
+    }
+}
+
+/* Taylor series of sin d and cos d to d^9 and d^10: for |d| <= 1/8 the
+ * first omitted terms are below 2.2e-20 (d^11/11!) and 3.1e-22
+ * (d^12/12!), far below the rounding of the sums (about 1e-16). */
+#define WS_TRIG_STEP_MAX 0.125
+
+void ws__trig_advance(const ws__trig *base, const double euler_rad[3],
+                      const double d[3], ws__trig *out)
+{
+    int i;
+    for (i = 0; i < 3; i++) {
+        double x = d[i], x2, sd, cd;
+        if (!(fabs(x) <= WS_TRIG_STEP_MAX)) {  /* large or NaN: libm */
+            out->s[i] = sin(euler_rad[i]);
+            out->c[i] = cos(euler_rad[i]);
+            continue;
+        }
+        x2 = x * x;
+        sd = x + x * x2 * (-1.0 / 6.0 + x2 * (1.0 / 120.0 + x2 * (-1.0 / 5040.0
+                 + x2 * (1.0 / 362880.0))));
+        cd = 1.0 + x2 * (-0.5 + x2 * (1.0 / 24.0 + x2 * (-1.0 / 720.0
+                 + x2 * (1.0 / 40320.0 + x2 * (-1.0 / 3628800.0)))));
+        /* sin(a + d) = sin a cos d + cos a sin d, and likewise cos */
+        out->s[i] = base->s[i] * cd + base->c[i] * sd;
+        out->c[i] = base->c[i] * cd - base->s[i] * sd;
+    }
+}
+
+void ws_dcm_body_from_ned(const double euler_rad[3], double L[9])
+{
+    ws__trig tr;
+    ws__trig_of(euler_rad, &tr);
+    ws__dcm_from_trig(&tr, L);
 }

@@ -162,8 +162,21 @@ ws_status ws_sim_create(const ws_sim_config *cfg, const ws_aircraft *ac,
     s->eom.wind = wind;
     s->eom.thrust_dir[0] = cos(s->ac.thrust_incidence_rad);
     s->eom.thrust_dir[1] = sin(s->ac.thrust_incidence_rad);
+    {
+        /* per-aircraft constants of the hot path (ws_aircraft_check has
+         * ensured m > 0 and a positive definite inertia) */
+        const ws_aircraft *a = &s->ac;
+        double D = a->Ixx_kgm2 * a->Izz_kgm2 - a->Izx_kgm2 * a->Izx_kgm2;
+        s->eom.inv_mass = 1.0 / a->mass_kg;
+        s->eom.inv_inertia[0] = a->Izz_kgm2 / D;
+        s->eom.inv_inertia[1] = a->Izx_kgm2 / D;
+        s->eom.inv_inertia[2] = a->Ixx_kgm2 / D;
+        s->eom.inv_inertia[3] = 1.0 / a->Iyy_kgm2;
+    }
     s->eom.force = ws__force_builtin_pre;
     s->eom.force_ud = s->eom.thrust_dir;
+    ws__isa_table_init(&s->isa);
+    s->eom.isa = &s->isa;
     if (cfg->integrator == WS_INTEG_CVODE) {
         rc = ws__cvode_new(s, &s->cv, err);
         if (rc != WS_OK) {
@@ -346,11 +359,25 @@ static ws_status rk4_advance(ws_sim *s, const ws__eom *e, double dt,
     for (i = 0; i < n; i++) {
         double t = t0 + i * h;
         static const double c[4] = {0.0, 0.5, 0.5, 1.0};
+        ws__trig tr0, tr;
         for (st = 0; st < 4; st++) {
-            for (j = 0; j < WS_NSTATE; j++)
-                yt[j] = st == 0 ? y[j] : y[j] + c[st] * h * k[st - 1][j];
+            if (st == 0) {
+                memcpy(yt, y, sizeof yt);
+                ws__trig_of(y + 6, &tr0);
+                tr = tr0;
+            } else {
+                double d[3];
+                for (j = 0; j < WS_NSTATE; j++)
+                    yt[j] = y[j] + c[st] * h * k[st - 1][j];
+                /* the stage moves the Euler angles by d: sin and cos of
+                 * the moved angles from tr0 (the hot path's trig) */
+                for (j = 0; j < 3; j++)
+                    d[j] = yt[6 + j] - y[6 + j];
+                ws__trig_advance(&tr0, yt + 6, d, &tr);
+            }
             ws__state_unpack(yt, t + c[st] * h, &xs);
-            rc = ws__eom_eval(e, xs.time_s, &xs, u, &xd, NULL, &s->last);
+            rc = ws__eom_eval_trig(e, xs.time_s, &xs, &tr, u, &xd, NULL,
+                                   &s->last);
             if (rc != WS_OK)
                 return rc;
             ws__state_pack(&xd, k[st]);

@@ -15,7 +15,11 @@ typedef struct ws__eom {
     const ws_wind *wind;          /* NULL = still air */
     ws_force_fn force;
     void *force_ud;
+    const ws__isa_table *isa;     /* density table; NULL = ws_atmosphere_isa */
     double thrust_dir[2];         /* cos, sin of the thrust incidence */
+    double inv_mass;              /* 1 / m, 1/kg                      */
+    double inv_inertia[4];        /* Izz/D, Izx/D, Ixx/D, 1/Iyy with
+                                     D = Ixx Izz - Izx^2 (Eq. 2.10)   */
     /* Case B (WS_DERIV_BACKWARD): derivatives held over one host step. */
     double held_wbdot[3];         /* W_B-dot, body axes, m/s^2 */
     double held_alpha_dot, held_beta_dot;
@@ -27,6 +31,12 @@ WS_HIDDEN ws_status ws__eom_eval(const ws__eom *e, double t,
                                  const ws_state *x, const ws_controls *u,
                                  ws_state *xdot, ws_air_data *air,
                                  ws_error *err);
+/* The same with the sines and cosines of x->euler_rad given (RK4 stages
+ * advance them cheaply: ws__trig_advance). */
+WS_HIDDEN ws_status ws__eom_eval_trig(const ws__eom *e, double t,
+                                      const ws_state *x, const ws__trig *tr,
+                                      const ws_controls *u, ws_state *xdot,
+                                      ws_air_data *air, ws_error *err);
 
 /* The wind at the cg after the configuration options (lateral gradients
  * zeroed, gradient scale): what the equations see.  wind NULL = zeros. */
@@ -68,7 +78,8 @@ typedef struct ws__cvode ws__cvode;   /* ws_cvode.c, opaque */
 struct ws_sim {
     ws_sim_config cfg;
     ws_aircraft ac;
-    ws__eom eom;                  /* points into cfg, ac */
+    ws__eom eom;                  /* points into cfg, ac, isa */
+    ws__isa_table isa;
     ws_state x;
     int have_state;
     /* Case B history: values at the start of the previous step. */

@@ -1,5 +1,6 @@
 /* test_math.c -- L_BE (Eq. 2.4, corrected) and its kinematics. */
 #include "test_util.h"
+#include "ws_internal.h" /* ws__trig_advance (RK4 stages) */
 
 #include <stdlib.h>
 
@@ -140,11 +141,59 @@ static void dcm_kinematics(void **st)
     ws_sim_free(sim);
 }
 
+/* The RK4 stages' sines and cosines from the angle-sum formulas: as
+ * accurate as libm's sin/cos of the moved angle (a few 1e-16), exactly
+ * libm's beyond the series' range, and L_BE from them orthonormal. */
+static void trig_advance_matches_libm(void **st)
+{
+    int n, i;
+    double worst = 0.0;
+    (void)st;
+    srand(11);
+    for (n = 0; n < 20000; n++) {
+        double a[3], d[3], e[3], L[9];
+        ws__trig t0, t1;
+        for (i = 0; i < 3; i++) {
+            a[i] = (rand() / (double)RAND_MAX - 0.5) * 40.0;  /* many turns */
+            d[i] = (rand() / (double)RAND_MAX - 0.5) * (n % 2 ? 0.25 : 0.6);
+            e[i] = a[i] + d[i];
+        }
+        ws__trig_of(a, &t0);
+        ws__trig_advance(&t0, e, d, &t1);
+        for (i = 0; i < 3; i++) {
+            double es = fabs(t1.s[i] - sin(e[i])), ec = fabs(t1.c[i] - cos(e[i]));
+            if (fabs(d[i]) > 0.125) {
+                /* the fallback is libm itself */
+                ws_assert_near(t1.s[i], sin(e[i]), 0, 0);
+                ws_assert_near(t1.c[i], cos(e[i]), 0, 0);
+            }
+            if (es > worst) worst = es;
+            if (ec > worst) worst = ec;
+        }
+        ws__dcm_from_trig(&t1, L);
+        check_orthonormal(L, 2e-15);
+    }
+    /* e = a + d is rounded, so 1 ulp of |a| <= 20 (3.6e-15) bounds it */
+    assert_true(worst < 4e-15);
+    {
+        double a[3] = {0.1, 0.2, 0.3}, d[3] = {NAN, 0.0, 0.01}, e[3];
+        ws__trig t0, t1;
+        for (i = 0; i < 3; i++)
+            e[i] = a[i] + (i == 0 ? 0.05 : d[i]);
+        ws__trig_of(a, &t0);
+        ws__trig_advance(&t0, e, d, &t1);
+        ws_assert_near(t1.s[0], sin(e[0]), 0, 0);  /* NaN step: libm */
+        ws_assert_near(t1.s[1], t0.s[1], 0, 0);    /* zero step: as is */
+        ws_assert_near(t1.c[1], t0.c[1], 0, 0);
+    }
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(dcm_orthonormal_and_composed),
         cmocka_unit_test(dcm_kinematics),
+        cmocka_unit_test(trig_advance_matches_libm),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -253,6 +253,42 @@ static void force_model_and_ground(void **st)
     ws_sim_free(s);
 }
 
+/* The force model is promised alpha-dot = beta-dot = 0 in its input (the
+ * library solves them afterwards from the sensitivities).  Wraps the
+ * built-in model and counts the evaluations that broke the promise. */
+static int zero_rates_force(void *ud, const ws_force_in *in, ws_force_out *out)
+{
+    int *bad = ud;
+    if (in->air->alpha_dot_radps != 0.0 || in->air->beta_dot_radps != 0.0)
+        (*bad)++;
+    return ws_force_builtin(NULL, in, out);
+}
+
+static void force_model_sees_zero_rates(void **st)
+{
+    ws_sim_config cfg;
+    ws_sim *s;
+    ws_state x;
+    ws_controls u;
+    ws_air_data ad;
+    ws_state xd;
+    int n, bad = 0;
+    (void)st;
+    ws_sim_config_init(&cfg);
+    s = make(&cfg, NULL);
+    start(&x, &u);
+    u.elevator_rad = -3.0 * DEG;   /* pitching: alpha-dot is not zero */
+    ws_assert_ok(ws_sim_set_state(s, &x));
+    ws_assert_ok(ws_sim_set_force_model(s, zero_rates_force, &bad));
+    for (n = 0; n < 50; n++)
+        ws_assert_ok(ws_step(s, 0.02, &u));
+    ws_assert_ok(ws_sim_get_state(s, &x));
+    ws_assert_ok(ws_derivatives(s, &x, &u, &xd, &ad));
+    assert_true(fabs(ad.alpha_dot_radps) > 1e-4);  /* solved and reported */
+    assert_int_equal(bad, 0);
+    ws_sim_free(s);
+}
+
 static void engine_lag(void **st)
 {
     ws_sim_config cfg;
@@ -391,6 +427,7 @@ int main(void)
         cmocka_unit_test(rk4_fourth_order),
         cmocka_unit_test(bad_inputs_leave_state),
         cmocka_unit_test(force_model_and_ground),
+        cmocka_unit_test(force_model_sees_zero_rates),
         cmocka_unit_test(engine_lag),
         cmocka_unit_test(cvode_agrees_with_rk4),
         cmocka_unit_test(thrust_stays_within_limits),
