@@ -47,7 +47,8 @@ ws_status ws__wind_effective(const ws_wind *wind, const ws_sim_config *cfg,
                              double t, const double pos[3],
                              ws_wind_sample *out, ws_error *err)
 {
-    ws_wind_sample *s = out;  /* sampled in place: untouched on error */
+    ws_wind_sample *s = out;  /* sampled in place: every caller's out is
+                                 a local it drops on error */
     ws_status rc;
     int i;
 
@@ -55,7 +56,7 @@ ws_status ws__wind_effective(const ws_wind *wind, const ws_sim_config *cfg,
         memset(out, 0, sizeof *out);
         return WS_OK;
     }
-    rc = ws_wind_sample_at(wind, t, pos, s);
+    rc = ws__wind_sample_into(wind, t, pos, s);
     if (rc != WS_OK)
         return ws__error(err, rc,
                          "wind field at t=%.3f s, X_E=(%.1f, %.1f, %.1f) m: %s",

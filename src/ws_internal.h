@@ -67,6 +67,12 @@ struct ws_wind {
     void *impl;
 };
 
+/* ws_wind_sample_at without its copy: out may be partly written on
+ * failure.  For the equations of motion, which sample into locals. */
+WS_HIDDEN ws_status ws__wind_sample_into(const ws_wind *wind, double t_s,
+                                         const double pos_ned_m[3],
+                                         ws_wind_sample *out);
+
 /* Allocate a ws_wind around impl (ownership of impl passes to the wind,
  * also on failure, where destroy(impl) is called). */
 WS_HIDDEN ws_status ws__wind_new(const char *kind, ws__wind_sample_fn sample,

@@ -24,11 +24,14 @@ void ws__dcm_from_trig(const ws__trig *tr, double L[9])
 
 void ws__trig_of(const double euler_rad[3], ws__trig *tr)
 {
-    int i;
-    for (i = 0; i < 3; i++) {
-        tr->s[i] = sin(euler_rad[i]);
-        tr->c[i] = cos(euler_rad[i]);
-    }
+    /* written out: the compiler pairs each sin and cos into one sincos */
+    double a = euler_rad[0], b = euler_rad[1], c = euler_rad[2];
+    tr->s[0] = sin(a);
+    tr->c[0] = cos(a);
+    tr->s[1] = sin(b);
+    tr->c[1] = cos(b);
+    tr->s[2] = sin(c);
+    tr->c[2] = cos(c);
 }
 
 /* Taylor series of sin d and cos d to d^9 and d^10: for |d| <= 1/8 the

@@ -39,7 +39,8 @@ WS_HIDDEN ws_status ws__eom_eval_trig(const ws__eom *e, double t,
                                       ws_air_data *air, ws_error *err);
 
 /* The wind at the cg after the configuration options (lateral gradients
- * zeroed, gradient scale): what the equations see.  wind NULL = zeros. */
+ * zeroed, gradient scale): what the equations see.  wind NULL = zeros.
+ * On error *out may be partly written (callers pass locals). */
 WS_HIDDEN ws_status ws__wind_effective(const ws_wind *wind,
                                        const ws_sim_config *cfg, double t,
                                        const double pos_ned_m[3],

@@ -65,6 +65,14 @@ ws_status ws_wind_sample_at(const ws_wind *wind, double t_s,
     return WS_OK;
 }
 
+ws_status ws__wind_sample_into(const ws_wind *wind, double t_s,
+                               const double pos_ned_m[3], ws_wind_sample *out)
+{
+    if (!isfinite(t_s) || !ws__all_finite(pos_ned_m, 3))
+        return WS_E_NONFINITE;
+    return wind->sample(wind->impl, t_s, pos_ned_m, out);
+}
+
 /* ---- constant ------------------------------------------------------- */
 static ws_status constant_sample(const void *impl, double t_s,
                                  const double pos[3], ws_wind_sample *out)
@@ -140,8 +148,13 @@ static ws_status sum_sample(const void *impl, double t_s, const double pos[3],
     ws_wind_sample acc, part;
     int32_t k;
     int i;
-    memset(&acc, 0, sizeof acc);
-    for (k = 0; k < s->n; k++) {
+    /* the first part is the accumulator's start (n >= 1 by creation) */
+    {
+        ws_status rc = s->parts[0]->sample(s->parts[0]->impl, t_s, pos, &acc);
+        if (rc != WS_OK)
+            return rc;
+    }
+    for (k = 1; k < s->n; k++) {
         ws_status rc = s->parts[k]->sample(s->parts[k]->impl, t_s, pos, &part);
         if (rc != WS_OK)
             return rc;
