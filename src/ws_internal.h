@@ -263,4 +263,9 @@ WS_HIDDEN const char *const *ws__aircraft_builtin_lines(const char *name,
 #define WS__EIG_NMAX 16
 WS_HIDDEN int ws__eig_real(int n, double *a, double *wr, double *wi);
 
+/* ---- spatial turbulence (ws_turb_field.c) --------------------------- */
+/* Tests only: use the AVX2 kernel (on = 1, if the CPU has it; the default)
+ * or the portable one.  Not to be called while the wind is sampled. */
+WS_HIDDEN ws_status ws__turb_field_use_simd(ws_wind *wind, int on);
+
 #endif /* WS_INTERNAL_H */

@@ -24,6 +24,14 @@
 #define FAST_SINCOS 1
 #endif
 
+/* AVX2+FMA kernel chosen at run time (x86-64, GCC or clang), as the grid
+ * interpolation does; -DWS_NO_AVX2 keeps the portable code only. */
+#if defined(__GNUC__) && defined(__x86_64__) && !defined(WS_NO_AVX2) && \
+    FAST_SINCOS
+#define WS_FIELD_AVX2 1
+#include <immintrin.h>
+#endif
+
 #define FT 0.3048
 #define VK_A 1.339
 #define MAX_MODES 65536
@@ -64,6 +72,7 @@ typedef struct turb_field {
     int32_t n;                  /* modes */
     int32_t nblk;               /* blocks */
     int32_t zero;
+    int32_t use_avx2;           /* the CPU has AVX2 and FMA (and the build) */
     double advect[3], t0;
     ws_turb_field_info info;
     turb_block *blk;
@@ -120,28 +129,23 @@ static void sincos4(const double th[BLK], double s[BLK], double c[BLK])
     }
 }
 
-static ws_status turb_field_sample(const void *impl, double t,
-                                   const double pos[3], ws_wind_sample *out)
+/* The mode sums at the advected point x: W = sum c cos(th) and
+ * dW_i/dx_j = -sum c_i sin(th) k_j, th = k.x + psi.  Portable code (the
+ * blocks of four vectorise with SSE2). */
+static void field_sums(const turb_field *f, const double x[3], double w[3],
+                       double gr[9])
 {
-    const turb_field *f = impl;
-    double x0, x1, x2;
     double w0[BLK] = {0}, w1[BLK] = {0}, w2[BLK] = {0};
     double g[9][BLK];
-    double dt = t - f->t0;
     int32_t b;
     int i, j;
-    memset(out, 0, sizeof *out);
-    if (f->zero)
-        return WS_OK;
     memset(g, 0, sizeof g);
-    x0 = pos[0] - f->advect[0] * dt;
-    x1 = pos[1] - f->advect[1] * dt;
-    x2 = pos[2] - f->advect[2] * dt;
     for (b = 0; b < f->nblk; b++) {
         const turb_block *m = &f->blk[b];
         double th[BLK], sn[BLK], cs[BLK], asum = 0.0;
         for (j = 0; j < BLK; j++)
-            th[j] = m->kx[j] * x0 + m->ky[j] * x1 + m->kz[j] * x2 + m->psi[j];
+            th[j] = m->kx[j] * x[0] + m->ky[j] * x[1] + m->kz[j] * x[2] +
+                    m->psi[j];
         for (j = 0; j < BLK; j++)
             asum += fabs(th[j]);
         if (!FAST_SINCOS || !(asum < 1e6)) { /* libm's full reduction */
@@ -153,7 +157,6 @@ static ws_status turb_field_sample(const void *impl, double t,
             sincos4(th, sn, cs);
         }
         for (j = 0; j < BLK; j++) {
-            /* W = sum c cos(th); dW_i/dx_j = -c_i sin(th) k_j */
             double a0 = m->cx[j] * sn[j], a1 = m->cy[j] * sn[j];
             double a2 = m->cz[j] * sn[j];
             w0[j] += m->cx[j] * cs[j];
@@ -170,19 +173,177 @@ static ws_status turb_field_sample(const void *impl, double t,
             g[8][j] -= a2 * m->kz[j];
         }
     }
+    w[0] = w[1] = w[2] = 0.0;
+    for (i = 0; i < 9; i++)
+        gr[i] = 0.0;
     for (j = 0; j < BLK; j++) {
-        out->wind_ned_mps[0] += w0[j];
-        out->wind_ned_mps[1] += w1[j];
-        out->wind_ned_mps[2] += w2[j];
+        w[0] += w0[j];
+        w[1] += w1[j];
+        w[2] += w2[j];
         for (i = 0; i < 9; i++)
-            out->grad_ned_ps[i] += g[i][j];
+            gr[i] += g[i][j];
     }
+}
+
+#ifdef WS_FIELD_AVX2
+static inline double hsum4(const double v[4])
+{
+    return (v[0] + v[1]) + (v[2] + v[3]);
+}
+
+/* field_sums with one block of four modes per 256-bit register and fused
+ * multiply-adds: the same sincos4 (fdlibm kernels, reduction by n pi/2)
+ * with vroundpd for the roundings and blends for the quadrant swap, so
+ * about a quarter of the instructions.  Results agree with the portable
+ * code to rounding (tests/test_turb_field.c). */
+__attribute__((target("avx2,fma"))) static void
+field_sums_avx2(const turb_field *f, const double x[3], double w[3],
+                double gr[9])
+{
+    const __m256d X0 = _mm256_set1_pd(x[0]), X1 = _mm256_set1_pd(x[1]);
+    const __m256d X2 = _mm256_set1_pd(x[2]);
+    const __m256d one = _mm256_set1_pd(1.0), half = _mm256_set1_pd(0.5);
+    const __m256d two = _mm256_set1_pd(2.0);
+    const __m256d absmask = _mm256_castsi256_pd(_mm256_set1_epi64x(0x7fffffffffffffffLL));
+    const __m256d big = _mm256_set1_pd(1e6);
+    __m256d w0 = _mm256_setzero_pd(), w1 = w0, w2 = w0;
+    __m256d g0 = w0, g1 = w0, g2 = w0, g3 = w0, g4 = w0, g5 = w0, g6 = w0,
+            g7 = w0, g8 = w0;
+    double t[4];
+    int32_t b;
+    int i;
+    for (b = 0; b < f->nblk; b++) {
+        const turb_block *m = &f->blk[b];
+        const __m256d kx = _mm256_loadu_pd(m->kx), ky = _mm256_loadu_pd(m->ky);
+        const __m256d kz = _mm256_loadu_pd(m->kz);
+        const __m256d cx = _mm256_loadu_pd(m->cx), cy = _mm256_loadu_pd(m->cy);
+        const __m256d cz = _mm256_loadu_pd(m->cz);
+        __m256d th = _mm256_fmadd_pd(kx, X0, _mm256_loadu_pd(m->psi));
+        __m256d sn, cs, a0, a1, a2;
+        th = _mm256_fmadd_pd(ky, X1, th);
+        th = _mm256_fmadd_pd(kz, X2, th);
+        if (_mm256_movemask_pd(_mm256_cmp_pd(_mm256_and_pd(th, absmask), big,
+                                             _CMP_NLT_UQ))) {
+            /* |th| >= 1e6 or NaN somewhere in the block: libm */
+            double ths[4], ss[4], cc[4];
+            _mm256_storeu_pd(ths, th);
+            for (i = 0; i < 4; i++) {
+                ss[i] = sin(ths[i]);
+                cc[i] = cos(ths[i]);
+            }
+            sn = _mm256_loadu_pd(ss);
+            cs = _mm256_loadu_pd(cc);
+        } else {
+            const __m256d fn = _mm256_round_pd(
+                _mm256_mul_pd(th, _mm256_set1_pd(TWO_OVER_PI)),
+                _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC);
+            __m256d xr = _mm256_fnmadd_pd(fn, _mm256_set1_pd(PIO2_HI), th);
+            __m256d z, ps, pc, h, odd, oddm, m2, hm, sg;
+            xr = _mm256_fnmadd_pd(fn, _mm256_set1_pd(PIO2_LO), xr);
+            z = _mm256_mul_pd(xr, xr);
+            ps = _mm256_fmadd_pd(z, _mm256_set1_pd(1.58969099521155010221e-10),
+                                 _mm256_set1_pd(-2.50507602534068634195e-08));
+            ps = _mm256_fmadd_pd(z, ps, _mm256_set1_pd(2.75573137070700676789e-06));
+            ps = _mm256_fmadd_pd(z, ps, _mm256_set1_pd(-1.98412698298579493134e-04));
+            ps = _mm256_fmadd_pd(z, ps, _mm256_set1_pd(8.33333333332248946124e-03));
+            ps = _mm256_fmadd_pd(z, ps, _mm256_set1_pd(-1.66666666666666324348e-01));
+            ps = _mm256_fmadd_pd(_mm256_mul_pd(xr, z), ps, xr);
+            pc = _mm256_fmadd_pd(z, _mm256_set1_pd(-1.13596475577881948265e-11),
+                                 _mm256_set1_pd(2.08757232129817482790e-09));
+            pc = _mm256_fmadd_pd(z, pc, _mm256_set1_pd(-2.75573143513906633035e-07));
+            pc = _mm256_fmadd_pd(z, pc, _mm256_set1_pd(2.48015872894767294178e-05));
+            pc = _mm256_fmadd_pd(z, pc, _mm256_set1_pd(-1.38888888888741095749e-03));
+            pc = _mm256_fmadd_pd(z, pc, _mm256_set1_pd(4.16666666666666019037e-02));
+            pc = _mm256_fmadd_pd(_mm256_mul_pd(z, z), pc,
+                                 _mm256_fnmadd_pd(half, z, one));
+            /* fn = 2 m2 + odd: sin th = sg (odd ? cos x : sin x),
+             * cos th = sg (odd ? -sin x : cos x), sg = (-1)^m2 */
+            h = _mm256_round_pd(_mm256_mul_pd(fn, half),
+                                _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC);
+            odd = _mm256_and_pd(_mm256_fnmadd_pd(two, h, fn), absmask);
+            oddm = _mm256_cmp_pd(odd, _mm256_setzero_pd(), _CMP_NEQ_OQ);
+            m2 = _mm256_mul_pd(_mm256_sub_pd(fn, odd), half);
+            hm = _mm256_round_pd(_mm256_mul_pd(m2, half),
+                                 _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC);
+            sg = _mm256_fnmadd_pd(two, _mm256_and_pd(
+                     _mm256_fnmadd_pd(two, hm, m2), absmask), one);
+            sn = _mm256_mul_pd(sg, _mm256_blendv_pd(ps, pc, oddm));
+            cs = _mm256_mul_pd(sg, _mm256_blendv_pd(
+                     pc, _mm256_sub_pd(_mm256_setzero_pd(), ps), oddm));
+        }
+        a0 = _mm256_mul_pd(cx, sn);
+        a1 = _mm256_mul_pd(cy, sn);
+        a2 = _mm256_mul_pd(cz, sn);
+        w0 = _mm256_fmadd_pd(cx, cs, w0);
+        w1 = _mm256_fmadd_pd(cy, cs, w1);
+        w2 = _mm256_fmadd_pd(cz, cs, w2);
+        g0 = _mm256_fnmadd_pd(a0, kx, g0);
+        g1 = _mm256_fnmadd_pd(a0, ky, g1);
+        g2 = _mm256_fnmadd_pd(a0, kz, g2);
+        g3 = _mm256_fnmadd_pd(a1, kx, g3);
+        g4 = _mm256_fnmadd_pd(a1, ky, g4);
+        g5 = _mm256_fnmadd_pd(a1, kz, g5);
+        g6 = _mm256_fnmadd_pd(a2, kx, g6);
+        g7 = _mm256_fnmadd_pd(a2, ky, g7);
+        g8 = _mm256_fnmadd_pd(a2, kz, g8);
+    }
+#define WS_HSUM(v, dst) (_mm256_storeu_pd(t, (v)), (dst) = hsum4(t))
+    WS_HSUM(w0, w[0]);
+    WS_HSUM(w1, w[1]);
+    WS_HSUM(w2, w[2]);
+    WS_HSUM(g0, gr[0]);
+    WS_HSUM(g1, gr[1]);
+    WS_HSUM(g2, gr[2]);
+    WS_HSUM(g3, gr[3]);
+    WS_HSUM(g4, gr[4]);
+    WS_HSUM(g5, gr[5]);
+    WS_HSUM(g6, gr[6]);
+    WS_HSUM(g7, gr[7]);
+    WS_HSUM(g8, gr[8]);
+#undef WS_HSUM
+}
+#endif
+
+static ws_status turb_field_sample(const void *impl, double t,
+                                   const double pos[3], ws_wind_sample *out)
+{
+    const turb_field *f = impl;
+    double dt = t - f->t0, x[3];
+    int i;
+    memset(out, 0, sizeof *out);
+    if (f->zero)
+        return WS_OK;
+    for (i = 0; i < 3; i++)
+        x[i] = pos[i] - f->advect[i] * dt;
+#ifdef WS_FIELD_AVX2
+    if (f->use_avx2)
+        field_sums_avx2(f, x, out->wind_ned_mps, out->grad_ned_ps);
+    else
+#endif
+        field_sums(f, x, out->wind_ned_mps, out->grad_ned_ps);
     /* frozen field carried by advect: dW/dt = -(grad W) advect */
     for (i = 0; i < 3; i++) {
         const double *G = out->grad_ned_ps + 3 * i;
         out->dwdt_ned_mps2[i] =
             -(G[0] * f->advect[0] + G[1] * f->advect[1] + G[2] * f->advect[2]);
     }
+    return WS_OK;
+}
+
+ws_status ws__turb_field_use_simd(ws_wind *wind, int on)
+{
+    turb_field *f;
+    if (!wind || wind->sample != turb_field_sample)
+        return WS_E_INVALID;
+    f = wind->impl;
+#ifdef WS_FIELD_AVX2
+    __builtin_cpu_init();
+    f->use_avx2 = on && __builtin_cpu_supports("avx2") &&
+                  __builtin_cpu_supports("fma");
+#else
+    (void)on;
+    f->use_avx2 = 0;
+#endif
     return WS_OK;
 }
 
@@ -346,8 +507,13 @@ ws_status ws_wind_create_turb_field(const ws_turb_field_params *p,
         gain > 0.0 ? gain / (VK_C * p->sigma_mps * p->sigma_mps * p->scale_m)
                    : 0.0;
     f->info.grad_rms_ps = sqrt(gsum / 9.0);
-    return ws__wind_new("turbulence-field", turb_field_sample,
-                        turb_field_destroy, f, out, err);
+    {
+        ws_status rc = ws__wind_new("turbulence-field", turb_field_sample,
+                                    turb_field_destroy, f, out, err);
+        if (rc == WS_OK)
+            ws__turb_field_use_simd(*out, 1);
+        return rc;
+    }
 }
 
 ws_status ws_turb_field_get_info(const ws_wind *wind, ws_turb_field_info *out)

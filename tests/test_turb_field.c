@@ -5,6 +5,7 @@
  * check from the number of independent samples.
  */
 #include "test_util.h"
+#include "ws_internal.h" /* ws__turb_field_use_simd */
 
 #include <stdlib.h>
 
@@ -389,6 +390,65 @@ static void test_flights(void **st)
     ws_wind_free(c);
 }
 
+/* The AVX2 kernel (chosen at run time where the CPU has it) and the
+ * portable one compute the same sums: they differ by rounding only (FMA
+ * in the phase th = k.x + psi and the polynomials, another order of the
+ * final additions).  A rounding of th moves each term by up to
+ * |c| ulp(th), so the bound grows with kmax |x|: per mode
+ * 8 eps |c| (4 + kmax |x|_1) for W, times kmax for the gradients.
+ * Points out to 4e6 m, where phases pass 1e6 rad and both use libm. */
+static void test_simd_matches_portable(void **st)
+{
+    ws_turb_field_params p;
+    ws_wind *w;
+    int n, i, modes;
+    (void)st;
+    for (modes = 5; modes <= 131; modes += 63) {   /* 5, 68, 131: padding */
+        double worst = 0.0, kmax = 2.0 * 3.14159265358979 / 10.0, csum;
+        ws_turb_field_info info;
+        params(&p, 77, modes);
+        ws_assert_ok(ws_wind_create_turb_field(&p, &w, NULL));
+        ws_assert_ok(ws_turb_field_get_info(w, &info));
+        /* sum over modes of |c| <= sqrt(N sum |c|^2) = sqrt(N 6) sigma */
+        csum = sqrt(6.0 * modes) * p.sigma_mps;
+        for (n = 0; n < 400; n++) {
+            ws_wind_sample a, b;
+            double X[3], t = urand() * 100.0, tw, tg, x1;
+            double scale = n < 200 ? 2000.0 : (n < 300 ? 3e5 : 4e6);
+            for (i = 0; i < 3; i++)
+                X[i] = (urand() - 0.5) * scale;
+            X[2] = -fabs(X[2]);
+            ws_assert_ok(ws__turb_field_use_simd(w, 1));
+            ws_assert_ok(ws_wind_sample_at(w, t, X, &a));
+            ws_assert_ok(ws__turb_field_use_simd(w, 0));
+            ws_assert_ok(ws_wind_sample_at(w, t, X, &b));
+            x1 = fabs(X[0] - p.advect_ned_mps[0] * (t - p.t0_s))
+                 + fabs(X[1] - p.advect_ned_mps[1] * (t - p.t0_s))
+                 + fabs(X[2] - p.advect_ned_mps[2] * (t - p.t0_s));
+            tw = 8.0 * 2.2e-16 * csum * (4.0 + kmax * x1);
+            tg = tw * info.k_max_radpm;
+            for (i = 0; i < 3; i++)
+                if (fabs(a.wind_ned_mps[i] - b.wind_ned_mps[i]) / tw > worst)
+                    worst = fabs(a.wind_ned_mps[i] - b.wind_ned_mps[i]) / tw;
+            for (i = 0; i < 9; i++)
+                if (fabs(a.grad_ned_ps[i] - b.grad_ned_ps[i]) / tg > worst)
+                    worst = fabs(a.grad_ned_ps[i] - b.grad_ned_ps[i]) / tg;
+        }
+        print_message("simd vs portable, %3d modes: worst difference %.3f of "
+                      "the rounding bound\n", modes, worst);
+        assert_true(worst < 1.0);
+        ws_wind_free(w);
+    }
+    /* not a field: refused */
+    {
+        double c[3] = {1, 2, 3};
+        ws_assert_ok(ws_wind_create_constant(c, &w, NULL));
+        assert_int_equal(ws__turb_field_use_simd(w, 1), WS_E_INVALID);
+        ws_wind_free(w);
+        assert_int_equal(ws__turb_field_use_simd(NULL, 1), WS_E_INVALID);
+    }
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -399,6 +459,7 @@ int main(void)
         cmocka_unit_test(test_info),
         cmocka_unit_test(test_sum),
         cmocka_unit_test(test_flights),
+        cmocka_unit_test(test_simd_matches_portable),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
