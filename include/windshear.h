@@ -751,7 +751,9 @@ typedef struct ws_sim_config {
     double lateral_track_rad;   /* Case D: heading of the track; the
                                    horizontal axis normal to it is "lateral" */
     double gradient_scale;      /* multiplies all 12 wind-gradient terms
-                                   in the equations (Fig. 5.22 uses 2)  */
+                                   in the equations (Fig. 5.22 uses 2);
+                                   Case B: the gradient part of its
+                                   differenced W_B-dot; Case E: no effect */
     int32_t density_mode;       /* enum ws_density_mode                 */
     int32_t reserved_;
     double field_elevation_m;   /* MSL elevation of the F_E origin      */
@@ -760,7 +762,9 @@ typedef struct ws_sim_config {
 } ws_sim_config;
 
 WS_API void ws_sim_config_init(ws_sim_config *cfg);
-/* 'A'..'E' (Table 5.3) on top of the current fields; WS_E_OPTION else. */
+/* 'A'..'E' (Table 5.3) on top of the current fields; WS_E_OPTION else.
+ * 'D' does not touch lateral_track_rad (default 0, a northbound track):
+ * set it to the track's heading (the scenarios do). */
 WS_API ws_status ws_sim_config_case(ws_sim_config *cfg, char model_case);
 
 /* ------------------------------------------------------------------------

@@ -77,9 +77,11 @@ ws_status ws__wind_effective(const ws_wind *wind, const ws_sim_config *cfg,
             s->grad_ned_ps[i * 3 + 1] -= gn[i] * n[1];
         }
     }
-    if (cfg && cfg->gradient_scale != 1.0) {
+    if (cfg && cfg->gradient_scale != 1.0 && cfg->gradient_terms) {
         /* Fig. 5.22's "twice the gradients": every wind-gradient term of
-         * the equations, i.e. the 9 spatial terms and the 3 time terms. */
+         * the equations, i.e. the 9 spatial terms and the 3 time terms.
+         * Case E has none (its translation is the exact inertial route of
+         * Eq. 5.2), so there the scale changes nothing. */
         for (i = 0; i < 9; i++)
             s->grad_ned_ps[i] *= cfg->gradient_scale;
         for (i = 0; i < 3; i++)

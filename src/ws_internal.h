@@ -139,7 +139,8 @@ WS_HIDDEN void ws__dcm_from_trig(const ws__trig *tr, double L[9]);
 /* Density of ws_atmosphere_isa tabulated every 50 m from -500 to 11000 m
  * MSL, with its exact derivative, for cubic Hermite interpolation: the
  * equations of motion read density at every evaluation and pow() was a
- * tenth of one.  Relative error below 1e-12 (tests/test_atmos.c). */
+ * tenth of one.  Relative error 5.4e-13 at most, tested < 1e-12
+ * (tests/test_atmos.c; doc/theory.md section 6). */
 #define WS_ISA_TAB_N 231
 typedef struct ws__isa_table {
     double rho[WS_ISA_TAB_N];      /* kg/m^3 at -500 + 50 i m MSL */

@@ -35,7 +35,7 @@ void ws__trig_of(const double euler_rad[3], ws__trig *tr)
 }
 
 /* Taylor series of sin d and cos d to d^9 and d^10: for |d| <= 1/8 the
- * first omitted terms are below 2.2e-20 (d^11/11!) and 3.1e-22
+ * first omitted terms are below 2.9e-18 (d^11/11!) and 3.1e-20
  * (d^12/12!), far below the rounding of the sums (about 1e-16). */
 #define WS_TRIG_STEP_MAX 0.125
 

@@ -313,9 +313,19 @@ static ws_status backward_prepare(ws_sim *s, ws__eom *e, double *wb,
     *al = atan2(x->vel_air_body_mps[2], x->vel_air_body_mps[0]);
     *be = asin(x->vel_air_body_mps[1] / V);
     if (s->hist_valid && x->time_s > s->hist_t) {
-        double dt = x->time_s - s->hist_t;
+        double dt = x->time_s - s->hist_t, sc = s->cfg.gradient_scale;
         for (i = 0; i < 3; i++)
             e->held_wbdot[i] = (wb[i] - s->hist_wb[i]) / dt;
+        if (sc != 1.0) {
+            /* The difference approximates W_B-dot = L_BE Wdot_E - om x W_B
+             * (Eq. 2.5); only L_BE Wdot_E carries the gradient terms, so
+             * the scale applies to it: s (dW_B/dt + om x W_B) - om x W_B,
+             * with om and W_B at the start of this step. */
+            double c[3];
+            ws__cross(x->omega_body_radps, wb, c);
+            for (i = 0; i < 3; i++)
+                e->held_wbdot[i] = sc * e->held_wbdot[i] + (sc - 1.0) * c[i];
+        }
         e->held_alpha_dot = (*al - s->hist_alpha) / dt;
         e->held_beta_dot = (*be - s->hist_beta) / dt;
     } else {

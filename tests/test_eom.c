@@ -555,6 +555,71 @@ static void backward_differences(void **st)
     ws_wind_free(wind);
 }
 
+/* The gradient scale means the same in every case: in Case B it scales
+ * the gradient part L_BE Wdot_E of the backward-differenced W_B-dot (so
+ * B moves with the scale as A does), and Case E, which has no gradient
+ * terms, does not move at all.  10 s in the wavy wind at 50 Hz. */
+static void fly_case(char c, double gscale, ws_wind *wind, ws_state *out)
+{
+    ws_sim_config cfg;
+    ws_aircraft ac;
+    ws_sim *s;
+    ws_state x;
+    ws_controls u;
+    int n;
+    ws_aircraft_generic(&ac);
+    ws_sim_config_init(&cfg);
+    ws_assert_ok(ws_sim_config_case(&cfg, c));
+    cfg.gradient_scale = gscale;
+    ws_assert_ok(ws_sim_create(&cfg, &ac, wind, &s, NULL));
+    initial_state(&x);
+    default_controls(&u);
+    ws_assert_ok(ws_sim_set_state(s, &x));
+    for (n = 0; n < 500; n++)
+        ws_assert_ok(ws_step(s, 0.02, &u));
+    ws_assert_ok(ws_sim_get_state(s, out));
+    ws_sim_free(s);
+}
+
+static double pos_dist(const ws_state *a, const ws_state *b)
+{
+    double d = 0.0;
+    int i;
+    for (i = 0; i < 3; i++)
+        d += (a->pos_ned_m[i] - b->pos_ned_m[i]) * (a->pos_ned_m[i] - b->pos_ned_m[i]);
+    return sqrt(d);
+}
+
+static void gradient_scale_in_every_case(void **st)
+{
+    ws_wind *wind;
+    ws_state a0, a1, a2, b0, b1, b2, e1, e2;
+    double dA, dB;
+    (void)st;
+    ws_assert_ok(ws_wind_create_callback(wavy_wind, NULL, &wind, NULL));
+    fly_case('A', 0.0, wind, &a0);
+    fly_case('A', 1.0, wind, &a1);
+    fly_case('A', 2.0, wind, &a2);
+    fly_case('B', 0.0, wind, &b0);
+    fly_case('B', 1.0, wind, &b1);
+    fly_case('B', 2.0, wind, &b2);
+    dA = pos_dist(&a0, &a2);
+    dB = pos_dist(&b0, &b2);
+    print_message("gradient scale 0 -> 2 moves A by %.3f m, B by %.3f m; "
+                  "B - A at scale 0, 1, 2: %.3f %.3f %.3f m\n", dA, dB,
+                  pos_dist(&a0, &b0), pos_dist(&a1, &b1), pos_dist(&a2, &b2));
+    assert_true(dA > 1.0);                 /* the scale matters here */
+    assert_true(fabs(dB - dA) < 0.1 * dA); /* and as much to Case B */
+    /* Case B stays Case A's first-order neighbour at every scale */
+    assert_true(pos_dist(&a0, &b0) < 5.0);
+    assert_true(pos_dist(&a2, &b2) < 5.0);
+    /* Case E: no gradient terms, so nothing to scale, bit for bit */
+    fly_case('E', 1.0, wind, &e1);
+    fly_case('E', 2.0, wind, &e2);
+    assert_memory_equal(&e1, &e2, sizeof e1);
+    ws_wind_free(wind);
+}
+
 /* Solid-body rotation of the air mass, W = Omega x (X - X0): its half
  * curl is Omega exactly (Eq. 2.16), written here without the library's
  * curl formula, so a sign slip in Eq. 2.16-2.17 cannot pass. */
@@ -686,6 +751,7 @@ int main(void)
         cmocka_unit_test(backward_differences),
         cmocka_unit_test(solid_body_rotation),
         cmocka_unit_test(backward_held_values),
+        cmocka_unit_test(gradient_scale_in_every_case),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
