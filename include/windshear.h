@@ -719,7 +719,8 @@ typedef struct ws_force_out {
 typedef int (*ws_force_fn)(void *user_data, const ws_force_in *in,
                            ws_force_out *out);
 
-/* The built-in model as a ws_force_fn-compatible call (user_data unused). */
+/* The built-in model as a ws_force_fn-compatible call (user_data unused;
+ * returns 1 for a NULL argument or pointer in `in`, else 0). */
 WS_API int ws_force_builtin(void *user_data, const ws_force_in *in,
                             ws_force_out *out);
 
@@ -744,10 +745,14 @@ typedef struct ws_sim_config {
     double cvode_rtol, cvode_atol; /* one atol for every state entry (m,
                                    m/s, rad, N alike): 1e-8 default     */
     int32_t deriv_mode;         /* enum ws_deriv_mode                   */
-    int32_t wind_rotation;      /* 1: Eq. 2.17; 0: p_rel = p (Case C, E) */
+    int32_t wind_rotation;      /* 1: Eq. 2.17; 0: p_rel = p (Case C, E).
+                                   Needs gradient_terms = 1: the rotation
+                                   is (1/2) curl W, a gradient term      */
     int32_t lateral_gradients;  /* 1; 0 zeroes dW/dY_lat (Case D)       */
     int32_t gradient_terms;     /* 1; 0: Case E, alpha/beta-dot from the
-                                   inertial accelerations (Eq. 5.2-5.3) */
+                                   inertial accelerations (Eq. 5.2-5.3),
+                                   and no rotation whatever wind_rotation
+                                   says                                  */
     double lateral_track_rad;   /* Case D: heading of the track; the
                                    horizontal axis normal to it is "lateral" */
     double gradient_scale;      /* multiplies all 12 wind-gradient terms
@@ -848,7 +853,7 @@ WS_API ws_status ws_shear_terms_at(const ws_wind *wind,
                                    ws_shear_terms *out);
 
 /* Direction cosine matrix L_BE (Eq. 2.4, corrected), row-major: a vector's
- * body components are L_BE times its earth components. */
+ * body components are L_BE times its earth components.  NULL: no-op. */
 WS_API void ws_dcm_body_from_ned(const double euler_rad[3], double out[9]);
 
 /* ==== BEGIN TURBULENCE SECTION (Dryden / von Karman, spatial field) ====
@@ -1159,7 +1164,8 @@ typedef struct ws_trim_result {
  * tol after max_iter iterations (err says how far) or the Jacobian is
  * singular (e.g. trimming a surface with no pitch power); WS_E_RANGE for
  * a path that cannot be flown (a wind stronger than V across the path, a
- * descent needing negative thrust) or a bad spec value; WS_E_VERSION for
+ * descent needing negative thrust, a path needing more than thrust_max_N)
+ * or a bad spec value; WS_E_VERSION for
  * a wrong struct_size.  cfg NULL = ws_sim_config_init defaults.  *out is
  * written only on success. */
 WS_API ws_status ws_trim(const ws_aircraft *ac, const ws_sim_config *cfg,
@@ -1379,8 +1385,11 @@ enum ws_severity {
 };
 WS_API const char *ws_severity_name(int32_t severity); /* static */
 /* Classification from the three facts.  ga15/ga20: enum ws_outcome of the
- * go-around flights (NONE if not flown).  A go-around succeeds unless it
- * ends in WS_OUTCOME_GROUND_CONTACT or WS_OUTCOME_FAILED. */
+ * go-around flights (NONE if not flown).  A go-around succeeds when it ends
+ * in WS_OUTCOME_GO_AROUND, LEFT_FIELD or TIME_LIMIT; TOUCHDOWN (it landed
+ * instead of climbing away), GROUND_CONTACT and FAILED are failures.  A
+ * go-around the decision needs but that was not flown (NONE) gives
+ * WS_SEVERITY_NONE. */
 WS_API int32_t ws_severity_classify(int32_t left_cone, int32_t ga15_outcome,
                                     int32_t ga20_outcome);
 
@@ -1433,7 +1442,8 @@ typedef struct ws_gear {
     double damping_Nspm;      /* total vertical damping, N s/m            */
     double mu_roll;           /* rolling friction coefficient             */
     double mu_side;           /* cornering force limit / normal force     */
-    double side_speed_ref_mps;/* lateral slip speed giving tanh(1) of it  */
+    double side_speed_ref_mps;/* lateral slip speed giving tanh(1) of it
+                                 (0: 0.3 m/s)                            */
 } ws_gear;
 /* B727-sized defaults (doc/theory-control.md); stiffness/damping scale
  * with mass_kg so that the static compression is 0.25 m at zeta 0.7. */
@@ -1693,7 +1703,9 @@ typedef int (*ws_sweep_done_fn)(void *user_data, int32_t index,
  *                  WS_E_CALLBACK from on_done); a failing job does not
  *                  disturb the others;
  *   out[i]         the results (struct_size set by the sweep); on a failed
- *                  job zero with struct_size and phase set, outcome NONE;
+ *                  job zero with struct_size and phase set, outcome NONE
+ *                  (except after WS_E_CALLBACK from on_done: the flight
+ *                  itself was valid and its results are kept);
  *   job_errors[i]  (array may be NULL) the message of a failed job, or
  *                  code 0 and "".
  * on_done may be NULL.  Returns WS_OK when every job was attempted

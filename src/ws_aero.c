@@ -106,8 +106,12 @@ static void builtin(const ws_force_in *in, ws_force_out *out, double ce,
 int ws_force_builtin(void *user_data, const ws_force_in *in,
                      ws_force_out *out)
 {
-    double e = in->aircraft->thrust_incidence_rad;
+    double e;
     (void)user_data;
+    if (!in || !out || !in->aircraft || !in->air || !in->state ||
+        !in->controls)
+        return 1;   /* the sim reports WS_E_CALLBACK */
+    e = in->aircraft->thrust_incidence_rad;
     builtin(in, out, cos(e), sin(e));
     return 0;
 }

@@ -533,6 +533,12 @@ ws_status ws_aircraft_load(const char *path, ws_aircraft *out, ws_error *err)
         fclose(f);
         return ws__error(err, WS_E_IO, "%s: cannot determine the size", path);
     }
+    /* a directory opens and "seeks" on some systems; the first read tells */
+    if (fgetc(f) == EOF && ferror(f)) {
+        fclose(f);
+        return ws__error(err, WS_E_IO, "%s: cannot read (a directory?)", path);
+    }
+    rewind(f);
     if (n > FILE_MAX_) {
         fclose(f);
         return ws__error(err, WS_E_FORMAT, "%s: %ld bytes is too large for "

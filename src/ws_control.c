@@ -50,7 +50,7 @@ void ws_control_gains_init(ws_control_gains *g)
         gains_from_column(&TABLE42_PA, g);
 }
 
-static int prefix_ci(const char *name, const char *prefix)
+int ws__prefix_ci(const char *name, const char *prefix)
 {
     size_t i;
     for (i = 0; prefix[i]; i++) {
@@ -68,17 +68,17 @@ ws_status ws_control_gains_table42(const char *aircraft_name, int32_t phase,
     if (!aircraft_name || !out)
         return WS_E_NULL;
     if (phase == WS_PHASE_APPROACH) {
-        if (prefix_ci(aircraft_name, "STOL"))
+        if (ws__prefix_ci(aircraft_name, "STOL"))
             c = &TABLE42_STOL;
-        else if (prefix_ci(aircraft_name, "EJ"))
+        else if (ws__prefix_ci(aircraft_name, "EJ"))
             c = &TABLE42_EJ;
-        else if (prefix_ci(aircraft_name, "PA") ||
-                 prefix_ci(aircraft_name, "generic"))
+        else if (ws__prefix_ci(aircraft_name, "PA") ||
+                 ws__prefix_ci(aircraft_name, "generic"))
             c = &TABLE42_PA;
     } else if (phase == WS_PHASE_TAKEOFF) {
         /* Table 4.2 has a takeoff column for the PA only */
-        if (prefix_ci(aircraft_name, "PA") ||
-            prefix_ci(aircraft_name, "generic"))
+        if (ws__prefix_ci(aircraft_name, "PA") ||
+            ws__prefix_ci(aircraft_name, "generic"))
             c = &TABLE42_PA_TO;
     }
     if (!c)

@@ -520,6 +520,13 @@ ws_status ws_grid_load(const char *path, ws_grid **out, ws_error *err)
         return ws__error(err, WS_E_IO, "cannot determine the size of '%s'",
                          path);
     }
+    /* a directory opens and "seeks" on some systems; the first read tells */
+    if (fgetc(f) == EOF && ferror(f)) {
+        fclose(f);
+        return ws__error(err, WS_E_IO, "cannot read '%s' (a directory?)",
+                         path);
+    }
+    rewind(f);
     buf = malloc(len > 0 ? (size_t)len : 1);
     if (!buf) {
         fclose(f);

@@ -269,4 +269,9 @@ WS_HIDDEN int ws__eig_real(int n, double *a, double *wr, double *wi);
  * or the portable one.  Not to be called while the wind is sampled. */
 WS_HIDDEN ws_status ws__turb_field_use_simd(ws_wind *wind, int on);
 
+/* ---- names (ws_control.c) ------------------------------------------ */
+/* 1 if name starts with prefix, ASCII case-insensitive: the aircraft-name
+ * matching of Table 4.2 ("pa-to" and "PA" are the PA). */
+WS_HIDDEN int ws__prefix_ci(const char *name, const char *prefix);
+
 #endif /* WS_INTERNAL_H */

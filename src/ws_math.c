@@ -64,6 +64,8 @@ void ws__trig_advance(const ws__trig *base, const double euler_rad[3],
 void ws_dcm_body_from_ned(const double euler_rad[3], double L[9])
 {
     ws__trig tr;
+    if (!euler_rad || !L)   /* nothing to report through: do nothing */
+        return;
     ws__trig_of(euler_rad, &tr);
     ws__dcm_from_trig(&tr, L);
 }

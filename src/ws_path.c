@@ -151,8 +151,8 @@ ws_status ws_path_diagnostics(const ws_wind *wind, double t_s,
                         WS_OK &&
                     ground_speed(w1.wind_ned_mps, e, airspeed_mps, &u1))
                     tk += dl * 0.5 * (inv0 + 1.0 / u1);
-                else
-                    tk = tp;
+                else /* no u at k: V for this end (the header's rule) */
+                    tk += dl * 0.5 * (inv0 + 1.0 / airspeed_mps);
             }
             p->t_s = tk;
             p->status =

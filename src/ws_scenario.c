@@ -11,6 +11,7 @@
 #include "ws_scenario_int.h"
 
 #include <ctype.h>
+#include <stddef.h>
 #include <locale.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -365,8 +366,40 @@ void ws__scn_ffactor_1km(const ws__traj *t, double *out_peak)
 }
 
 /* ---- create / free --------------------------------------------------- */
+/* Every double of the spec and of its gear, by name, for one finiteness
+ * check: a NaN that slips through changes results without a word (a NaN
+ * cone_min_height, for one, turned "moderate" into "light"). */
+#define SPEC_D(f) {offsetof(ws_scenario_spec, f), #f}
+static const struct spec_field {
+    size_t off;
+    const char *name;
+} spec_doubles[] = {
+    SPEC_D(dt_s), SPEC_D(time_limit_s), SPEC_D(rudder_ydot_scale),
+    SPEC_D(glide_slope_rad), SPEC_D(start_height_m), SPEC_D(airspeed_mps),
+    SPEC_D(touchdown_height_m), SPEC_D(runway_length_m),
+    SPEC_D(runway_half_width_m), SPEC_D(touchdown_short_m),
+    SPEC_D(max_touchdown_sink_mps), SPEC_D(cone_rad),
+    SPEC_D(cone_min_height_m), SPEC_D(ga_pitch1_rad), SPEC_D(ga_pitch2_rad),
+    SPEC_D(ga_pitch_rate_radps), SPEC_D(ga_success_height_m),
+    SPEC_D(window_height_m), SPEC_D(window_half_height_m),
+    SPEC_D(window_half_width_m), SPEC_D(ns_threshold1_ps2),
+    SPEC_D(ns_threshold2_ps2), SPEC_D(cell_radius_m), SPEC_D(ref_dmin_m),
+    SPEC_D(ref_ground_run_m), SPEC_D(ref_climb_rad),
+    SPEC_D(initial_speed_mps), SPEC_D(thrust_law_speed_mps),
+    SPEC_D(rotate_speed_mps), SPEC_D(rotate_pitch_rad),
+    SPEC_D(rotate_rate_radps), SPEC_D(rotate_pitch_gain),
+    SPEC_D(takeoff_thrust_max_ratio), SPEC_D(climb_speed_ref_mps),
+    SPEC_D(end_height_m), SPEC_D(takeoff_runway_m),
+    SPEC_D(gear.nose_x_m), SPEC_D(gear.main_x_m), SPEC_D(gear.main_track_m),
+    SPEC_D(gear.strut_z_m), SPEC_D(gear.stiffness_Npm),
+    SPEC_D(gear.damping_Nspm), SPEC_D(gear.mu_roll), SPEC_D(gear.mu_side),
+    SPEC_D(gear.side_speed_ref_mps),
+};
+#undef SPEC_D
+
 static ws_status check_spec(const ws_scenario_spec *s, ws_error *err)
 {
+    size_t k;
     if (s->struct_size != sizeof *s)
         return ws__error(err, WS_E_VERSION,
                          "ws_scenario_spec.struct_size is %u, expected %u "
@@ -378,6 +411,20 @@ static ws_status check_spec(const ws_scenario_spec *s, ws_error *err)
     if (s->path.struct_size != sizeof s->path)
         return ws__error(err, WS_E_VERSION,
                          "ws_path.struct_size mismatch (ws_path_init)");
+    for (k = 0; k < sizeof spec_doubles / sizeof spec_doubles[0]; k++) {
+        double v;
+        memcpy(&v, (const char *)s + spec_doubles[k].off, sizeof v);
+        if (!isfinite(v))
+            return ws__error(err, WS_E_NONFINITE, "spec.%s is %g",
+                             spec_doubles[k].name, v);
+    }
+    if ((s->classify != 0 && s->classify != 1) ||
+        (s->go_around != 0 && s->go_around != 1) ||
+        (s->gains_from_table != 0 && s->gains_from_table != 1))
+        return ws__error(err, WS_E_OPTION, "classify, go_around and "
+                         "gains_from_table are 0 or 1 (%d, %d, %d)",
+                         (int)s->classify, (int)s->go_around,
+                         (int)s->gains_from_table);
     if (!isfinite(s->path.x0_m) || !isfinite(s->path.y0_m) ||
         !isfinite(s->path.z0_m) || !isfinite(s->path.heading_rad))
         return ws__error(err, WS_E_NONFINITE, "non-finite path");
@@ -407,7 +454,10 @@ static ws_status check_spec(const ws_scenario_spec *s, ws_error *err)
             !(s->window_half_width_m > 0.0) ||
             !(s->runway_length_m > 0.0) || !(s->runway_half_width_m > 0.0) ||
             !(s->max_touchdown_sink_mps > 0.0) ||
-            !(s->touchdown_short_m >= 0.0))
+            !(s->touchdown_short_m >= 0.0) ||
+            !(s->cone_min_height_m >= 0.0) ||
+            !(s->ga_pitch_rate_radps > 0.0) ||
+            !(s->ns_threshold1_ps2 > 0.0) || !(s->ns_threshold2_ps2 > 0.0))
             return ws__error(err, WS_E_RANGE,
                              "approach limits must be positive");
         if (!(s->ga_pitch1_rad > 0.0 && s->ga_pitch1_rad < 45.0 * DEG) ||
@@ -522,12 +572,16 @@ ws_status ws_scenario_create(const ws_scenario_spec *spec,
                              aircraft->name);
         }
     } else {
-        if (spec->gains.struct_size != sizeof spec->gains ||
-            !gains_finite(&spec->gains)) {
+        if (spec->gains.struct_size != sizeof spec->gains) {
             free(sc);
             return ws__error(err, WS_E_VERSION,
                              "spec.gains not initialised "
-                             "(ws_control_gains_init) or non-finite");
+                             "(ws_control_gains_init)");
+        }
+        if (!gains_finite(&spec->gains)) {
+            free(sc);
+            return ws__error(err, WS_E_NONFINITE,
+                             "spec.gains has a NaN or Inf gain");
         }
         sc->gains = spec->gains;
     }
@@ -535,8 +589,8 @@ ws_status ws_scenario_create(const ws_scenario_spec *spec,
         double k = spec->rudder_ydot_scale;
         if (k < 0.0)
             k = (spec->gains_from_table &&
-                 (strncmp(aircraft->name, "PA", 2) == 0 ||
-                  strncmp(aircraft->name, "generic", 7) == 0))
+                 (ws__prefix_ci(aircraft->name, "PA") ||
+                  ws__prefix_ci(aircraft->name, "generic")))
                     ? 0.05
                     : 1.0;
         sc->gains.kR_ydot *= k;

@@ -201,13 +201,23 @@ static ws_status fail(ws_sim *s, ws_status code, const char *msg)
     return ws__error(&s->last, code, "%s", msg);
 }
 
+/* Forget the Case B history: the next step starts from zero held
+ * derivatives, and ws_derivatives sees them too (not a previous flight's). */
+static void history_reset(ws_sim *s)
+{
+    s->hist_valid = 0;
+    memset(s->eom.held_wbdot, 0, sizeof s->eom.held_wbdot);
+    s->eom.held_alpha_dot = 0.0;
+    s->eom.held_beta_dot = 0.0;
+}
+
 ws_status ws_sim_set_force_model(ws_sim *s, ws_force_fn fn, void *ud)
 {
     if (!s)
         return WS_E_NULL;
     s->eom.force = fn ? fn : ws__force_builtin_pre;
     s->eom.force_ud = fn ? ud : (void *)s->eom.thrust_dir;
-    s->hist_valid = 0;
+    history_reset(s);
     if (s->cv)
         ws__cvode_reset(s->cv);
     return WS_OK;
@@ -218,7 +228,7 @@ ws_status ws_sim_set_wind(ws_sim *s, const ws_wind *wind)
     if (!s)
         return WS_E_NULL;
     s->eom.wind = wind;
-    s->hist_valid = 0;
+    history_reset(s);
     if (s->cv)
         ws__cvode_reset(s->cv);
     return WS_OK;
@@ -267,7 +277,7 @@ ws_status ws_sim_set_state(ws_sim *s, const ws_state *x)
         return rc;
     s->x = *x;
     s->have_state = 1;
-    s->hist_valid = 0;
+    history_reset(s);
     if (s->cv)
         ws__cvode_reset(s->cv);
     return WS_OK;

@@ -155,7 +155,7 @@ ws_status ws__takeoff_prepare(ws_scenario *sc, ws_error *err)
         !(p->gear.nose_x_m > p->gear.main_x_m) ||
         !(p->gear.strut_z_m > 0.0) || !(p->gear.mu_roll >= 0.0) ||
         !(p->gear.main_track_m >= 0.0) ||
-        !(p->gear.mu_side >= 0.0))
+        !(p->gear.mu_side >= 0.0) || !(p->gear.side_speed_ref_mps >= 0.0))
         return ws__error(err, WS_E_RANGE, "gear parameters out of range");
 
     /* The stabilizer: trimmed for the climb-out reference, a steady climb

@@ -390,7 +390,8 @@ ws_status ws_trim(const ws_aircraft *ac, const ws_sim_config *cfg,
     memset(x, 0, sizeof x);
     x[2] = 0.0;
     if ((rc = resid(&c, x, r, NULL, &air)) != WS_OK) {
-        rc = ws__error(err, rc, "trim: %s", ws_sim_errmsg(c.sim));
+        const char *m = ws_sim_errmsg(c.sim);
+        rc = ws__error(err, rc, "trim: %s", m[0] ? m : ws_strerror(rc));
         goto done;
     }
     initial_guess(&c, air.rho_kgpm3, g > 0.0 ? g : WS_G0, x);
@@ -407,7 +408,17 @@ ws_status ws_trim(const ws_aircraft *ac, const ws_sim_config *cfg,
     memset(&res, 0, sizeof res);
     build(&c, x, &st, &u);
     if ((rc = resid(&c, x, r, &xd, &air)) != WS_OK) {
-        rc = ws__error(err, rc, "trim: %s", ws_sim_errmsg(c.sim));
+        const char *m = ws_sim_errmsg(c.sim);
+        rc = ws__error(err, rc, "trim: %s", m[0] ? m : ws_strerror(rc));
+        goto done;
+    }
+    /* A trim the engine cannot give is no trim: flying it would start
+     * the aircraft off its own limits (the thrust is clamped at once). */
+    if (x[2] > ac->thrust_max_N * (1.0 + 1e-9)) {
+        rc = ws__error(err, WS_E_RANGE, "no trim: the path needs %.0f N of "
+                       "thrust, above thrust_max %.0f N (airspeed %.3g m/s "
+                       "too high or too low for this aircraft?)", x[2],
+                       ac->thrust_max_N, spec->airspeed_mps);
         goto done;
     }
     res.state = st;

@@ -351,6 +351,7 @@ static void test_api_errors(void **state)
     assert_int_equal(ws_aircraft_load("data/aircraft/none.txt", &a, &err),
                      WS_E_IO);
     assert_non_null(strstr(err.message, "none.txt"));
+    assert_int_equal(ws_aircraft_load("data/aircraft", &a, &err), WS_E_IO);
     assert_int_equal(ws_aircraft_builtin("B747", &a, &err), WS_E_OPTION);
     assert_non_null(strstr(err.message, "PA, PA-TO, EJ, STOL"));
     assert_int_equal(ws_aircraft_builtin(NULL, &a, &err), WS_E_NULL);

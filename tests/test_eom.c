@@ -620,6 +620,49 @@ static void gradient_scale_in_every_case(void **st)
     ws_wind_free(wind);
 }
 
+/* Case B: ws_sim_set_state, ws_sim_set_wind and ws_sim_set_force_model
+ * forget the history, so a used sim at a state answers exactly as a new
+ * one does (the held derivatives of an earlier flight must not leak). */
+static void backward_history_resets(void **st)
+{
+    ws_sim_config cfg;
+    ws_aircraft ac;
+    ws_wind *wind;
+    ws_sim *used, *fresh;
+    ws_state x, d1, d2;
+    ws_controls u;
+    ws_air_data a1, a2;
+    int n, k;
+    (void)st;
+    ws_aircraft_generic(&ac);
+    ws_assert_ok(ws_wind_create_callback(wavy_wind, NULL, &wind, NULL));
+    ws_sim_config_init(&cfg);
+    ws_assert_ok(ws_sim_config_case(&cfg, 'B'));
+    ws_assert_ok(ws_sim_create(&cfg, &ac, wind, &used, NULL));
+    ws_assert_ok(ws_sim_create(&cfg, &ac, wind, &fresh, NULL));
+    initial_state(&x);
+    default_controls(&u);
+    for (k = 0; k < 3; k++) {
+        ws_assert_ok(ws_sim_set_state(used, &x));
+        for (n = 0; n < 50; n++)
+            ws_assert_ok(ws_step(used, 0.02, &u));
+        if (k == 0)
+            ws_assert_ok(ws_sim_set_state(used, &x));
+        else if (k == 1)
+            ws_assert_ok(ws_sim_set_wind(used, wind));
+        else
+            ws_assert_ok(ws_sim_set_force_model(used, NULL, NULL));
+        ws_assert_ok(ws_derivatives(used, &x, &u, &d1, &a1));
+        ws_assert_ok(ws_derivatives(fresh, &x, &u, &d2, &a2));
+        assert_memory_equal(&d1, &d2, sizeof d1);
+        ws_assert_near(a1.alpha_dot_radps, 0.0, 0, 0);
+        ws_assert_near(a1.beta_dot_radps, 0.0, 0, 0);
+    }
+    ws_sim_free(used);
+    ws_sim_free(fresh);
+    ws_wind_free(wind);
+}
+
 /* Solid-body rotation of the air mass, W = Omega x (X - X0): its half
  * curl is Omega exactly (Eq. 2.16), written here without the library's
  * curl formula, so a sign slip in Eq. 2.16-2.17 cannot pass. */
@@ -752,6 +795,7 @@ int main(void)
         cmocka_unit_test(solid_body_rotation),
         cmocka_unit_test(backward_held_values),
         cmocka_unit_test(gradient_scale_in_every_case),
+        cmocka_unit_test(backward_history_resets),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

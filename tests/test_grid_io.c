@@ -379,6 +379,9 @@ static void test_null_and_io(void **state)
     assert_int_equal(ws_grid_load("/nonexistent/grid.wsg", &h, &e), WS_E_IO);
     assert_non_null(strstr(e.message, "/nonexistent/grid.wsg"));
     assert_null(h);
+    /* a directory is an I/O error, not a huge allocation */
+    assert_int_equal(ws_grid_load("data", &h, &e), WS_E_IO);
+    assert_null(h);
     assert_int_equal(ws_grid_save(NULL, "x", &e), WS_E_NULL);
     assert_int_equal(ws_grid_save(g, NULL, &e), WS_E_NULL);
     assert_int_equal(ws_grid_save(g, "/nonexistent/dir/g.wsg", &e), WS_E_IO);

@@ -242,6 +242,38 @@ static void test_failed_points(void **state)
     ws_wind_free(w);
 }
 
+/* The clock next to a point without a ground speed (the header's rule):
+ * a uniform 10 m/s tailwind, V = 50 m/s (u = 60), level path north with
+ * 100 m steps; point 1 fails, so the steps 0-1 and 1-2 use V at point
+ * 1's end: t = 100 (1/60 + 1/50)/2 = 1.8333, then 3.6667, then 5.3333. */
+static int tail_fail1(void *ud, double t, const double X[3], ws_wind_sample *o)
+{
+    (void)ud;
+    (void)t;
+    if (fabs(X[0] - 100.0) < 1e-6)
+        return 1;
+    memset(o, 0, sizeof *o);
+    o->wind_ned_mps[0] = 10.0;
+    return 0;
+}
+
+static void test_clock_at_failed_point(void **state)
+{
+    ws_wind *w;
+    ws_path_point p[4];
+    const double start[3] = {0, 0, -500};
+    (void)state;
+    ws_assert_ok(ws_wind_create_callback(tail_fail1, NULL, &w, NULL));
+    ws_assert_ok(ws_path_diagnostics(w, 0.0, start, 0.0, 0.0, 50.0, 100.0, 4,
+                                     p, NULL));
+    assert_int_equal(p[1].status, WS_E_CALLBACK);
+    ws_assert_near(p[1].t_s, 50.0 * (1.0 / 60.0 + 1.0 / 50.0), 1e-12, 0);
+    ws_assert_near(p[2].t_s, 100.0 * (1.0 / 60.0 + 1.0 / 50.0), 1e-12, 0);
+    ws_assert_near(p[3].t_s, 100.0 * (1.0 / 60.0 + 1.0 / 50.0) + 100.0 / 60.0,
+                   1e-12, 0);
+    ws_wind_free(w);
+}
+
 /* The ground speed: in a uniform 10 m/s tailwind a level path is flown at
  * 80 m/s over the ground (t_k = s_k / 80, the shear term uses 80 m/s); a
  * headwind stronger than the airspeed cannot be flown: those points get
@@ -370,6 +402,7 @@ int main(void)
         cmocka_unit_test(test_linear_closed_form),
         cmocka_unit_test(test_signs),
         cmocka_unit_test(test_failed_points),
+        cmocka_unit_test(test_clock_at_failed_point),
         cmocka_unit_test(test_ground_speed),
         cmocka_unit_test(test_errors),
         cmocka_unit_test(test_microburst_path),

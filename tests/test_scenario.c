@@ -641,9 +641,40 @@ static void test_errors(void **state)
             k[6] = &s.gains.kT_xdot;
             *k[i] = NAN;
             assert_int_equal(ws_scenario_create(&s, &ac, NULL, &sc, &err),
-                             WS_E_VERSION);
+                             WS_E_NONFINITE);
             assert_null(sc);
         }
+    }
+    /* every double of the spec is checked: NaN and Inf alike, with the
+     * field's name in the message (these were accepted once) */
+    {
+        int i;
+        double *f[6];
+        const char *nm[6] = {"cone_min_height_m", "ga_pitch_rate_radps",
+                             "ns_threshold1_ps2", "runway_length_m",
+                             "cell_radius_m", "gear.side_speed_ref_mps"};
+        for (i = 0; i < 12; i++) {
+            spec_east(&s, 0.0);
+            f[0] = &s.cone_min_height_m;
+            f[1] = &s.ga_pitch_rate_radps;
+            f[2] = &s.ns_threshold1_ps2;
+            f[3] = &s.runway_length_m;
+            f[4] = &s.cell_radius_m;
+            f[5] = &s.gear.side_speed_ref_mps;
+            *f[i % 6] = i < 6 ? NAN : INFINITY;
+            assert_int_equal(ws_scenario_create(&s, &ac, NULL, &sc, &err),
+                             WS_E_NONFINITE);
+            assert_null(sc);
+            assert_non_null(strstr(err.message, nm[i % 6]));
+        }
+        spec_east(&s, 0.0);
+        s.classify = 2;
+        assert_int_equal(ws_scenario_create(&s, &ac, NULL, &sc, &err),
+                         WS_E_OPTION);
+        spec_east(&s, 0.0);
+        s.ga_pitch_rate_radps = 0.0;
+        assert_int_equal(ws_scenario_create(&s, &ac, NULL, &sc, &err),
+                         WS_E_RANGE);
     }
     spec_east(&s, 0.0);
     s.dt_s = 0.0;

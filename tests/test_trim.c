@@ -19,6 +19,19 @@ static void sl_config(ws_sim_config *cfg)
     cfg->density_kgpm3 = 1.225;
 }
 
+static ws_status trim_ac(const ws_aircraft *ac, double V, double gamma,
+                         int surface, ws_trim_result *tr)
+{
+    ws_sim_config cfg;
+    ws_trim_spec sp;
+    sl_config(&cfg);
+    ws_trim_spec_init(&sp);
+    sp.airspeed_mps = V;
+    sp.gamma_rad = gamma;
+    sp.trim_surface = surface;
+    return ws_trim(ac, &cfg, &sp, tr, NULL);
+}
+
 static ws_status trim_named(const char *name, double V, double gamma,
                             int surface, ws_trim_result *tr)
 {
@@ -355,11 +368,24 @@ static void test_envelope(void **state)
             double V = A[i].v0 + (A[i].v1 - A[i].v0) * iv / 4.0, Tprev = -1.0;
             for (ig = A[i].g0; ig <= A[i].g1; ig++) {
                 ws_trim_result tr;
+                ws_aircraft ac;
                 ws_status rc = trim_named(A[i].name, V, 2.0 * ig * DEG,
                                           A[i].surf, &tr);
-                if (rc != WS_OK)
+                ws_assert_ok(ws_aircraft_builtin(A[i].name, &ac, NULL));
+                if (rc == WS_E_RANGE) {
+                    /* beyond the engine: the same trim with unlimited
+                     * thrust must exist and need more than thrust_max */
+                    ac.thrust_max_N = 1e9;
+                    rc = trim_ac(&ac, V, 2.0 * ig * DEG, A[i].surf, &tr);
+                    assert_int_equal(rc, WS_OK);
+                    ws_assert_ok(ws_aircraft_builtin(A[i].name, &ac, NULL));
+                    assert_true(tr.thrust_N > ac.thrust_max_N);
+                } else if (rc != WS_OK) {
                     fail_msg("%s V %.1f gamma %d deg: %s", A[i].name, V,
                              2 * ig, ws_strerror(rc));
+                } else {
+                    assert_true(tr.thrust_N <= ac.thrust_max_N);
+                }
                 assert_true(tr.residual_norm <= 1e-10);
                 assert_true(tr.thrust_N > Tprev);
                 Tprev = tr.thrust_N;
