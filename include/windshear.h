@@ -1254,6 +1254,15 @@ WS_API ws_status ws_control_gains_table42(const char *aircraft_name,
                                           int32_t phase,
                                           ws_control_gains *out);
 
+/* Table 4.1 approach trim conditions for an aircraft: "PA" 136 kt and
+ * 3.00 deg, "EJ" 147 kt and 2.96 deg, "STOL" 70 kt and 3.00 deg (name
+ * matched on its prefix, case-insensitive; "generic" -> PA).  Outputs in
+ * m/s and rad (either may be NULL); WS_E_OPTION for another name, outputs
+ * unchanged. */
+WS_API ws_status ws_approach_table41(const char *aircraft_name,
+                                     double *airspeed_mps,
+                                     double *glide_slope_rad);
+
 /* Pitch/thrust modes of the autopilot. */
 enum ws_pitch_mode {
     WS_PITCH_PATH = 0,      /* Eq. 4.6: sink-rate and pitch terms        */

@@ -87,6 +87,33 @@ ws_status ws_control_gains_table42(const char *aircraft_name, int32_t phase,
     return WS_OK;
 }
 
+ws_status ws_approach_table41(const char *aircraft_name, double *airspeed_mps,
+                              double *glide_slope_rad)
+{
+    const double kt = 1852.0 / 3600.0, deg = WS_PI / 180.0;
+    double V, g;
+    if (!aircraft_name)
+        return WS_E_NULL;
+    if (ws__prefix_ci(aircraft_name, "STOL")) {
+        V = 70.0;
+        g = 3.00;
+    } else if (ws__prefix_ci(aircraft_name, "EJ")) {
+        V = 147.0;
+        g = 2.96;
+    } else if (ws__prefix_ci(aircraft_name, "PA") ||
+               ws__prefix_ci(aircraft_name, "generic")) {
+        V = 136.0;
+        g = 3.00;
+    } else {
+        return WS_E_OPTION;
+    }
+    if (airspeed_mps)
+        *airspeed_mps = V * kt;
+    if (glide_slope_rad)
+        *glide_slope_rad = g * deg;
+    return WS_OK;
+}
+
 void ws_control_input_init(ws_control_input *in)
 {
     if (!in)

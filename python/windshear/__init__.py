@@ -40,8 +40,8 @@ from .sim import (  # noqa: F401
     Trajectory, Sim, builtin_force, TRIM_SURFACES, TrimResult, trim,
     linear_modes, parallel_map)
 from .scenario import (  # noqa: F401
-    PHASES, OUTCOMES, control_gains, ControlInput, Autopilot,
-    reference_rates, outside_cone, outcome_name, severity_name,
+    PHASES, OUTCOMES, approach_table41, control_gains, ControlInput,
+    Autopilot, reference_rates, outside_cone, outcome_name, severity_name,
     severity_classify, path_preset, ScenarioSpec, traj_column_names,
     Scenario, sweep_default_threads, sweep)
 
@@ -51,7 +51,8 @@ __all__ = [
     "Wind", "WindSample", "Grid", "Aircraft", "Config", "Controls", "Sim",
     "Trajectory", "MicroburstCell", "jaws_snapshot_time",
     "jaws_ned_from_dissertation", "jaws_azimuth_from_theta", "jaws_path",
-    "path_diagnostics", "builtin_force", "control_gains", "ControlInput",
+    "path_diagnostics", "builtin_force", "control_gains", "approach_table41",
+    "ControlInput",
     "Autopilot", "reference_rates", "outside_cone", "outcome_name",
     "severity_name", "severity_classify", "path_preset", "ScenarioSpec",
     "Scenario", "traj_column_names", "TrimResult", "trim", "linear_modes",

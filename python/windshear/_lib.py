@@ -760,6 +760,8 @@ FUNCTIONS = {
     "ws_control_gains_init": (None, [POINTER(ws_control_gains)]),
     "ws_control_gains_table42": (c_int32, [c_char_p, c_int32,
                                            POINTER(ws_control_gains)]),
+    "ws_approach_table41": (c_int32, [c_char_p, POINTER(c_double),
+                                      POINTER(c_double)]),
     "ws_control_input_init": (None, [POINTER(ws_control_input)]),
     "ws_autopilot_init": (c_int32, [POINTER(ws_autopilot),
                                     POINTER(ws_aircraft),

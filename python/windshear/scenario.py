@@ -18,6 +18,18 @@ OUTCOMES = {v: k for k, v in vars(_lib).items()
             if k.startswith("WS_OUTCOME_")}
 
 
+def approach_table41(aircraft_name):
+    """Table 4.1 approach trim of an aircraft ("PA", "EJ", "STOL"; prefix
+    match): (airspeed m/s, glide slope rad)."""
+    v, g = ctypes.c_double(), ctypes.c_double()
+    rc = _L().ws_approach_table41(aircraft_name.encode(), ctypes.byref(v),
+                                  ctypes.byref(g))
+    if rc < 0:
+        raise WindshearError(rc, "no Table 4.1 row for %r" % aircraft_name,
+                             "ws_approach_table41")
+    return v.value, g.value
+
+
 def control_gains(aircraft_name=None, phase="approach"):
     """Table 4.2 gains (SI) as a ws_control_gains: for an aircraft name
     ("PA", "EJ", "STOL"; prefix match) and phase, or the PA landing

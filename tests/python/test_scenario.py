@@ -35,6 +35,19 @@ def test_table42_gains_in_si():
     assert e.value.code == ws.STATUS["WS_E_OPTION"]
 
 
+def test_table41_approach_conditions():
+    # Table 4.1: PA 136 kt / 3.00 deg, EJ 147 kt / 2.96 deg, STOL 70 kt /
+    # 3.00 deg; prefix and case-insensitive like Table 4.2
+    kt, deg = 1852.0 / 3600.0, math.pi / 180.0
+    assert ws.approach_table41("PA") == pytest.approx((136 * kt, 3 * deg))
+    assert ws.approach_table41("ej") == pytest.approx((147 * kt, 2.96 * deg))
+    assert ws.approach_table41("STOL") == pytest.approx((70 * kt, 3 * deg))
+    assert ws.approach_table41("PA-TO")[0] == pytest.approx(136 * kt)
+    with pytest.raises(ws.WindshearError) as e:
+        ws.approach_table41("B747")
+    assert e.value.code == ws.STATUS["WS_E_OPTION"]
+
+
 def test_reference_rates_formula():
     z, y = ws.reference_rates(120.0, 15.0, 2400.0, 70.0, 150.0)
     assert z == pytest.approx(120.0 * 70.0 / 2400.0)
