@@ -94,7 +94,8 @@ BENCH_SRCS:= $(wildcard bench/*.c)
 BENCHES   := $(patsubst bench/%.c,$(BUILD)/bench/%,$(BENCH_SRCS))
 
 .PHONY: FORCE all lib tools examples demo test test-c test-python deps asan \
-        valgrind fuzz bench install uninstall config clean check-symbols
+        valgrind fuzz bench install uninstall config print-libs clean \
+        check-symbols
 
 all: lib tools
 
@@ -140,7 +141,7 @@ examples: $(EXAMPLES)
 
 # ---- demo: built-in aircraft, bundled data, RK4; a C compiler is enough ----
 demo: $(BUILD)/examples/demo
-	./$(BUILD)/examples/demo
+	$(abspath $(BUILD))/examples/demo
 
 # ---- tests ------------------------------------------------------------------
 SUDO := $(shell [ "$$(id -u)" = 0 ] && echo "" || (command -v sudo >/dev/null 2>&1 && echo sudo || echo NONE))
@@ -179,7 +180,8 @@ $(BUILD)/tests/%: tests/%.c tests/test_util.h $(STATIC)
 
 test-c: $(TESTS) $(TOOLS) $(SHARED)
 	@fail=0; for t in $(TESTS); do \
-	  echo "== $$t"; $(TEST_WRAP) ./$$t || fail=1; \
+	  case $$t in /*) p=$$t ;; *) p=./$$t ;; esac; \
+	  echo "== $$t"; $(TEST_WRAP) $$p || fail=1; \
 	done; \
 	if [ $$fail -ne 0 ]; then echo "C TESTS FAILED"; exit 1; fi; \
 	echo "all C test programs passed"
@@ -237,6 +239,11 @@ install: lib tools $(BUILD)/windshear.pc
 uninstall:
 	rm -f $(DESTDIR)$(INCLUDEDIR)/windshear.h $(DESTDIR)$(LIBDIR)/libwindshear.* \
 	      $(DESTDIR)$(PKGCONFIGDIR)/windshear.pc
+
+# The link line for a program against build/libwindshear.a:
+#   cc -std=c99 -Iinclude ex.c build/libwindshear.a $(make -s print-libs)
+print-libs:
+	@echo "$(LIBS)"
 
 config:
 	@echo "version      $(VERSION) (soname $(SONAME))"

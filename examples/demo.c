@@ -91,7 +91,7 @@ int main(void)
            ws_severity_name(r.severity));
     printf("N_S time ratios      %.2f (|N_S| > 5e-5), %.2f (> 1e-4)\n",
            r.ns_time_ratio1, r.ns_time_ratio2);
-    printf("F-factor             peak %.3f, 1 km mean %.3f\n",
+    printf("F-factor             peak %.3f, 1 km mean peak %.3f\n",
            r.ffactor_peak, r.ffactor_1km_peak);
     printf("SD inside the cell   pitch %.2f deg, alpha %.2f deg, roll %.2f "
            "deg, sink %.1f ft/s\n",

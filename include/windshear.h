@@ -171,6 +171,13 @@ WS_API ws_status ws_wind_create_callback(ws_wind_fn fn, void *user_data,
  * borrowed and must outlive the sum. */
 WS_API ws_status ws_wind_create_sum(const ws_wind *const *parts, int32_t n,
                                     ws_wind **out, ws_error *err);
+/* The field `base` on a shifted clock: sampled at t it returns base at
+ * t + dt_s (wind, gradient and dW/dt; the field's own errors unchanged).
+ * For fields on a clock of their own, e.g. ws_jaws_wind_create_analytic
+ * (seconds after midnight) flown from sim t = 0.  base is borrowed and
+ * must outlive the result; dt_s finite (WS_E_NONFINITE else). */
+WS_API ws_status ws_wind_create_time_shift(const ws_wind *base, double dt_s,
+                                           ws_wind **out, ws_error *err);
 /* Sample a field.  Returns WS_OK or the field's error (e.g. WS_E_OUTSIDE,
  * WS_E_BELOW_GROUND for a grid); *out is untouched on error. */
 WS_API ws_status ws_wind_sample_at(const ws_wind *wind, double t_s,

@@ -190,3 +190,36 @@ ws_status ws_wind_create_sum(const ws_wind *const *parts, int32_t n,
         s->parts[k] = parts[k];
     return ws__wind_new("sum", sum_sample, free, s, out, err);
 }
+
+/* ---- time shift ------------------------------------------------------ */
+typedef struct shift_wind {
+    const ws_wind *base;
+    double dt_s;
+} shift_wind;
+
+static ws_status shift_sample(const void *impl, double t_s, const double pos[3],
+                              ws_wind_sample *out)
+{
+    const shift_wind *s = impl;
+    double t = t_s + s->dt_s;
+    if (!isfinite(t))
+        return WS_E_NONFINITE;
+    return s->base->sample(s->base->impl, t, pos, out);
+}
+
+ws_status ws_wind_create_time_shift(const ws_wind *base, double dt_s,
+                                    ws_wind **out, ws_error *err)
+{
+    shift_wind *s;
+    if (!base || !out)
+        return ws__error(err, WS_E_NULL, "NULL argument");
+    if (!isfinite(dt_s))
+        return ws__error(err, WS_E_NONFINITE, "time shift %g s is not finite",
+                         dt_s);
+    s = malloc(sizeof *s);
+    if (!s)
+        return ws__error(err, WS_E_NOMEM, "out of memory");
+    s->base = base;
+    s->dt_s = dt_s;
+    return ws__wind_new("time-shift", shift_sample, free, s, out, err);
+}

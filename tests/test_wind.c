@@ -1,5 +1,5 @@
 /* test_wind.c -- the wind interface (src/ws_wind.c): constant, callback,
- * sum; errors leave outputs untouched. */
+ * sum, time shift; errors leave outputs untouched. */
 #include "test_util.h"
 
 static int lin(void *ud, double t, const double X[3], ws_wind_sample *o)
@@ -82,6 +82,43 @@ static void constant_and_callback(void **st)
     ws_wind_free(c);
 }
 
+/* A time-shifted field is the base at t + dt (values, gradient, dW/dt
+ * alike), keeps the base's own errors (a grid's or an analytic field's
+ * below-ground is not turned into a callback failure) and refuses a
+ * non-finite shift. */
+static void time_shift(void **st)
+{
+    const double a[3] = {0.5, -0.2, 0.1}, X[3] = {100.0, -50.0, -300.0};
+    ws_wind *base, *sh, *jaws, *jsh;
+    ws_wind_sample s0, s1;
+    ws_error err;
+    int i;
+    (void)st;
+    ws_assert_ok(ws_wind_create_callback(lin, (void *)a, &base, NULL));
+    ws_assert_ok(ws_wind_create_time_shift(base, 250.0, &sh, &err));
+    assert_string_equal(ws_wind_kind(sh), "time-shift");
+    ws_assert_ok(ws_wind_sample_at(base, 262.5, X, &s0));
+    ws_assert_ok(ws_wind_sample_at(sh, 12.5, X, &s1));
+    assert_memory_equal(&s0, &s1, sizeof s0);
+    for (i = 0; i < 3; i++)
+        ws_assert_near(s1.dwdt_ned_mps2[i], a[i], 0, 0);
+    ws_assert_ok(ws_jaws_wind_create_analytic(&jaws, NULL));
+    ws_assert_ok(ws_wind_create_time_shift(jaws, 67620.0, &jsh, NULL));
+    {
+        const double below[3] = {0.0, 0.0, 5.0};
+        assert_int_equal(ws_wind_sample_at(jsh, 0.0, below, &s1),
+                         WS_E_BELOW_GROUND);
+    }
+    ws_wind_free(jsh);
+    ws_wind_free(jaws);
+    assert_int_equal(ws_wind_create_time_shift(base, NAN, &sh, &err),
+                     WS_E_NONFINITE);
+    assert_int_equal(ws_wind_create_time_shift(NULL, 1.0, &sh, &err),
+                     WS_E_NULL);
+    ws_wind_free(base);
+    ws_wind_free(sh);  /* the first shift; the failed calls left it alone */
+}
+
 static void argument_errors(void **st)
 {
     const double W[3] = {0, 0, 0}, Wn[3] = {0, NAN, 0}, X[3] = {0, 0, 0};
@@ -107,6 +144,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(constant_and_callback),
         cmocka_unit_test(argument_errors),
+        cmocka_unit_test(time_shift),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

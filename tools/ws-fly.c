@@ -44,6 +44,13 @@ static int step_gust_fn(void *ud, double t, const double pos[3],
     return 0;
 }
 
+/* the Table 4.2 PA column, whose rudder Ydot gain the library scales by
+ * 0.05 automatically (WS_SCENARIO rudder_ydot_scale < 0) */
+static int is_pa_column(const char *n)
+{
+    return (n[0] == 'P' || n[0] == 'p') && (n[1] == 'A' || n[1] == 'a');
+}
+
 static void usage(FILE *f)
 {
     fputs(
@@ -52,9 +59,14 @@ static void usage(FILE *f)
         "PA-TO (default\n"
         "                       takeoff), EJ, STOL\n"
         "  --aircraft-file F    plain-text aircraft file instead\n"
+        "  --gains-from NAME    Table 4.2 gains of PA, EJ or STOL (default: "
+        "by the\n"
+        "                       aircraft's name; needed for other names)\n"
         "  --wind F.wsg         gridded wind (default: still air)\n"
         "  --analytic           the analytic field behind the SYNTHETIC "
-        "JAWS-like grids\n"
+        "JAWS-like grids,\n"
+        "                       flown from 18:47 MDT (as 5AU1847.wsg)\n"
+        "  --analytic-time HHMM start time in that field (e.g. 1850)\n"
         "  --const N,E,D        constant wind, m/s, F_E (down +)\n"
         "  --step-gust X,Y,Z    kt, path frame (tailwind +, toward the "
         "right +, down +):\n"
@@ -68,8 +80,11 @@ static void usage(FILE *f)
         "  --heading A          path heading theta (from +x toward +y)\n"
         "  --z0 L               height of the reference path at the "
         "centre\n"
-        "  --airspeed V         approach trim airspeed (default 136kt)\n"
-        "  --glide A            glide slope (default 3deg)\n"
+        "  --airspeed V         approach trim airspeed (default: Table 4.1, "
+        "PA 136kt,\n"
+        "                       EJ 147kt, STOL 70kt; else 136kt)\n"
+        "  --glide A            glide slope (default: Table 4.1, EJ 2.96deg, "
+        "else 3deg)\n"
         "  --dt S               host frame, s (default 0.05)\n"
         "  --time-limit S       s (default: automatic)\n"
         "  --case A..E          equations case (Table 5.3; default A)\n"
@@ -88,7 +103,11 @@ static void usage(FILE *f)
         "  --go-around          the primary flight also goes around\n"
         "  --csv F              trajectory CSV (go-around re-runs: F with "
         "_ga15/_ga20)\n"
-        "  --netcdf F           trajectory NetCDF (WITH_NETCDF builds)\n",
+        "  --netcdf F           trajectory NetCDF (WITH_NETCDF builds)\n"
+        "Lengths L, speeds V and angles A take a unit: 300m 984ft 1km, "
+        "70mps 136kt\n"
+        "600fpm, 3deg 0.05rad; a bare number is m, m/s or deg.  One wind "
+        "source at most.\n",
         f);
 }
 
@@ -173,8 +192,10 @@ static void print_results(const ws_scenario_results *r,
         else
             printf("cone       stayed inside the 0.7 deg cone\n");
         printf("go-around  15 deg: %s; 20 deg: %s\n",
-               ws_outcome_name(r->ga15_outcome),
-               ws_outcome_name(r->ga20_outcome));
+               r->ga15_outcome == WS_OUTCOME_NONE
+                   ? "not flown" : ws_outcome_name(r->ga15_outcome),
+               r->ga20_outcome == WS_OUTCOME_NONE
+                   ? "not flown" : ws_outcome_name(r->ga20_outcome));
         printf("severity   %s\n", ws_severity_name(r->severity));
         printf("N_S        time ratio |N_S| > 5e-5: %.3f, > 1e-4: %.3f; "
                "max %.2e s^-2\n",
@@ -218,7 +239,10 @@ int main(int argc, char **argv)
     const char *csv = NULL, *nc = NULL, *pathname = "AB";
     const char *windname = "still air";
     int phase, i, analytic = 0, have_const = 0, outside = WS_OUTSIDE_CLAMP;
-    int have_gust = 0;
+    int have_gust = 0, have_airspeed = 0, have_glide = 0;
+    const char *gains_from = NULL;
+    double analytic_t0 = 18.0 * 3600.0 + 47.0 * 60.0;
+    ws_wind *analytic_base = NULL;
     step_gust gust;
     int have_x0 = 0, have_y0 = 0, have_heading = 0, have_z0 = 0, ret = 1;
     double cw[3] = {0, 0, 0}, x0 = 0, y0 = 0, heading = 0, z0 = 0, v;
@@ -268,6 +292,20 @@ int main(int argc, char **argv)
             windfile = a;
         } else if (!strcmp(o, "--analytic")) {
             analytic = 1;
+        } else if (!strcmp(o, "--analytic-time")) {
+            int hhmm;
+            char *end;
+            NEED();
+            hhmm = (int)strtol(a, &end, 10);
+            if (*end || hhmm < 0 || hhmm > 2359 || hhmm % 100 > 59) {
+                fprintf(stderr, "ws-fly: --analytic-time wants HHMM\n");
+                return 2;
+            }
+            analytic = 1;
+            analytic_t0 = (hhmm / 100) * 3600.0 + (hhmm % 100) * 60.0;
+        } else if (!strcmp(o, "--gains-from")) {
+            NEED();
+            gains_from = a;
         } else if (!strcmp(o, "--const")) {
             NEED();
             if (sscanf(a, "%lf,%lf,%lf", &cw[0], &cw[1], &cw[2]) != 3) {
@@ -315,8 +353,10 @@ int main(int argc, char **argv)
             have_z0 = 1;
         } else if (!strcmp(o, "--airspeed")) {
             VAL('V', sp.airspeed_mps);
+            have_airspeed = 1;
         } else if (!strcmp(o, "--glide")) {
             VAL('A', sp.glide_slope_rad);
+            have_glide = 1;
         } else if (!strcmp(o, "--dt")) {
             NEED();
             sp.dt_s = atof(a);
@@ -378,6 +418,11 @@ int main(int argc, char **argv)
     if (have_z0)
         sp.path.z0_m = z0;
 
+    if (!!windfile + analytic + have_const + have_gust > 1) {
+        fprintf(stderr, "ws-fly: give one wind source at most (--wind, "
+                "--analytic, --const, --step-gust)\n");
+        return 2;
+    }
     if (!acname)
         acname = phase == WS_PHASE_TAKEOFF ? "PA-TO" : "PA";
     rc = acfile ? ws_aircraft_load(acfile, &ac, &err)
@@ -385,6 +430,30 @@ int main(int argc, char **argv)
     if (rc != WS_OK) {
         fprintf(stderr, "ws-fly: aircraft: %s\n", err.message);
         return 1;
+    }
+    if (phase == WS_PHASE_APPROACH) {
+        /* Table 4.1 trim of this aircraft (or of the gains' aircraft) */
+        double V, g;
+        if (ws_approach_table41(gains_from ? gains_from : ac.name, &V, &g) ==
+            WS_OK) {
+            if (!have_airspeed)
+                sp.airspeed_mps = V;
+            if (!have_glide)
+                sp.glide_slope_rad = g;
+        }
+    }
+    if (gains_from) {
+        if (ws_control_gains_table42(gains_from, phase, &sp.gains) != WS_OK) {
+            fprintf(stderr, "ws-fly: Table 4.2 has no %s gains for '%s' "
+                    "(PA, EJ, STOL landing; PA takeoff)\n",
+                    phase == WS_PHASE_TAKEOFF ? "takeoff" : "landing",
+                    gains_from);
+            return 2;
+        }
+        sp.gains_from_table = 0;
+        /* the PA column is used with its calibrated rudder scale */
+        if (sp.rudder_ydot_scale < 0.0 && is_pa_column(gains_from))
+            sp.rudder_ydot_scale = 0.05;
     }
     if (windfile) {
         ws_grid_wind_opts go;
@@ -404,11 +473,24 @@ int main(int argc, char **argv)
         }
         windname = windfile;
     } else if (analytic) {
-        if ((rc = ws_jaws_wind_create_analytic(&wind, &err)) != WS_OK) {
+        static char aname[80];
+        if ((rc = ws_jaws_wind_create_analytic(&analytic_base, &err)) !=
+            WS_OK) {
             fprintf(stderr, "ws-fly: %s\n", err.message);
             return 1;
         }
-        windname = "analytic JAWS-like field (SYNTHETIC)";
+        /* the field's clock is seconds after midnight MDT; the flight
+         * starts at sim t = 0 at the chosen time (18:47 by default) */
+        if ((rc = ws_wind_create_time_shift(analytic_base, analytic_t0, &wind,
+                                            &err)) != WS_OK) {
+            fprintf(stderr, "ws-fly: %s\n", err.message);
+            goto done;
+        }
+        snprintf(aname, sizeof aname, "analytic JAWS-like field "
+                 "(SYNTHETIC) from %02d:%02d MDT",
+                 (int)(analytic_t0 / 3600.0),
+                 (int)(fmod(analytic_t0, 3600.0) / 60.0));
+        windname = aname;
     } else if (have_gust) {
         /* path frame -> F_E: track azimuth psi = pi/2 + theta */
         double psi = 0.5 * 3.14159265358979323846 + sp.path.heading_rad;
@@ -430,6 +512,9 @@ int main(int argc, char **argv)
     }
     if ((rc = ws_scenario_create(&sp, &ac, wind, &sc, &err)) != WS_OK) {
         fprintf(stderr, "ws-fly: %s\n", err.message);
+        if (rc == WS_E_OPTION && !gains_from && strstr(err.message, "4.2"))
+            fprintf(stderr, "ws-fly: fly it with another aircraft's Table "
+                    "4.2 gains: --gains-from PA|EJ|STOL\n");
         goto done;
     }
     if ((rc = ws_scenario_run(sc)) != WS_OK) {
@@ -489,6 +574,7 @@ int main(int argc, char **argv)
 done:
     ws_scenario_free(sc);
     ws_wind_free(wind);
+    ws_wind_free(analytic_base);
     ws_grid_free(grid);
     return ret;
 }

@@ -215,19 +215,14 @@ static void approach_job(flight *f, const ws_aircraft *ac, const ws_wind *w,
     f->heading_deg = f->job.spec.path.heading_rad / DEG;
 }
 
-/* Table 4.1 trim airspeed and glide slope for an aircraft. */
+/* Table 4.1 trim airspeed and glide slope for an aircraft (PA's for a
+ * name the table does not have). */
 static void set_aircraft_trim(flight *f, const char *name)
 {
-    if (!strcmp(name, "EJ")) {
-        f->job.spec.airspeed_mps = 147.0 * KT;
-        f->job.spec.glide_slope_rad = 2.96 * DEG;
-    } else if (!strcmp(name, "STOL")) {
-        f->job.spec.airspeed_mps = 70.0 * KT;
-        f->job.spec.glide_slope_rad = 3.0 * DEG;
-    } else {
-        f->job.spec.airspeed_mps = 136.0 * KT;
-        f->job.spec.glide_slope_rad = 3.0 * DEG;
-    }
+    if (ws_approach_table41(name, &f->job.spec.airspeed_mps,
+                            &f->job.spec.glide_slope_rad) != WS_OK)
+        ws_approach_table41("PA", &f->job.spec.airspeed_mps,
+                            &f->job.spec.glide_slope_rad);
 }
 
 /* ---- output ---------------------------------------------------------- */
@@ -474,7 +469,7 @@ static void study_table52(ctx *c)
     printf("\nTable 5.2 (PA takeoff, SYNTHETIC 5AU1847-like field)\n");
     printf("%-4s %-9s %6s  %-9s %-12s %9s %9s %9s %10s  %s\n", "path",
            "variant", "z0[ft]", "ours", "dissertation", "liftoff", "h-loss",
-           "climb/", "climb", "outcome");
+           "climb/", "min climb", "outcome");
     printf("%-4s %-9s %6s  %-9s %-12s %9s %9s %9s %10s\n", "", "", "", "", "",
            "[ft]", "[ft]", "still", "[ft/min]");
     for (i = 0; i < N; i++)
@@ -1000,8 +995,12 @@ static void load_fields(ctx *c)
         if (c->synth) {
             if (ws_jaws_synth(snap[i], &c->grid[i], &e) != WS_OK)
                 die(snap[i], &e);
-        } else if (ws_grid_load(p, &c->grid[i], &e) != WS_OK)
+        } else if (ws_grid_load(p, &c->grid[i], &e) != WS_OK) {
+            fprintf(stderr, "ws-study: the grids are looked up in '%s' "
+                    "(-d DATADIR; --synth builds them instead)\n",
+                    c->datadir);
             die(p, &e);
+        }
         if (c->field_scale != 1.0 || c->w_scale != 1.0)
             scale_grid(c->grid[i], c->field_scale, c->w_scale);
         ws_grid_wind_opts_init(&o);

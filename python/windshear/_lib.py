@@ -654,6 +654,7 @@ FUNCTIONS = {
     "ws_wind_create_constant": (c_int32, [_pd, _pp, _perr]),
     "ws_wind_create_callback": (c_int32, [ws_wind_fn, c_void_p, _pp, _perr]),
     "ws_wind_create_sum": (c_int32, [_pp, c_int32, _pp, _perr]),
+    "ws_wind_create_time_shift": (c_int32, [_h, c_double, _pp, _perr]),
     "ws_wind_sample_at": (c_int32, [_h, c_double, _pd,
                                     POINTER(ws_wind_sample)]),
     "ws_wind_kind": (c_char_p, [_h]),

@@ -105,6 +105,13 @@ class Wind(_Handle):
         return cls._create("ws_wind_create_sum", arr, len(parts),
                            keep=parts)
 
+    def time_shift(self, dt_s):
+        """This field on a shifted clock: sampled at t, it gives self at
+        t + dt_s (e.g. Wind.jaws_analytic(), whose clock is seconds after
+        midnight MDT, flown from t = 0 at 18:47: time_shift(67620))."""
+        return Wind._create("ws_wind_create_time_shift", self.handle,
+                            float(dt_s), keep=(self,))
+
     @property
     def kind(self):
         return _L().ws_wind_kind(self.handle).decode()

@@ -115,6 +115,26 @@ def test_sum_keeps_parts_alive_and_propagates_callback_error():
     assert isinstance(e.value.__cause__, RuntimeError)
 
 
+def test_time_shift_moves_the_clock_and_keeps_errors():
+    calls = []
+
+    def cb(t, pos):
+        calls.append(t)
+        return ([t, 0, 0], np.zeros((3, 3)), [1, 0, 0])
+
+    base = ws.Wind.callback(cb)
+    sh = base.time_shift(100.0)
+    assert sh.kind == "time-shift"
+    s = sh.sample(5.0, [0, 0, -10])
+    assert s.wind[0] == pytest.approx(105.0)
+    assert calls[-1] == pytest.approx(105.0)
+    del base                      # kept alive by the shifted field
+    assert sh.sample(0.0, [0, 0, -10]).wind[0] == pytest.approx(100.0)
+    with pytest.raises(ws.WindshearError) as e:
+        ws.Wind.constant([0, 0, 0]).time_shift(float("nan"))
+    assert e.value.code == ws.STATUS["WS_E_NONFINITE"]
+
+
 def test_sum_error_paths():
     with pytest.raises(ws.WindshearError) as e:
         ws.Wind.sum()
