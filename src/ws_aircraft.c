@@ -5,7 +5,7 @@
  * configuration: mass, inertia and geometry from the dissertation's
  * appendix (PA), lift, drag and thrust from the Miele/Bulirsch B727 model,
  * moment and lateral derivatives from the FlightGear 727-230 model
- * (all as collected in shared/reference/aircraft.md, GUESS quality for
+ * (sources in doc/aircraft.md, GUESS quality for
  * many of the latter).  It is NOT the calibrated PA of data/aircraft/; it
  * exists so the core can be tested and demonstrated without data files.
  */

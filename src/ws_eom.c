@@ -10,7 +10,7 @@
  * thrust F_T and its rate.
  *
  * The force equation used here is the dissertation's Eq. 2.2/2.14 written
- * with d(L_BE)/dt = -[omega x] L_BE (reference/equations.md):
+ * with d(L_BE)/dt = -[omega x] L_BE (doc/theory.md section 3):
  *
  *     F_B/m + L_BE g_E = Vdot + omega x V + L_BE Wdot_E              (a)
  *

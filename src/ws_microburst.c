@@ -3,8 +3,8 @@
  * TM-100632, 1988) and Vicroy (NASA TM-104053, 1991), with analytic
  * gradients and dW/dt, the project's continuity-preserving extensions
  * (altitude taper, elliptical stretch, time envelope, drift) and
- * superposition.  Equations: ../shared/reference/wind-models.md sect. 1-2,
- * derivations in doc/theory-wind-models.md.
+ * superposition.  Equations (from the published models, with their
+ * sources) and derivations: doc/theory-wind-models.md.
  *
  * Both models are separable Stokes stream functions psi = F(r) G(z).  In
  * terms of s = r^2 we write the horizontal flow as

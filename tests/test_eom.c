@@ -1,6 +1,6 @@
 /*
  * test_eom.c -- the equations of motion (src/ws_eom.c) against independent
- * formulations written here from the textbook and from equations.md:
+ * formulations written here from the textbook and from doc/theory.md:
  *   - zero wind: the classical constant-wind 6-DOF equations (Etkin form)
  *   - variable wind: an inertial-velocity formulation that needs no wind
  *     derivative at all, integrated side by side for 60 s
@@ -126,7 +126,7 @@ static void textbook_zero_wind(void **st)
     ws_assert_near(xd.euler_rad[0], p + (q * sin(ph) + r * cos(ph)) * tan(th), 1e-15, 1e-12);
     ws_assert_near(xd.euler_rad[1], q * cos(ph) - r * sin(ph), 1e-15, 1e-12);
     ws_assert_near(xd.euler_rad[2], (q * sin(ph) + r * cos(ph)) / cos(th), 1e-15, 1e-12);
-    /* Eq. 2.9 written out (third row corrected, equations.md) */
+    /* Eq. 2.9 written out (third row corrected, doc/theory.md section 5) */
     ws_assert_near(xd.pos_ned_m[0],
                    u_ * cos(th) * cos(ps) + v_ * (sin(ph) * sin(th) * cos(ps) - cos(ph) * sin(ps))
                    + w_ * (cos(ph) * sin(th) * cos(ps) + sin(ph) * sin(ps)), 1e-12, 1e-12);

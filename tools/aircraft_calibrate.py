@@ -9,7 +9,7 @@ script does two things, both in closed form (no iteration):
 1. Conversions of published data to the library's aerodynamic model (the
    form documented above ws_aero_coeffs in include/windshear.h):
    * EJ: the CR-2144 JetStar drag polar CD = CDp + K CL^2 (through the
-     sea-level M 0.23 point, shared/reference/aircraft.md section 2.2) is
+     sea-level M 0.23 point; doc/aircraft.md, EJ) is
      expanded in alpha: CD = (CDp + K CL0^2) + 2 K CL0 CLa a + K CLa^2 a^2.
    * STOL: the UIUC Twin Otter body-axis CX(a), CZ(a) become stability-axis
      CL = -CZ cos a + CX sin a, CD = -CX cos a - CZ sin a, fitted by least
