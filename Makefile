@@ -175,7 +175,8 @@ test: deps
 
 $(BUILD)/tests/%: tests/%.c tests/test_util.h $(STATIC)
 	@mkdir -p $(dir $@)
-	$(CC) $(CFLAGS) $(WS_CFLAGS) $(FEATURE_CFLAGS) $< -o $@ $(STATIC) \
+	$(CC) $(CFLAGS) $(WS_CFLAGS) $(FEATURE_CFLAGS) \
+	    -DWS_TEST_OUTDIR='"$(BUILD)"' $< -o $@ $(STATIC) \
 	    $(LDFLAGS) -lcmocka $(LIBS)
 
 test-c: $(TESTS) $(TOOLS) $(SHARED)

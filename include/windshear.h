@@ -1171,7 +1171,8 @@ typedef struct ws_trim_result {
  * tol after max_iter iterations (err says how far) or the Jacobian is
  * singular (e.g. trimming a surface with no pitch power); WS_E_RANGE for
  * a path that cannot be flown (a wind stronger than V across the path, a
- * descent needing negative thrust, a path needing more than thrust_max_N)
+ * descent needing negative thrust, a path needing more than thrust_max_N
+ * or less than thrust_min_N)
  * or a bad spec value; WS_E_VERSION for
  * a wrong struct_size.  cfg NULL = ws_sim_config_init defaults.  *out is
  * written only on success. */
@@ -1525,7 +1526,9 @@ typedef struct ws_scenario_spec {
     double initial_speed_mps; /* ground speed at brake release (> 0: the
                                  equations need V > 0) (1 m/s)            */
     double thrust_law_speed_mps; /* thrust law to this airspeed, then held
-                                    (65 kt)                              */
+                                    (65 kt); if the engines are not yet
+                                    within 1 % of the roll's limit then
+                                    (a headwind), they go on to it      */
     double rotate_speed_mps;  /* rotation starts (airspeed, 115 kt; CAL:
                                  puts the still-air liftoff near the
                                  5000 ft of Ch. IV-3)                    */
@@ -1608,7 +1611,8 @@ typedef struct ws_scenario_results {
     /* takeoff */
     double liftoff_distance_m, liftoff_airspeed_mps, liftoff_time_s;
     double thrust_ratio_hold; /* F_T / thrust_max_N when the thrust law
-                                 stops (65 kt)                             */
+                                 stops (65 kt), or the roll's limit it
+                                 then goes on to (see thrust_law_speed)  */
     double climb_angle_rad;   /* inertial flight-path angle, mean of the
                                  last 20 s                                 */
     double climb_rate_mps, climb_airspeed_mps, climb_theta_rad;

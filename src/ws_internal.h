@@ -274,4 +274,12 @@ WS_HIDDEN ws_status ws__turb_field_use_simd(ws_wind *wind, int on);
  * matching of Table 4.2 ("pa-to" and "PA" are the PA). */
 WS_HIDDEN int ws__prefix_ci(const char *name, const char *prefix);
 
+/* ---- trim (ws_trim.c) ----------------------------------------------- */
+/* ws_trim; any_thrust = 1 also accepts a trim outside the engine's
+ * thrust_min..thrust_max.  For reference trims whose thrust is never
+ * flown (the takeoff's stabilizer setting for the climb-out). */
+WS_HIDDEN ws_status ws__trim(const ws_aircraft *ac, const ws_sim_config *cfg,
+                             const ws_trim_spec *spec, ws_trim_result *out,
+                             ws_error *err, int any_thrust);
+
 #endif /* WS_INTERNAL_H */

@@ -456,8 +456,8 @@ static ws_status check_spec(const ws_scenario_spec *s, ws_error *err)
             !(s->max_touchdown_sink_mps > 0.0) ||
             !(s->touchdown_short_m >= 0.0) ||
             !(s->cone_min_height_m >= 0.0) ||
-            !(s->ga_pitch_rate_radps > 0.0) ||
-            !(s->ns_threshold1_ps2 > 0.0) || !(s->ns_threshold2_ps2 > 0.0))
+            ((s->classify || s->go_around) && !(s->ga_pitch_rate_radps > 0.0)) ||
+            !(s->ns_threshold1_ps2 >= 0.0) || !(s->ns_threshold2_ps2 >= 0.0))
             return ws__error(err, WS_E_RANGE,
                              "approach limits must be positive");
         if (!(s->ga_pitch1_rad > 0.0 && s->ga_pitch1_rad < 45.0 * DEG) ||

@@ -152,11 +152,22 @@ ws_status ws__takeoff_prepare(ws_scenario *sc, ws_error *err)
     if (p->gear.struct_size == 0)
         ws_gear_init(&p->gear, sc->ac.mass_kg);
     if (!(p->gear.stiffness_Npm > 0.0) || !(p->gear.damping_Nspm >= 0.0) ||
-        !(p->gear.nose_x_m > p->gear.main_x_m) ||
+        !(p->gear.nose_x_m > 0.0) || !(p->gear.main_x_m < 0.0) ||
         !(p->gear.strut_z_m > 0.0) || !(p->gear.mu_roll >= 0.0) ||
         !(p->gear.main_track_m >= 0.0) ||
         !(p->gear.mu_side >= 0.0) || !(p->gear.side_speed_ref_mps >= 0.0))
-        return ws__error(err, WS_E_RANGE, "gear parameters out of range");
+        return ws__error(err, WS_E_RANGE, "gear parameters out of range "
+                         "(need nose_x > 0 > main_x, stiffness > 0, "
+                         "strut_z > 0, friction and damping >= 0)");
+    /* the static compression m g / k must leave the cg above the runway,
+     * else the aircraft starts with its body on the ground */
+    if (!(sc->ac.mass_kg * WS_G0 / p->gear.stiffness_Npm <
+          0.9 * p->gear.strut_z_m))
+        return ws__error(err, WS_E_RANGE, "gear too soft: static "
+                         "compression %.2f m of a %.2f m strut (raise "
+                         "stiffness_Npm)",
+                         sc->ac.mass_kg * WS_G0 / p->gear.stiffness_Npm,
+                         p->gear.strut_z_m);
 
     /* The stabilizer: trimmed for the climb-out reference, a steady climb
      * at rotate_pitch and climb_speed_ref in still air.  theta(gamma) is
@@ -171,12 +182,12 @@ ws_status ws__takeoff_prepare(ws_scenario *sc, ws_error *err)
     g0 = 4.0 * DEG;
     g1 = 7.0 * DEG;
     ts.gamma_rad = g0;
-    if ((rc = ws_trim(&sc->ac, &p->sim, &ts, &tr, err)) != WS_OK)
+    if ((rc = ws__trim(&sc->ac, &p->sim, &ts, &tr, err, 1)) != WS_OK)
         return rc;
     th0 = tr.theta_rad - target;
     for (it = 0; it < 30; it++) {
         ts.gamma_rad = g1;
-        if ((rc = ws_trim(&sc->ac, &p->sim, &ts, &tr, err)) != WS_OK)
+        if ((rc = ws__trim(&sc->ac, &p->sim, &ts, &tr, err, 1)) != WS_OK)
             return rc;
         th1 = tr.theta_rad - target;
         if (fabs(th1) < 1e-7)
@@ -307,10 +318,24 @@ ws_status ws__takeoff_fly(ws_scenario *sc)
         ws__gear_loads(gear, &x, air.wind.wind_ned_mps, &nose_N, &main_N);
 
         /* ---- phase logic -------------------------------------------- */
+        /* "increased through the thrust control law until the aircraft
+         * accelerates to 65 knots of airspeed.  The thrust, which is about
+         * 75 percent of maximum thrust, is then held" (Ch. IV-3).  In still
+         * air the law has brought the engines to the roll's limit by then
+         * (99.9 %) and the thrust is held where it is.  A headwind gives
+         * 65 kt of airspeed before the engines have spooled up (and the
+         * law, which aims at 65 kt, would not spool them further): then
+         * the engines go on to the roll's limit and stay there. */
         if (!held && f.V >= p->thrust_law_speed_mps) {
             held = 1;
-            ap.thrust_mode = WS_THRUST_HOLD;
-            r->thrust_ratio_hold = x.thrust_N / sc->ac.thrust_max_N;
+            if (x.thrust_N >= ap.thrust_max_N -
+                                  0.01 * (ap.thrust_max_N - sc->ac.thrust_min_N)) {
+                ap.thrust_mode = WS_THRUST_HOLD;
+                r->thrust_ratio_hold = x.thrust_N / sc->ac.thrust_max_N;
+            } else {
+                ap.thrust_mode = WS_THRUST_FULL;   /* to ap.thrust_max_N */
+                r->thrust_ratio_hold = ap.thrust_max_N / sc->ac.thrust_max_N;
+            }
         }
         if (!rotating && f.V >= p->rotate_speed_mps) {
             rotating = 1;
@@ -318,8 +343,16 @@ ws_status ws__takeoff_fly(ws_scenario *sc)
             ap.theta_cmd_rad = p->rotate_pitch_rad;
             ap.theta_cmd_rate_radps = p->rotate_rate_radps;
         }
-        if (!airborne && rotating && nose_N == 0.0 && main_N == 0.0) {
+        if (!airborne && nose_N == 0.0 && main_N == 0.0) {
+            /* all wheels off the runway: airborne, also if that comes
+             * before the rotation speed (then the rotation starts now) */
             airborne = 1;
+            if (!rotating) {
+                rotating = 1;
+                mode = 2;
+                ap.theta_cmd_rad = p->rotate_pitch_rad;
+                ap.theta_cmd_rate_radps = p->rotate_rate_radps;
+            }
             /* airborne: Eq. 4.6 with the Table 4.2 takeoff gains, theta_N
              * the 10 deg attitude and Zdot_R the climb of the climb-out
              * reference trim (its sink-rate term damps the phugoid) */

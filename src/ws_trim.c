@@ -349,6 +349,13 @@ ws_status ws_trim(const ws_aircraft *ac, const ws_sim_config *cfg,
                   const ws_trim_spec *spec, ws_trim_result *out,
                   ws_error *err)
 {
+    return ws__trim(ac, cfg, spec, out, err, 0);
+}
+
+ws_status ws__trim(const ws_aircraft *ac, const ws_sim_config *cfg,
+                   const ws_trim_spec *spec, ws_trim_result *out,
+                   ws_error *err, int any_thrust)
+{
     trim_ctx c;
     ws_wind *wind = NULL;
     ws_sim_config defcfg;
@@ -414,11 +421,18 @@ ws_status ws_trim(const ws_aircraft *ac, const ws_sim_config *cfg,
     }
     /* A trim the engine cannot give is no trim: flying it would start
      * the aircraft off its own limits (the thrust is clamped at once). */
-    if (x[2] > ac->thrust_max_N * (1.0 + 1e-9)) {
+    if (!any_thrust && x[2] > ac->thrust_max_N * (1.0 + 1e-9)) {
         rc = ws__error(err, WS_E_RANGE, "no trim: the path needs %.0f N of "
-                       "thrust, above thrust_max %.0f N (airspeed %.3g m/s "
-                       "too high or too low for this aircraft?)", x[2],
-                       ac->thrust_max_N, spec->airspeed_mps);
+                       "thrust, above thrust_max %.0f N (airspeed %.3g m/s, "
+                       "path angle %.2f deg)", x[2], ac->thrust_max_N,
+                       spec->airspeed_mps, spec->gamma_rad * 180.0 / WS_PI);
+        goto done;
+    }
+    if (!any_thrust && x[2] < ac->thrust_min_N * (1.0 - 1e-9)) {
+        rc = ws__error(err, WS_E_RANGE, "no trim: the path needs %.0f N of "
+                       "thrust, below thrust_min %.0f N (descent too steep "
+                       "for idle at %.3g m/s)", x[2], ac->thrust_min_N,
+                       spec->airspeed_mps);
         goto done;
     }
     res.state = st;

@@ -10,6 +10,11 @@
 
 #include "test_util.h"
 
+/* where the tests may write files: the build directory (make passes it) */
+#ifndef WS_TEST_OUTDIR
+#define WS_TEST_OUTDIR "build"
+#endif
+
 #include <locale.h>
 #include <signal.h>
 #include <stdlib.h>
@@ -450,7 +455,7 @@ static void test_csv(void **state)
     char line[4096];
     int32_t n, rows = 0;
     FILE *f;
-    const char *path = "build/test_scenario_traj.csv";
+    const char *path = WS_TEST_OUTDIR "/test_scenario_traj.csv";
     (void)state;
     spec_east(&s, 0.0);
     s.start_height_m = 100.0;
@@ -531,7 +536,7 @@ static void test_csv_locale(void **state)
     int32_t n;
     const double *rows;
     char probe[16];
-    const char *path = "build/test_scenario_locale.csv";
+    const char *path = WS_TEST_OUTDIR "/test_scenario_locale.csv";
     (void)state;
     if (!setlocale(LC_NUMERIC, "de_DE.UTF-8")) {
         skip();
@@ -569,8 +574,8 @@ static void test_csv_failed_write(void **state)
     char line[64];
     void (*oldsig)(int);
     FILE *f;
-    const char *path = "build/test_scenario_fail.csv";
-    const char *tmp = "build/test_scenario_fail.csv.tmp";
+    const char *path = WS_TEST_OUTDIR "/test_scenario_fail.csv";
+    const char *tmp = WS_TEST_OUTDIR "/test_scenario_fail.csv.tmp";
     ws_status rc;
     (void)state;
     spec_east(&s, 0.0);
@@ -672,9 +677,18 @@ static void test_errors(void **state)
         assert_int_equal(ws_scenario_create(&s, &ac, NULL, &sc, &err),
                          WS_E_OPTION);
         spec_east(&s, 0.0);
+        s.classify = 1;
         s.ga_pitch_rate_radps = 0.0;
         assert_int_equal(ws_scenario_create(&s, &ac, NULL, &sc, &err),
                          WS_E_RANGE);
+        /* without go-arounds the go-around rate is unused: accepted, as
+         * are zero N_S thresholds (statistics only) */
+        s.classify = 0;
+        s.go_around = 0;
+        s.ns_threshold1_ps2 = 0.0;
+        ws_assert_ok(ws_scenario_create(&s, &ac, NULL, &sc, &err));
+        ws_scenario_free(sc);
+        sc = NULL;
     }
     spec_east(&s, 0.0);
     s.dt_s = 0.0;

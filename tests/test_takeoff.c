@@ -189,6 +189,85 @@ static void test_headwind_shorter_roll(void **state)
     ws_wind_free(w);
 }
 
+/* A strong headwind shortens the roll further: 65 kt of airspeed come
+ * before the engines have spooled up, and then they go on to the roll's
+ * 75 % (they used to be frozen at 19-47 %, and 20 m/s of headwind ended on
+ * the ground).  Liftoff distance falls monotonically with the headwind. */
+static void test_strong_headwind(void **state)
+{
+    ws_scenario_spec s;
+    ws_scenario_results r[4];
+    ws_aircraft ac = pa_to();
+    int k;
+    (void)state;
+    ws_scenario_spec_init(&s, WS_PHASE_TAKEOFF);
+    s.end_height_m = 100.0 * FT;
+    for (k = 0; k < 4; k++) {
+        double hw = 10.0 * k, e[3];
+        ws_wind *w;
+        e[0] = -hw * cos(0.5 * 3.14159265358979 + s.path.heading_rad);
+        e[1] = -hw * sin(0.5 * 3.14159265358979 + s.path.heading_rad);
+        e[2] = 0.0;
+        ws_assert_ok(ws_wind_create_constant(e, &w, NULL));
+        r[k] = takeoff(&s, w, NULL);
+        ws_wind_free(w);
+        assert_int_equal(r[k].outcome, WS_OUTCOME_CLIMB_OUT);
+        /* held at (or sent on to) the roll's limit */
+        ws_assert_near(r[k].thrust_ratio_hold,
+                       (ac.thrust_min_N + s.takeoff_thrust_max_ratio *
+                        (ac.thrust_max_N - ac.thrust_min_N)) / ac.thrust_max_N,
+                       0.01, 0);
+        if (k > 0)
+            assert_true(r[k].liftoff_distance_m <
+                        0.85 * r[k - 1].liftoff_distance_m);
+    }
+}
+
+/* All wheels off the runway is liftoff, also before the rotation speed:
+ * a rotation speed the aircraft never reaches on the wheels still gives a
+ * liftoff (with its distance and speed) and a climb-out. */
+static void test_liftoff_before_rotation(void **state)
+{
+    ws_scenario_spec s;
+    ws_scenario_results r;
+    (void)state;
+    ws_scenario_spec_init(&s, WS_PHASE_TAKEOFF);
+    s.end_height_m = 100.0 * FT;
+    s.rotate_speed_mps = 250.0 * KT;
+    s.takeoff_runway_m = 20000.0;
+    r = takeoff(&s, NULL, NULL);
+    assert_true(isfinite(r.liftoff_distance_m));
+    assert_true(r.liftoff_airspeed_mps < 250.0 * KT);
+    assert_true(r.liftoff_airspeed_mps > 140.0 * KT);
+    assert_int_equal(r.outcome, WS_OUTCOME_CLIMB_OUT);
+}
+
+/* A weak engine is a result, not an error: the climb-out reference trim
+ * (which sets the stabilizer only; its thrust is never flown) may need
+ * more than thrust_max, and the takeoff still flies and reports. */
+static void test_weak_engine_still_flies(void **state)
+{
+    ws_scenario_spec s;
+    ws_aircraft ac = pa_to();
+    ws_scenario *sc = NULL;
+    ws_scenario_results r;
+    ws_error err;
+    (void)state;
+    ac.thrust_max_N *= 0.6;
+    ws_scenario_spec_init(&s, WS_PHASE_TAKEOFF);
+    s.end_height_m = 100.0 * FT;
+    if (ws_scenario_create(&s, &ac, NULL, &sc, &err) != WS_OK)
+        fail_msg("create: %s", err.message);
+    ws_assert_ok(ws_scenario_run(sc));
+    r.struct_size = sizeof r;
+    ws_assert_ok(ws_scenario_get_results(sc, &r));
+    assert_true(r.outcome == WS_OUTCOME_NO_LIFTOFF ||
+                r.outcome == WS_OUTCOME_CLIMB_OUT ||
+                r.outcome == WS_OUTCOME_GROUND_CONTACT ||
+                r.outcome == WS_OUTCOME_TIME_LIMIT);
+    ws_scenario_free(sc);
+}
+
 static void test_errors(void **state)
 {
     ws_scenario_spec s;
@@ -209,6 +288,23 @@ static void test_errors(void **state)
     s.gear.stiffness_Npm = -1.0;
     assert_int_equal(ws_scenario_create(&s, &ac, NULL, &sc, &err),
                      WS_E_RANGE);
+    /* the header's sign convention, and a strut the weight cannot bottom */
+    ws_scenario_spec_init(&s, WS_PHASE_TAKEOFF);
+    ws_gear_init(&s.gear, ac.mass_kg);
+    s.gear.main_x_m = 1.0;
+    assert_int_equal(ws_scenario_create(&s, &ac, NULL, &sc, &err),
+                     WS_E_RANGE);
+    ws_scenario_spec_init(&s, WS_PHASE_TAKEOFF);
+    ws_gear_init(&s.gear, ac.mass_kg);
+    s.gear.nose_x_m = -0.5;
+    assert_int_equal(ws_scenario_create(&s, &ac, NULL, &sc, &err),
+                     WS_E_RANGE);
+    ws_scenario_spec_init(&s, WS_PHASE_TAKEOFF);
+    ws_gear_init(&s.gear, ac.mass_kg);
+    s.gear.stiffness_Npm = 1e5;
+    assert_int_equal(ws_scenario_create(&s, &ac, NULL, &sc, &err),
+                     WS_E_RANGE);
+    assert_non_null(strstr(err.message, "soft"));
     ws_scenario_spec_init(&s, WS_PHASE_TAKEOFF);
     s.takeoff_thrust_max_ratio = 1.5;
     assert_int_equal(ws_scenario_create(&s, &ac, NULL, &sc, &err),
@@ -229,6 +325,9 @@ int main(void)
         cmocka_unit_test(test_gear_static),
         cmocka_unit_test(test_rolling_friction),
         cmocka_unit_test(test_headwind_shorter_roll),
+        cmocka_unit_test(test_strong_headwind),
+        cmocka_unit_test(test_liftoff_before_rotation),
+        cmocka_unit_test(test_weak_engine_still_flies),
         cmocka_unit_test(test_errors),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);

@@ -48,7 +48,14 @@ static int step_gust_fn(void *ud, double t, const double pos[3],
  * 0.05 automatically (WS_SCENARIO rudder_ydot_scale < 0) */
 static int is_pa_column(const char *n)
 {
-    return (n[0] == 'P' || n[0] == 'p') && (n[1] == 'A' || n[1] == 'a');
+    static const char g[] = "generic";
+    int i;
+    if ((n[0] == 'P' || n[0] == 'p') && (n[1] == 'A' || n[1] == 'a'))
+        return 1;
+    for (i = 0; g[i]; i++)  /* "generic" gets the PA column too */
+        if (n[i] != g[i] && n[i] != g[i] - 32)
+            return 0;
+    return 1;
 }
 
 static void usage(FILE *f)
@@ -66,7 +73,9 @@ static void usage(FILE *f)
         "  --analytic           the analytic field behind the SYNTHETIC "
         "JAWS-like grids,\n"
         "                       flown from 18:47 MDT (as 5AU1847.wsg)\n"
-        "  --analytic-time HHMM start time in that field (e.g. 1850)\n"
+        "  --analytic-time HHMM start time in that field (e.g. 1850; its "
+        "cells live\n"
+        "                       around the 18:45-18:52 snapshots)\n"
         "  --const N,E,D        constant wind, m/s, F_E (down +)\n"
         "  --step-gust X,Y,Z    kt, path frame (tailwind +, toward the "
         "right +, down +):\n"
@@ -297,7 +306,7 @@ int main(int argc, char **argv)
             char *end;
             NEED();
             hhmm = (int)strtol(a, &end, 10);
-            if (*end || hhmm < 0 || hhmm > 2359 || hhmm % 100 > 59) {
+            if (end == a || *end || hhmm < 0 || hhmm > 2359 || hhmm % 100 > 59) {
                 fprintf(stderr, "ws-fly: --analytic-time wants HHMM\n");
                 return 2;
             }
@@ -434,8 +443,8 @@ int main(int argc, char **argv)
     if (phase == WS_PHASE_APPROACH) {
         /* Table 4.1 trim of this aircraft (or of the gains' aircraft) */
         double V, g;
-        if (ws_approach_table41(gains_from ? gains_from : ac.name, &V, &g) ==
-            WS_OK) {
+        if (ws_approach_table41(ac.name, &V, &g) == WS_OK ||
+            (gains_from && ws_approach_table41(gains_from, &V, &g) == WS_OK)) {
             if (!have_airspeed)
                 sp.airspeed_mps = V;
             if (!have_glide)
