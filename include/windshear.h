@@ -1616,6 +1616,12 @@ typedef struct ws_scenario_results {
     double climb_angle_rad;   /* inertial flight-path angle, mean of the
                                  last 20 s                                 */
     double climb_rate_mps, climb_airspeed_mps, climb_theta_rad;
+    double roll_max_offset_m; /* largest distance of a main wheel from the
+                                 centreline on the wheels (takeoff; NaN
+                                 for an approach).  Above the spec's
+                                 runway_half_width_m the roll left the
+                                 side of the runway: reported, not an
+                                 outcome                                  */
 } ws_scenario_results;
 
 typedef struct ws_scenario ws_scenario;

@@ -110,27 +110,6 @@ trim:
     return 1;
 }
 
-/* Numeric attribute values (up to cap).  Returns the count read, 0 if
- * absent or not numeric. */
-static size_t att_doubles(int ncid, int varid, const char *name, double *v,
-                          size_t cap)
-{
-    nc_type type;
-    size_t len;
-    double tmp[16];
-    if (nc_inq_att(ncid, varid, name, &type, &len) != NC_NOERR)
-        return 0;
-    if (type == NC_CHAR || type == NC_STRING || len == 0 ||
-        len > sizeof tmp / sizeof tmp[0])
-        return 0;
-    if (nc_get_att_double(ncid, varid, name, tmp) != NC_NOERR)
-        return 0;
-    if (len > cap)
-        len = cap;
-    memcpy(v, tmp, len * sizeof *v);
-    return len;
-}
-
 static int type_is_numeric(nc_type t)
 {
     switch (t) {
@@ -142,6 +121,31 @@ static int type_is_numeric(nc_type t)
         return 0;
     }
 }
+
+/* A numeric attribute of lo..hi values: returns the count read into v
+ * (v has room for hi), 0 if the attribute is absent, -1 if it is there
+ * but unusable (text, or a count outside lo..hi): a packing or masking
+ * attribute that cannot be applied must not be ignored in silence. */
+/* Largest grid an import accepts: nodes x snapshots per wind component
+ * (2^28: 3.2 GB of float32 u, v, w; JAWS grids are 2e5). */
+#define WS_NC_MAX_VALUES ((size_t)1 << 28)
+#define ATT_MAX 64
+static int att_doubles(int ncid, int varid, const char *name, double *v,
+                       size_t lo, size_t hi)
+{
+    nc_type type;
+    size_t len;
+    double tmp[ATT_MAX];
+    if (nc_inq_att(ncid, varid, name, &type, &len) != NC_NOERR)
+        return 0;
+    if (!type_is_numeric(type) || len < lo || len > hi || len > ATT_MAX)
+        return -1;
+    if (nc_get_att_double(ncid, varid, name, tmp) != NC_NOERR)
+        return -1;
+    memcpy(v, tmp, len * sizeof *v);
+    return (int)len;
+}
+
 
 /* ---- units ---------------------------------------------------------------
  * Factors to SI for the spellings radar and model writers use (Py-ART:
@@ -205,8 +209,12 @@ static double units_time(const char *u)
         const char *rest = u + n;
         while (isspace((unsigned char)*rest))
             rest++;
-        if (strncmp(rest, "since", 5) != 0 ||
-            !(rest[5] == '\0' || isspace((unsigned char)rest[5])))
+        if (strncmp(rest, "since", 5) != 0 || !isspace((unsigned char)rest[5]))
+            return 0.0;
+        rest += 5;
+        while (isspace((unsigned char)*rest))
+            rest++;
+        if (!*rest)   /* "since" needs its reference time (CF 4.4) */
             return 0.0;
     }
     for (i = 0; i < sizeof t / sizeof t[0]; i++)
@@ -377,6 +385,15 @@ static ws_status read_axis(const nc_source *s, int dimid, char want,
     ax->flip = d < 0.0;
     ax->spacing_m = fabs(d);
     ax->origin_m = ax->flip ? c[ax->n - 1] : c[0];
+    {
+        /* our own exports carry the exact spacing: the end-point mean
+         * above can be a few ulp off it, which a .wsg -> .nc -> .wsg
+         * round trip should not add */
+        double sp;
+        if (att_doubles(s->ncid, varid, "ws_spacing_m", &sp, 1, 1) == 1 &&
+            isfinite(sp) && fabs(sp - fabs(d)) <= tol)
+            ax->spacing_m = sp;
+    }
 done:
     free(c);
     return rc;
@@ -412,6 +429,8 @@ static ws_status read_times(const nc_source *s, int tdim, size_t nt,
         int vdim;
         nc_inq_vardimid(s->ncid, varid, &vdim);
         nc_inq_dimlen(s->ncid, vdim, &len);
+        if (tdim >= 0 && vdim != tdim)
+            len = (size_t)-1;   /* a coordinate of another dimension */
     }
     if (!type_is_numeric(type) || ndims > 1 || len != nt)
         return ws__error(s->err, WS_E_FORMAT,
@@ -430,6 +449,34 @@ static ws_status read_times(const nc_source *s, int tdim, size_t nt,
     nc = nc_get_var_double(s->ncid, varid, times);
     if (nc != NC_NOERR)
         return nc_status(s->err, nc, WS_E_FORMAT, name, s->path);
+    {
+        /* a missing time is no time: _FillValue, missing_value, or the
+         * type's default fill when no _FillValue is given */
+        double fill[1], miss[ATT_MAX];
+        int nf = att_doubles(s->ncid, varid, "_FillValue", fill, 1, 1);
+        int nm = att_doubles(s->ncid, varid, "missing_value", miss, 1,
+                             ATT_MAX);
+        size_t k;
+        if (nf < 0 || nm < 0)
+            return ws__error(s->err, WS_E_FORMAT, "%s: time variable '%s' "
+                             "has an unusable _FillValue or missing_value",
+                             s->path, name);
+        if (nf == 0) {
+            nf = 1;
+            fill[0] = type == NC_FLOAT ? (double)NC_FILL_FLOAT
+                    : type == NC_DOUBLE ? NC_FILL_DOUBLE
+                    : type == NC_INT ? (double)NC_FILL_INT
+                    : type == NC_SHORT ? (double)NC_FILL_SHORT : NAN;
+        }
+        for (i = 0; i < nt; i++) {
+            int bad = nf == 1 && times[i] == fill[0];
+            for (k = 0; k < (size_t)nm; k++)
+                bad |= times[i] == miss[k];
+            if (bad)
+                return ws__error(s->err, WS_E_FORMAT, "%s: time[%zu] is "
+                                 "missing (a fill value)", s->path, i);
+        }
+    }
     for (i = 0; i < nt; i++) {
         times[i] *= f;
         if (!isfinite(times[i]))
@@ -453,12 +500,20 @@ typedef struct nc_field {
     char name[NC_MAX_NAME + 1];
     double fill;
     int has_fill;
-    double missing[8];
+    double missing[64];
     size_t nmissing;
     double vmin, vmax;
     double scale, offset; /* unpacked = packed * scale + offset */
     double to_si;         /* unit factor after unpacking */
 } nc_field;
+
+static ws_status bad_att(const nc_source *s, const char *var,
+                         const char *att, const char *want)
+{
+    return ws__error(s->err, WS_E_FORMAT, "%s: variable '%s' has an "
+                     "unusable '%s' attribute (want %s)", s->path, var, att,
+                     want);
+}
 
 static ws_status field_setup(const nc_source *s, int varid,
                              const char *label, int is_dbz, nc_field *fd)
@@ -466,6 +521,7 @@ static ws_status field_setup(const nc_source *s, int varid,
     nc_type type;
     char units[WS_NC_ATT_CAP];
     double r[2];
+    int n;
     memset(fd, 0, sizeof *fd);
     fd->label = label;
     fd->varid = varid;
@@ -494,7 +550,9 @@ static ws_status field_setup(const nc_source *s, int varid,
                              "meters_per_second, knots)", s->path, fd->name,
                              label, units);
     }
-    if (att_doubles(s->ncid, varid, "_FillValue", &fd->fill, 1) == 1) {
+    if ((n = att_doubles(s->ncid, varid, "_FillValue", &fd->fill, 1, 1)) < 0)
+        return bad_att(s, fd->name, "_FillValue", "one number");
+    if (n == 1) {
         fd->has_fill = 1;
     } else if (type != NC_BYTE && type != NC_UBYTE) {
         /* NetCDF's default fill marks never-written values (CF 2.5.1; not
@@ -512,23 +570,33 @@ static ws_status field_setup(const nc_source *s, int varid,
         default: fd->has_fill = 0; break;
         }
     }
-    fd->nmissing = att_doubles(s->ncid, varid, "missing_value", fd->missing,
-                               sizeof fd->missing / sizeof fd->missing[0]);
+    if ((n = att_doubles(s->ncid, varid, "missing_value", fd->missing, 1,
+                         sizeof fd->missing / sizeof fd->missing[0])) < 0)
+        return bad_att(s, fd->name, "missing_value", "1 to 64 numbers");
+    fd->nmissing = (size_t)n;
     fd->vmin = -HUGE_VAL;
     fd->vmax = HUGE_VAL;
-    if (att_doubles(s->ncid, varid, "valid_range", r, 2) == 2) {
+    if ((n = att_doubles(s->ncid, varid, "valid_range", r, 2, 2)) < 0)
+        return bad_att(s, fd->name, "valid_range", "two numbers");
+    if (n == 2) {
         fd->vmin = r[0];
         fd->vmax = r[1];
     } else {
-        if (att_doubles(s->ncid, varid, "valid_min", r, 1) == 1)
+        if ((n = att_doubles(s->ncid, varid, "valid_min", r, 1, 1)) < 0)
+            return bad_att(s, fd->name, "valid_min", "one number");
+        if (n == 1)
             fd->vmin = r[0];
-        if (att_doubles(s->ncid, varid, "valid_max", r, 1) == 1)
+        if ((n = att_doubles(s->ncid, varid, "valid_max", r, 1, 1)) < 0)
+            return bad_att(s, fd->name, "valid_max", "one number");
+        if (n == 1)
             fd->vmax = r[0];
     }
     fd->scale = 1.0;
     fd->offset = 0.0;
-    att_doubles(s->ncid, varid, "scale_factor", &fd->scale, 1);
-    att_doubles(s->ncid, varid, "add_offset", &fd->offset, 1);
+    if (att_doubles(s->ncid, varid, "scale_factor", &fd->scale, 1, 1) < 0)
+        return bad_att(s, fd->name, "scale_factor", "one number");
+    if (att_doubles(s->ncid, varid, "add_offset", &fd->offset, 1, 1) < 0)
+        return bad_att(s, fd->name, "add_offset", "one number");
     if (!isfinite(fd->scale) || !isfinite(fd->offset) || fd->scale == 0.0)
         return ws__error(s->err, WS_E_FORMAT,
                          "%s: variable '%s' has an unusable scale_factor or "
@@ -751,6 +819,13 @@ static ws_status import_open(const nc_source *s, ws_grid **out)
         npts * ax[2].n > SIZE_MAX / sizeof(double))
         return ws__error(s->err, WS_E_FORMAT, "%s: grid too large", path);
     npts *= ax[2].n;
+    /* A NetCDF-4 file of a few hundred kB can declare a grid of 1e9 never
+     * written values; cap what an import may allocate (doc/netcdf.md). */
+    if (npts > WS_NC_MAX_VALUES || nt > WS_NC_MAX_VALUES / npts)
+        return ws__error(s->err, WS_E_RANGE, "%s: %zu nodes x %zu snapshots "
+                         "is more than the import limit of %lu values per "
+                         "component", path, npts, nt,
+                         (unsigned long)WS_NC_MAX_VALUES);
 
     for (k = 0; k < nfields; k++) {
         rc = field_setup(s, varids[k], labels[k], k == 3, &fields[k]);
@@ -952,6 +1027,13 @@ ws_status ws_grid_export_netcdf(const ws_grid *g, const char *path,
     NCX(def_coord(ncid, "x", dim[3], "X", "projection_x_coordinate",
                   "x distance east of the site origin", "m", &vx),
         "define x variable");
+    /* the exact spacings (the coordinates give them only to rounding) */
+    NCX(nc_put_att_double(ncid, vx, "ws_spacing_m", NC_DOUBLE, 1,
+                          &d.spacing_m[0]), "x spacing");
+    NCX(nc_put_att_double(ncid, vy, "ws_spacing_m", NC_DOUBLE, 1,
+                          &d.spacing_m[1]), "y spacing");
+    NCX(nc_put_att_double(ncid, vz, "ws_spacing_m", NC_DOUBLE, 1,
+                          &d.spacing_m[2]), "z spacing");
     NCX(def_field(ncid, "u", dim, "eastward_wind",
                   "eastward (x) component of wind velocity", "m/s", &vf[0]),
         "define u");

@@ -942,6 +942,7 @@ static void results_reset(ws_scenario_results *r, int32_t phase)
     r->liftoff_time_s = r->thrust_ratio_hold = NAN;
     r->climb_angle_rad = r->climb_rate_mps = NAN;
     r->climb_airspeed_mps = r->climb_theta_rad = NAN;
+    r->roll_max_offset_m = NAN;
 }
 
 

@@ -418,6 +418,15 @@ ws_status ws__takeoff_fly(ws_scenario *sc)
             outcome = WS_OUTCOME_NO_LIFTOFF;
             break;
         }
+        /* how far a main wheel gets from the centreline on the wheels:
+         * beyond runway_half_width_m the roll has left the runway's side.
+         * Reported, not an end condition: the dissertation's takeoffs are
+         * judged by their climb, and its runway has no edges. */
+        if (!airborne) {
+            double off = fabs(f.y) + 0.5 * gear->main_track_m;
+            if (isnan(r->roll_max_offset_m) || off > r->roll_max_offset_m)
+                r->roll_max_offset_m = off;
+        }
         if (x.time_s >= sc->time_limit_s) {
             outcome = WS_OUTCOME_TIME_LIMIT;
             break;

@@ -480,9 +480,111 @@ static void test_import_errors(void **state)
     expect_error(make_nc(p, sizeof p, "z_down", "z:positive = \"up\"",
                          "z:positive = \"down\"", NULL),
                  WS_E_FORMAT, "positive down");
+    /* attributes that say how to read the data, in a shape or type that
+     * cannot be applied: refused, not ignored */
+    expect_error(make_nc(p, sizeof p, "scale_text",
+                         "u:units = \"meters_per_second\" ;",
+                         "u:units = \"meters_per_second\" ;\n"
+                         "\t\tu:scale_factor = \"0.01\" ;", NULL),
+                 WS_E_FORMAT, "'scale_factor'");
+    expect_error(make_nc(p, sizeof p, "scale_two",
+                         "u:units = \"meters_per_second\" ;",
+                         "u:units = \"meters_per_second\" ;\n"
+                         "\t\tu:scale_factor = 0.5, 2.0 ;", NULL),
+                 WS_E_FORMAT, "'scale_factor'");
+    expect_error(make_nc(p, sizeof p, "range_three",
+                         "u:units = \"meters_per_second\" ;",
+                         "u:units = \"meters_per_second\" ;\n"
+                         "\t\tu:valid_range = -50.f, 0.f, 50.f ;", NULL),
+                 WS_E_FORMAT, "'valid_range'");
+    /* a long missing_value list is used in full: its 9th value (3, the
+     * first u) marks u[0] missing */
+    expect_error(make_nc(p, sizeof p, "missing_9",
+                         "u:units = \"meters_per_second\" ;",
+                         "u:units = \"meters_per_second\" ;\n"
+                         "\t\tu:missing_value = 101.f, 102.f, 103.f, 104.f, "
+                         "105.f, 106.f, 107.f, 108.f, 3.f ;", NULL),
+                 WS_E_NONFINITE, "first at z=0, y=0, x=0: 3");
+    /* time: a fill value, another dimension, "since" without an epoch */
+    expect_error(make_nc(p, sizeof p, "time_fill", "time = 0, 120 ;",
+                         "time = 0, _ ;", NULL),
+                 WS_E_FORMAT, "time[1] is missing");
+    expect_error(make_nc(p, sizeof p, "time_dim", "double time(time) ;",
+                         "double time(nradar) ;", NULL),
+                 WS_E_FORMAT, "one value per snapshot");
+    expect_error(make_nc(p, sizeof p, "time_noepoch",
+                         "\"seconds since 1982-08-05T18:45:00Z\"",
+                         "\"seconds since \"", NULL),
+                 WS_E_FORMAT, "time variable 'time' has units");
     /* Not NetCDF at all, and no file at all. */
     expect_error(FIXTURE, WS_E_FORMAT, "cannot open as NetCDF");
     expect_error("/nonexistent/dir/none.nc", WS_E_IO, "none.nc");
+}
+
+/* A NetCDF-4 file of a few hundred kB that declares 20000 x 20000 x 2
+ * never-written values: refused before any allocation for them. */
+static void test_import_too_large(void **state)
+{
+    char cdl[256], nc[256], cmd[600];
+    FILE *f;
+    int i;
+    (void)state;
+    NEED_NCGEN();
+    snprintf(cdl, sizeof cdl, "%s/big.cdl", g_dir);
+    snprintf(nc, sizeof nc, "%s/big.nc", g_dir);
+    f = fopen(cdl, "w");
+    assert_non_null(f);
+    fputs("netcdf big {\ndimensions:\n time = 1 ; z = 2 ; y = 20000 ; "
+          "x = 20000 ;\nvariables:\n double time(time) ; time:units = "
+          "\"s\" ;\n float x(x) ; x:units = \"m\" ;\n float y(y) ; "
+          "y:units = \"m\" ;\n float z(z) ; z:units = \"m\" ; "
+          "z:positive = \"up\" ;\n float u(time, z, y, x) ; u:units = "
+          "\"m/s\" ;\n float v(time, z, y, x) ; v:units = \"m/s\" ;\n"
+          " float w(time, z, y, x) ; w:units = \"m/s\" ;\ndata:\n "
+          "time = 0 ;\n z = 0, 100 ;\n x = 0", f);
+    for (i = 1; i < 20000; i++)
+        fprintf(f, ", %d", i * 10);
+    fputs(" ;\n y = 0", f);
+    for (i = 1; i < 20000; i++)
+        fprintf(f, ", %d", i * 10);
+    fputs(" ;\n}\n", f);
+    fclose(f);
+    snprintf(cmd, sizeof cmd, "ncgen -4 -o '%s' '%s'", nc, cdl);
+    if (system(cmd) != 0)
+        fail_msg("ncgen failed on %s", cdl);
+    expect_error(nc, WS_E_RANGE, "import limit");
+}
+
+/* .wsg -> .nc -> .wsg keeps the spacing bit for bit, also where the
+ * end-point mean of the written coordinates is a few ulp off it. */
+static void test_export_spacing_exact(void **state)
+{
+    char q[256];
+    ws_grid_desc d, e;
+    ws_grid *a, *b;
+    (void)state;
+    ws_grid_desc_init(&d);
+    d.nx = 7;
+    d.ny = 3;
+    d.nz = 5;
+    d.nt = 1;
+    d.spacing_m[0] = 0.1;
+    d.spacing_m[1] = 2.0 / 3.0;
+    d.spacing_m[2] = 3.7;
+    d.origin_m[0] = 0.3;
+    {
+        const double t0 = 0.0;
+        ws_assert_ok(ws_grid_create(&d, &t0, &a, NULL));
+    }
+    snprintf(q, sizeof q, "%s/spacing.nc", g_dir);
+    ws_assert_ok(ws_grid_export_netcdf(a, q, NULL));
+    ws_assert_ok(ws_grid_import_netcdf(q, &b, NULL));
+    ws_grid_desc_init(&e);
+    ws_assert_ok(ws_grid_get_desc(b, &e));
+    assert_memory_equal(d.spacing_m, e.spacing_m, sizeof d.spacing_m);
+    assert_memory_equal(d.origin_m, e.origin_m, sizeof d.origin_m);
+    ws_grid_free(a);
+    ws_grid_free(b);
 }
 
 static void test_import_null(void **state)
@@ -749,6 +851,8 @@ int main(void)
         cmocka_unit_test(test_import_3d),
         cmocka_unit_test(test_import_errors),
         cmocka_unit_test(test_import_null),
+        cmocka_unit_test(test_import_too_large),
+        cmocka_unit_test(test_export_spacing_exact),
         cmocka_unit_test(test_export_round_trip),
         cmocka_unit_test(test_export_keeps_storage),
         cmocka_unit_test(test_export_errors),

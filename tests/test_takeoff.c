@@ -242,6 +242,34 @@ static void test_liftoff_before_rotation(void **state)
     assert_int_equal(r.outcome, WS_OUTCOME_CLIMB_OUT);
 }
 
+/* The roll's largest main-wheel offset from the centreline: in still air
+ * the aircraft stays on it, so the offset is half the main-gear track; a
+ * 15 m/s crosswind pushes it further (and is reported, not an outcome). */
+static void test_roll_offset(void **state)
+{
+    ws_scenario_spec s;
+    ws_scenario_results r0, r1;
+    ws_aircraft ac = pa_to();
+    ws_gear g;
+    ws_wind *w;
+    double e[3];
+    (void)state;
+    ws_scenario_spec_init(&s, WS_PHASE_TAKEOFF);
+    s.end_height_m = 100.0 * FT;
+    ws_gear_init(&g, ac.mass_kg);
+    r0 = takeoff(&s, NULL, NULL);
+    ws_assert_near(r0.roll_max_offset_m, 0.5 * g.main_track_m, 0.05, 0);
+    /* crosswind: normal to the track azimuth pi/2 + theta */
+    e[0] = -15.0 * sin(0.5 * 3.14159265358979 + s.path.heading_rad);
+    e[1] = 15.0 * cos(0.5 * 3.14159265358979 + s.path.heading_rad);
+    e[2] = 0.0;
+    ws_assert_ok(ws_wind_create_constant(e, &w, NULL));
+    r1 = takeoff(&s, w, NULL);
+    ws_wind_free(w);
+    assert_true(r1.roll_max_offset_m > r0.roll_max_offset_m + 1.0);
+    assert_true(isfinite(r1.liftoff_distance_m));
+}
+
 /* A weak engine is a result, not an error: the climb-out reference trim
  * (which sets the stabilizer only; its thrust is never flown) may need
  * more than thrust_max, and the takeoff still flies and reports. */
@@ -328,6 +356,7 @@ int main(void)
         cmocka_unit_test(test_strong_headwind),
         cmocka_unit_test(test_liftoff_before_rotation),
         cmocka_unit_test(test_weak_engine_still_flies),
+        cmocka_unit_test(test_roll_offset),
         cmocka_unit_test(test_errors),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);

@@ -220,6 +220,11 @@ static void print_results(const ws_scenario_results *r,
                r->climb_airspeed_mps / KT, r->climb_theta_rad / DEG);
         printf("min height %.0f ft after first passing 50 ft\n",
                r->min_height_m / FT);
+        printf("roll       main wheels up to %.0f ft from the centreline "
+               "(runway half-width %.0f ft)%s\n",
+               r->roll_max_offset_m / FT, sp->runway_half_width_m / FT,
+               r->roll_max_offset_m > sp->runway_half_width_m
+                   ? ": OFF THE SIDE OF THE RUNWAY" : "");
     }
     printf("F-factor   peak %.3f, 1 km mean peak %.3f\n", r->ffactor_peak,
            r->ffactor_1km_peak);

@@ -252,7 +252,7 @@ static void csv_header(FILE *fp)
             "sd_dWzdx,sd_dWzdz,end_time_s,end_x_m,end_height_m,min_height_m,"
             "liftoff_distance_ft,liftoff_airspeed_kt,climb_angle_deg,"
             "climb_rate_fpm,to_min_climb_fpm,to_height_loss_ft,to_climb_ratio,"
-            "to_class\n");
+            "to_class,roll_max_offset_ft\n");
 }
 
 static void csv_row(FILE *fp, const flight *f)
@@ -264,7 +264,7 @@ static void csv_row(FILE *fp, const flight *f)
             "%.3f,%.3f,%.3f,%.3f,%.2f,"
             "%.5f,%.5f,%.4e,%.4f,%.4f,"
             "%d,%.4f,%.4f,%.4f,%.4f,%.4f,%.5f,%.4f,%.5f,%.5f,%.5f,%.5f,"
-            "%.2f,%.1f,%.2f,%.2f,%.1f,%.2f,%.3f,%.1f,%.1f,%.2f,%.3f,%s\n",
+            "%.2f,%.1f,%.2f,%.2f,%.1f,%.2f,%.3f,%.1f,%.1f,%.2f,%.3f,%s,%.1f\n",
             f->study, f->path, f->variant, f->aircraft, f->index, f->z0_ft,
             f->heading_deg, f->seed, (int)f->st, ws_outcome_name(r->outcome),
             ws_severity_name(r->severity), r->left_cone,
@@ -281,7 +281,8 @@ static void csv_row(FILE *fp, const flight *f)
             r->liftoff_distance_m / FT, r->liftoff_airspeed_mps / KT,
             r->climb_angle_rad / DEG, r->climb_rate_mps / FT * 60.0,
             f->to_min_climb_mps / FT * 60.0, f->to_height_loss_m / FT,
-            f->to_climb_ratio, f->to_class[0] ? f->to_class : "-");
+            f->to_climb_ratio, f->to_class[0] ? f->to_class : "-",
+            r->roll_max_offset_m / FT);
 }
 
 static void write_csv(const ctx *c, const char *name, const flight *fl,
@@ -467,18 +468,25 @@ static void study_table52(ctx *c)
     for (i = 0; i < N; i++)
         classify_takeoff(&fl[i], &fl[4]);
     printf("\nTable 5.2 (PA takeoff, SYNTHETIC 5AU1847-like field)\n");
-    printf("%-4s %-9s %6s  %-9s %-12s %9s %9s %9s %10s  %s\n", "path",
+    printf("%-4s %-9s %6s  %-9s %-12s %9s %9s %9s %10s %8s  %s\n", "path",
            "variant", "z0[ft]", "ours", "dissertation", "liftoff", "h-loss",
-           "climb/", "min climb", "outcome");
-    printf("%-4s %-9s %6s  %-9s %-12s %9s %9s %9s %10s\n", "", "", "", "", "",
-           "[ft]", "[ft]", "still", "[ft/min]");
+           "climb/", "min climb", "off CL", "outcome");
+    printf("%-4s %-9s %6s  %-9s %-12s %9s %9s %9s %10s %8s\n", "", "", "", "",
+           "", "[ft]", "[ft]", "still", "[ft/min]", "[ft]");
     for (i = 0; i < N; i++)
-        printf("%-4s %-9s %6.0f  %-9s %-12s %9.0f %9.1f %9.2f %10.0f  %s\n",
+        printf("%-4s %-9s %6.0f  %-9s %-12s %9.0f %9.1f %9.2f %10.0f %7.0f%s"
+               "  %s\n",
                fl[i].path, fl[i].variant, fl[i].z0_ft, fl[i].to_class,
                i < 4 ? diss[i] : "-", fl[i].r.liftoff_distance_m / FT,
                fl[i].to_height_loss_m / FT, fl[i].to_climb_ratio,
                fl[i].to_min_climb_mps / FT * 60.0,
+               fl[i].r.roll_max_offset_m / FT,
+               fl[i].r.roll_max_offset_m >
+                       fl[i].job.spec.runway_half_width_m ? "!" : " ",
                ws_outcome_name(fl[i].r.outcome));
+    printf("(off CL: largest main-wheel distance from the centreline on the "
+           "roll; ! = beyond the %.0f ft half-width, off the runway's side)\n",
+           fl[0].job.spec.runway_half_width_m / FT);
     write_csv(c, "table52.csv", fl, N);
     write_traj(c, "table52_traj.csv", fl, N);
     free_flights(fl, N);

@@ -591,7 +591,8 @@ class ws_scenario_results(Structure):
                 ("climb_angle_rad", c_double),
                 ("climb_rate_mps", c_double),
                 ("climb_airspeed_mps", c_double),
-                ("climb_theta_rad", c_double)]
+                ("climb_theta_rad", c_double),
+                ("roll_max_offset_m", c_double)]
 
 
 # ---- STUDY section
