@@ -71,7 +71,12 @@ WS_HIDDEN void ws__scn_ffactor_1km(const ws__traj *t, double *out_peak);
 WS_HIDDEN ws_status ws__takeoff_prepare(ws_scenario *sc, ws_error *err);
 WS_HIDDEN ws_status ws__takeoff_fly(ws_scenario *sc);
 /* Gear forces (spring-damper legs, friction) added to the built-in model;
- * user_data is a const ws_gear *. */
+ * user_data is a const ws__gear_ctx *: the gear and the nose-wheel
+ * steering angle the takeoff's ground law sets each frame. */
+typedef struct ws__gear_ctx {
+    const ws_gear *gear;
+    double nose_steer_rad;   /* + turns the nose wheel to the right */
+} ws__gear_ctx;
 WS_HIDDEN int ws__gear_force(void *user_data, const ws_force_in *in,
                              ws_force_out *out);
 /* Normal force of the two legs at a state (N, >= 0), for liftoff tests. */

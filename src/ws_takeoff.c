@@ -23,8 +23,8 @@ typedef struct leg_out {
 /* One leg at body point r = (x, y, strut_z) with stiffness k, damping c.
  * The runway is the plane Z_E = 0.  VE: inertial velocity of the cg. */
 static void leg_force(const ws_gear *g, double x_leg, double y_leg, double k,
-                      double c, const ws_state *st, const double L[9],
-                      const double VE[3], leg_out *o)
+                      double c, double steer, const ws_state *st,
+                      const double L[9], const double VE[3], leg_out *o)
 {
     double r[3], rE[3], wr[3], vP[3], pz, comp, N, hx[2], hl, lat[2];
     double vroll, vside, FE[3], FB[3];
@@ -54,6 +54,11 @@ static void leg_force(const ws_gear *g, double x_leg, double y_leg, double k,
         return;
     hx[0] /= hl;
     hx[1] /= hl;
+    if (steer != 0.0) { /* a steered wheel rolls along heading + steer */
+        double cs = cos(steer), sn = sin(steer), h0 = hx[0];
+        hx[0] = h0 * cs - hx[1] * sn;
+        hx[1] = hx[1] * cs + h0 * sn;
+    }
     lat[0] = -hx[1];
     lat[1] = hx[0];
     vroll = vP[0] * hx[0] + vP[1] * hx[1];
@@ -85,8 +90,8 @@ static double nose_share(const ws_gear *g)
 }
 
 /* legs: 0 nose, 1 left main, 2 right main */
-static void gear_all(const ws_gear *g, const ws_state *st, const double W[3],
-                     leg_out legs[3])
+static void gear_all(const ws_gear *g, double steer, const ws_state *st,
+                     const double W[3], leg_out legs[3])
 {
     double L[9], VE[3], fn = nose_share(g), ht = 0.5 * g->main_track_m;
     ws_dcm_body_from_ned(st->euler_rad, L);
@@ -95,23 +100,24 @@ static void gear_all(const ws_gear *g, const ws_state *st, const double W[3],
     VE[1] += W[1];
     VE[2] += W[2];
     leg_force(g, g->nose_x_m, 0.0, g->stiffness_Npm * fn,
-              g->damping_Nspm * fn, st, L, VE, &legs[0]);
+              g->damping_Nspm * fn, steer, st, L, VE, &legs[0]);
     leg_force(g, g->main_x_m, -ht, 0.5 * g->stiffness_Npm * (1.0 - fn),
-              0.5 * g->damping_Nspm * (1.0 - fn), st, L, VE, &legs[1]);
+              0.5 * g->damping_Nspm * (1.0 - fn), 0.0, st, L, VE, &legs[1]);
     leg_force(g, g->main_x_m, ht, 0.5 * g->stiffness_Npm * (1.0 - fn),
-              0.5 * g->damping_Nspm * (1.0 - fn), st, L, VE, &legs[2]);
+              0.5 * g->damping_Nspm * (1.0 - fn), 0.0, st, L, VE, &legs[2]);
 }
 
 int ws__gear_force(void *user_data, const ws_force_in *in,
                    ws_force_out *out)
 {
-    const ws_gear *g = user_data;
+    const ws__gear_ctx *gc = user_data;
     leg_out legs[3];
     int rc, i, j;
     rc = ws_force_builtin(NULL, in, out);
     if (rc != 0)
         return rc;
-    gear_all(g, in->state, in->air->wind.wind_ned_mps, legs);
+    gear_all(gc->gear, gc->nose_steer_rad, in->state,
+             in->air->wind.wind_ned_mps, legs);
     for (j = 0; j < 3; j++)
         for (i = 0; i < 3; i++) {
             out->force_body_N[i] += legs[j].force_body_N[i];
@@ -125,7 +131,7 @@ void ws__gear_loads(const ws_gear *g, const ws_state *x,
                     double *main_N)
 {
     leg_out legs[3];
-    gear_all(g, x, wind_ned_mps, legs);
+    gear_all(g, 0.0, x, wind_ned_mps, legs);
     if (nose_N)
         *nose_N = legs[0].normal_N;
     if (main_N)
@@ -214,6 +220,21 @@ ws_status ws__takeoff_prepare(ws_scenario *sc, ws_error *err)
     return WS_OK;
 }
 
+/* Nose-wheel steering on the roll (see the flight loop). */
+#define GS_DIST 200.0             /* m to regain the centreline      */
+#define GS_LEAD 2.0               /* s of side speed led             */
+#define GS_GAIN 1.5               /* wheel angle per heading error   */
+#define GS_MAX (7.0 * WS_PI / 180.0) /* steering limit at speed       */
+
+static double wrap_angle(double a)
+{
+    while (a > WS_PI)
+        a -= 2.0 * WS_PI;
+    while (a < -WS_PI)
+        a += 2.0 * WS_PI;
+    return a;
+}
+
 /* ---- the flight ------------------------------------------------------- */
 ws_status ws__takeoff_fly(ws_scenario *sc)
 {
@@ -232,6 +253,7 @@ ws_status ws__takeoff_fly(ws_scenario *sc)
     ws__frame f;
     ws_error err;
     ws_status rc;
+    ws__gear_ctx gctx;
     double row[WS_TRAJ_NCOLS], W[3] = {0.0, 0.0, 0.0}, L[9], VA[3];
     r->min_height_m = NAN;
     double h_static, liftoff_h = 0.0;
@@ -243,8 +265,9 @@ ws_status ws__takeoff_fly(ws_scenario *sc)
         ws__scn_fail(sc, "sim: %s", err.message);
         return rc;
     }
-    if ((rc = ws_sim_set_force_model(sim, ws__gear_force,
-                                     (void *)gear)) != WS_OK) {
+    gctx.gear = gear;
+    gctx.nose_steer_rad = 0.0;
+    if ((rc = ws_sim_set_force_model(sim, ws__gear_force, &gctx)) != WS_OK) {
         ws__scn_fail(sc, "gear force model: %s", ws_strerror(rc));
         ws_sim_free(sim);
         return rc;
@@ -377,6 +400,21 @@ ws_status ws__takeoff_fly(ws_scenario *sc)
                      : f.zdot; /* on the ground: attitude only */
         in.side_speed_mps = f.ydot;
         in.side_speed_ref_mps = yr;
+        /* Nose-wheel steering while the nose wheel rolls: a heading
+         * command that brings the cg back to the centreline over about
+         * GS_DIST m (led by GS_LEAD s of side speed), the wheel turned
+         * GS_GAIN times the heading error, within +-GS_MAX.  The rudder
+         * law alone, with its airborne calibration, let crosswinds carry
+         * the main wheels off a 45 m runway (doc/validation.md). */
+        if (!rotating && nose_N > 0.0) {
+            double dpsi = wrap_angle(x.euler_rad[2] - sc->psi_track);
+            double hcmd = -atan((f.y + GS_LEAD * f.ydot) / GS_DIST);
+            double st = GS_GAIN * (hcmd - dpsi);
+            gctx.nose_steer_rad = st > GS_MAX ? GS_MAX
+                                              : (st < -GS_MAX ? -GS_MAX : st);
+        } else {
+            gctx.nose_steer_rad = 0.0;
+        }
         memcpy(in.euler_rad, x.euler_rad, sizeof in.euler_rad);
         in.airspeed_mps = f.V;
         in.airspeed_dot_mps2 = f.Vdot;

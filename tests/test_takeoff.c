@@ -147,7 +147,12 @@ static void test_rolling_friction(void **state)
     ws_sim_config_init(&cfg);
     ws_gear_init(&g, ac.mass_kg);
     ws_assert_ok(ws_sim_create(&cfg, &ac, NULL, &sim, &err));
-    ws_assert_ok(ws_sim_set_force_model(sim, ws__gear_force, &g));
+    {
+        static ws__gear_ctx gc;   /* outlives the sim in this test */
+        gc.gear = &g;
+        gc.nose_steer_rad = 0.0;
+        ws_assert_ok(ws_sim_set_force_model(sim, ws__gear_force, &gc));
+    }
     h = g.strut_z_m - ac.mass_kg * WS_G0 / g.stiffness_Npm;
     memset(&x, 0, sizeof x);
     memset(&u, 0, sizeof u);
@@ -244,7 +249,8 @@ static void test_liftoff_before_rotation(void **state)
 
 /* The roll's largest main-wheel offset from the centreline: in still air
  * the aircraft stays on it, so the offset is half the main-gear track; a
- * 15 m/s crosswind pushes it further (and is reported, not an outcome). */
+ * steady 15 m/s (29 kt) crosswind pushes it further, and the nose-wheel
+ * steering keeps it on the 45 m runway (without steering: 167 m off). */
 static void test_roll_offset(void **state)
 {
     ws_scenario_spec s;
@@ -267,6 +273,7 @@ static void test_roll_offset(void **state)
     r1 = takeoff(&s, w, NULL);
     ws_wind_free(w);
     assert_true(r1.roll_max_offset_m > r0.roll_max_offset_m + 1.0);
+    assert_true(r1.roll_max_offset_m < s.runway_half_width_m);
     assert_true(isfinite(r1.liftoff_distance_m));
 }
 
