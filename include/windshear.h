@@ -1445,7 +1445,8 @@ WS_API ws_status ws_path_preset(const char *name, int32_t phase,
 /* Ground/gear model for the takeoff roll: three legs (nose on the
  * centreline, two mains) as spring-dampers normal to the runway plane
  * Z_E = 0, rolling friction along the wheel's heading, a saturating
- * cornering force across it. */
+ * cornering force across it.  The takeoff steers the nose wheel toward
+ * the centreline while it rolls (doc/theory-control.md section 6). */
 typedef struct ws_gear {
     uint32_t struct_size;     /* set by ws_gear_init                     */
     int32_t reserved_;
