@@ -221,8 +221,8 @@ ws_status ws__takeoff_prepare(ws_scenario *sc, ws_error *err)
 }
 
 /* Nose-wheel steering on the roll (see the flight loop). */
-#define GS_DIST 200.0             /* m to regain the centreline      */
-#define GS_LEAD 2.0               /* s of side speed led             */
+#define GS_DIST 100.0             /* m to regain the centreline      */
+#define GS_LEAD 4.0               /* s of side speed led             */
 #define GS_GAIN 1.5               /* wheel angle per heading error   */
 #define GS_MAX (7.0 * WS_PI / 180.0) /* steering limit at speed       */
 
@@ -400,20 +400,24 @@ ws_status ws__takeoff_fly(ws_scenario *sc)
                      : f.zdot; /* on the ground: attitude only */
         in.side_speed_mps = f.ydot;
         in.side_speed_ref_mps = yr;
-        /* Nose-wheel steering while the nose wheel rolls: a heading
-         * command that brings the cg back to the centreline over about
-         * GS_DIST m (led by GS_LEAD s of side speed), the wheel turned
-         * GS_GAIN times the heading error, within +-GS_MAX.  The rudder
-         * law alone, with its airborne calibration, let crosswinds carry
-         * the main wheels off a 45 m runway (doc/validation.md). */
-        if (!rotating && nose_N > 0.0) {
+        /* Ground steering: a heading command that brings the cg back to
+         * the centreline over about GS_DIST m (led by GS_LEAD s of side
+         * speed); the nose wheel, while loaded, turned GS_GAIN times the
+         * heading error within +-GS_MAX, and the rudder's heading term
+         * aimed at it until liftoff.  The rudder law alone, with its
+         * airborne calibration, let crosswinds carry the main wheels off
+         * a 45 m runway (doc/validation.md, Table 5.2). */
+        {
             double dpsi = wrap_angle(x.euler_rad[2] - sc->psi_track);
             double hcmd = -atan((f.y + GS_LEAD * f.ydot) / GS_DIST);
             double st = GS_GAIN * (hcmd - dpsi);
-            gctx.nose_steer_rad = st > GS_MAX ? GS_MAX
-                                              : (st < -GS_MAX ? -GS_MAX : st);
-        } else {
-            gctx.nose_steer_rad = 0.0;
+            gctx.nose_steer_rad = nose_N <= 0.0 ? 0.0
+                                  : st > GS_MAX ? GS_MAX
+                                  : (st < -GS_MAX ? -GS_MAX : st);
+            /* on the wheels the rudder's heading term aims at the same
+             * heading command; airborne it holds the track */
+            ap.psi_ref_rad = airborne ? sc->psi_track
+                                      : wrap_angle(sc->psi_track + hcmd);
         }
         memcpy(in.euler_rad, x.euler_rad, sizeof in.euler_rad);
         in.airspeed_mps = f.V;

@@ -250,7 +250,7 @@ static void test_liftoff_before_rotation(void **state)
 /* The roll's largest main-wheel offset from the centreline: in still air
  * the aircraft stays on it, so the offset is half the main-gear track; a
  * steady 15 m/s (29 kt) crosswind pushes it further, and the nose-wheel
- * steering keeps it on the 45 m runway (without steering: 167 m off). */
+ * steering keeps it on the 45 m runway (5 m off; without it: 167 m). */
 static void test_roll_offset(void **state)
 {
     ws_scenario_spec s;
