@@ -156,12 +156,7 @@ static double air_density(const ws__eom *e, double height_m, ws_status *rc)
     double rho = 0.0;
     if (cfg->density_mode == WS_DENSITY_CONSTANT)
         return cfg->density_kgpm3;
-    if (e->isa)
-        *rc = ws__isa_table_rho(e->isa, cfg->field_elevation_m + height_m,
-                                &rho);
-    else
-        *rc = ws_atmosphere_isa(cfg->field_elevation_m + height_m, &rho, NULL,
-                                NULL, NULL);
+    *rc = ws__isa_table_rho(e->isa, cfg->field_elevation_m + height_m, &rho);
     return rho;
 }
 

@@ -15,7 +15,7 @@ typedef struct ws__eom {
     const ws_wind *wind;          /* NULL = still air */
     ws_force_fn force;
     void *force_ud;
-    const ws__isa_table *isa;     /* density table; NULL = ws_atmosphere_isa */
+    const ws__isa_table *isa;     /* the sim's density table (ws_atmos.c) */
     double thrust_dir[2];         /* cos, sin of the thrust incidence */
     double inv_mass;              /* 1 / m, 1/kg                      */
     double inv_inertia[4];        /* Izz/D, Izx/D, Ixx/D, 1/Iyy with
