@@ -33,6 +33,10 @@ WS_CFLAGS = -std=c99 $(WS_WARN) -Iinclude -Isrc -fPIC -fvisibility=hidden \
 
 VERSION := $(shell sed -n 's/^\#define WS_VERSION_STRING "\(.*\)"/\1/p' include/windshear.h)
 MAJOR   := $(firstword $(subst ., ,$(VERSION)))
+MINOR   := $(word 2,$(subst ., ,$(VERSION)))
+# Before 1.0 every minor version may change the ABI (structs grow), so the
+# soname carries it: libwindshear.so.0.2; from 1.0 on, the major alone.
+ABI     := $(if $(filter 0,$(MAJOR)),$(MAJOR).$(MINOR),$(MAJOR))
 
 # ---- optional features ----------------------------------------------------
 # NetCDF-C ships netcdf.pc.
@@ -81,7 +85,7 @@ endif
 LIB_OBJS  := $(patsubst src/%.c,$(BUILD)/obj/%.o,$(LIB_SRCS))
 STATIC    := $(BUILD)/libwindshear.a
 SHARED    := $(BUILD)/libwindshear.so.$(VERSION)
-SONAME    := libwindshear.so.$(MAJOR)
+SONAME    := libwindshear.so.$(ABI)
 LIBS      := $(FEATURE_LIBS) -lm -lpthread
 
 TOOL_SRCS := $(wildcard tools/*.c)

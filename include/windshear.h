@@ -56,14 +56,19 @@ extern "C" {
 #endif
 
 /* ------------------------------------------------------------------------
- * Version.  The Makefile parses WS_VERSION_STRING for the soname.
+ * Version.  The Makefile parses WS_VERSION_STRING for the soname.  Before
+ * 1.0 a minor version may change the ABI (structs grow; struct_size
+ * checks refuse an old layout, and arrays such as ws_sweep_run's out[]
+ * must be sized with this header), so the soname is libwindshear.so.0.MINOR.
+ * 0.2: ws_scenario_results.roll_max_offset_m; ws_wind_create_time_shift,
+ * ws_approach_table41.
  * ---------------------------------------------------------------------- */
 #define WS_VERSION_MAJOR 0
-#define WS_VERSION_MINOR 1
+#define WS_VERSION_MINOR 2
 #define WS_VERSION_PATCH 0
 #define WS_VERSION_NUMBER \
     (WS_VERSION_MAJOR * 10000 + WS_VERSION_MINOR * 100 + WS_VERSION_PATCH)
-#define WS_VERSION_STRING "0.1.0"
+#define WS_VERSION_STRING "0.2.0"
 
 WS_API int32_t ws_version_number(void);       /* == WS_VERSION_NUMBER */
 WS_API const char *ws_version_string(void);   /* static, never NULL */

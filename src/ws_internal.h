@@ -282,4 +282,10 @@ WS_HIDDEN ws_status ws__trim(const ws_aircraft *ac, const ws_sim_config *cfg,
                              const ws_trim_spec *spec, ws_trim_result *out,
                              ws_error *err, int any_thrust);
 
+/* ---- sims (ws_sim.c) ------------------------------------------------ */
+/* The force model's own parameters changed between steps (e.g. the
+ * takeoff's nose-wheel steering): CVODE's history is stale, Case B's is
+ * not.  NULL is a no-op. */
+WS_HIDDEN void ws__sim_force_changed(ws_sim *s);
+
 #endif /* WS_INTERNAL_H */

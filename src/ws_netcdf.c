@@ -122,13 +122,32 @@ static int type_is_numeric(nc_type t)
     }
 }
 
+/* Largest grid an import accepts: nodes x snapshots per wind component
+ * (2^28: 3.2 GB of float32 u, v, w; JAWS grids are 2e5).  Every axis has
+ * at least 2 points, so no single axis may exceed a quarter of it. */
+#define WS_NC_MAX_VALUES ((size_t)1 << 28)
+
+/* NetCDF's default fill of a type, which marks never-written values
+ * (CF 2.5.1; not applied to bytes): 1 and *fill, or 0. */
+static int default_fill(nc_type type, double *fill)
+{
+    switch (type) {
+    case NC_SHORT: *fill = NC_FILL_SHORT; return 1;
+    case NC_INT: *fill = NC_FILL_INT; return 1;
+    case NC_FLOAT: *fill = NC_FILL_FLOAT; return 1;
+    case NC_DOUBLE: *fill = NC_FILL_DOUBLE; return 1;
+    case NC_USHORT: *fill = NC_FILL_USHORT; return 1;
+    case NC_UINT: *fill = NC_FILL_UINT; return 1;
+    case NC_INT64: *fill = (double)NC_FILL_INT64; return 1;
+    case NC_UINT64: *fill = (double)NC_FILL_UINT64; return 1;
+    default: return 0;
+    }
+}
+
 /* A numeric attribute of lo..hi values: returns the count read into v
  * (v has room for hi), 0 if the attribute is absent, -1 if it is there
  * but unusable (text, or a count outside lo..hi): a packing or masking
  * attribute that cannot be applied must not be ignored in silence. */
-/* Largest grid an import accepts: nodes x snapshots per wind component
- * (2^28: 3.2 GB of float32 u, v, w; JAWS grids are 2e5). */
-#define WS_NC_MAX_VALUES ((size_t)1 << 28)
 #define ATT_MAX 64
 static int att_doubles(int ncid, int varid, const char *name, double *v,
                        size_t lo, size_t hi)
@@ -323,6 +342,10 @@ static ws_status read_axis(const nc_source *s, int dimid, char want,
         return ws__error(s->err, WS_E_FORMAT,
                          "%s: coordinate variable '%s' is not on dimension "
                          "'%s'", path, ax->dim, ax->dim);
+    if (ax->n > WS_NC_MAX_VALUES / 4)   /* before reading the coordinate */
+        return ws__error(s->err, WS_E_RANGE, "%s: axis '%s' has %zu points, "
+                         "more than the import limit allows", path, ax->dim,
+                         ax->n);
     if (ax->n < 2 || ax->n > (size_t)INT32_MAX)
         return ws__error(s->err, WS_E_FORMAT,
                          "%s: %c axis '%s' has %zu points; a grid needs at "
@@ -461,13 +484,8 @@ static ws_status read_times(const nc_source *s, int tdim, size_t nt,
             return ws__error(s->err, WS_E_FORMAT, "%s: time variable '%s' "
                              "has an unusable _FillValue or missing_value",
                              s->path, name);
-        if (nf == 0) {
-            nf = 1;
-            fill[0] = type == NC_FLOAT ? (double)NC_FILL_FLOAT
-                    : type == NC_DOUBLE ? NC_FILL_DOUBLE
-                    : type == NC_INT ? (double)NC_FILL_INT
-                    : type == NC_SHORT ? (double)NC_FILL_SHORT : NAN;
-        }
+        if (nf == 0)
+            nf = default_fill(type, &fill[0]);
         for (i = 0; i < nt; i++) {
             int bad = nf == 1 && times[i] == fill[0];
             for (k = 0; k < (size_t)nm; k++)
@@ -552,24 +570,10 @@ static ws_status field_setup(const nc_source *s, int varid,
     }
     if ((n = att_doubles(s->ncid, varid, "_FillValue", &fd->fill, 1, 1)) < 0)
         return bad_att(s, fd->name, "_FillValue", "one number");
-    if (n == 1) {
+    if (n == 1)
         fd->has_fill = 1;
-    } else if (type != NC_BYTE && type != NC_UBYTE) {
-        /* NetCDF's default fill marks never-written values (CF 2.5.1; not
-         * applied to bytes). */
-        fd->has_fill = 1;
-        switch (type) {
-        case NC_SHORT: fd->fill = NC_FILL_SHORT; break;
-        case NC_INT: fd->fill = NC_FILL_INT; break;
-        case NC_FLOAT: fd->fill = NC_FILL_FLOAT; break;
-        case NC_DOUBLE: fd->fill = NC_FILL_DOUBLE; break;
-        case NC_USHORT: fd->fill = NC_FILL_USHORT; break;
-        case NC_UINT: fd->fill = NC_FILL_UINT; break;
-        case NC_INT64: fd->fill = (double)NC_FILL_INT64; break;
-        case NC_UINT64: fd->fill = (double)NC_FILL_UINT64; break;
-        default: fd->has_fill = 0; break;
-        }
-    }
+    else
+        fd->has_fill = default_fill(type, &fd->fill);
     if ((n = att_doubles(s->ncid, varid, "missing_value", fd->missing, 1,
                          sizeof fd->missing / sizeof fd->missing[0])) < 0)
         return bad_att(s, fd->name, "missing_value", "1 to 64 numbers");

@@ -223,6 +223,12 @@ ws_status ws_sim_set_force_model(ws_sim *s, ws_force_fn fn, void *ud)
     return WS_OK;
 }
 
+void ws__sim_force_changed(ws_sim *s)
+{
+    if (s && s->cv)
+        ws__cvode_reset(s->cv);
+}
+
 ws_status ws_sim_set_wind(ws_sim *s, const ws_wind *wind)
 {
     if (!s)

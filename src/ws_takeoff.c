@@ -167,13 +167,16 @@ ws_status ws__takeoff_prepare(ws_scenario *sc, ws_error *err)
                          "strut_z > 0, friction and damping >= 0)");
     /* the static compression m g / k must leave the cg above the runway,
      * else the aircraft starts with its body on the ground */
-    if (!(sc->ac.mass_kg * WS_G0 / p->gear.stiffness_Npm <
-          0.9 * p->gear.strut_z_m))
-        return ws__error(err, WS_E_RANGE, "gear too soft: static "
-                         "compression %.2f m of a %.2f m strut (raise "
-                         "stiffness_Npm)",
-                         sc->ac.mass_kg * WS_G0 / p->gear.stiffness_Npm,
-                         p->gear.strut_z_m);
+    {
+        double gz = p->sim.gravity_mps2 > 0.0 ? p->sim.gravity_mps2 : WS_G0;
+        if (!(sc->ac.mass_kg * gz / p->gear.stiffness_Npm <
+              0.9 * p->gear.strut_z_m))
+            return ws__error(err, WS_E_RANGE, "gear too soft: static "
+                             "compression %.2f m of a %.2f m strut (raise "
+                             "stiffness_Npm)",
+                             sc->ac.mass_kg * gz / p->gear.stiffness_Npm,
+                             p->gear.strut_z_m);
+    }
 
     /* The stabilizer: trimmed for the climb-out reference, a steady climb
      * at rotate_pitch and climb_speed_ref in still air.  theta(gamma) is
@@ -411,9 +414,12 @@ ws_status ws__takeoff_fly(ws_scenario *sc)
             double dpsi = wrap_angle(x.euler_rad[2] - sc->psi_track);
             double hcmd = -atan((f.y + GS_LEAD * f.ydot) / GS_DIST);
             double st = GS_GAIN * (hcmd - dpsi);
-            gctx.nose_steer_rad = nose_N <= 0.0 ? 0.0
-                                  : st > GS_MAX ? GS_MAX
-                                  : (st < -GS_MAX ? -GS_MAX : st);
+            st = nose_N <= 0.0 ? 0.0
+                 : st > GS_MAX ? GS_MAX : (st < -GS_MAX ? -GS_MAX : st);
+            if (st != gctx.nose_steer_rad) {
+                gctx.nose_steer_rad = st;
+                ws__sim_force_changed(sim);  /* the RHS jumps: CVODE restarts */
+            }
             /* on the wheels the rudder's heading term aims at the same
              * heading command; airborne it holds the track */
             ap.psi_ref_rad = airborne ? sc->psi_track

@@ -553,6 +553,20 @@ static void test_import_too_large(void **state)
     if (system(cmd) != 0)
         fail_msg("ncgen failed on %s", cdl);
     expect_error(nc, WS_E_RANGE, "import limit");
+    /* one axis alone too long: refused before its coordinate is read
+     * (an unwritten 1e8-point x would be 800 MB of reading) */
+    f = fopen(cdl, "w");
+    assert_non_null(f);
+    fputs("netcdf big1 {\ndimensions:\n time = 1 ; z = 2 ; y = 2 ; "
+          "x = 100000000 ;\nvariables:\n float x(x) ; x:units = \"m\" ;\n"
+          " float y(y) ; y:units = \"m\" ;\n float z(z) ; z:units = \"m\" ;"
+          "\n float u(time, z, y, x) ; u:units = \"m/s\" ;\n float v(time, "
+          "z, y, x) ; v:units = \"m/s\" ;\n float w(time, z, y, x) ; "
+          "w:units = \"m/s\" ;\ndata:\n y = 0, 1 ;\n z = 0, 1 ;\n}\n", f);
+    fclose(f);
+    if (system(cmd) != 0)
+        fail_msg("ncgen failed on %s", cdl);
+    expect_error(nc, WS_E_RANGE, "axis 'x'");
 }
 
 /* .wsg -> .nc -> .wsg keeps the spacing bit for bit, also where the

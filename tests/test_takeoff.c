@@ -254,7 +254,7 @@ static void test_liftoff_before_rotation(void **state)
 static void test_roll_offset(void **state)
 {
     ws_scenario_spec s;
-    ws_scenario_results r0, r1;
+    ws_scenario_results r0, r1, r2;
     ws_aircraft ac = pa_to();
     ws_gear g;
     ws_wind *w;
@@ -275,6 +275,15 @@ static void test_roll_offset(void **state)
     assert_true(r1.roll_max_offset_m > r0.roll_max_offset_m + 1.0);
     assert_true(r1.roll_max_offset_m < s.runway_half_width_m);
     assert_true(isfinite(r1.liftoff_distance_m));
+    /* the same wind from the other side: a steering sign error would put
+     * one side on the runway and the other off it */
+    e[0] = -e[0];
+    e[1] = -e[1];
+    ws_assert_ok(ws_wind_create_constant(e, &w, NULL));
+    r2 = takeoff(&s, w, NULL);
+    ws_wind_free(w);
+    ws_assert_near(r2.roll_max_offset_m, r1.roll_max_offset_m, 0, 0.01);
+    ws_assert_near(r2.end_y_m, -r1.end_y_m, 0.5, 0);
 }
 
 /* A weak engine is a result, not an error: the climb-out reference trim
