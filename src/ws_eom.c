@@ -22,27 +22,6 @@
 
 #include <string.h>
 
-void ws__state_pack(const ws_state *x, double y[WS_NSTATE])
-{
-    memcpy(y + 0, x->vel_air_body_mps, 3 * sizeof(double));
-    memcpy(y + 3, x->omega_body_radps, 3 * sizeof(double));
-    memcpy(y + 6, x->euler_rad, 3 * sizeof(double));
-    memcpy(y + 9, x->pos_ned_m, 3 * sizeof(double));
-    y[12] = x->thrust_N;
-    y[13] = x->thrust_rate_Nps;
-}
-
-void ws__state_unpack(const double y[WS_NSTATE], double t, ws_state *x)
-{
-    x->time_s = t;
-    memcpy(x->vel_air_body_mps, y + 0, 3 * sizeof(double));
-    memcpy(x->omega_body_radps, y + 3, 3 * sizeof(double));
-    memcpy(x->euler_rad, y + 6, 3 * sizeof(double));
-    memcpy(x->pos_ned_m, y + 9, 3 * sizeof(double));
-    x->thrust_N = y[12];
-    x->thrust_rate_Nps = y[13];
-}
-
 ws_status ws__wind_effective(const ws_wind *wind, const ws_sim_config *cfg,
                              double t, const double pos[3],
                              ws_wind_sample *out, ws_error *err)

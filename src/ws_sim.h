@@ -8,6 +8,8 @@
 
 #include "ws_internal.h"
 
+#include <string.h>
+
 /* Everything one right-hand-side evaluation needs besides (t, x, u). */
 typedef struct ws__eom {
     const ws_sim_config *cfg;
@@ -69,10 +71,29 @@ WS_HIDDEN void ws__shear_kinematics(const double L[9],
                                     const double V[3], const double om[3],
                                     ws__shear *out);
 
-/* Pack/unpack the WS_NSTATE integrated scalars (time excluded). */
-WS_HIDDEN void ws__state_pack(const ws_state *x, double y[WS_NSTATE]);
-WS_HIDDEN void ws__state_unpack(const double y[WS_NSTATE], double t,
-                                ws_state *x);
+/* Pack/unpack the WS_NSTATE integrated scalars (time excluded).  Inline:
+ * RK4 does both at every stage. */
+static inline void ws__state_pack(const ws_state *x, double y[WS_NSTATE])
+{
+    memcpy(y + 0, x->vel_air_body_mps, 3 * sizeof(double));
+    memcpy(y + 3, x->omega_body_radps, 3 * sizeof(double));
+    memcpy(y + 6, x->euler_rad, 3 * sizeof(double));
+    memcpy(y + 9, x->pos_ned_m, 3 * sizeof(double));
+    y[12] = x->thrust_N;
+    y[13] = x->thrust_rate_Nps;
+}
+
+static inline void ws__state_unpack(const double y[WS_NSTATE], double t,
+                                    ws_state *x)
+{
+    x->time_s = t;
+    memcpy(x->vel_air_body_mps, y + 0, 3 * sizeof(double));
+    memcpy(x->omega_body_radps, y + 3, 3 * sizeof(double));
+    memcpy(x->euler_rad, y + 6, 3 * sizeof(double));
+    memcpy(x->pos_ned_m, y + 9, 3 * sizeof(double));
+    x->thrust_N = y[12];
+    x->thrust_rate_Nps = y[13];
+}
 
 typedef struct ws__cvode ws__cvode;   /* ws_cvode.c, opaque */
 
