@@ -201,14 +201,17 @@ static ws_status fail(ws_sim *s, ws_status code, const char *msg)
     return ws__error(&s->last, code, "%s", msg);
 }
 
-/* Forget the Case B history: the next step starts from zero held
- * derivatives, and ws_derivatives sees them too (not a previous flight's). */
+/* Forget the integration history: Case B starts again from zero held
+ * derivatives (which ws_derivatives sees too, not a previous flight's),
+ * and CVODE restarts from the state. */
 static void history_reset(ws_sim *s)
 {
     s->hist_valid = 0;
     memset(s->eom.held_wbdot, 0, sizeof s->eom.held_wbdot);
     s->eom.held_alpha_dot = 0.0;
     s->eom.held_beta_dot = 0.0;
+    if (s->cv)
+        ws__cvode_reset(s->cv);
 }
 
 ws_status ws_sim_set_force_model(ws_sim *s, ws_force_fn fn, void *ud)
@@ -218,8 +221,6 @@ ws_status ws_sim_set_force_model(ws_sim *s, ws_force_fn fn, void *ud)
     s->eom.force = fn ? fn : ws__force_builtin_pre;
     s->eom.force_ud = fn ? ud : (void *)s->eom.thrust_dir;
     history_reset(s);
-    if (s->cv)
-        ws__cvode_reset(s->cv);
     return WS_OK;
 }
 
@@ -235,8 +236,6 @@ ws_status ws_sim_set_wind(ws_sim *s, const ws_wind *wind)
         return WS_E_NULL;
     s->eom.wind = wind;
     history_reset(s);
-    if (s->cv)
-        ws__cvode_reset(s->cv);
     return WS_OK;
 }
 
@@ -284,8 +283,6 @@ ws_status ws_sim_set_state(ws_sim *s, const ws_state *x)
     s->x = *x;
     s->have_state = 1;
     history_reset(s);
-    if (s->cv)
-        ws__cvode_reset(s->cv);
     return WS_OK;
 }
 
