@@ -1097,17 +1097,14 @@ ws_status ws_grid_export_netcdf(const ws_grid *g, const char *path,
             NCX(nc_put_vara_float(ncid, vf[k], start, count, vals),
                 "write data");
         }
-    if ((rc = commit_file(&ncid, tmp, path, err)) != WS_OK)
-        goto fail;
-    free(tmp);
-    free(coord);
-    free(vals);
-    return WS_OK;
+    rc = commit_file(&ncid, tmp, path, err);
 fail:
-    if (ncid >= 0)
-        nc_abort(ncid);
-    if (tmp)
-        remove(tmp);
+    if (rc != WS_OK) {   /* nothing left behind: no .tmp, path as it was */
+        if (ncid >= 0)
+            nc_abort(ncid);
+        if (tmp)
+            remove(tmp);
+    }
     free(tmp);
     free(coord);
     free(vals);
@@ -1173,17 +1170,14 @@ ws_status ws__netcdf_write_table(const char *path, int32_t ncols,
         NCX(nc_put_vara_double(ncid, varids[c], &start, &count, col),
             "write column");
     }
-    if ((rc = commit_file(&ncid, tmp, path, err)) != WS_OK)
-        goto fail;
-    free(tmp);
-    free(varids);
-    free(col);
-    return WS_OK;
+    rc = commit_file(&ncid, tmp, path, err);
 fail:
-    if (ncid >= 0)
-        nc_abort(ncid);
-    if (tmp)
-        remove(tmp);
+    if (rc != WS_OK) {   /* nothing left behind: no .tmp, path as it was */
+        if (ncid >= 0)
+            nc_abort(ncid);
+        if (tmp)
+            remove(tmp);
+    }
     free(tmp);
     free(varids);
     free(col);
