@@ -305,10 +305,20 @@ static void test_weak_engine_still_flies(void **state)
     ws_assert_ok(ws_scenario_run(sc));
     r.struct_size = sizeof r;
     ws_assert_ok(ws_scenario_get_results(sc, &r));
-    assert_true(r.outcome == WS_OUTCOME_NO_LIFTOFF ||
-                r.outcome == WS_OUTCOME_CLIMB_OUT ||
-                r.outcome == WS_OUTCOME_GROUND_CONTACT ||
-                r.outcome == WS_OUTCOME_TIME_LIMIT);
+    /* 60 % of the engine: 45 % of the PA-TO's thrust on the roll cannot
+     * reach the rotation speed within the 3500 m runway */
+    assert_int_equal(r.outcome, WS_OUTCOME_NO_LIFTOFF);
+    assert_true(isnan(r.liftoff_distance_m));
+    ws_scenario_free(sc);
+    /* 80 %: it flies, with a longer roll than the full engine's */
+    ac = pa_to();
+    ac.thrust_max_N *= 0.8;
+    if (ws_scenario_create(&s, &ac, NULL, &sc, &err) != WS_OK)
+        fail_msg("create: %s", err.message);
+    ws_assert_ok(ws_scenario_run(sc));
+    ws_assert_ok(ws_scenario_get_results(sc, &r));
+    assert_int_equal(r.outcome, WS_OUTCOME_CLIMB_OUT);
+    assert_true(r.liftoff_distance_m > 5357.0 * FT * 1.1);
     ws_scenario_free(sc);
 }
 
