@@ -204,15 +204,6 @@ static double clampd(double x, double lo, double hi)
     return x < lo ? lo : (x > hi ? hi : x);
 }
 
-static double wrap_pi(double a)
-{
-    while (a > WS_PI)
-        a -= 2.0 * WS_PI;
-    while (a < -WS_PI)
-        a += 2.0 * WS_PI;
-    return a;
-}
-
 ws_status ws_autopilot_update(ws_autopilot *ap, const ws_control_input *in,
                               double dt_s, ws_controls *out)
 {
@@ -282,7 +273,7 @@ ws_status ws_autopilot_update(ws_autopilot *ap, const ws_control_input *in,
     /* ---- rudder, Eq. 4.7, and aileron, Eq. 4.8 ---------------------- */
     yerr = in->side_speed_mps - in->side_speed_ref_mps;
     dr = ap->gains.kR_ydot * yerr +
-         ap->gains.kR_psi * wrap_pi(psi - ap->psi_ref_rad);
+         ap->gains.kR_psi * ws__wrap_pi(psi - ap->psi_ref_rad);
     dr = ap->trim.rudder_rad + ap->sense_rudder * dr;
     out->rudder_rad = clampd(dr, -ap->rudder_max_rad, ap->rudder_max_rad);
     da = ap->gains.kA_ydot * yerr + ap->gains.kA_phi * (phi - ap->phi_ref_rad);

@@ -79,6 +79,16 @@ WS_HIDDEN ws_status ws__wind_new(const char *kind, ws__wind_sample_fn sample,
                                  ws__wind_destroy_fn destroy, void *impl,
                                  ws_wind **out, ws_error *err);
 
+/* An angle brought into [-pi, pi] (headings, heading errors). */
+static inline double ws__wrap_pi(double a)
+{
+    while (a > WS_PI)
+        a -= 2.0 * WS_PI;
+    while (a < -WS_PI)
+        a += 2.0 * WS_PI;
+    return a;
+}
+
 /* ---- small linear algebra ------------------------------------------ */
 /* Row-major 3x3 helpers.  Inline: the equations of motion call them a
  * dozen times per evaluation (they were 11 % of an RK4 step as calls).

@@ -204,15 +204,6 @@ static void traj_clear(ws__traj *t)
     t->n = t->cap = 0;
 }
 
-static double wrap_pi(double a)
-{
-    while (a > WS_PI)
-        a -= 2.0 * WS_PI;
-    while (a < -WS_PI)
-        a += 2.0 * WS_PI;
-    return a;
-}
-
 void ws__scn_frame(const ws_scenario *sc, const ws_state *x,
                    const ws_state *xdot, const ws_air_data *air, double g,
                    ws__frame *f)
@@ -604,7 +595,7 @@ ws_status ws_scenario_create(const ws_scenario_spec *spec,
      * azimuth psi = pi/2 + theta */
     sc->center[0] = -spec->path.y0_m;
     sc->center[1] = spec->path.x0_m;
-    sc->psi_track = wrap_pi(0.5 * WS_PI + spec->path.heading_rad);
+    sc->psi_track = ws__wrap_pi(0.5 * WS_PI + spec->path.heading_rad);
     sc->e[0] = cos(sc->psi_track);
     sc->e[1] = sin(sc->psi_track);
     sc->nrm[0] = -sc->e[1];
@@ -829,7 +820,7 @@ static ws_status fly_approach(ws_scenario *sc, int flight, approach_run *ar)
                 int i;
                 v[0] = x.euler_rad[1] - sc->trim.theta_rad;
                 v[1] = x.euler_rad[0] - sc->trim.state.euler_rad[0];
-                v[2] = wrap_pi(x.euler_rad[2] - sc->trim.state.euler_rad[2]);
+                v[2] = ws__wrap_pi(x.euler_rad[2] - sc->trim.state.euler_rad[2]);
                 v[3] = air.beta_rad;
                 v[4] = air.alpha_rad - sc->trim.alpha_rad;
                 v[5] = (x.thrust_N - sc->trim.thrust_N) /

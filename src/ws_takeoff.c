@@ -229,15 +229,6 @@ ws_status ws__takeoff_prepare(ws_scenario *sc, ws_error *err)
 #define GS_GAIN 1.5               /* wheel angle per heading error   */
 #define GS_MAX (7.0 * WS_PI / 180.0) /* steering limit at speed       */
 
-static double wrap_angle(double a)
-{
-    while (a > WS_PI)
-        a -= 2.0 * WS_PI;
-    while (a < -WS_PI)
-        a += 2.0 * WS_PI;
-    return a;
-}
-
 /* ---- the flight ------------------------------------------------------- */
 ws_status ws__takeoff_fly(ws_scenario *sc)
 {
@@ -411,7 +402,7 @@ ws_status ws__takeoff_fly(ws_scenario *sc)
          * airborne calibration, let crosswinds carry the main wheels off
          * a 45 m runway (doc/validation.md, Table 5.2). */
         {
-            double dpsi = wrap_angle(x.euler_rad[2] - sc->psi_track);
+            double dpsi = ws__wrap_pi(x.euler_rad[2] - sc->psi_track);
             double hcmd = -atan((f.y + GS_LEAD * f.ydot) / GS_DIST);
             double st = GS_GAIN * (hcmd - dpsi);
             st = nose_N <= 0.0 ? 0.0
@@ -423,7 +414,7 @@ ws_status ws__takeoff_fly(ws_scenario *sc)
             /* on the wheels the rudder's heading term aims at the same
              * heading command; airborne it holds the track */
             ap.psi_ref_rad = airborne ? sc->psi_track
-                                      : wrap_angle(sc->psi_track + hcmd);
+                                      : ws__wrap_pi(sc->psi_track + hcmd);
         }
         memcpy(in.euler_rad, x.euler_rad, sizeof in.euler_rad);
         in.airspeed_mps = f.V;
