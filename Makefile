@@ -102,7 +102,7 @@ BENCH_SRCS:= $(wildcard bench/*.c)
 BENCHES   := $(patsubst bench/%.c,$(BUILD)/bench/%,$(BENCH_SRCS))
 
 .PHONY: FORCE all lib tools examples demo test test-c test-python deps asan \
-        valgrind fuzz bench install uninstall config print-libs clean \
+        valgrind tsan fuzz bench install uninstall config print-libs clean \
         check-symbols
 
 all: lib tools
@@ -205,6 +205,16 @@ asan:
 	  CFLAGS="-O1 -g -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer" \
 	  LDFLAGS="-fsanitize=address,undefined" test-c
 
+# ThreadSanitizer over the programs that run sims on several threads (the
+# sweep's pool, ws-study --threads): one handle per thread and read-only
+# shared winds must show no data race.
+TSAN_TESTS := test_sweep test_study
+tsan:
+	@$(MAKE) --no-print-directory BUILD=build-tsan \
+	  CFLAGS="-O1 -g -fsanitize=thread" LDFLAGS="-fsanitize=thread" \
+	  TESTS="$(addprefix build-tsan/tests/,$(TSAN_TESTS))" \
+	  TEST_WRAP="env TSAN_OPTIONS=halt_on_error=1" test-c
+
 valgrind:
 	@$(MAKE) --no-print-directory BUILD=build-vg CFLAGS="-O1 -g" \
 	  TEST_WRAP="valgrind -q --error-exitcode=99 --leak-check=full" test-c
@@ -263,7 +273,7 @@ config:
 	@echo "LIBS         $(LIBS)"
 
 clean:
-	rm -rf build build-asan build-vg build-fuzz
+	rm -rf build build-asan build-vg build-tsan build-fuzz
 
 FORCE:
 

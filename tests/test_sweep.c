@@ -272,6 +272,72 @@ static void argument_errors(void **state)
     ws_sweep_job_init(NULL, 0); /* no-op */
 }
 
+/* One wind object shared read-only by every thread: the bundled grid plus
+ * the spatial turbulence field plus MIL Dryden turbulence, flown with
+ * CVODE where the build has it (each sim owns its SUNDIALS context) and
+ * RK4 otherwise.  The results must not depend on the thread count, bit
+ * for bit.  Under `make tsan` (ThreadSanitizer) this test is the check
+ * that the shared winds and the integrators keep no hidden shared state. */
+static void shared_composite_wind_threads(void **state)
+{
+    ws_aircraft ac;
+    ws_grid *g = NULL;
+    ws_wind *parts[3] = {NULL, NULL, NULL}, *w = NULL;
+    ws_grid_wind_opts o;
+    ws_turb_field_params fp;
+    ws_turb_params mp;
+    ws_sweep_job jobs[3];
+    ws_scenario_results r1[3], r2[3];
+    ws_status s1[3], s2[3];
+    ws_error err;
+    int i;
+    (void)state;
+    ws_assert_ok(ws_aircraft_builtin("PA", &ac, NULL));
+    ws_assert_ok(ws_grid_load("data/5AU1847.wsg", &g, &err));
+    ws_grid_wind_opts_init(&o);
+    o.time_clamp = 1;
+    ws_assert_ok(ws_wind_create_grid(g, &o, &parts[0], &err));
+    ws_turb_field_params_init(&fp);
+    fp.n_modes = 16;            /* keeps the test quick under valgrind */
+    ws_assert_ok(ws_turb_field_preset(&fp, WS_TURB_MODERATE, 300.0));
+    ws_assert_ok(ws_wind_create_turb_field(&fp, &parts[1], &err));
+    ws_turb_params_init(&mp);
+    mp.seed = 7;
+    ws_assert_ok(ws_wind_create_turb_mil(&mp, &parts[2], &err));
+    ws_assert_ok(ws_wind_create_sum((const ws_wind *const *)parts, 3, &w,
+                                    &err));
+    for (i = 0; i < 3; i++) {
+        ws_sweep_job_init(&jobs[i], WS_PHASE_APPROACH);
+        ws_assert_ok(ws_path_preset("AB", WS_PHASE_APPROACH, &jobs[i].spec.path));
+        jobs[i].spec.start_height_m = 120.0 + 30.0 * i;
+        jobs[i].spec.dt_s = 0.1;
+        jobs[i].spec.classify = 0;
+        jobs[i].spec.go_around = 0;
+        if (ws_has_feature(WS_FEATURE_CVODE))
+            jobs[i].spec.sim.integrator = WS_INTEG_CVODE;
+        jobs[i].aircraft = &ac;
+        jobs[i].wind = w;
+    }
+    memset(r1, 0xAB, sizeof r1);
+    memset(r2, 0x5C, sizeof r2);
+    ws_assert_ok(ws_sweep_run(jobs, 3, 1, NULL, r1, s1, NULL, NULL));
+    ws_assert_ok(ws_sweep_run(jobs, 3, 2, NULL, r2, s2, NULL, NULL));
+    for (i = 0; i < 3; i++) {
+        assert_int_equal(s1[i], WS_OK);
+        assert_int_equal(s2[i], WS_OK);
+        assert_true(r1[i].outcome != WS_OUTCOME_NONE
+                    && r1[i].outcome != WS_OUTCOME_FAILED);
+        print_message("job %d: outcome %d, dZ100 %.3f m, dY100 %.3f m\n", i,
+                      (int)r1[i].outcome, r1[i].dZ100_m, r1[i].dY100_m);
+        assert_memory_equal(&r1[i], &r2[i], sizeof r1[i]);
+    }
+    assert_true(memcmp(&r1[0], &r1[2], sizeof r1[0]) != 0);
+    ws_wind_free(w);
+    for (i = 0; i < 3; i++)
+        ws_wind_free(parts[i]);
+    ws_grid_free(g);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -281,6 +347,7 @@ int main(void)
         cmocka_unit_test(failed_flight_keeps_its_reason),
         cmocka_unit_test(on_done_hook),
         cmocka_unit_test(argument_errors),
+        cmocka_unit_test(shared_composite_wind_threads),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
