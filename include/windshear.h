@@ -863,7 +863,9 @@ WS_API ws_status ws_sim_get_state(const ws_sim *sim, ws_state *out);
  * cg at or below the F_E origin plane), or an error: WS_E_RANGE (dt not
  * finite and > 0 or needing more than 10^6 substeps; airspeed near zero;
  * a frame that would end with |theta| >= 90 deg, where the Euler angles
- * of Eq. 2.8 are singular), WS_E_NONFINITE, WS_E_CALLBACK, or the wind's
+ * of Eq. 2.8 are singular; rate sensitivities that make the alpha-dot/
+ * beta-dot system singular), WS_E_NONFINITE (a force, sensitivity, wind or
+ * derivative that is or becomes NaN or Inf), WS_E_CALLBACK, or the wind's
  * error (WS_E_OUTSIDE, WS_E_BELOW_GROUND, ...).
  * Transactional: on any error the state is exactly as before. */
 WS_API ws_status ws_step(ws_sim *sim, double dt_s, const ws_controls *u);

@@ -270,10 +270,15 @@ ws_status ws__eom_eval_trig(const ws__eom *e, double t, const ws_state *x,
         m21 = -fAb;
         m22 = 1.0 - fBb;
         det = m11 * m22 - m12 * m21;
-        if (!(fabs(det) > 1e-9))
+        if (!(fabs(det) > 1e-9)) {
+            if (isnan(det))  /* not singular: a force or wind overflowed */
+                return ws__error(err, WS_E_NONFINITE,
+                                 "non-finite force, sensitivity or wind at "
+                                 "t=%.3f s (alpha-dot/beta-dot solve)", t);
             return ws__error(err, WS_E_RANGE,
                              "alpha-dot/beta-dot system singular (det %.3g): "
                              "force sensitivity to the rates too large", det);
+        }
         idet = 1.0 / det;
         adot = (f0a * m22 - m12 * f0b) * idet;
         bdot = (m11 * f0b - m21 * f0a) * idet;

@@ -219,6 +219,17 @@ static int nan_force(void *ud, const ws_force_in *in, ws_force_out *out)
     return 0;
 }
 
+/* a NaN in a force sensitivity makes the alpha-dot/beta-dot system NaN:
+ * that is a non-finite force, not a singular system */
+static int nan_force_sensitivity(void *ud, const ws_force_in *in,
+                                 ws_force_out *out)
+{
+    (void)ud; (void)in;
+    memset(out, 0, sizeof *out);
+    out->dforce_dalphadot[2] = NAN;
+    return 0;
+}
+
 static void force_model_and_ground(void **st)
 {
     ws_sim_config cfg;
@@ -237,6 +248,11 @@ static void force_model_and_ground(void **st)
     assert_memory_equal(&x, &y, sizeof x);
     ws_assert_ok(ws_sim_set_force_model(s, nan_force, NULL));
     assert_int_equal(ws_step(s, 0.05, &u), WS_E_NONFINITE);
+    ws_assert_ok(ws_sim_get_state(s, &y));
+    assert_memory_equal(&x, &y, sizeof x);
+    ws_assert_ok(ws_sim_set_force_model(s, nan_force_sensitivity, NULL));
+    assert_int_equal(ws_step(s, 0.05, &u), WS_E_NONFINITE);
+    assert_non_null(strstr(ws_sim_errmsg(s), "non-finite"));
     ws_assert_ok(ws_sim_get_state(s, &y));
     assert_memory_equal(&x, &y, sizeof x);
     ws_assert_ok(ws_sim_set_force_model(s, NULL, NULL));   /* built-in again */

@@ -11,10 +11,13 @@
  * deg, rad (angles); lengths default to m, speeds to m/s, angles to deg.
  * Other numbers are taken whole (no trailing characters), finite and within
  * the option's range; anything else is a usage error naming the option.
- * Exit status: 0 if the flights ran (whatever the outcome) and every output
- * was written, 1 on errors (including a failed write to stdout or to an
- * output file), 2 on usage errors (bad values, unknown, conflicting or
- * phase-foreign options).
+ * Exit status: 0 if the flights ran and every output was written, whatever
+ * the flights' outcome (ground contact, left the field, ...) except
+ * "failed"; 1 on errors, including a flight (primary or go-around re-run)
+ * that ended "failed" (the integrator or the wind field gave up: the
+ * results and trajectories are still printed and written) and a failed
+ * write to stdout or to an output file; 2 on usage errors (bad values,
+ * unknown, conflicting or phase-foreign options).
  */
 #define _POSIX_C_SOURCE 200809L
 
@@ -845,6 +848,13 @@ int main(int argc, char **argv)
             } else
                 printf("wrote      %s\n", path);
         }
+    }
+    if (r.outcome == WS_OUTCOME_FAILED || r.ga15_outcome == WS_OUTCOME_FAILED
+        || r.ga20_outcome == WS_OUTCOME_FAILED) {
+        /* a numerical failure is not a result: scripts must see it */
+        fprintf(stderr, "ws-fly: a flight failed: %s\n",
+                ws_scenario_errmsg(sc));
+        ret = 1;
     }
 done:
     if (!stdout_ok())
