@@ -83,7 +83,8 @@ extern "C" {
  * stricter checks (Vicroy c1/c2, microburst, turbulence and field bounds,
  * MIL band gain); a numerically failed go-around leaves the severity
  * NONE; F_1km over exact +-500 m windows; MIL advection along the track
- * only; CVODE reports a failed right-hand side.
+ * only; CVODE reports a failed right-hand side; a NaN reaching the
+ * alpha-dot/beta-dot solve is WS_E_NONFINITE (was WS_E_RANGE, "singular").
  * ---------------------------------------------------------------------- */
 #define WS_VERSION_MAJOR 0
 #define WS_VERSION_MINOR 2
