@@ -85,6 +85,7 @@ extern "C" {
  * NONE; F_1km over exact +-500 m windows; MIL advection along the track
  * only; CVODE reports a failed right-hand side; a NaN reaching the
  * alpha-dot/beta-dot solve is WS_E_NONFINITE (was WS_E_RANGE, "singular").
+ * New calls: ws_aircraft_format, ws_aircraft_save (the aircraft file writer).
  * ---------------------------------------------------------------------- */
 #define WS_VERSION_MAJOR 0
 #define WS_VERSION_MINOR 2
@@ -1185,6 +1186,21 @@ WS_API ws_status ws_aircraft_load(const char *path, ws_aircraft *out,
 /* The same from memory (len bytes, need not be NUL-terminated). */
 WS_API ws_status ws_aircraft_parse(const char *text, size_t len,
                                    ws_aircraft *out, ws_error *err);
+/* Write an aircraft as a file of this format: every key, SI units, 17
+ * significant digits, so that loading it gives the same doubles bit for
+ * bit (a '.' decimal point whatever the host's locale).  The aircraft must
+ * pass ws_aircraft_check, and its name must be non-empty, printable,
+ * without '#' and without blanks at either end (WS_E_FORMAT), since the
+ * reader would change it.  ws_aircraft_format writes the NUL-terminated
+ * text to buf: *len_out = its length without the NUL; buf = NULL is a
+ * size query (WS_OK); cap <= length is WS_E_RANGE with *len_out set and
+ * buf untouched.  ws_aircraft_save writes path atomically (doc/api.md:
+ * "<path>.tmp", then renamed); WS_E_IO if it cannot. */
+WS_API ws_status ws_aircraft_format(const ws_aircraft *ac, char *buf,
+                                    size_t cap, size_t *len_out,
+                                    ws_error *err);
+WS_API ws_status ws_aircraft_save(const ws_aircraft *ac, const char *path,
+                                  ws_error *err);
 /* Built-in copies of data/aircraft/<name>.txt, compiled in: "PA" (B727-200
  * landing, flaps 30), "PA-TO" (takeoff and climb-out), "EJ" (JetStar,
  * flaps 50), "STOL" (Twin Otter, flaps 40).  Identical to the files (the

@@ -560,3 +560,132 @@ ws_status ws_aircraft_load(const char *path, ws_aircraft *out, ws_error *err)
     free(buf);
     return rc;
 }
+
+/* ---- writer ------------------------------------------------------------ */
+/* The SI spelling of each unit class: a written file converts with factor
+ * 1 on reading, so every double comes back bit for bit (%.17g, with '.'
+ * whatever the host's locale: ws__fmt_double). */
+static const char *si_unit(int cls)
+{
+    switch (cls) {
+    case U_MASS: return " kg";
+    case U_INERTIA: return " kg m^2";
+    case U_AREA: return " m^2";
+    case U_LENGTH: return " m";
+    case U_ANGLE: return " rad";
+    case U_FORCE: return " N";
+    case U_TIME: return " s";
+    case U_PER_ANGLE: return " /rad";
+    case U_PER_ANGLE2: return " /rad^2";
+    default: return "";
+    }
+}
+
+/* Longest text: 55 lines of at most 20 (key) + 3 + 24 (number) + 7 (unit)
+ * + 1, plus the header comment: 4 KiB is ample, and checked. */
+#define WRITE_MAX_ 4096
+
+static ws_status format_text(const ws_aircraft *ac, char *out, size_t *len,
+                             ws_error *err)
+{
+    size_t n = 0, k, nl = strlen(ac->name);
+    ws_status rc = ws_aircraft_check(ac, err);
+    if (rc != WS_OK)
+        return rc;
+    /* the reader trims blanks around a value and ends it at '#' */
+    if (nl == 0 || ac->name[0] == ' ' || ac->name[0] == '\t'
+        || ac->name[nl - 1] == ' ' || ac->name[nl - 1] == '\t'
+        || strchr(ac->name, '#'))
+        return ws__error(err, WS_E_FORMAT, "aircraft name '%s' cannot be "
+                         "written: empty, '#' or blanks at an end", ac->name);
+    for (k = 0; k < nl; k++)
+        if (!isprint((unsigned char)ac->name[k]))
+            return ws__error(err, WS_E_FORMAT, "aircraft name has a "
+                             "non-printable character");
+#define PUT_(...) do { \
+        int m_ = snprintf(out + n, WRITE_MAX_ - n, __VA_ARGS__); \
+        if (m_ < 0 || (size_t)m_ >= WRITE_MAX_ - n) \
+            return ws__error(err, WS_E_RANGE, "aircraft text too long"); \
+        n += (size_t)m_; } while (0)
+    PUT_("# libwindshear %s aircraft file (doc/aircraft-format.md), written "
+         "by\n# ws_aircraft_format: SI units, 17 significant digits.\n",
+         WS_VERSION_STRING);
+    for (k = 0; k < NKEYS_; k++) {
+        const key_def *d = &KEYS[k];
+        char num[40];
+        switch (d->kind) {
+        case K_FORMAT: PUT_("format = ws-aircraft 1\n"); break;
+        case K_NAME: PUT_("name = %s\n", ac->name); break;
+        case K_ENGINE:
+            PUT_("engine_mode = %s\n",
+                 ac->engine_mode == WS_ENGINE_LEVEL ? "level" : "rate");
+            break;
+        case K_AXES:
+            PUT_("moment_axes = %s\n", ac->aero.moment_axes == WS_AXES_BODY
+                                           ? "body" : "stability");
+            break;
+        default: {
+            double v;
+            memcpy(&v, (const char *)ac + d->offset, sizeof v);
+            if (ws__fmt_double(num, sizeof num, 17, v) < 0)
+                return ws__error(err, WS_E_RANGE, "%s: number too long",
+                                 d->key);
+            PUT_("%s = %s%s\n", d->key, num, si_unit(d->unit));
+        }
+        }
+    }
+#undef PUT_
+    *len = n;
+    return WS_OK;
+}
+
+ws_status ws_aircraft_format(const ws_aircraft *ac, char *buf, size_t cap,
+                             size_t *len_out, ws_error *err)
+{
+    char text[WRITE_MAX_];
+    size_t n = 0;
+    ws_status rc;
+    if (!ac || !len_out)
+        return ws__error(err, WS_E_NULL, "ws_aircraft_format: NULL %s",
+                         ac ? "len_out" : "aircraft");
+    if ((rc = format_text(ac, text, &n, err)) != WS_OK)
+        return rc;
+    *len_out = n;
+    if (!buf)
+        return WS_OK;                     /* a size query */
+    if (cap <= n)
+        return ws__error(err, WS_E_RANGE, "buffer of %lu bytes too small "
+                         "for the %lu bytes and NUL", (unsigned long)cap,
+                         (unsigned long)n);
+    memcpy(buf, text, n + 1);
+    return WS_OK;
+}
+
+ws_status ws_aircraft_save(const ws_aircraft *ac, const char *path,
+                           ws_error *err)
+{
+    char text[WRITE_MAX_], *tmp;
+    size_t n = 0;
+    FILE *f;
+    int bad;
+    ws_status rc;
+    if (!ac || !path)
+        return ws__error(err, WS_E_NULL, "ws_aircraft_save: NULL %s",
+                         ac ? "path" : "aircraft");
+    if ((rc = format_text(ac, text, &n, err)) != WS_OK)
+        return rc;
+    tmp = ws__tmp_path(path);
+    f = tmp ? fopen(tmp, "wb") : NULL;
+    if (!f) {
+        rc = tmp ? ws__error(err, WS_E_IO, "cannot open '%s' for writing",
+                             path)
+                 : ws__error(err, WS_E_NOMEM, "out of memory");
+        free(tmp);
+        return rc;
+    }
+    bad = fwrite(text, 1, n, f) != n;
+    bad |= fclose(f) != 0;
+    rc = ws__file_replace(tmp, path, !bad, err);
+    free(tmp);
+    return rc;
+}

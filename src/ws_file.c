@@ -8,6 +8,7 @@
  */
 #include "ws_internal.h"
 
+#include <locale.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -35,4 +36,22 @@ ws_status ws__file_replace(const char *tmp, const char *path, int write_ok,
         return ws__error(err, WS_E_IO, "cannot replace '%s'", path);
     }
     return WS_OK;
+}
+
+int ws__fmt_double(char *buf, size_t cap, int digits, double v)
+{
+    const char *dp = localeconv()->decimal_point;
+    int len = snprintf(buf, cap, "%.*g", digits, v);
+    if (len < 0 || (size_t)len >= cap)
+        return -1;
+    if (dp && dp[0] && strcmp(dp, ".") != 0) {
+        char *at = strstr(buf, dp);
+        if (at) {
+            size_t dl = strlen(dp);
+            *at = '.';
+            memmove(at + 1, at + dl, strlen(at + dl) + 1);
+            len -= (int)(dl - 1);
+        }
+    }
+    return len;
 }

@@ -88,6 +88,12 @@ WS_HIDDEN char *ws__tmp_path(const char *path);
  * and return WS_E_IO "error writing".  tmp is removed on every failure. */
 WS_HIDDEN ws_status ws__file_replace(const char *tmp, const char *path,
                                      int write_ok, ws_error *err);
+/* "%.<digits>g" of v into buf with '.' as the decimal point whatever the
+ * host's LC_NUMERIC: the locale's decimal point string, possibly several
+ * bytes, is replaced by '.' (%g never groups digits, so the point is the
+ * only locale-dependent part; the readers are locale-free too).  Never
+ * calls setlocale.  Returns the length, or -1 if it does not fit. */
+WS_HIDDEN int ws__fmt_double(char *buf, size_t cap, int digits, double v);
 
 /* An angle brought into [-pi, pi] (headings, heading errors). */
 static inline double ws__wrap_pi(double a)

@@ -12,7 +12,6 @@
 
 #include <ctype.h>
 #include <stddef.h>
-#include <locale.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -1122,28 +1121,6 @@ static ws_status check_flight(const ws_scenario *sc, int32_t flight,
     return WS_OK;
 }
 
-/* "%.10g" of v into buf, with '.' as the decimal point whatever the
- * host's LC_NUMERIC (a decimal comma would break the CSV): the locale's
- * decimal point string, possibly several bytes, is replaced by '.'.  %g
- * never groups digits, so the point is the only locale-dependent part.
- * Never calls setlocale.  Returns the length, or -1. */
-static int fmt_c_locale(char *buf, size_t cap, double v)
-{
-    const char *dp = localeconv()->decimal_point;
-    int len = snprintf(buf, cap, "%.10g", v);
-    if (len < 0 || (size_t)len >= cap)
-        return -1;
-    if (dp && dp[0] && strcmp(dp, ".") != 0) {
-        char *at = strstr(buf, dp);
-        if (at) {
-            size_t dl = strlen(dp);
-            *at = '.';
-            memmove(at + 1, at + dl, strlen(at + dl) + 1);
-            len -= (int)(dl - 1);
-        }
-    }
-    return len;
-}
 
 /* Written to "<path>.tmp" and renamed over path only when every byte was
  * written and the file closed cleanly: a failed write (disk full, file
@@ -1178,7 +1155,7 @@ ws_status ws_scenario_write_csv(const ws_scenario *sc, int32_t flight,
         const double *row = t->rows + (size_t)i * WS_TRAJ_NCOLS;
         for (j = 0; j < WS_TRAJ_NCOLS && !bad; j++) {
             char buf[40];
-            int len = fmt_c_locale(buf, sizeof buf - 1, row[j]);
+            int len = ws__fmt_double(buf, sizeof buf - 1, 10, row[j]);
             if (len < 0) {
                 bad = 1;
                 break;

@@ -2,12 +2,19 @@
  * test_aircraft_file.c -- the aircraft file parser (src/ws_aircraft_file.c)
  * and the built-in copies (src/ws_aircraft_builtin.c): built-in text ==
  * data/aircraft/NAME.txt byte for byte, unit conversions, and one precise
- * error (code and line) per kind of defect.
+ * error (code and line) per kind of defect; the writer
+ * (ws_aircraft_format / ws_aircraft_save): every double back bit for bit,
+ * in any locale, and its refusals.
  */
 #include "test_util.h"
 #include "ws_internal.h"
 
+#include <locale.h>
 #include <stdlib.h>
+
+#ifndef WS_TEST_OUTDIR
+#define WS_TEST_OUTDIR "build"
+#endif
 
 static const char *const NAMES[] = {"PA", "PA-TO", "EJ", "STOL"};
 
@@ -381,6 +388,182 @@ static void test_api_errors(void **state)
     assert_non_null(strstr(err.message, "missing key 'format'"));
 }
 
+/* format -> parse gives the same struct, every byte (the parser zeroes
+ * the name's tail, as the built-ins and ws_aircraft_generic have it) */
+static void round_trip(const ws_aircraft *ac)
+{
+    size_t n = 0, n2 = 0;
+    char *text;
+    ws_aircraft back;
+    ws_error err;
+    ws_assert_ok(ws_aircraft_format(ac, NULL, 0, &n, &err));   /* size */
+    assert_true(n > 1000 && n < 4096);
+    text = malloc(n + 1);
+    assert_non_null(text);
+    ws_assert_ok(ws_aircraft_format(ac, text, n + 1, &n2, &err));
+    assert_int_equal(n2, n);
+    assert_int_equal(strlen(text), n);
+    memset(&back, 0x5A, sizeof back);
+    if (ws_aircraft_parse(text, n, &back, &err) != WS_OK)
+        fail_msg("written text does not parse: %s\n%s", err.message, text);
+    assert_memory_equal(ac, &back, sizeof back);
+    free(text);
+}
+
+static void test_write_round_trip(void **state)
+{
+    ws_aircraft ac, back;
+    ws_error err;
+    const char *path = WS_TEST_OUTDIR "/test_aircraft_write.txt";
+    size_t i;
+    (void)state;
+    for (i = 0; i < sizeof NAMES / sizeof NAMES[0]; i++) {
+        ws_assert_ok(ws_aircraft_builtin(NAMES[i], &ac, &err));
+        round_trip(&ac);
+    }
+    ws_aircraft_generic(&ac);
+    round_trip(&ac);
+    /* doubles that %.10g or a careless writer would change */
+    ws_assert_ok(ws_aircraft_builtin("PA", &ac, &err));
+    ac.mass_kg = nextafter(ac.mass_kg, 1e9);
+    ac.Izx_kgm2 = -0.0;
+    ac.thrust_z_m = 1e-310;                  /* subnormal */
+    ac.aero.CL0 = 0.1;                       /* not exact in binary */
+    ac.aero.Cm0 = -1.0 / 3.0;
+    ac.aero.CLa2 = 4.9406564584124654e-324;  /* the least double */
+    ac.aero.Cnr = -1.7976931348623157e308;   /* the largest */
+    ac.aero.alpha_star_rad = nextafter(0.2, 0.0);
+    strcpy(ac.name, "my jet (v2), 1/2-scale");
+    round_trip(&ac);
+    /* a sweep of random doubles through one coefficient, and the file */
+    {
+        uint64_t r = 0x9E3779B97F4A7C15u;
+        int k;
+        for (k = 0; k < 200; k++) {
+            double v;
+            r ^= r << 13; r ^= r >> 7; r ^= r << 17;
+            memcpy(&v, &r, sizeof v);
+            if (!isfinite(v))
+                continue;
+            ac.aero.Clp = v;
+            round_trip(&ac);
+        }
+    }
+    remove(path);
+    ws_assert_ok(ws_aircraft_save(&ac, path, &err));
+    ws_assert_ok(ws_aircraft_load(path, &back, &err));
+    assert_memory_equal(&ac, &back, sizeof back);
+    {
+        FILE *f = fopen(WS_TEST_OUTDIR "/test_aircraft_write.txt.tmp", "rb");
+        assert_null(f);   /* written via <path>.tmp, renamed */
+    }
+    remove(path);
+}
+
+/* A host that set a decimal-comma LC_NUMERIC still gets '.' in the file,
+ * and the file still reads back exactly (the reader is locale-free). */
+static void test_write_locale(void **state)
+{
+    ws_aircraft ac, back;
+    ws_error err;
+    char text[4096], probe[16];
+    size_t n = 0;
+    (void)state;
+    if (!setlocale(LC_NUMERIC, "de_DE.UTF-8")) {
+        skip();
+        return;
+    }
+    snprintf(probe, sizeof probe, "%.1f", 0.5);
+    if (strcmp(probe, "0,5") != 0) {
+        setlocale(LC_NUMERIC, "C");
+        skip();
+        return;
+    }
+    ws_assert_ok(ws_aircraft_builtin("EJ", &ac, &err));
+    ac.aero.CL0 = 0.123456789012345678;
+    ws_assert_ok(ws_aircraft_format(&ac, text, sizeof text, &n, &err));
+    ws_assert_ok(ws_aircraft_parse(text, n, &back, &err));
+    setlocale(LC_NUMERIC, "C");
+    {
+        const char *l;   /* no decimal comma on any key line */
+        for (l = text; *l; l = strchr(l, '\n') + 1) {
+            const char *c = strchr(l, ',');
+            if (*l != '#' && c && c < strchr(l, '\n'))
+                fail_msg("comma in '%.60s'", l);
+        }
+    }
+    assert_non_null(strstr(text, "CL0 = 0.12345678901234568\n"));
+    assert_memory_equal(&ac, &back, sizeof back);
+}
+
+static void test_write_errors(void **state)
+{
+    ws_aircraft ac, bad;
+    ws_error err;
+    char buf[64], *text;
+    size_t n = 7, need = 0;
+    const char *path = WS_TEST_OUTDIR "/test_aircraft_keep.txt";
+    (void)state;
+    ws_assert_ok(ws_aircraft_builtin("STOL", &ac, &err));
+    assert_int_equal(ws_aircraft_format(NULL, NULL, 0, &n, &err), WS_E_NULL);
+    assert_int_equal(ws_aircraft_format(&ac, NULL, 0, NULL, &err), WS_E_NULL);
+    assert_int_equal(ws_aircraft_save(NULL, path, &err), WS_E_NULL);
+    assert_int_equal(ws_aircraft_save(&ac, NULL, &err), WS_E_NULL);
+    assert_int_equal(n, 7);
+    /* too small: WS_E_RANGE, the size reported, buf untouched */
+    memset(buf, 'x', sizeof buf);
+    assert_int_equal(ws_aircraft_format(&ac, buf, sizeof buf, &need, &err),
+                     WS_E_RANGE);
+    assert_true(need > sizeof buf);
+    assert_non_null(strstr(err.message, "too small"));
+    assert_int_equal(buf[0], 'x');
+    assert_int_equal(buf[sizeof buf - 1], 'x');
+    text = malloc(need + 1);
+    assert_non_null(text);
+    memset(text, 'x', need + 1);
+    assert_int_equal(ws_aircraft_format(&ac, text, need, &n, &err),
+                     WS_E_RANGE);          /* no room for the NUL */
+    assert_int_equal(text[0], 'x');
+    ws_assert_ok(ws_aircraft_format(&ac, text, need + 1, &n, &err));
+    assert_int_equal(text[need], '\0');
+    free(text);
+    /* an aircraft ws_aircraft_check refuses: its code, nothing written */
+    ws_assert_ok(ws_aircraft_save(&ac, path, &err));
+    bad = ac;
+    bad.mass_kg = -1.0;
+    n = 7;
+    assert_int_equal(ws_aircraft_format(&bad, NULL, 0, &n, &err),
+                     ws_aircraft_check(&bad, NULL));
+    assert_int_equal(n, 7);
+    assert_int_not_equal(ws_aircraft_save(&bad, path, &err), WS_OK);
+    {
+        ws_aircraft back;
+        ws_assert_ok(ws_aircraft_load(path, &back, &err));
+        assert_memory_equal(&back, &ac, sizeof ac);   /* old file kept */
+    }
+    /* names the reader would change */
+    {
+        static const char *const names[] = {"", " lead", "trail\t", "a#b",
+                                            "tab\there\x01"};
+        size_t i;
+        for (i = 0; i < sizeof names / sizeof names[0]; i++) {
+            bad = ac;
+            memset(bad.name, 0, sizeof bad.name);
+            strcpy(bad.name, names[i]);
+            if (ws_aircraft_check(&bad, NULL) != WS_OK)
+                continue;    /* refused earlier, by the check */
+            assert_int_equal(ws_aircraft_format(&bad, NULL, 0, &n, &err),
+                             WS_E_FORMAT);
+            assert_non_null(strstr(err.message, "name"));
+        }
+    }
+    /* an unwritable place: WS_E_IO naming the path */
+    assert_int_equal(ws_aircraft_save(&ac, WS_TEST_OUTDIR "/no/such/dir/a.txt",
+                                      &err), WS_E_IO);
+    assert_non_null(strstr(err.message, "no/such/dir"));
+    remove(path);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -395,6 +578,9 @@ int main(void)
         cmocka_unit_test(test_error_bytes),
         cmocka_unit_test(test_accepted_variants),
         cmocka_unit_test(test_api_errors),
+        cmocka_unit_test(test_write_round_trip),
+        cmocka_unit_test(test_write_locale),
+        cmocka_unit_test(test_write_errors),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -358,6 +358,31 @@ class Aircraft(_lib.ws_aircraft):
             _raise_err(rc, err, "ws_aircraft_check")
         return self
 
+    def text(self):
+        """The aircraft as aircraft-file text (ws_aircraft_format: every
+        key, SI units, 17 digits; Aircraft.parse gives it back bit for
+        bit)."""
+        err = ws_error()
+        n = ctypes.c_size_t(0)
+        rc = _L().ws_aircraft_format(self, None, 0, ctypes.byref(n),
+                                     ctypes.byref(err))
+        if rc < 0:
+            _raise_err(rc, err, "ws_aircraft_format")
+        buf = ctypes.create_string_buffer(n.value + 1)
+        rc = _L().ws_aircraft_format(self, buf, n.value + 1, ctypes.byref(n),
+                                     ctypes.byref(err))
+        if rc < 0:
+            _raise_err(rc, err, "ws_aircraft_format")
+        return buf.value.decode()
+
+    def save(self, path):
+        """Write an aircraft file atomically (ws_aircraft_save)."""
+        err = ws_error()
+        rc = _L().ws_aircraft_save(self, str(path).encode(), ctypes.byref(err))
+        if rc < 0:
+            _raise_err(rc, err, "ws_aircraft_save")
+        return self
+
     def copy(self):
         c = type(self)()
         ctypes.memmove(ctypes.addressof(c), ctypes.addressof(self),

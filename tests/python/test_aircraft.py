@@ -42,6 +42,24 @@ def test_unknown_and_bad_aircraft_raise_with_message(tmp_path):
     assert e.value.code == ws.STATUS["WS_E_IO"]
 
 
+@needs("ws_aircraft_format", "ws_aircraft_save")
+def test_text_and_save_round_trip(tmp_path):
+    ac = ws.Aircraft.builtin("EJ")
+    ac.aero.CLq = 1.0 / 3.0
+    ac.mass_kg = math.nextafter(ac.mass_kg, math.inf)
+    txt = ac.text()
+    assert "format = ws-aircraft 1\n" in txt and "mass = " in txt
+    assert bytes(ws.Aircraft.parse(txt)) == bytes(ac)
+    ac.save(tmp_path / "ej.txt")
+    assert bytes(ws.Aircraft.load(tmp_path / "ej.txt")) == bytes(ac)
+    bad = ac.copy()
+    bad.name = b"a#b"
+    with pytest.raises(ws.WindshearError) as e:
+        bad.save(tmp_path / "bad.txt")
+    assert e.value.code == ws.STATUS["WS_E_FORMAT"]
+    assert not (tmp_path / "bad.txt").exists()
+
+
 def trimmed(ac, **spec):
     # constant density: on a descending path ISA density changes with
     # height, so a point trim would not stay an equilibrium when flown
