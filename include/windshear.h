@@ -638,7 +638,14 @@ WS_API ws_status ws_atmosphere_isa(double alt_msl_m, double *out_rho_kgpm3,
  * acts in the body x-z plane at `thrust_incidence_rad` above the x axis,
  * its line at body z = thrust_z_m (positive BELOW the cg, giving a nose-up
  * moment T*thrust_z_m; the dissertation's L_T is -thrust_z_m).
+ * Below WS_AERO_FADE_MPS of forward airspeed u (reverse or side flow, as
+ * at brake release in a tailwind) the aerodynamic part blends, with
+ * f = s^2 (3 - 2s), s = clamp(u / WS_AERO_FADE_MPS, 0, 1), into a drag
+ * q S CD0 along the relative wind with no lift, side force or moments
+ * (doc/theory.md section 8); for u >= WS_AERO_FADE_MPS it is as above.
  * ---------------------------------------------------------------------- */
+#define WS_AERO_FADE_MPS 5.0
+
 enum ws_axes { WS_AXES_STABILITY = 0, WS_AXES_BODY = 1 };
 
 enum ws_engine_mode {

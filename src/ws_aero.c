@@ -95,6 +95,29 @@ static void builtin(const ws_force_in *in, ws_force_out *out, double ce,
         }
     }
 
+    /* Reverse or side flow.  The derivatives describe attached flow about
+     * a forward airspeed; at brake release in a tailwind or a strong
+     * crosswind the air comes from behind or abeam (alpha near 180 deg,
+     * where CLa2 alone gives C_L ~ -58).  Below WS_AERO_FADE_MPS of
+     * forward airspeed u the model blends, with a smoothstep in u, into a
+     * bluff-body drag q S C_D0 along the relative wind with no lift, side
+     * force or moments (doc/theory.md section 8).  Never reached in flight,
+     * so the hot path pays one comparison. */
+    if (Vb[0] < WS_AERO_FADE_MPS) {
+        double sf = Vb[0] > 0.0 ? Vb[0] / WS_AERO_FADE_MPS : 0.0;
+        double fa = sf * sf * (3.0 - 2.0 * sf), fb = 1.0 - fa;
+        double db = qS * k->CD0 / V;
+        int i;
+        for (i = 0; i < 3; i++) {
+            out->force_body_N[i] = fa * out->force_body_N[i] - fb * db * Vb[i];
+            out->moment_body_Nm[i] *= fa;
+            out->dforce_dalphadot[i] *= fa;
+            out->dmoment_dalphadot[i] *= fa;
+            out->dforce_dbetadot[i] *= fa;
+            out->dmoment_dbetadot[i] *= fa;
+        }
+    }
+
     /* Thrust: in the body x-z plane, thrust_incidence above x, its line
      * at body z = thrust_z_m (below the cg is +, nose-up moment). */
     T = in->state->thrust_N;

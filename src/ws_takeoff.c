@@ -293,6 +293,11 @@ ws_status ws__takeoff_fly(ws_scenario *sc)
         memcpy(x.vel_air_body_mps, VA, sizeof VA);
     }
     x.thrust_N = sc->ac.thrust_min_N;
+    /* the end figures come from the last frame: if the very first
+     * evaluation fails there is none, and the flight ends where it
+     * started (at brake release, on the gear, not sinking) */
+    memset(&f, 0, sizeof f);
+    f.h = h_static;
     if ((rc = ws__scn_start(sc, sim, &x, &ap)) != WS_OK) {
         ws_sim_free(sim);
         return rc;

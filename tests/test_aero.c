@@ -190,6 +190,60 @@ static void aircraft_check(void **st)
     assert_int_equal(ws_aircraft_check(NULL, &err), WS_E_NULL);
 }
 
+/* Below WS_AERO_FADE_MPS of forward airspeed u the model blends (smoothstep
+ * in u) into a drag q S CD0 along the relative wind: doc/theory.md s. 8.
+ * At alpha = beta = 0 and zero controls the attached-flow forces are
+ * X = -qS CD0, Z = -qS CL0, M = qS c Cm0, so every case has a closed form. */
+static void reverse_flow_fades_to_drag(void **st)
+{
+    ws_aircraft ac;
+    ws_controls u;
+    ws_force_out fo;
+    ws_air_data ad;
+    const double z[3] = {0, 0, 0};
+    double qS, V;
+    int i;
+    (void)st;
+    ws_aircraft_generic(&ac);
+    memset(&u, 0, sizeof u);
+    /* air from behind and below (a tailwind at brake release): pure drag
+     * along the relative wind, which pushes the aircraft forward */
+    V = 4.0;
+    eval(&ac, 170.0 * DEG, 0.0, V, z, &u, 0.0, &fo, &ad);
+    qS = 0.5 * V * V * ac.wing_area_m2;
+    for (i = 0; i < 3; i++) {
+        double vb[3] = {V * cos(170.0 * DEG), 0.0, V * sin(170.0 * DEG)};
+        ws_assert_near(fo.force_body_N[i], -qS * ac.aero.CD0 * vb[i] / V,
+                       1e-9, 1e-12);
+        ws_assert_near(fo.moment_body_Nm[i], 0.0, 0, 0);
+        ws_assert_near(fo.dforce_dalphadot[i], 0.0, 0, 0);
+        ws_assert_near(fo.dmoment_dbetadot[i], 0.0, 0, 0);
+    }
+    assert_true(fo.force_body_N[0] > 0.0);
+    /* halfway, u = 2.5 m/s: s = 0.5, f = 0.5 */
+    V = 0.5 * WS_AERO_FADE_MPS;
+    eval(&ac, 0.0, 0.0, V, z, &u, 0.0, &fo, &ad);
+    qS = 0.5 * V * V * ac.wing_area_m2;
+    ws_assert_near(fo.force_body_N[0], -qS * ac.aero.CD0, 1e-9, 1e-12);
+    ws_assert_near(fo.force_body_N[2], -0.5 * qS * ac.aero.CL0, 1e-9, 1e-12);
+    ws_assert_near(fo.moment_body_Nm[1], 0.5 * qS * ac.chord_m * ac.aero.Cm0,
+                   1e-9, 1e-12);
+    /* at and above the fade speed: the attached-flow model, exactly */
+    V = WS_AERO_FADE_MPS;
+    eval(&ac, 0.0, 0.0, V, z, &u, 0.0, &fo, &ad);
+    qS = 0.5 * V * V * ac.wing_area_m2;
+    assert_true(fo.force_body_N[2] == -qS * ac.aero.CL0);
+    assert_true(fo.force_body_N[0] == -qS * ac.aero.CD0);
+    /* and thrust is never faded: 1000 N at u = 0.5 m/s all arrive */
+    {
+        ws_force_out f0, f1;
+        eval(&ac, 0.0, 0.0, 0.5, z, &u, 0.0, &f0, &ad);
+        eval(&ac, 0.0, 0.0, 0.5, z, &u, 1000.0, &f1, &ad);
+        ws_assert_near(f1.force_body_N[0] - f0.force_body_N[0],
+                       1000.0 * cos(ac.thrust_incidence_rad), 1e-9, 1e-12);
+    }
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -198,6 +252,7 @@ int main(void)
         cmocka_unit_test(lateral_axes_and_thrust),
         cmocka_unit_test(stability_axis_rates),
         cmocka_unit_test(aircraft_check),
+        cmocka_unit_test(reverse_flow_fades_to_drag),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -611,17 +611,17 @@ static void test_fly_turbulence(void **state)
                 2, "0 .. 80000 ft");
 }
 
-/* A flight that ends "failed" (here a 10^6 kt step gust overflows the
+/* A flight that ends "failed" (here a 10^300 kt step gust overflows the
  * state) is an error for scripts: exit 1, with the results still printed
  * and the reason on stderr.  An ordinary outcome (ground contact) is 0. */
 static void test_fly_failed_flight_exit(void **state)
 {
     (void)state;
-    expect_tool("ws-fly", "approach --step-gust 1e6,0,0 --time-limit 25 "
+    expect_tool("ws-fly", "approach --step-gust 1e300,0,0 --time-limit 25 "
                 "--no-classify", 1, "outcome    failed");
     assert_non_null(strstr(g_out.text, "ws-fly: a flight failed: "));
     assert_non_null(strstr(g_out.text, "non-finite"));
-    expect_tool("ws-fly", "approach --step-gust 1e6,0,0 --time-limit 25 "
+    expect_tool("ws-fly", "approach --step-gust 1e300,0,0 --time-limit 25 "
                 "--no-classify", 1, "F-factor");   /* results printed */
     expect_tool("ws-fly", "approach --step-gust 20,0,0 --no-classify", 0,
                 "outcome    ");

@@ -2,7 +2,8 @@
  * test_takeoff.c -- the takeoff scenario (ws_takeoff.c): the still-air
  * figures of Ch. IV-3 / Fig. 4.8 within 10 %, the gear model (static
  * loads, rolling friction), the Fig. 5.4 geometry, a headwind shortens the
- * roll, and error paths.
+ * roll and a tailwind (air from behind at brake release) lengthens it, and
+ * error paths, including a wind that fails at the first evaluation.
  */
 #include "test_util.h"
 
@@ -371,6 +372,82 @@ static void test_errors(void **state)
     assert_null(sc);
 }
 
+/* A tailwind at brake release stronger than the 1 m/s initial speed puts
+ * the air behind the aircraft (alpha = 180 deg).  The built-in model fades
+ * to a drag there (doc/theory.md s. 8); before that, 24 m/s of tailwind
+ * "lifted off" at 2 ft and 39 kt and hit the ground.  A tailwind lengthens
+ * the roll, monotonically, and the liftoff airspeed stays the aircraft's. */
+static void test_tailwind_start(void **state)
+{
+    ws_scenario_spec s;
+    ws_scenario_results r[4];
+    static const double tail[4] = {0.0, 5.0, 12.0, 24.0};
+    int k;
+    (void)state;
+    ws_scenario_spec_init(&s, WS_PHASE_TAKEOFF);
+    s.end_height_m = 100.0 * FT;
+    for (k = 0; k < 4; k++) {
+        double e[3];
+        ws_wind *w;
+        e[0] = tail[k] * cos(0.5 * 3.14159265358979 + s.path.heading_rad);
+        e[1] = tail[k] * sin(0.5 * 3.14159265358979 + s.path.heading_rad);
+        e[2] = 0.0;
+        ws_assert_ok(ws_wind_create_constant(e, &w, NULL));
+        r[k] = takeoff(&s, w, NULL);
+        ws_wind_free(w);
+        print_message("tailwind %4.1f m/s: liftoff %.0f ft at %.1f kt\n",
+                      tail[k], r[k].liftoff_distance_m / FT,
+                      r[k].liftoff_airspeed_mps / KT);
+        assert_int_equal(r[k].outcome, WS_OUTCOME_CLIMB_OUT);
+        assert_true(isfinite(r[k].thrust_ratio_hold));
+        ws_assert_near(r[k].liftoff_airspeed_mps, r[0].liftoff_airspeed_mps,
+                       0, 0.01);
+        if (k > 0)
+            assert_true(r[k].liftoff_distance_m >
+                        1.05 * r[k - 1].liftoff_distance_m);
+    }
+}
+
+/* The wind fails from its second call on: brake release is sampled, the
+ * first evaluation of the roll fails.  The flight is "failed" and ends
+ * where it started; its end figures are defined (they were uninitialised). */
+static int fails_after_first(void *ud, double t, const double p[3],
+                             ws_wind_sample *o)
+{
+    int *calls = ud;
+    (void)t; (void)p;
+    memset(o, 0, sizeof *o);
+    return ++*calls > 1;
+}
+
+static void test_first_evaluation_fails(void **state)
+{
+    ws_scenario_spec s;
+    ws_scenario_results r;
+    ws_scenario *sc = NULL;
+    ws_wind *w;
+    int calls = 0;
+    (void)state;
+    ws_scenario_spec_init(&s, WS_PHASE_TAKEOFF);
+    ws_assert_ok(ws_wind_create_callback(fails_after_first, &calls, &w, NULL));
+    {
+        ws_aircraft ac = pa_to();
+        ws_error err;
+        ws_assert_ok(ws_scenario_create(&s, &ac, w, &sc, &err));
+    }
+    calls = 0;
+    ws_assert_ok(ws_scenario_run(sc));
+    r.struct_size = sizeof r;
+    ws_assert_ok(ws_scenario_get_results(sc, &r));
+    assert_int_equal(r.outcome, WS_OUTCOME_FAILED);
+    assert_true(calls >= 2);
+    assert_true(r.end_x_m == 0.0 && r.end_y_m == 0.0);
+    assert_true(r.end_height_m == 0.0 && r.end_sink_rate_mps == 0.0);
+    assert_non_null(strstr(ws_scenario_errmsg(sc), "t = 0.00 s"));
+    ws_scenario_free(sc);
+    ws_wind_free(w);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -384,6 +461,8 @@ int main(void)
         cmocka_unit_test(test_weak_engine_still_flies),
         cmocka_unit_test(test_roll_offset),
         cmocka_unit_test(test_errors),
+        cmocka_unit_test(test_tailwind_start),
+        cmocka_unit_test(test_first_evaluation_fails),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
