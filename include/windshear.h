@@ -85,7 +85,10 @@ extern "C" {
  * NONE; F_1km over exact +-500 m windows; MIL advection along the track
  * only; CVODE reports a failed right-hand side; a NaN reaching the
  * alpha-dot/beta-dot solve is WS_E_NONFINITE (was WS_E_RANGE, "singular").
- * New calls: ws_aircraft_format, ws_aircraft_save (the aircraft file writer).
+ * New calls: ws_aircraft_format, ws_aircraft_save (the aircraft file writer),
+ * ws_wind_sample_mean_at (a field without its turbulence).  The approach
+ * scenario trims on the mean wind (it trimmed on the gust at its start);
+ * the built-in model fades to drag below 5 m/s forward airspeed.
  * ---------------------------------------------------------------------- */
 #define WS_VERSION_MAJOR 0
 #define WS_VERSION_MINOR 2
@@ -212,6 +215,14 @@ WS_API ws_status ws_wind_create_time_shift(const ws_wind *base, double dt_s,
 WS_API ws_status ws_wind_sample_at(const ws_wind *wind, double t_s,
                                    const double pos_ned_m[3],
                                    ws_wind_sample *out);
+/* The mean field: the same without its turbulence (the MIL and spatial
+ * turbulence kinds, whose mean is zero, count as zero; sums and time
+ * shifts are followed into their parts).  What a trim should be given:
+ * the scenarios trim on it, so that the gust at the trim point does not
+ * become the reference attitude and thrust.  Errors as ws_wind_sample_at. */
+WS_API ws_status ws_wind_sample_mean_at(const ws_wind *wind, double t_s,
+                                        const double pos_ned_m[3],
+                                        ws_wind_sample *out);
 /* Short static description of the field kind ("constant", "grid", ...). */
 WS_API const char *ws_wind_kind(const ws_wind *wind);
 WS_API void ws_wind_free(ws_wind *wind);        /* NULL is a no-op */
@@ -1710,7 +1721,10 @@ typedef struct ws_scenario_results {
      * (Z floored at 1 m) */
     double ns_time_ratio1, ns_time_ratio2; /* shares of frames, 0..1      */
     double ns_max_abs_ps2;
-    /* F-factor F = Wdot_X/g + W_ZE/V (along-track, W_ZE down +) */
+    /* F-factor F = Wdot_X/g + W_ZE/V (along-track, W_ZE down +).  With
+     * turbulence in the wind the peaks of F and N_S are set by the gust
+     * resolution (node spacing, frame rate), not by the shear: use the
+     * 1 km mean then (doc/scenarios.md) */
     double ffactor_peak;
     double ffactor_1km_peak;  /* largest mean of F over 1 km of track     */
     ws_cell_sd cell;

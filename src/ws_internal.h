@@ -65,6 +65,8 @@ struct ws_wind {
     ws__wind_sample_fn sample;
     ws__wind_destroy_fn destroy; /* may be NULL */
     void *impl;
+    int zero_mean;               /* 1: turbulence, whose mean is zero:
+                                    ws_wind_sample_mean_at leaves it out */
 };
 
 /* ws_wind_sample_at without its copy: out may be partly written on

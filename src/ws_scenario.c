@@ -496,7 +496,11 @@ static ws_status approach_prepare(ws_scenario *sc, ws_error *err)
     sc->start[2] = -s->start_height_m;
     if (sc->wind) {
         ws_wind_sample ws;
-        rc = ws_wind_sample_at(sc->wind, 0.0, sc->start, &ws);
+        /* the trim sees the mean wind: turbulence parts left out, so the
+         * gust at the start point does not become the reference attitude,
+         * thrust and sink rate (the flight starts from the trim's
+         * air-relative state and meets the gust at once) */
+        rc = ws_wind_sample_mean_at(sc->wind, 0.0, sc->start, &ws);
         if (rc != WS_OK)
             return ws__error(err, rc,
                              "wind at the start point (%.0f, %.0f, %.0f) m "

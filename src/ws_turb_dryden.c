@@ -683,8 +683,10 @@ done:
         turb_mil_destroy(m);
         return rc;
     }
-    return ws__wind_new(turb_mil_kind, turb_mil_sample, turb_mil_destroy, m,
-                        out, err);
+    if ((rc = ws__wind_new(turb_mil_kind, turb_mil_sample, turb_mil_destroy,
+                           m, out, err)) == WS_OK)
+        (*out)->zero_mean = 1;   /* a zero-mean random process */
+    return rc;
 }
 
 static const turb_mil *as_mil(const ws_wind *w)

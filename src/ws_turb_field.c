@@ -523,8 +523,10 @@ ws_status ws_wind_create_turb_field(const ws_turb_field_params *p,
     {
         ws_status rc = ws__wind_new("turbulence-field", turb_field_sample,
                                     turb_field_destroy, f, out, err);
-        if (rc == WS_OK)
+        if (rc == WS_OK) {
+            (*out)->zero_mean = 1;   /* its space mean is zero */
             ws__turb_field_use_simd(*out, 1);
+        }
         return rc;
     }
 }

@@ -31,6 +31,7 @@ ws_status ws__wind_new(const char *kind, ws__wind_sample_fn sample,
     w->sample = sample;
     w->destroy = destroy;
     w->impl = impl;
+    w->zero_mean = 0;
     *out = w;
     return WS_OK;
 }
@@ -234,4 +235,60 @@ ws_status ws_wind_create_time_shift(const ws_wind *base, double dt_s,
     s->base = base;
     s->dt_s = dt_s;
     return ws__wind_new("time-shift", shift_sample, free, s, out, err);
+}
+
+/* ---- the mean wind -------------------------------------------------- */
+/* The field without its turbulence: a zero-mean kind gives zero, a sum
+ * the sum of its parts' means, a time shift its base's mean at the
+ * shifted time, every other kind itself.  What a trim should see: a
+ * trim on the full field would absorb the gust at the trim point into
+ * the reference attitude, thrust and sink rate. */
+static ws_status mean_into(const ws_wind *w, double t, const double pos[3],
+                           ws_wind_sample *out)
+{
+    int i;
+    if (w->zero_mean) {
+        memset(out, 0, sizeof *out);
+        return WS_OK;
+    }
+    if (w->sample == sum_sample) {
+        const sum_wind *s = w->impl;
+        ws_wind_sample part;
+        int32_t k;
+        ws_status rc = mean_into(s->parts[0], t, pos, out);
+        for (k = 1; k < s->n && rc == WS_OK; k++) {
+            rc = mean_into(s->parts[k], t, pos, &part);
+            for (i = 0; i < 3 && rc == WS_OK; i++) {
+                out->wind_ned_mps[i] += part.wind_ned_mps[i];
+                out->dwdt_ned_mps2[i] += part.dwdt_ned_mps2[i];
+            }
+            for (i = 0; i < 9 && rc == WS_OK; i++)
+                out->grad_ned_ps[i] += part.grad_ned_ps[i];
+        }
+        return rc;
+    }
+    if (w->sample == shift_sample) {
+        const shift_wind *s = w->impl;
+        double ts = t + s->dt_s;
+        if (!isfinite(ts))
+            return WS_E_NONFINITE;
+        return mean_into(s->base, ts, pos, out);
+    }
+    return w->sample(w->impl, t, pos, out);
+}
+
+ws_status ws_wind_sample_mean_at(const ws_wind *wind, double t_s,
+                                 const double pos_ned_m[3],
+                                 ws_wind_sample *out)
+{
+    ws_wind_sample s;
+    ws_status rc;
+    if (!wind || !pos_ned_m || !out)
+        return WS_E_NULL;
+    if (!isfinite(t_s) || !ws__all_finite(pos_ned_m, 3))
+        return WS_E_NONFINITE;
+    if ((rc = mean_into(wind, t_s, pos_ned_m, &s)) != WS_OK)
+        return rc;
+    *out = s;
+    return WS_OK;
 }

@@ -908,6 +908,46 @@ static void test_presets(void **state)
                      WS_E_OPTION);
 }
 
+/* Turbulence does not enter the trim: the approach trims on the mean wind
+ * (ws_wind_sample_mean_at), so a constant wind plus severe MIL turbulence
+ * trims exactly as the constant wind alone; the flights then differ.  (The
+ * trim used to absorb the gust at the start point: one seed trimmed at
+ * theta 0.17 deg and a quarter of the thrust.) */
+static void test_trim_ignores_turbulence(void **state)
+{
+    ws_scenario_spec s;
+    ws_scenario_results r0, r1;
+    ws_wind *c, *t, *sum;
+    const ws_wind *parts[2];
+    ws_turb_params tp;
+    const double W[3] = {-3.0, 1.0, 0.0};
+    (void)state;
+    spec_east(&s, 0.0);
+    s.start_height_m = 150.0;
+    s.classify = 0;
+    s.go_around = 0;
+    ws_assert_ok(ws_wind_create_constant(W, &c, NULL));
+    ws_turb_params_init(&tp);
+    tp.use_custom = 1;
+    tp.sigma_mps[0] = tp.sigma_mps[1] = tp.sigma_mps[2] = 3.0;
+    tp.scale_m[0] = tp.scale_m[1] = tp.scale_m[2] = 300.0;
+    tp.seed = 3;
+    ws_assert_ok(ws_wind_create_turb_mil(&tp, &t, NULL));
+    parts[0] = c;
+    parts[1] = t;
+    ws_assert_ok(ws_wind_create_sum(parts, 2, &sum, NULL));
+    r0 = fly(&s, c, NULL);
+    r1 = fly(&s, sum, NULL);
+    assert_true(r1.trim_theta_rad == r0.trim_theta_rad);
+    assert_true(r1.trim_alpha_rad == r0.trim_alpha_rad);
+    assert_true(r1.trim_thrust_N == r0.trim_thrust_N);
+    assert_true(r1.trim_stabilizer_rad == r0.trim_stabilizer_rad);
+    assert_true(r1.end_x_m != r0.end_x_m);   /* the turbulence was flown */
+    ws_wind_free(sum);
+    ws_wind_free(t);
+    ws_wind_free(c);
+}
+
 int main(int argc, char **argv)
 {
     const struct CMUnitTest tests[] = {
@@ -927,6 +967,7 @@ int main(int argc, char **argv)
         cmocka_unit_test(test_time_limit),
         cmocka_unit_test(test_presets),
         cmocka_unit_test(test_cli),
+        cmocka_unit_test(test_trim_ignores_turbulence),
     };
     /* $(BUILD)/tests/test_scenario -> $(BUILD)/bin */
     const char *slash = argc > 0 ? strrchr(argv[0], '/') : NULL;

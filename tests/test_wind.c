@@ -1,5 +1,6 @@
 /* test_wind.c -- the wind interface (src/ws_wind.c): constant, callback,
- * sum, time shift; errors leave outputs untouched. */
+ * sum, time shift, the mean field (turbulence left out); errors leave
+ * outputs untouched. */
 #include "test_util.h"
 
 static int lin(void *ud, double t, const double X[3], ws_wind_sample *o)
@@ -147,12 +148,85 @@ static void argument_errors(void **st)
     ws_wind_free(NULL);
 }
 
+static void expect_same_sample(const ws_wind_sample *a, const ws_wind_sample *b)
+{
+    int i;
+    for (i = 0; i < 3; i++) {
+        assert_true(a->wind_ned_mps[i] == b->wind_ned_mps[i]);
+        assert_true(a->dwdt_ned_mps2[i] == b->dwdt_ned_mps2[i]);
+    }
+    for (i = 0; i < 9; i++)
+        assert_true(a->grad_ned_ps[i] == b->grad_ned_ps[i]);
+}
+
+/* ws_wind_sample_mean_at: turbulence (MIL and the spatial field) counts as
+ * zero, through sums and time shifts; other kinds are themselves. */
+static void mean_field(void **st)
+{
+    const double a[3] = {0.5, -0.2, 0.1}, p[3] = {120.0, -40.0, -300.0};
+    ws_wind *base, *mil, *fld, *sum, *shift, *outer;
+    const ws_wind *parts[3];
+    ws_turb_params mp;
+    ws_turb_field_params fp;
+    ws_wind_sample full, mean, ref, keep;
+    double d2 = 0.0;
+    int i;
+    (void)st;
+    ws_assert_ok(ws_wind_create_callback(lin, (void *)a, &base, NULL));
+    ws_turb_params_init(&mp);
+    ws_assert_ok(ws_wind_create_turb_mil(&mp, &mil, NULL));
+    ws_turb_field_params_init(&fp);
+    fp.n_modes = 16;
+    ws_assert_ok(ws_wind_create_turb_field(&fp, &fld, NULL));
+    parts[0] = mil;        /* turbulence first: the sum's start part */
+    parts[1] = base;
+    parts[2] = fld;
+    ws_assert_ok(ws_wind_create_sum(parts, 3, &sum, NULL));
+    ws_assert_ok(ws_wind_sample_at(base, 2.0, p, &ref));
+    ws_assert_ok(ws_wind_sample_at(sum, 2.0, p, &full));
+    ws_assert_ok(ws_wind_sample_mean_at(sum, 2.0, p, &mean));
+    expect_same_sample(&mean, &ref);
+    for (i = 0; i < 3; i++)   /* the turbulence is there in the full field */
+        d2 += pow(full.wind_ned_mps[i] - ref.wind_ned_mps[i], 2);
+    assert_true(d2 > 1e-4);
+    /* turbulence alone: zero; a plain kind: itself */
+    ws_assert_ok(ws_wind_sample_mean_at(mil, 2.0, p, &mean));
+    for (i = 0; i < 9; i++)
+        assert_true(mean.grad_ned_ps[i] == 0.0);
+    for (i = 0; i < 3; i++)
+        assert_true(mean.wind_ned_mps[i] == 0.0 && mean.dwdt_ned_mps2[i] == 0.0);
+    ws_assert_ok(ws_wind_sample_mean_at(base, 2.0, p, &mean));
+    expect_same_sample(&mean, &ref);
+    /* a time shift of a sum inside a sum: base at t + 5 */
+    ws_assert_ok(ws_wind_create_time_shift(sum, 5.0, &shift, NULL));
+    parts[0] = shift;
+    parts[1] = fld;
+    ws_assert_ok(ws_wind_create_sum(parts, 2, &outer, NULL));
+    ws_assert_ok(ws_wind_sample_at(base, 7.0, p, &ref));
+    ws_assert_ok(ws_wind_sample_mean_at(outer, 2.0, p, &mean));
+    expect_same_sample(&mean, &ref);
+    /* errors as ws_wind_sample_at, *out untouched */
+    memset(&keep, 0x3C, sizeof keep);
+    mean = keep;
+    assert_int_equal(ws_wind_sample_mean_at(NULL, 0.0, p, &mean), WS_E_NULL);
+    assert_int_equal(ws_wind_sample_mean_at(sum, NAN, p, &mean),
+                     WS_E_NONFINITE);
+    assert_memory_equal(&mean, &keep, sizeof keep);
+    ws_wind_free(outer);
+    ws_wind_free(shift);
+    ws_wind_free(sum);
+    ws_wind_free(fld);
+    ws_wind_free(mil);
+    ws_wind_free(base);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(constant_and_callback),
         cmocka_unit_test(argument_errors),
         cmocka_unit_test(time_shift),
+        cmocka_unit_test(mean_field),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -319,9 +319,12 @@ static void suffixed(const char *path, const char *suffix, char *out,
         snprintf(out, cap, "%s%s", path, suffix);
 }
 
+/* turbulent: the instantaneous F and N_S peaks are set by how finely the
+ * gusts are resolved (the Dryden gust slope has no finite variance), not
+ * by the shear; the 1 km mean F is the hazard index then */
 static void print_results(const ws_scenario_results *r,
                           const ws_scenario_spec *sp, const char *acname,
-                          const char *windname)
+                          const char *windname, int turbulent)
 {
     printf("scenario   %s, aircraft %s, wind %s\n",
            r->phase == WS_PHASE_APPROACH ? "approach" : "takeoff", acname,
@@ -382,8 +385,9 @@ static void print_results(const ws_scenario_results *r,
                r->roll_max_offset_m > sp->runway_half_width_m
                    ? ": OFF THE SIDE OF THE RUNWAY" : "");
     }
-    printf("F-factor   peak %.3f, 1 km mean peak %.3f\n", r->ffactor_peak,
-           r->ffactor_1km_peak);
+    printf("F-factor   peak %.3f, 1 km mean peak %.3f%s\n", r->ffactor_peak,
+           r->ffactor_1km_peak, turbulent ? " (with turbulence the peak and "
+           "N_S depend on the gust resolution: read the 1 km mean)" : "");
     if (r->cell.n_frames > 0)
         printf("cell SD    (%d frames) theta %.2f, phi %.2f, psi %.2f, beta "
                "%.2f, alpha %.2f deg; thrust ratio %.3f; sink %.1f ft/s; "
@@ -804,7 +808,7 @@ int main(int argc, char **argv)
         fprintf(stderr, "ws-fly: results: %s\n", ws_strerror(rc));
         goto done;
     }
-    print_results(&r, &sp, ac.name, windname);
+    print_results(&r, &sp, ac.name, windname, turb_sev != WS_TURB_NONE);
     {
         /* lateral excursion of the primary flight above the window */
         int32_t n, k;

@@ -658,6 +658,8 @@ FUNCTIONS = {
     "ws_wind_create_time_shift": (c_int32, [_h, c_double, _pp, _perr]),
     "ws_wind_sample_at": (c_int32, [_h, c_double, _pd,
                                     POINTER(ws_wind_sample)]),
+    "ws_wind_sample_mean_at": (c_int32, [_h, c_double, _pd,
+                                         POINTER(ws_wind_sample)]),
     "ws_wind_kind": (c_char_p, [_h]),
     "ws_wind_free": (None, [_h]),
     # grid

@@ -109,20 +109,23 @@ class Wind(_Handle):
     def kind(self):
         return _L().ws_wind_kind(self.handle).decode()
 
-    def sample(self, t_s, pos_ned_m):
+    def sample(self, t_s, pos_ned_m, mean=False):
         """Sample at time t_s and F_E position(s).
 
         pos_ned_m (3,) gives a WindSample of (3,), (3, 3), (3,) arrays;
         (n, 3) positions (t_s scalar or (n,)) give (n, 3), (n, 3, 3), (n, 3).
+        mean=True: the field without its turbulence parts
+        (ws_wind_sample_mean_at), what a trim should see.
         """
+        fname = "ws_wind_sample_mean_at" if mean else "ws_wind_sample_at"
         pos = np.asarray(pos_ned_m, dtype=float)
         if pos.ndim == 1:
-            return self._sample1(float(t_s), pos)
+            return self._sample1(float(t_s), pos, fname)
         pos = np.ascontiguousarray(pos, dtype=np.float64).reshape(-1, 3)
         n = pos.shape[0]
         ts = np.broadcast_to(np.asarray(t_s, dtype=float), (n,))
         out = np.empty(n, dtype=_dtype(ws_wind_sample))
-        fn, h = _L().ws_wind_sample_at, self.handle
+        fn, h = getattr(_L(), fname), self.handle
         PD = ctypes.POINTER(ctypes.c_double)
         pbase, obase = pos.ctypes.data, out.ctypes.data
         osz = ctypes.sizeof(ws_wind_sample)
@@ -136,20 +139,19 @@ class Wind(_Handle):
                 _raise_status(rc, "%s at point %d: t = %g s, pos_ned = "
                               "(%g, %g, %g) m" % (strerror(rc), k, ts[k],
                                                   p[0], p[1], p[2]),
-                              "ws_wind_sample_at")
+                              fname)
         return WindSample(out["wind_ned_mps"].copy(),
                           out["grad_ned_ps"].reshape(n, 3, 3).copy(),
                           out["dwdt_ned_mps2"].copy())
 
-    def _sample1(self, t, p):
+    def _sample1(self, t, p, fname):
         s = ws_wind_sample()
         _cb_clear()
-        rc = _L().ws_wind_sample_at(self.handle, t, _dvec(p, 3, "pos_ned_m"),
-                                    ctypes.byref(s))
+        rc = getattr(_L(), fname)(self.handle, t, _dvec(p, 3, "pos_ned_m"),
+                                  ctypes.byref(s))
         if rc < 0:
             _raise_status(rc, "%s at t = %g s, pos_ned = (%g, %g, %g) m" %
-                          (strerror(rc), t, p[0], p[1], p[2]),
-                          "ws_wind_sample_at")
+                          (strerror(rc), t, p[0], p[1], p[2]), fname)
         return _sample_to_tuple(s)
 
     def __repr__(self):

@@ -130,3 +130,16 @@ def test_turbulence_in_a_sum_flies():
                       pos=(-3000, 0, -300), thrust=5e4)
     tr = ws.Sim(wind=w, state=x).run(100, 0.05, ws.Controls(thrust_cmd=5e4))
     assert len(tr) == 101 and np.isfinite(tr.x).all()
+
+
+def test_mean_sample_leaves_the_turbulence_out():
+    mb = ws.Wind.microburst(ws.MicroburstCell("ob", peak_outflow_mps=12.0))
+    tb = ws.Wind.turbulence_field(severity="severe", seed=3)
+    w = ws.Wind.sum(tb, mb)
+    p = np.array([[-900.0, 200.0, -300.0], [100.0, 0.0, -150.0]])
+    full, mean, ref = w.sample(0.0, p), w.sample(0.0, p, mean=True), mb.sample(0.0, p)
+    assert np.array_equal(mean.wind, ref.wind)
+    assert np.array_equal(mean.grad, ref.grad)
+    assert np.abs(full.wind - ref.wind).max() > 0.1
+    one = tb.sample(1.0, p[0], mean=True)
+    assert not np.any(one.wind) and not np.any(one.grad)
