@@ -11,7 +11,8 @@
 #   make config     print the detected features and flags
 #
 # Options: WITH_CVODE=auto|1|0  WITH_NETCDF=auto|1|0  (1 fails loudly when
-# the dependency is missing; auto degrades silently).
+# the dependency is missing; auto degrades silently).  SUNDIALS_PREFIX=DIR
+# builds CVODE against a SUNDIALS installed under DIR (6.x or 7.x).
 
 CC           ?= cc
 CFLAGS       ?= -O2 -g
@@ -55,19 +56,41 @@ ifeq ($(WITH_NETCDF),1)
   NETCDF_LIBS   := $(shell $(PKG_CONFIG) --libs netcdf)
 endif
 
-# SUNDIALS: Debian's 6.4 ships no .pc file for CVODE, so try pkg-config and
-# then probe for the header and libraries by compiling and linking.
+# SUNDIALS 6.x or 7.x.  Debian's 6.4 ships no .pc file for CVODE (nor does
+# SUNDIALS 7's own install), so try pkg-config and then probe for the
+# header and libraries by compiling and linking.  SUNDIALS_PREFIX=DIR uses
+# a SUNDIALS installed under DIR (DIR/include, DIR/lib or DIR/lib64, with
+# an rpath); CVODE_CFLAGS and CVODE_LIBS override everything.  7.x moved
+# the core objects (SUNContext, ...) into libsundials_core, which is then
+# added: the major version is read from sundials/sundials_config.h.
 HASH := \#
-CVODE_LIBS ?= -lsundials_cvode -lsundials_nvecserial
+SUNDIALS_PREFIX ?=
+ifneq ($(SUNDIALS_PREFIX),)
+  SUNDIALS_LIBDIR ?= $(if $(wildcard $(SUNDIALS_PREFIX)/lib64/libsundials_cvode.*),$(SUNDIALS_PREFIX)/lib64,$(SUNDIALS_PREFIX)/lib)
+  CVODE_CFLAGS ?= -I$(SUNDIALS_PREFIX)/include
+  CVODE_LDFLAGS := -L$(SUNDIALS_LIBDIR) -Wl,-rpath,$(SUNDIALS_LIBDIR)
+  # else the probes would quietly find a system SUNDIALS instead
+  ifeq ($(wildcard $(SUNDIALS_PREFIX)/include/cvode/cvode.h),)
+    ifneq ($(WITH_CVODE),0)
+      $(error SUNDIALS_PREFIX=$(SUNDIALS_PREFIX) has no include/cvode/cvode.h)
+    endif
+  endif
+endif
+CVODE_CFLAGS ?=
+SUNDIALS_MAJOR := $(shell printf '$(HASH)include <sundials/sundials_config.h>\nSUNDIALS_VERSION_MAJOR\n' | \
+    $(CC) $(CVODE_CFLAGS) -E -P -x c - 2>/dev/null | sed -n 's/^ *\([0-9][0-9]*\) *$$/\1/p' | tail -n 1)
+CVODE_LIBS ?= $(strip $(CVODE_LDFLAGS) -lsundials_cvode -lsundials_nvecserial \
+    $(if $(filter-out 0 1 2 3 4 5 6,$(SUNDIALS_MAJOR)),-lsundials_core))
+CVODE_PROBE := $(CC) $(CVODE_CFLAGS) -x c - -o /dev/null $(CVODE_LIBS)
 ifeq ($(WITH_CVODE),auto)
   WITH_CVODE := $(shell $(PKG_CONFIG) --exists sundials-cvode 2>/dev/null && echo 1 || \
       (printf '$(HASH)include <cvode/cvode.h>\nint main(void){return CVodeCreate(CV_BDF,0)!=0;}\n' | \
-       $(CC) -x c - -o /dev/null $(CVODE_LIBS) >/dev/null 2>&1 && echo 1 || echo 0))
+       $(CVODE_PROBE) >/dev/null 2>&1 && echo 1 || echo 0))
 endif
 ifeq ($(WITH_CVODE),1)
   ifneq ($(shell printf '$(HASH)include <cvode/cvode.h>\nint main(void){return 0;}\n' | \
-       $(CC) -x c - -o /dev/null $(CVODE_LIBS) >/dev/null 2>&1 && echo ok),ok)
-    $(error WITH_CVODE=1 but cvode/cvode.h or $(CVODE_LIBS) not found (apt-get install libsundials-dev))
+       $(CVODE_PROBE) >/dev/null 2>&1 && echo ok),ok)
+    $(error WITH_CVODE=1 but cvode/cvode.h or $(CVODE_LIBS) not found (apt-get install libsundials-dev, or SUNDIALS_PREFIX=DIR))
   endif
 endif
 
@@ -77,7 +100,7 @@ OPT_SRCS       := src/ws_cvode.c src/ws_netcdf.c
 LIB_SRCS       := $(filter-out $(OPT_SRCS),$(sort $(wildcard src/*.c)))
 ifeq ($(WITH_CVODE),1)
   LIB_SRCS       += src/ws_cvode.c
-  FEATURE_CFLAGS += -DWS_HAVE_CVODE=1
+  FEATURE_CFLAGS += $(strip -DWS_HAVE_CVODE=1 $(CVODE_CFLAGS))
   FEATURE_LIBS   += $(CVODE_LIBS)
 endif
 ifeq ($(WITH_NETCDF),1)
@@ -158,7 +181,7 @@ APT_PKGS := libcmocka-dev libsundials-dev libnetcdf-dev netcdf-bin pkg-config
 deps:
 	@missing=""; \
 	[ -f /usr/include/cmocka.h ] || missing="$$missing libcmocka-dev"; \
-	[ -f /usr/include/cvode/cvode.h ] || missing="$$missing libsundials-dev"; \
+	[ -n "$(SUNDIALS_PREFIX)" ] || [ -f /usr/include/cvode/cvode.h ] || missing="$$missing libsundials-dev"; \
 	[ -f /usr/include/netcdf.h ] || missing="$$missing libnetcdf-dev"; \
 	command -v ncgen >/dev/null 2>&1 || missing="$$missing netcdf-bin"; \
 	command -v pkg-config >/dev/null 2>&1 || missing="$$missing pkg-config"; \
@@ -258,7 +281,7 @@ config:
 	@echo "version      $(VERSION) (soname $(SONAME))"
 	@echo "CC           $(CC)"
 	@echo "CFLAGS       $(CFLAGS) $(WS_CFLAGS) $(FEATURE_CFLAGS)"
-	@echo "WITH_CVODE   $(WITH_CVODE)"
+	@echo "WITH_CVODE   $(WITH_CVODE)$(if $(filter 1,$(WITH_CVODE)), (SUNDIALS $(or $(SUNDIALS_MAJOR),?).x$(if $(SUNDIALS_PREFIX), under $(SUNDIALS_PREFIX))))"
 	@echo "WITH_NETCDF  $(WITH_NETCDF)"
 	@echo "LIBS         $(LIBS)"
 

@@ -1,5 +1,6 @@
 /*
- * ws_cvode.c -- optional CVODE backend behind ws_step (SUNDIALS 6.x).
+ * ws_cvode.c -- optional CVODE backend behind ws_step (SUNDIALS 6.x and
+ * 7.x; tested with 6.4.1 and 7.1.1, see doc/api.md section 7).
  *
  * Adams-Moulton with the fixed-point nonlinear solver: the equations are
  * not stiff and this needs no Jacobian.  Each sim owns its SUNContext, so
@@ -9,9 +10,17 @@
  * controls (the right-hand side is discontinuous there, and carrying the
  * multistep history across a jump would be wrong).  CVODE's own error
  * printing is replaced by a handler that stores the message in the sim.
+ *
+ * SUNDIALS 7 differences, selected by SUNDIALS_VERSION_MAJOR: the context
+ * takes a SUNComm (SUN_COMM_NULL) instead of a void * (NULL); the per-solver
+ * CVodeSetErrHandlerFn is gone, replaced by the context's handler stack;
+ * CVODE's warnings no longer reach that handler but go to the context's
+ * SUNLogger, which prints them on stdout by default (see ws__cvode_new);
+ * the library also needs -lsundials_core (the Makefile adds it).
  */
 #include "ws_sim.h"
 
+#include <sundials/sundials_config.h>
 #include <cvode/cvode.h>
 #include <nvector/nvector_serial.h>
 #include <sunnonlinsol/sunnonlinsol_fixedpoint.h>
@@ -20,6 +29,10 @@
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
+
+#if !defined(SUNDIALS_VERSION_MAJOR) || SUNDIALS_VERSION_MAJOR < 6
+#error "the CVODE backend needs SUNDIALS 6 or 7 (build with WITH_CVODE=0)"
+#endif
 
 struct ws__cvode {
     SUNContext ctx;
@@ -115,6 +128,15 @@ ws_status ws__cvode_new(ws_sim *sim, ws__cvode **out, ws_error *err)
         goto fail;
 #if SUNDIALS_VERSION_MAJOR < 7
     if (CVodeSetErrHandlerFn(cv->mem, err_handler, cv) != CV_SUCCESS)
+        goto fail;
+#else
+    /* 7.x sends its only warning that applies here, "t + h = t on the
+     * next step", to the SUNLogger, whose default prints it on stdout when
+     * SUNDIALS was built with its default SUNDIALS_LOGGING_LEVEL 2 (a state
+     * at a large time_s does it; 6.x gave it to err_handler).  The
+     * public logger API cannot silence one level, so the warning is
+     * turned off: a negative count means none (CVodeSetMaxHnilWarns). */
+    if (CVodeSetMaxHnilWarns(cv->mem, -1) != CV_SUCCESS)
         goto fail;
 #endif
     if (CVodeInit(cv->mem, rhs, 0.0, cv->y) != CV_SUCCESS)

@@ -1,6 +1,10 @@
 /* test_sim.c -- the stepping API (src/ws_sim.c, src/ws_cvode.c): RK4
  * order, transactional errors, CVODE agreement, events. */
+#define _POSIX_C_SOURCE 200809L   /* dup, dup2, fileno */
+
 #include "test_util.h"
+
+#include <unistd.h>
 
 #define DEG (3.14159265358979323846 / 180.0)
 
@@ -364,6 +368,63 @@ static void cvode_agrees_with_rk4(void **st)
     ws_wind_free(w);
 }
 
+/* CVODE never prints.  A state at a huge time makes CVODE warn that
+ * t + h = t; SUNDIALS 6 gives the warning to the error handler, 7 to its
+ * logger, which printed it on stdout before ws_cvode.c turned it off.
+ * stdout and stderr go to a temporary file while the sim steps. */
+static void cvode_never_prints(void **st)
+{
+    ws_sim_config cfg;
+    ws_sim *s;
+    ws_state x;
+    ws_controls u;
+    ws_status rc[3];
+    FILE *f;
+    int out, errfd, n;
+    long len;
+    (void)st;
+    if (!ws_has_feature(WS_FEATURE_CVODE))
+        skip();
+    ws_sim_config_init(&cfg);
+    cfg.integrator = WS_INTEG_CVODE;
+    cfg.cvode_rtol = 1e-12;
+    cfg.cvode_atol = 1e-12;
+    s = make(&cfg, NULL);
+    start(&x, &u);
+    x.time_s = 1e14;
+    ws_assert_ok(ws_sim_set_state(s, &x));
+    f = tmpfile();
+    assert_non_null(f);
+    fflush(stdout);
+    fflush(stderr);
+    out = dup(1);
+    errfd = dup(2);
+    assert_true(out >= 0 && errfd >= 0);
+    assert_true(dup2(fileno(f), 1) >= 0 && dup2(fileno(f), 2) >= 0);
+    for (n = 0; n < 3; n++)
+        rc[n] = ws_step(s, 0.05, &u);
+    fflush(stdout);
+    fflush(stderr);
+    assert_true(dup2(out, 1) >= 0 && dup2(errfd, 2) >= 0);
+    close(out);
+    close(errfd);
+    for (n = 0; n < 3; n++)
+        ws_assert_ok(rc[n]);
+    assert_int_equal(fseek(f, 0, SEEK_END), 0);
+    len = ftell(f);
+    if (len != 0) {
+        char buf[300];
+        size_t k;
+        rewind(f);
+        k = fread(buf, 1, sizeof buf - 1, f);
+        buf[k] = '\0';
+        fclose(f);
+        fail_msg("CVODE printed %ld bytes: %s", len, buf);
+    }
+    fclose(f);
+    ws_sim_free(s);
+}
+
 /* A wind that fails by POSITION (beyond X_E = 0, like the edge of a grid)
  * fails the step with its code and leaves the state as it was, with RK4
  * and with CVODE (CVODE used to shrink its step to nothing there and
@@ -483,6 +544,7 @@ int main(void)
         cmocka_unit_test(force_model_sees_zero_rates),
         cmocka_unit_test(engine_lag),
         cmocka_unit_test(cvode_agrees_with_rk4),
+        cmocka_unit_test(cvode_never_prints),
         cmocka_unit_test(position_failure_is_an_error),
         cmocka_unit_test(thrust_stays_within_limits),
         cmocka_unit_test(substep_count_bounded),
