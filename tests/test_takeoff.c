@@ -163,9 +163,20 @@ static void test_rolling_friction(void **state)
     for (k = 0; k < 40; k++)
         ws_assert_ok(ws_step(sim, 0.05, &u));
     ws_assert_ok(ws_sim_get_state(sim, &x));
-    /* 2 s at mu g = 0.196 m/s^2 (drag at 10 m/s adds ~1 %) */
-    ws_assert_near(v0 - x.vel_air_body_mps[0], 2.0 * g.mu_roll * WS_G0, 0,
-                   0.1);
+    /* 2 s of rolling friction on the normal load m g - L, plus drag, at
+     * the mean speed (about v0 - 0.2 m/s): at 10 m/s the drag adds about
+     * 4 % to mu g and the lift takes about 1 % off it */
+    {
+        double rho = 0.0, V = v0 - 0.2, qS, dv_exp;
+        ws_assert_ok(ws_atmosphere_isa(h, &rho, NULL, NULL, NULL));
+        qS = 0.5 * rho * V * V * ac.wing_area_m2;
+        dv_exp = 2.0 * (g.mu_roll * (WS_G0 - qS * ac.aero.CL0 / ac.mass_kg)
+                        + qS * ac.aero.CD0 / ac.mass_kg);
+        print_message("dv %.4f m/s, expected %.4f, mu g alone %.4f\n",
+                      v0 - x.vel_air_body_mps[0], dv_exp,
+                      2.0 * g.mu_roll * WS_G0);
+        ws_assert_near(v0 - x.vel_air_body_mps[0], dv_exp, 0, 0.01);
+    }
     ws_assert_near(-x.pos_ned_m[2], h, 0.01, 0); /* still on the gear */
     ws_sim_free(sim);
 }
