@@ -703,7 +703,8 @@ static void wagon_job(flight *f, const ctx *c, const ws_wind *w, int spoke,
     f->job.spec.path.y0_m = WW_Y0;
     f->job.spec.path.heading_rad = 30.0 * spoke * DEG;
     f->heading_deg = 30.0 * spoke;
-    snprintf(f->path, sizeof f->path, "S%02d", spoke + 1);
+    /* spoke is 0..11; the reduction tells the compiler S01..S12 fits */
+    snprintf(f->path, sizeof f->path, "S%02d", (spoke % 12 + 12) % 12 + 1);
     snprintf(f->variant, sizeof f->variant, "%s", variant);
     f->index = spoke + 1;
     /* "without the gradient terms" is Case E (Eq. 5.2-5.4: "the
