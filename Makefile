@@ -3,15 +3,16 @@
 #   make            libwindshear.a, libwindshear.so, tools
 #   make demo       fly the demo (needs only a C compiler and make)
 #   make test       install test dependencies if missing, run every test
-#   make asan       the C tests again under AddressSanitizer + UBSan
-#   make valgrind   the C tests under valgrind memcheck
+#   make fortran    the Fortran module and example (when gfortran is found)
+#   make asan       the C and Fortran tests again under AddressSanitizer + UBSan
+#   make valgrind   the C and Fortran tests under valgrind memcheck
 #   make fuzz       bounded libFuzzer run of the grid loader (needs clang)
 #   make bench      benchmarks (figures go in doc/performance.md)
 #   make install PREFIX=/usr/local
 #   make config     print the detected features and flags
 #
-# Options: WITH_CVODE=auto|1|0  WITH_NETCDF=auto|1|0  (1 fails loudly when
-# the dependency is missing; auto degrades silently).
+# Options: WITH_CVODE=auto|1|0  WITH_NETCDF=auto|1|0  WITH_FORTRAN=auto|1|0
+# (1 fails loudly when the dependency is missing; auto degrades silently).
 
 CC           ?= cc
 CFLAGS       ?= -O2 -g
@@ -25,6 +26,12 @@ WITH_CVODE   ?= auto
 WITH_NETCDF  ?= auto
 BUILD        ?= build
 PYTHON       ?= python3
+# make's built-in FC is f77: use gfortran unless FC was set by the user.
+ifeq ($(origin FC),default)
+  FC := gfortran
+endif
+FFLAGS       ?= -O2 -g
+WITH_FORTRAN ?= auto
 
 WS_WARN   = -Wall -Wextra -Wpedantic -Wshadow -Wstrict-prototypes \
             -Wmissing-prototypes -Wwrite-strings
@@ -34,6 +41,10 @@ WS_WARN   = -Wall -Wextra -Wpedantic -Wshadow -Wstrict-prototypes \
 # The AVX2 kernels use explicit FMA intrinsics and are unaffected.
 WS_CFLAGS = -std=c99 $(WS_WARN) -Iinclude -Isrc -fPIC -fvisibility=hidden \
             -fno-math-errno -ffp-contract=off
+
+# The module is Fortran 2003 (ISO_C_BINDING); the test and the example
+# use c_sizeof and norm2 of Fortran 2008.
+WS_FFLAGS = -Wall -Wextra -pedantic -fimplicit-none -ffp-contract=off
 
 VERSION := $(shell sed -n 's/^\#define WS_VERSION_STRING "\(.*\)"/\1/p' include/windshear.h)
 MAJOR   := $(firstword $(subst ., ,$(VERSION)))
@@ -71,6 +82,18 @@ ifeq ($(WITH_CVODE),1)
   endif
 endif
 
+# Fortran: a compiler that builds an ISO_C_BINDING program.
+FORTRAN_PROBE = printf 'program p\nuse, intrinsic :: iso_c_binding\nend program\n' | \
+    $(FC) -x f95 - -o /dev/null >/dev/null 2>&1
+ifeq ($(WITH_FORTRAN),auto)
+  WITH_FORTRAN := $(shell $(FORTRAN_PROBE) && echo 1 || echo 0)
+endif
+ifeq ($(WITH_FORTRAN),1)
+  ifneq ($(shell $(FORTRAN_PROBE) && echo ok),ok)
+    $(error WITH_FORTRAN=1 but $(FC) cannot build a Fortran 2003 program (apt-get install gfortran))
+  endif
+endif
+
 FEATURE_CFLAGS :=
 FEATURE_LIBS   :=
 OPT_SRCS       := src/ws_cvode.c src/ws_netcdf.c
@@ -103,7 +126,7 @@ BENCHES   := $(patsubst bench/%.c,$(BUILD)/bench/%,$(BENCH_SRCS))
 
 .PHONY: FORCE all lib tools examples demo test test-c test-python deps asan \
         valgrind tsan fuzz bench install uninstall config print-libs clean \
-        check-symbols
+        check-symbols fortran test-fortran
 
 all: lib tools
 
@@ -115,6 +138,12 @@ FLAGS_STAMP := $(BUILD)/.flags
 FLAGS_NOW   := $(CC) $(CFLAGS) $(WS_CFLAGS) $(FEATURE_CFLAGS)
 ifneq ($(FLAGS_NOW),$(shell cat $(FLAGS_STAMP) 2>/dev/null))
   $(shell mkdir -p $(BUILD) && echo '$(FLAGS_NOW)' > $(FLAGS_STAMP))
+endif
+
+FFLAGS_STAMP := $(BUILD)/.fflags
+FFLAGS_NOW   := $(FC) $(FFLAGS) $(WS_FFLAGS)
+ifneq ($(FFLAGS_NOW),$(shell cat $(FFLAGS_STAMP) 2>/dev/null))
+  $(shell mkdir -p $(BUILD) && echo '$(FFLAGS_NOW)' > $(FFLAGS_STAMP))
 endif
 
 $(BUILD)/obj/%.o: src/%.c $(FLAGS_STAMP)
@@ -145,7 +174,55 @@ $(BUILD)/bench/%: bench/%.c $(wildcard bench/*.h) $(STATIC)
 	$(CC) $(CFLAGS) $(WS_CFLAGS) $< -o $@ $(STATIC) $(LDFLAGS) $(LIBS) -lpthread
 
 tools: $(TOOLS)
-examples: $(EXAMPLES)
+examples: $(EXAMPLES) $(if $(filter 1,$(WITH_FORTRAN)),fortran)
+
+# ---- Fortran: module (bindings/fortran), example, test ----------------------
+# windshear.mod goes to $(BUILD)/fortran (-J); a host compiles windshear.f90
+# itself (doc/fortran.md).  The programs link the static library.
+FBUILD    := $(BUILD)/fortran
+FMOD_OBJ  := $(FBUILD)/windshear.o
+FEXAMPLE  := $(BUILD)/examples/legacy_host_f
+FTEST     := $(FBUILD)/test_fortran
+
+$(FMOD_OBJ): bindings/fortran/windshear.f90 $(FFLAGS_STAMP)
+	@mkdir -p $(dir $@)
+	$(FC) $(FFLAGS) $(WS_FFLAGS) -std=f2003 -J$(FBUILD) -c $< -o $@
+
+$(FEXAMPLE): examples/legacy_host.f90 $(FMOD_OBJ) $(STATIC)
+	@mkdir -p $(dir $@) $(FBUILD)/ex
+	$(FC) $(FFLAGS) $(WS_FFLAGS) -std=f2008 -I$(FBUILD) -J$(FBUILD)/ex $< \
+	    $(FMOD_OBJ) -o $@ $(STATIC) $(LDFLAGS) $(LIBS)
+
+$(FBUILD)/layout.o: tests/fortran/layout.c include/windshear.h $(FLAGS_STAMP)
+	@mkdir -p $(dir $@)
+	$(CC) $(CFLAGS) $(WS_CFLAGS) -c $< -o $@
+
+$(FTEST): tests/fortran/test_fortran.f90 $(FMOD_OBJ) $(FBUILD)/layout.o $(STATIC)
+	@mkdir -p $(FBUILD)/t
+	$(FC) $(FFLAGS) $(WS_FFLAGS) -std=f2008 -I$(FBUILD) -J$(FBUILD)/t $< \
+	    $(FMOD_OBJ) $(FBUILD)/layout.o -o $@ $(STATIC) $(LDFLAGS) $(LIBS)
+
+ifeq ($(WITH_FORTRAN),1)
+fortran: $(FMOD_OBJ) $(FEXAMPLE)
+
+# The test program, then the Fortran example against the C one: the same
+# final x and h (printed to 1 m; a difference of more than 1 m fails).
+test-fortran: $(FTEST) $(FEXAMPLE) $(BUILD)/examples/legacy_host
+	@echo "== $(FTEST)"; $(TEST_WRAP) $(abspath $(FTEST)) data
+	@echo "== $(FEXAMPLE) against $(BUILD)/examples/legacy_host"; \
+	f=$$($(TEST_WRAP) $(abspath $(FEXAMPLE))) && \
+	c=$$($(abspath $(BUILD))/examples/legacy_host) && echo "$$f" && \
+	{ echo "$$f"; echo "$$c"; } | grep -o -- '= *-*[0-9][0-9]*' | tr -d '= ' | \
+	awk '{ v[NR] = $$1 } END { if (NR != 8) { \
+	    print "test-fortran: expected 4 numbers from each example, got " NR; exit 1 } \
+	  for (i = 1; i <= 4; i++) { d = v[i] - v[i + 4]; if (d > 1 || d < -1) { \
+	    print "test-fortran: legacy_host.f90 differs from legacy_host.c: " \
+	      v[i] " vs " v[i + 4]; exit 1 } } \
+	  print "legacy_host.f90 prints the numbers of legacy_host.c (to 1 m)" }'
+else
+fortran test-fortran:
+	@echo "$@: skipped: no Fortran 2003 compiler ($(FC)) found (apt-get install gfortran, or FC=...)"
+endif
 
 # ---- demo: built-in aircraft, bundled data, RK4; a C compiler is enough ----
 demo: $(BUILD)/examples/demo
@@ -179,7 +256,7 @@ deps:
 # The dependencies are installed first, then make runs again so that the
 # feature probes see them.
 test: deps
-	@$(MAKE) --no-print-directory test-c test-python
+	@$(MAKE) --no-print-directory test-c test-fortran test-python
 
 $(BUILD)/tests/%: tests/%.c tests/test_util.h $(STATIC)
 	@mkdir -p $(dir $@)
@@ -200,10 +277,13 @@ test-python: $(SHARED)
 	  WS_LIBRARY=$(abspath $(SHARED)) $(PYTHON) -m pytest -q tests/python; \
 	fi
 
+# test-fortran too (skipped without gfortran): a Fortran mirror smaller than
+# the C struct would show up as a stack-buffer overflow here.
+ASAN_FLAGS := -O1 -g -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer
 asan:
 	@$(MAKE) --no-print-directory BUILD=build-asan \
-	  CFLAGS="-O1 -g -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer" \
-	  LDFLAGS="-fsanitize=address,undefined" test-c
+	  CFLAGS="$(ASAN_FLAGS)" FFLAGS="$(ASAN_FLAGS)" \
+	  LDFLAGS="-fsanitize=address,undefined" test-c test-fortran
 
 # ThreadSanitizer over the programs that run sims on several threads (the
 # sweep's pool, ws-study --threads): one handle per thread and read-only
@@ -216,8 +296,8 @@ tsan:
 	  TEST_WRAP="env TSAN_OPTIONS=halt_on_error=1" test-c
 
 valgrind:
-	@$(MAKE) --no-print-directory BUILD=build-vg CFLAGS="-O1 -g" \
-	  TEST_WRAP="valgrind -q --error-exitcode=99 --leak-check=full" test-c
+	@$(MAKE) --no-print-directory BUILD=build-vg CFLAGS="-O1 -g" FFLAGS="-O1 -g" \
+	  TEST_WRAP="valgrind -q --error-exitcode=99 --leak-check=full" test-c test-fortran
 
 # ---- fuzzing (clang / libFuzzer) ---------------------------------------------
 FUZZ_SECONDS ?= 60
@@ -248,6 +328,7 @@ $(BUILD)/windshear.pc: windshear.pc.in include/windshear.h FORCE
 install: lib tools $(BUILD)/windshear.pc
 	install -d $(DESTDIR)$(INCLUDEDIR) $(DESTDIR)$(LIBDIR) $(DESTDIR)$(PKGCONFIGDIR) $(DESTDIR)$(BINDIR)
 	install -m 644 include/windshear.h $(DESTDIR)$(INCLUDEDIR)/
+	install -m 644 bindings/fortran/windshear.f90 $(DESTDIR)$(INCLUDEDIR)/
 	install -m 644 $(STATIC) $(DESTDIR)$(LIBDIR)/
 	install -m 755 $(SHARED) $(DESTDIR)$(LIBDIR)/
 	ln -sf libwindshear.so.$(VERSION) $(DESTDIR)$(LIBDIR)/$(SONAME)
@@ -256,7 +337,8 @@ install: lib tools $(BUILD)/windshear.pc
 	$(if $(TOOLS),install -m 755 $(TOOLS) $(DESTDIR)$(BINDIR)/)
 
 uninstall:
-	rm -f $(DESTDIR)$(INCLUDEDIR)/windshear.h $(DESTDIR)$(LIBDIR)/libwindshear.* \
+	rm -f $(DESTDIR)$(INCLUDEDIR)/windshear.h $(DESTDIR)$(INCLUDEDIR)/windshear.f90 \
+	      $(DESTDIR)$(LIBDIR)/libwindshear.* \
 	      $(DESTDIR)$(PKGCONFIGDIR)/windshear.pc
 
 # The link line for a program against build/libwindshear.a:
@@ -270,6 +352,7 @@ config:
 	@echo "CFLAGS       $(CFLAGS) $(WS_CFLAGS) $(FEATURE_CFLAGS)"
 	@echo "WITH_CVODE   $(WITH_CVODE)"
 	@echo "WITH_NETCDF  $(WITH_NETCDF)"
+	@echo "WITH_FORTRAN $(WITH_FORTRAN) (FC $(FC))"
 	@echo "LIBS         $(LIBS)"
 
 clean:

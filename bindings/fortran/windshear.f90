@@ -1,0 +1,584 @@
+! windshear.f90 -- Fortran 2003 (ISO_C_BINDING) interface to libwindshear.
+!
+! The core a host needs (include/windshear.h, outside the BEGIN/END
+! sections) plus gridded winds and aircraft files.  Build and link:
+!   gfortran -c windshear.f90                    (gives windshear.mod)
+!   gfortran host.f90 windshear.o $(pkg-config --libs windshear)
+! doc/fortran.md has the details; include/windshear.h stays the reference.
+!
+! CONVENTIONS (as in the header)
+!   Units  SI: m, s, kg, N, rad (ws_to_si / ws_from_si convert ft, kt, ...).
+!   Earth  F_E: flat, North-East-Down; altitude h = -Z_E.
+!   Body   F_B: x forward, y right wing, z down; Euler 3-2-1 (psi, theta,
+!          phi) rotate F_E into F_B.
+!   Wind   velocity of the air relative to F_E, given in F_E (W_ZE > 0 is a
+!          downdraft).  The state integrates the AIR-relative velocity.
+!   Arrays are C's: v(1) here is v[0] there; grad_ned_ps is row-major,
+!          grad_ned_ps(3*(i-1)+j) = dW_i/dX_j.
+!   Errors every fallible call returns a ws_status (integer(c_int32_t)):
+!          0 ok, > 0 an event, < 0 an error; ws_strerror_f(code) gives the
+!          text, constructors fill a ws_error, a sim keeps a message
+!          (ws_sim_errmsg_f).  A constructor sets its handle to c_null_ptr
+!          on failure, so freeing it unconditionally is safe.
+!   Handles (ws_sim, ws_wind, ws_grid) are type(c_ptr); c_null_ptr is
+!          "none" (for a wind: still air).
+!   Strings to C must be NUL-terminated: pass ws_c_string("PA").
+!   Structs with struct_size: always call their *_init first.
+!   uint32_t struct_size is mirrored as integer(c_int32_t) (same size;
+!          the values are small).
+!   Threads: one ws_sim per thread; winds and grids may be shared.  A
+!          Fortran callback used by sims on several threads must be
+!          thread-safe (compile it with -frecursive, keep no SAVEd state).
+! tests/python/test_fortran_binding.py checks this file against the
+! header text; tests/fortran/ checks the layout against the C compiler.
+module windshear
+  use, intrinsic :: iso_c_binding
+  implicit none
+  private :: c_strlen
+
+  ! ---- version of the header this module mirrors ----------------------
+  ! The header's WS_VERSION_NUMBER / WS_VERSION_STRING under other names:
+  ! Fortran names ignore case, and ws_version_number() is the function.
+  ! Compare WS_BINDING_VERSION_NUMBER with ws_version_number() at run time.
+  integer(c_int32_t), parameter :: WS_VERSION_MAJOR = 0
+  integer(c_int32_t), parameter :: WS_VERSION_MINOR = 2
+  integer(c_int32_t), parameter :: WS_VERSION_PATCH = 1
+  integer(c_int32_t), parameter :: WS_BINDING_VERSION_NUMBER = 201
+  character(len=*), parameter :: WS_BINDING_VERSION_STRING = "0.2.1"
+
+  ! ---- sizes -----------------------------------------------------------
+  integer, parameter :: WS_ERRMSG_CAP = 256
+  integer, parameter :: WS_NSTATE = 14     ! integrated scalars after time_s
+
+  ! ---- status codes (WS_STATUS_LIST) -----------------------------------
+  integer(c_int32_t), parameter :: WS_OK = 0
+  integer(c_int32_t), parameter :: WS_EVENT_GROUND = 1
+  integer(c_int32_t), parameter :: WS_EVENT_LEFT_FIELD = 2
+  integer(c_int32_t), parameter :: WS_E_INVALID = -1
+  integer(c_int32_t), parameter :: WS_E_NOMEM = -2
+  integer(c_int32_t), parameter :: WS_E_NULL = -3
+  integer(c_int32_t), parameter :: WS_E_UNSUPPORTED = -4
+  integer(c_int32_t), parameter :: WS_E_IO = -5
+  integer(c_int32_t), parameter :: WS_E_FORMAT = -6
+  integer(c_int32_t), parameter :: WS_E_RANGE = -7
+  integer(c_int32_t), parameter :: WS_E_NONFINITE = -8
+  integer(c_int32_t), parameter :: WS_E_SOLVER = -9
+  integer(c_int32_t), parameter :: WS_E_CALLBACK = -10
+  integer(c_int32_t), parameter :: WS_E_NOCONVERGE = -11
+  integer(c_int32_t), parameter :: WS_E_OPTION = -12
+  integer(c_int32_t), parameter :: WS_E_OUTSIDE = -13
+  integer(c_int32_t), parameter :: WS_E_BELOW_GROUND = -14
+  integer(c_int32_t), parameter :: WS_E_CHECKSUM = -15
+  integer(c_int32_t), parameter :: WS_E_VERSION = -16
+
+  ! ---- enumerations ----------------------------------------------------
+  integer(c_int32_t), parameter :: WS_FEATURE_CVODE = 1, WS_FEATURE_NETCDF = 2
+  ! enum ws_unit (value in this unit -> SI)
+  integer(c_int32_t), parameter :: WS_UNIT_FT = 1, WS_UNIT_FT_S = 2, &
+      WS_UNIT_KT = 3, WS_UNIT_FPM = 4, WS_UNIT_LBF = 5, WS_UNIT_LB = 6, &
+      WS_UNIT_SLUG = 7, WS_UNIT_SLUG_FT2 = 8, WS_UNIT_FT2 = 9, &
+      WS_UNIT_SLUG_FT3 = 10, WS_UNIT_DEG = 11, WS_UNIT_LBF_FT = 12, &
+      WS_UNIT_NMI = 13
+  integer(c_int32_t), parameter :: WS_AXES_STABILITY = 0, WS_AXES_BODY = 1
+  integer(c_int32_t), parameter :: WS_ENGINE_RATE = 0, WS_ENGINE_LEVEL = 1
+  integer(c_int32_t), parameter :: WS_INTEG_RK4 = 0, WS_INTEG_CVODE = 1
+  integer(c_int32_t), parameter :: WS_DERIV_EXACT = 0, WS_DERIV_BACKWARD = 1
+  integer(c_int32_t), parameter :: WS_DENSITY_ISA = 0, WS_DENSITY_CONSTANT = 1
+  integer(c_int32_t), parameter :: WS_INTERP_TRILINEAR = 0, &
+      WS_INTERP_TRICUBIC = 1
+  integer(c_int32_t), parameter :: WS_OUTSIDE_ERROR = 0, &
+      WS_OUTSIDE_CLAMP = 1, WS_OUTSIDE_AMBIENT = 2
+
+  ! ---- structs (same fields, types and order as the header) ------------
+  type, bind(C) :: ws_error
+    integer(c_int32_t) :: code
+    character(kind=c_char) :: message(WS_ERRMSG_CAP)   ! NUL-terminated
+  end type ws_error
+
+  ! One wind query: W_E, its gradient and partial dW/dt, all F_E.
+  type, bind(C) :: ws_wind_sample
+    real(c_double) :: wind_ned_mps(3)    ! W_XE, W_YE, W_ZE (down +), m/s
+    real(c_double) :: grad_ned_ps(9)     ! row-major dW_i/dX_j, 1/s
+    real(c_double) :: dwdt_ned_mps2(3)   ! partial dW/dt, m/s^2
+  end type ws_wind_sample
+
+  type, bind(C) :: ws_grid_wind_opts
+    integer(c_int32_t) :: struct_size    ! C uint32_t; ws_grid_wind_opts_init
+    integer(c_int32_t) :: interp         ! WS_INTERP_*
+    integer(c_int32_t) :: outside        ! WS_OUTSIDE_*
+    integer(c_int32_t) :: time_clamp     ! 1 hold first/last snapshot
+    real(c_double) :: ambient_ned_mps(3) ! F_E wind far outside, m/s
+    real(c_double) :: blend_m            ! blend distance, m
+    real(c_double) :: time_offset_s      ! grid time = t + offset, s
+  end type ws_grid_wind_opts
+
+  ! Stability derivatives (per rad; rates per non-dimensional rate).
+  type, bind(C) :: ws_aero_coeffs
+    real(c_double) :: CL0, CLa, CLa2, alpha_star_rad, CLadot, CLq, CLde, CLit
+    real(c_double) :: CD0, CDa, CDa2, CDde
+    real(c_double) :: CYb, CYp, CYr, CYbdot, CYda, CYdr
+    real(c_double) :: Clb, Clp, Clr, Clbdot, Clda, Cldr
+    real(c_double) :: Cm0, Cma, Cmadot, Cmq, Cmde, Cmit
+    real(c_double) :: Cnb, Cnp, Cnr, Cnbdot, Cnda, Cndr
+    integer(c_int32_t) :: moment_axes    ! WS_AXES_* for C_l and C_n
+    integer(c_int32_t) :: reserved_
+  end type ws_aero_coeffs
+
+  type, bind(C) :: ws_aircraft
+    character(kind=c_char) :: name(32)   ! NUL-terminated label
+    real(c_double) :: mass_kg
+    real(c_double) :: Ixx_kgm2, Iyy_kgm2, Izz_kgm2
+    real(c_double) :: Izx_kgm2           ! I_ZX of Eq. 2.10
+    real(c_double) :: wing_area_m2, span_m, chord_m
+    real(c_double) :: thrust_z_m         ! body z of thrust line, + below cg
+    real(c_double) :: thrust_incidence_rad
+    real(c_double) :: thrust_min_N, thrust_max_N
+    real(c_double) :: engine_tau_s       ! engine lag t_c, > 0
+    integer(c_int32_t) :: engine_mode    ! WS_ENGINE_RATE | WS_ENGINE_LEVEL
+    integer(c_int32_t) :: reserved_
+    type(ws_aero_coeffs) :: aero
+  end type ws_aircraft
+
+  type, bind(C) :: ws_state
+    real(c_double) :: time_s             ! s
+    real(c_double) :: vel_air_body_mps(3)  ! u, v, w: V - W in F_B
+    real(c_double) :: omega_body_radps(3)  ! p, q, r: inertial rates, F_B
+    real(c_double) :: euler_rad(3)       ! phi, theta, psi (3-2-1)
+    real(c_double) :: pos_ned_m(3)       ! X_E, Y_E, Z_E of the cg, F_E
+    real(c_double) :: thrust_N           ! F_T, total thrust
+    real(c_double) :: thrust_rate_Nps    ! dF_T/dt
+  end type ws_state
+
+  type, bind(C) :: ws_controls           ! held constant over one ws_step
+    real(c_double) :: elevator_rad       ! + trailing edge down
+    real(c_double) :: aileron_rad
+    real(c_double) :: rudder_rad
+    real(c_double) :: stabilizer_rad     ! i_T, + leading edge up
+    real(c_double) :: thrust_cmd         ! N/s (ENGINE_RATE) or N (LEVEL)
+  end type ws_controls
+
+  type, bind(C) :: ws_air_data
+    real(c_double) :: airspeed_mps, alpha_rad, beta_rad
+    real(c_double) :: alpha_dot_radps, beta_dot_radps
+    real(c_double) :: omega_rel_body_radps(3)   ! rates relative to the air
+    real(c_double) :: omega_wind_body_radps(3)  ! L_BE (1/2) curl W
+    real(c_double) :: rho_kgpm3, qbar_Pa
+    real(c_double) :: height_m                  ! -Z_E
+    real(c_double) :: wind_body_mps(3)          ! W_B
+    real(c_double) :: wind_dot_body_mps2(3)     ! total derivative, F_B
+    type(ws_wind_sample) :: wind
+  end type ws_air_data
+
+  ! Host force model input: C pointers (c_f_pointer them to ws_state,
+  ! ws_controls, ws_air_data, ws_aircraft).
+  type, bind(C) :: ws_force_in
+    real(c_double) :: t_s
+    type(c_ptr) :: state, controls, air, aircraft
+  end type ws_force_in
+
+  ! Host force model output: total aero + propulsive, body axes, about cg.
+  type, bind(C) :: ws_force_out
+    real(c_double) :: force_body_N(3), moment_body_Nm(3)
+    real(c_double) :: dforce_dalphadot(3), dmoment_dalphadot(3)
+    real(c_double) :: dforce_dbetadot(3), dmoment_dbetadot(3)
+  end type ws_force_out
+
+  type, bind(C) :: ws_sim_config
+    integer(c_int32_t) :: struct_size    ! C uint32_t; ws_sim_config_init
+    integer(c_int32_t) :: integrator     ! WS_INTEG_*
+    real(c_double) :: max_substep_s      ! RK4 substep bound
+    real(c_double) :: cvode_rtol, cvode_atol
+    integer(c_int32_t) :: deriv_mode     ! WS_DERIV_*
+    integer(c_int32_t) :: wind_rotation
+    integer(c_int32_t) :: lateral_gradients
+    integer(c_int32_t) :: gradient_terms
+    real(c_double) :: lateral_track_rad
+    real(c_double) :: gradient_scale
+    integer(c_int32_t) :: density_mode   ! WS_DENSITY_*
+    integer(c_int32_t) :: reserved_
+    real(c_double) :: field_elevation_m  ! MSL elevation of the F_E origin
+    real(c_double) :: density_kgpm3      ! for WS_DENSITY_CONSTANT
+    real(c_double) :: gravity_mps2
+  end type ws_sim_config
+
+  ! What a constant-wind host must add to its own equations (Eq. 2.3-2.17).
+  type, bind(C) :: ws_shear_terms
+    real(c_double) :: wind_body_mps(3)         ! W_B
+    real(c_double) :: wind_dot_body_mps2(3)    ! Wdot_B (Eq. 2.5)
+    real(c_double) :: wind_dot_ned_mps2(3)     ! Wdot_E (Eq. 2.6)
+    real(c_double) :: omega_wind_ned_radps(3)  ! (1/2) curl W, F_E
+    real(c_double) :: omega_wind_body_radps(3) ! the same in F_B
+    real(c_double) :: vel_inertial_ned_mps(3)  ! Xdot_E
+    type(ws_wind_sample) :: wind
+  end type ws_shear_terms
+
+  ! ---- callbacks -------------------------------------------------------
+  abstract interface
+    ! Host wind (ws_wind_fn): fill out completely, return 0 (non-zero is
+    ! WS_E_CALLBACK).  pos_ned_m is F_E.
+    function ws_wind_fn(user_data, t_s, pos_ned_m, out) result(rc) bind(C)
+      import :: c_ptr, c_double, c_int, ws_wind_sample
+      type(c_ptr), value :: user_data
+      real(c_double), value :: t_s
+      real(c_double), intent(in) :: pos_ned_m(3)
+      type(ws_wind_sample), intent(out) :: out
+      integer(c_int) :: rc
+    end function ws_wind_fn
+    ! Host force model (ws_force_fn): a pure function of fin; return 0.
+    function ws_force_fn(user_data, in, out) result(rc) bind(C)
+      import :: c_ptr, c_int, ws_force_in, ws_force_out
+      type(c_ptr), value :: user_data
+      type(ws_force_in), intent(in) :: in
+      type(ws_force_out), intent(out) :: out
+      integer(c_int) :: rc
+    end function ws_force_fn
+  end interface
+
+  ! ---- the C functions (outputs the C side leaves untouched on error are
+  !      intent(inout)) ---------------------------------------------------
+  interface
+    function ws_version_number() result(v) bind(C, name="ws_version_number")
+      import :: c_int32_t
+      integer(c_int32_t) :: v
+    end function
+    function ws_version_string() result(p) bind(C, name="ws_version_string")
+      import :: c_ptr
+      type(c_ptr) :: p                   ! static C string; ws_version_f()
+    end function
+    function ws_strerror(code) result(p) bind(C, name="ws_strerror")
+      import :: c_ptr, c_int32_t
+      integer(c_int32_t), value :: code
+      type(c_ptr) :: p                   ! static C string; ws_strerror_f()
+    end function
+    function ws_has_feature(feature) result(v) bind(C, name="ws_has_feature")
+      import :: c_int32_t
+      integer(c_int32_t), value :: feature
+      integer(c_int32_t) :: v
+    end function
+    function ws_to_si(value, unit) result(v) bind(C, name="ws_to_si")
+      import :: c_double, c_int32_t
+      real(c_double), value :: value
+      integer(c_int32_t), value :: unit
+      real(c_double) :: v
+    end function
+    function ws_from_si(value_si, unit) result(v) bind(C, name="ws_from_si")
+      import :: c_double, c_int32_t
+      real(c_double), value :: value_si
+      integer(c_int32_t), value :: unit
+      real(c_double) :: v
+    end function
+
+    ! -- winds (borrowed by the sims that use them: free them after) --
+    function ws_wind_create_constant(wind_ned_mps, out, err) result(rc) &
+        bind(C, name="ws_wind_create_constant")
+      import :: c_double, c_ptr, c_int32_t, ws_error
+      real(c_double), intent(in) :: wind_ned_mps(3)     ! F_E, m/s
+      type(c_ptr), intent(out) :: out
+      type(ws_error), intent(inout) :: err
+      integer(c_int32_t) :: rc
+    end function
+    ! fn = c_funloc(f) of a bind(C) function with the ws_wind_fn
+    ! interface; ws_wind_create_callback_f checks that interface.
+    function ws_wind_create_callback(fn, user_data, out, err) result(rc) &
+        bind(C, name="ws_wind_create_callback")
+      import :: c_funptr, c_ptr, c_int32_t, ws_error
+      type(c_funptr), value :: fn
+      type(c_ptr), value :: user_data    ! borrowed
+      type(c_ptr), intent(out) :: out
+      type(ws_error), intent(inout) :: err
+      integer(c_int32_t) :: rc
+    end function
+    ! Sum of n fields; parts(1:n) are borrowed and must outlive the sum.
+    function ws_wind_create_sum(parts, n, out, err) result(rc) &
+        bind(C, name="ws_wind_create_sum")
+      import :: c_ptr, c_int32_t, ws_error
+      type(c_ptr), intent(in) :: parts(*)
+      integer(c_int32_t), value :: n
+      type(c_ptr), intent(out) :: out
+      type(ws_error), intent(inout) :: err
+      integer(c_int32_t) :: rc
+    end function
+    function ws_wind_sample_at(wind, t_s, pos_ned_m, out) result(rc) &
+        bind(C, name="ws_wind_sample_at")
+      import :: c_ptr, c_double, c_int32_t, ws_wind_sample
+      type(c_ptr), value :: wind
+      real(c_double), value :: t_s
+      real(c_double), intent(in) :: pos_ned_m(3)        ! F_E
+      type(ws_wind_sample), intent(inout) :: out
+      integer(c_int32_t) :: rc
+    end function
+    subroutine ws_wind_free(wind) bind(C, name="ws_wind_free")
+      import :: c_ptr
+      type(c_ptr), value :: wind                        ! null: no-op
+    end subroutine
+
+    ! -- gridded winds (grid data are site ENU, w up; the wind is F_E) --
+    function ws_grid_load(path, out, err) result(rc) &
+        bind(C, name="ws_grid_load")
+      import :: c_char, c_ptr, c_int32_t, ws_error
+      character(kind=c_char), intent(in) :: path(*)     ! ws_c_string(path)
+      type(c_ptr), intent(out) :: out
+      type(ws_error), intent(inout) :: err
+      integer(c_int32_t) :: rc
+    end function
+    subroutine ws_grid_free(g) bind(C, name="ws_grid_free")
+      import :: c_ptr
+      type(c_ptr), value :: g
+    end subroutine
+    subroutine ws_grid_wind_opts_init(o) bind(C, name="ws_grid_wind_opts_init")
+      import :: ws_grid_wind_opts
+      type(ws_grid_wind_opts), intent(out) :: o
+    end subroutine
+    ! g is borrowed: it must outlive the wind.
+    function ws_wind_create_grid(g, opts, out, err) result(rc) &
+        bind(C, name="ws_wind_create_grid")
+      import :: c_ptr, c_int32_t, ws_grid_wind_opts, ws_error
+      type(c_ptr), value :: g
+      type(ws_grid_wind_opts), intent(in) :: opts
+      type(c_ptr), intent(out) :: out
+      type(ws_error), intent(inout) :: err
+      integer(c_int32_t) :: rc
+    end function
+
+    ! -- aircraft --
+    subroutine ws_aircraft_generic(ac) bind(C, name="ws_aircraft_generic")
+      import :: ws_aircraft
+      type(ws_aircraft), intent(out) :: ac
+    end subroutine
+    function ws_aircraft_check(ac, err) result(rc) &
+        bind(C, name="ws_aircraft_check")
+      import :: c_int32_t, ws_aircraft, ws_error
+      type(ws_aircraft), intent(in) :: ac
+      type(ws_error), intent(inout) :: err
+      integer(c_int32_t) :: rc
+    end function
+    ! "PA", "PA-TO", "EJ", "STOL": pass ws_c_string("PA").
+    function ws_aircraft_builtin(name, out, err) result(rc) &
+        bind(C, name="ws_aircraft_builtin")
+      import :: c_char, c_int32_t, ws_aircraft, ws_error
+      character(kind=c_char), intent(in) :: name(*)
+      type(ws_aircraft), intent(inout) :: out
+      type(ws_error), intent(inout) :: err
+      integer(c_int32_t) :: rc
+    end function
+    function ws_aircraft_load(path, out, err) result(rc) &
+        bind(C, name="ws_aircraft_load")
+      import :: c_char, c_int32_t, ws_aircraft, ws_error
+      character(kind=c_char), intent(in) :: path(*)
+      type(ws_aircraft), intent(inout) :: out
+      type(ws_error), intent(inout) :: err
+      integer(c_int32_t) :: rc
+    end function
+
+    ! -- configuration and the simulation handle --
+    subroutine ws_sim_config_init(cfg) bind(C, name="ws_sim_config_init")
+      import :: ws_sim_config
+      type(ws_sim_config), intent(out) :: cfg   ! RK4, Case A, ISA
+    end subroutine
+    ! model_case 'A'..'E' (Table 5.3) on top of the current fields.
+    function ws_sim_config_case(cfg, model_case) result(rc) &
+        bind(C, name="ws_sim_config_case")
+      import :: c_char, c_int32_t, ws_sim_config
+      type(ws_sim_config), intent(inout) :: cfg
+      character(kind=c_char), value :: model_case
+      integer(c_int32_t) :: rc
+    end function
+    ! cfg and aircraft are copied; wind is borrowed (c_null_ptr: still air).
+    function ws_sim_create(cfg, aircraft, wind, out, err) result(rc) &
+        bind(C, name="ws_sim_create")
+      import :: c_ptr, c_int32_t, ws_sim_config, ws_aircraft, ws_error
+      type(ws_sim_config), intent(in) :: cfg
+      type(ws_aircraft), intent(in) :: aircraft
+      type(c_ptr), value :: wind
+      type(c_ptr), intent(out) :: out
+      type(ws_error), intent(inout) :: err
+      integer(c_int32_t) :: rc
+    end function
+    subroutine ws_sim_free(sim) bind(C, name="ws_sim_free")
+      import :: c_ptr
+      type(c_ptr), value :: sim
+    end subroutine
+    ! fn = c_funloc(f), f with the ws_force_fn interface; c_null_funptr
+    ! restores the built-in model.
+    function ws_sim_set_force_model(sim, fn, user_data) result(rc) &
+        bind(C, name="ws_sim_set_force_model")
+      import :: c_ptr, c_funptr, c_int32_t
+      type(c_ptr), value :: sim
+      type(c_funptr), value :: fn
+      type(c_ptr), value :: user_data
+      integer(c_int32_t) :: rc
+    end function
+    function ws_sim_set_wind(sim, wind) result(rc) &
+        bind(C, name="ws_sim_set_wind")
+      import :: c_ptr, c_int32_t
+      type(c_ptr), value :: sim, wind
+      integer(c_int32_t) :: rc
+    end function
+    function ws_sim_set_state(sim, x) result(rc) &
+        bind(C, name="ws_sim_set_state")
+      import :: c_ptr, c_int32_t, ws_state
+      type(c_ptr), value :: sim
+      type(ws_state), intent(in) :: x
+      integer(c_int32_t) :: rc
+    end function
+    function ws_sim_get_state(sim, out) result(rc) &
+        bind(C, name="ws_sim_get_state")
+      import :: c_ptr, c_int32_t, ws_state
+      type(c_ptr), value :: sim
+      type(ws_state), intent(inout) :: out
+      integer(c_int32_t) :: rc
+    end function
+    ! One host frame of dt_s > 0 with the controls held.  WS_OK,
+    ! WS_EVENT_GROUND, or an error (the state is then unchanged).
+    function ws_step(sim, dt_s, u) result(rc) bind(C, name="ws_step")
+      import :: c_ptr, c_double, c_int32_t, ws_controls
+      type(c_ptr), value :: sim
+      real(c_double), value :: dt_s
+      type(ws_controls), intent(in) :: u
+      integer(c_int32_t) :: rc
+    end function
+    function ws_sim_air_data(sim, u, out) result(rc) &
+        bind(C, name="ws_sim_air_data")
+      import :: c_ptr, c_int32_t, ws_controls, ws_air_data
+      type(c_ptr), value :: sim
+      type(ws_controls), intent(in) :: u
+      type(ws_air_data), intent(inout) :: out
+      integer(c_int32_t) :: rc
+    end function
+    ! d(state)/dt at (x, u), for a host integrator; out_xdot%time_s = 1.
+    function ws_derivatives(sim, x, u, out_xdot, out_air) result(rc) &
+        bind(C, name="ws_derivatives")
+      import :: c_ptr, c_int32_t, ws_state, ws_controls, ws_air_data
+      type(c_ptr), value :: sim
+      type(ws_state), intent(in) :: x
+      type(ws_controls), intent(in) :: u
+      type(ws_state), intent(inout) :: out_xdot
+      type(ws_air_data), intent(inout) :: out_air
+      integer(c_int32_t) :: rc
+    end function
+    function ws_sim_errmsg(sim) result(p) bind(C, name="ws_sim_errmsg")
+      import :: c_ptr
+      type(c_ptr), value :: sim
+      type(c_ptr) :: p                   ! ws_sim_errmsg_f() converts
+    end function
+    function ws_force_builtin(user_data, in, out) result(rc) &
+        bind(C, name="ws_force_builtin")
+      import :: c_ptr, c_int, ws_force_in, ws_force_out
+      type(c_ptr), value :: user_data
+      type(ws_force_in), intent(in) :: in
+      type(ws_force_out), intent(inout) :: out
+      integer(c_int) :: rc
+    end function
+
+    ! -- wind-shear terms only, for hosts that keep their own equations
+    !    (pass a ws_sim_config_init'ed cfg for the C NULL = Case A) --
+    function ws_shear_terms_at(wind, cfg, t_s, pos_ned_m, vel_air_body_mps, &
+        euler_rad, omega_body_radps, out) result(rc) &
+        bind(C, name="ws_shear_terms_at")
+      import :: c_ptr, c_double, c_int32_t, ws_sim_config, ws_shear_terms
+      type(c_ptr), value :: wind
+      type(ws_sim_config), intent(in) :: cfg
+      real(c_double), value :: t_s
+      real(c_double), intent(in) :: pos_ned_m(3)          ! F_E
+      real(c_double), intent(in) :: vel_air_body_mps(3)   ! F_B
+      real(c_double), intent(in) :: euler_rad(3)
+      real(c_double), intent(in) :: omega_body_radps(3)   ! F_B
+      type(ws_shear_terms), intent(inout) :: out
+      integer(c_int32_t) :: rc
+    end function
+    subroutine ws_dcm_body_from_ned(euler_rad, out) &
+        bind(C, name="ws_dcm_body_from_ned")
+      import :: c_double
+      real(c_double), intent(in) :: euler_rad(3)
+      real(c_double), intent(out) :: out(9)    ! row-major L_BE
+    end subroutine
+  end interface
+
+  interface
+    function c_strlen(s) result(n) bind(C, name="strlen")
+      import :: c_ptr, c_size_t
+      type(c_ptr), value :: s
+      integer(c_size_t) :: n
+    end function
+  end interface
+
+contains
+
+  ! Fortran string -> NUL-terminated C string (trailing blanks dropped).
+  function ws_c_string(s) result(cs)
+    character(len=*), intent(in) :: s
+    character(kind=c_char, len=len_trim(s) + 1) :: cs
+    cs = trim(s) // c_null_char
+  end function ws_c_string
+
+  ! C string (const char *) -> Fortran string ("" for a null pointer).
+  function ws_f_string(p) result(s)
+    type(c_ptr), intent(in) :: p
+    character(len=:), allocatable :: s
+    character(kind=c_char), pointer :: a(:)
+    integer :: i, n
+    if (.not. c_associated(p)) then
+      s = ""
+      return
+    end if
+    n = int(c_strlen(p))
+    call c_f_pointer(p, a, [n])
+    allocate(character(len=n) :: s)
+    do i = 1, n
+      s(i:i) = a(i)
+    end do
+  end function ws_f_string
+
+  ! The message of a ws_error as a Fortran string.
+  function ws_error_message(err) result(s)
+    type(ws_error), intent(in) :: err
+    character(len=:), allocatable :: s
+    integer :: i, n
+    n = 0
+    do i = 1, WS_ERRMSG_CAP
+      if (err%message(i) == c_null_char) exit
+      n = i
+    end do
+    allocate(character(len=n) :: s)
+    do i = 1, n
+      s(i:i) = err%message(i)
+    end do
+  end function ws_error_message
+
+  function ws_strerror_f(code) result(s)
+    integer(c_int32_t), intent(in) :: code
+    character(len=:), allocatable :: s
+    s = ws_f_string(ws_strerror(code))
+  end function ws_strerror_f
+
+  function ws_sim_errmsg_f(sim) result(s)
+    type(c_ptr), intent(in) :: sim
+    character(len=:), allocatable :: s
+    s = ws_f_string(ws_sim_errmsg(sim))
+  end function ws_sim_errmsg_f
+
+  function ws_version_f() result(s)
+    character(len=:), allocatable :: s
+    s = ws_f_string(ws_version_string())
+  end function ws_version_f
+
+  ! ws_wind_create_callback with the callback's interface checked.
+  function ws_wind_create_callback_f(fn, user_data, out, err) result(rc)
+    procedure(ws_wind_fn) :: fn
+    type(c_ptr), intent(in) :: user_data
+    type(c_ptr), intent(out) :: out
+    type(ws_error), intent(inout) :: err
+    integer(c_int32_t) :: rc
+    rc = ws_wind_create_callback(c_funloc(fn), user_data, out, err)
+  end function ws_wind_create_callback_f
+
+  ! ws_sim_set_force_model with the callback's interface checked.
+  function ws_sim_set_force_model_f(sim, fn, user_data) result(rc)
+    type(c_ptr), intent(in) :: sim
+    procedure(ws_force_fn) :: fn
+    type(c_ptr), intent(in) :: user_data
+    integer(c_int32_t) :: rc
+    rc = ws_sim_set_force_model(sim, c_funloc(fn), user_data)
+  end function ws_sim_set_force_model_f
+
+end module windshear
