@@ -181,7 +181,7 @@ program test_fortran
   type(ws_force_out), target :: fout
   type(ws_sim_config), target :: cfg
   type(ws_shear_terms), target :: sh
-  type(c_ptr) :: wconst, wcb, sim, grid, wgrid
+  type(c_ptr) :: wconst, wcb, wsum, sim, grid, wgrid
   real(c_double), target :: wvec(3)
   real(c_double) :: still(15, 0:NSTEP), windy(15, 0:NSTEP), cbk(15, 0:NSTEP)
   real(c_double) :: probe(6), dcm(9), wb(3), dmax, smax
@@ -474,6 +474,17 @@ program test_fortran
       "grid wind outside the box: WS_E_OUTSIDE, sample untouched")
   call ws_wind_free(wgrid)
   call ws_grid_free(grid)
+
+  ! ---- a sum of winds (an array of handles), units -----------------------
+  rc = ws_wind_create_sum([wconst, wcb], 2_c_int32_t, wsum, err)
+  call check(rc == WS_OK, "ws_wind_create_sum: " // ws_error_message(err))
+  rc = ws_wind_sample_at(wsum, 1.0_c_double, &
+      [0.0_c_double, 0.0_c_double, -300.0_c_double], ws)
+  call check(rc == WS_OK .and. all(beq(ws%wind_ned_mps, 2 * wvec)), &
+      "constant + callback wind sums to 2 W")
+  call ws_wind_free(wsum)
+  call check(beq(ws_to_si(1000.0_c_double, WS_UNIT_FT), 304.8_c_double), &
+      "ws_to_si(1000 ft) = 304.8 m")
 
   call ws_wind_free(wcb)
   call ws_wind_free(wconst)
