@@ -70,7 +70,7 @@ static int host_wind(void *ud, double t, const double X[3], ws_wind_sample *o)
     (void)ud;
     (void)t;
     memset(o, 0, sizeof *o);
-    o->wind_ned_mps[0] = 10.0 * tanh(x / (0.5 * L));        /* north wind */
+    o->wind_ned_mps[0] = 10.0 * tanh(x / (0.5 * L)); /* toward N (from S) */
     o->grad_ned_ps[0] = 10.0 / (0.5 * L) / pow(cosh(x / (0.5 * L)), 2);
     return 0;
 }

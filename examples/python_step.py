@@ -5,7 +5,11 @@ The same aircraft as the C examples (ws_aircraft_generic), a constant
 wind, fixed-step RK4 ws_step at a 50 Hz host frame, and a short summary.
 It also flies the same start in still air and checks the library's
 constant-wind property: the air-relative motion is unchanged and the
-ground track moves by W t.
+ground track moves by W t.  The start is NOT trimmed (fixed thrust and
+elevator; in 60 s alpha goes from 4 to 16 deg and the airspeed from 72 to
+52 m/s): the point is the constant-wind check, not the flight.  For a
+trimmed start use windshear.trim / Aircraft.trim (ws_trim; doc/python.md,
+examples/trim_table.c).
 
   make && python3 examples/python_step.py            # constant 10 m/s headwind
   python3 examples/python_step.py --wind -10 0 0 --seconds 60
@@ -31,9 +35,9 @@ DEG = math.pi / 180.0
 
 
 def start_state():
-    # As examples/legacy_host.c: 72 m/s along the body, alpha 4 deg, level
-    # pitch of 4 deg (flight path level), 600 m above the origin, heading
-    # north.
+    # As examples/legacy_host.c: 72 m/s along the body, alpha 4 deg, pitch
+    # 4 deg (flight path level at t = 0), 600 m above the origin, heading
+    # north.  Untrimmed.
     return ws.make_state(vel=(72.0, 0.0, 72.0 * math.tan(4.0 * DEG)),
                          euler=(0.0, 4.0 * DEG, 0.0), pos=(0.0, 0.0, -600.0),
                          thrust=62000.0)
@@ -84,7 +88,8 @@ def ctypes_zero(s):
 
 def host_wind(t, X):
     """legacy_host.c's host_wind: a 20 m/s headwind-to-tailwind reversal
-    over 3 km (north wind W_XE and its gradient dW_XE/dX_E)."""
+    over 3 km (W_XE, positive toward the north, i.e. from the south, and
+    its gradient dW_XE/dX_E)."""
     L, x = 3000.0, X[0] - 2000.0
     G = np.zeros((3, 3))
     G[0, 0] = 10.0 / (0.5 * L) / math.cosh(x / (0.5 * L)) ** 2
