@@ -272,8 +272,8 @@ deps:
 	  $(SUDO) apt-get update -qq && \
 	  DEBIAN_FRONTEND=noninteractive $(SUDO) apt-get install -y -qq $$missing; \
 	fi
-	@$(PYTHON) -c 'import numpy, pytest' 2>/dev/null || \
-	  { echo "installing numpy and pytest for the Python tests"; \
+	@$(PYTHON) -c 'import numpy, pytest, matplotlib' 2>/dev/null || \
+	  { echo "installing numpy, pytest and matplotlib for the Python tests and plots"; \
 	    $(PYTHON) -m pip install -q numpy pytest matplotlib 2>/dev/null || \
 	    $(PYTHON) -m pip install -q --break-system-packages numpy pytest matplotlib; }
 
@@ -363,7 +363,8 @@ install: lib tools $(BUILD)/windshear.pc
 uninstall:
 	rm -f $(DESTDIR)$(INCLUDEDIR)/windshear.h $(DESTDIR)$(INCLUDEDIR)/windshear.f90 \
 	      $(DESTDIR)$(LIBDIR)/libwindshear.* \
-	      $(DESTDIR)$(PKGCONFIGDIR)/windshear.pc
+	      $(DESTDIR)$(PKGCONFIGDIR)/windshear.pc \
+	      $(addprefix $(DESTDIR)$(BINDIR)/,$(notdir $(TOOLS)))
 
 # The link line for a program against build/libwindshear.a:
 #   cc -std=c99 -Iinclude ex.c build/libwindshear.a $(make -s print-libs)
