@@ -5,6 +5,7 @@
     python3 scripts/study_plots.py         # writes doc/img/study_*.png
 
 Options: --in DIR (default build/study), --out DIR (default doc/img).
+Exit status 1, with a message, when DIR holds none of the CSV files.
 Every figure is labelled SYNTHETIC: the wind field is the project's
 JAWS-like analytic field, not the JAWS measurements.
 """
@@ -396,7 +397,12 @@ def main():
             done += 1
         else:
             print("skip (no %s; run ws-study)" % f, file=sys.stderr)
-    return 0 if done else 1
+    if not done:
+        print("study_plots.py: nothing plotted: no ws-study CSV in %s "
+              "(run build/bin/ws-study all, or pass --in DIR)" % a.inp,
+              file=sys.stderr)
+        return 1
+    return 0
 
 
 if __name__ == "__main__":
