@@ -192,11 +192,19 @@ static void test_signs(void **state)
                    1e-14, 0);
     ws_assert_near(p[0].ns_ps2, 5.0 / 300.0 * 0.01, 1e-16, 0);
     assert_true(p[0].f_factor > 0 && p[0].ns_ps2 > 0);
-    /* flying south the same field is a growing headwind: F < 0 from shear */
+    /* flying south in the same field: dW_N/dN > 0 is a divergence, so the
+     * tailwind grows along the track either way (W_N < 0 south of the
+     * start is a wind toward the south); h.G.h = 0.01 in both directions
+     * and F is the same, > 0 */
     ws_assert_ok(ws_path_diagnostics(w, 0, start, WS_PI, 0.0, 70.0, 10.0, 3,
                                      p, NULL));
     ws_assert_near(p[0].dwx_dx_ps, 0.01, 1e-16, 0); /* h.G.h, sign-free */
     ws_assert_near(p[0].tailwind_mps, 0.0, 1e-12, 0);
+    assert_true(p[1].tailwind_mps > 0.0);
+    assert_true(p[0].f_factor > 0);
+    ws_assert_near(p[0].f_factor,
+                   0.01 * sqrt(70.0 * 70.0 - 25.0) / 9.80665 + 5.0 / 70.0,
+                   1e-14, 0);
     ws_wind_free(w);
 }
 
