@@ -85,6 +85,27 @@ static void point_values(ws_path_point *p, const double h[3],
     p->f_factor = p->dwx_dt_mps2 / WS_G0 - p->updraft_mps / V;
 }
 
+/* Neumaier's compensated sum: *s + *c is the running total. */
+static void ksum(double *s, double *c, double x)
+{
+    double t = *s + x;
+    if (fabs(*s) >= fabs(x))
+        *c += (*s - t) + x;
+    else
+        *c += (x - t) + *s;
+    *s = t;
+}
+
+/* Integral of F, linear on the segment from point j to j+1, over the
+ * part t0..t1 (0 <= t0 <= t1 <= 1, in segment units). */
+static double seg_part(const ws_path_point *out, int32_t j, double t0,
+                       double t1)
+{
+    double df = out[j + 1].f_factor - out[j].f_factor;
+    double f0 = out[j].f_factor + df * t0, f1 = out[j].f_factor + df * t1;
+    return 0.5 * (t1 - t0) * (f0 + f1);
+}
+
 ws_status ws_path_diagnostics(const ws_wind *wind, double t_s,
                               const double start_ned_m[3], double heading_rad,
                               double gamma_rad, double airspeed_mps,
@@ -176,26 +197,38 @@ ws_status ws_path_diagnostics(const ws_wind *wind, double t_s,
      * its length.  The window is clipped at the path ends and at failed
      * points (a failed point breaks the run).  Exact ends matter when ds
      * does not divide 500 m: with whole points only, ds = 600 m would
-     * "average" over nothing. */
+     * "average" over nothing.
+     *
+     * O(n): both window ends move forward with k, so the whole segments
+     * inside the window are a running sum (a segment enters once and
+     * leaves once, compensated summation keeps the adds and removals from
+     * drifting), plus the two partial segments at the ends. */
     {
         const double half = 500.0;
         /* segments per side that can reach the window's ends */
         int32_t m = (int32_t)ceil(half / ds_m - 1e-9);
+        int32_t rs = 0, re = -1; /* current run of OK points [rs, re] */
+        int32_t ja = 0, jb = 0;  /* whole segments summed: [ja, jb)    */
+        double sum = 0.0, comp = 0.0;
         for (k = 0; k < n; k++) {
             ws_path_point *p = &out[k];
-            double area = 0.0, span, a, b;
-            int32_t lo, hi, j;
+            double area, span, a, b, ca, fb;
+            int32_t lo, hi, fa_k, fb_k;
             if (p->status != WS_OK) {
                 p->f_factor_1km = nan("");
                 p->f_factor_1km_span_m = 0.0;
                 continue;
             }
-            lo = k;
-            while (lo > 0 && k - lo < m && out[lo - 1].status == WS_OK)
-                lo--;
-            hi = k;
-            while (hi < n - 1 && hi - k < m && out[hi + 1].status == WS_OK)
-                hi++;
+            if (k > re) { /* first point of a new run */
+                rs = k;
+                re = k;
+                while (re < n - 1 && out[re + 1].status == WS_OK)
+                    re++;
+                ja = jb = k;
+                sum = comp = 0.0;
+            }
+            lo = k - rs < m ? rs : k - m;
+            hi = re - k < m ? re : k + m;
             /* window in segment units relative to point k, clipped */
             a = -half / ds_m;
             b = half / ds_m;
@@ -203,20 +236,25 @@ ws_status ws_path_diagnostics(const ws_wind *wind, double t_s,
                 a = (double)(lo - k);
             if (b > (double)(hi - k))
                 b = (double)(hi - k);
-            for (j = lo; j < hi; j++) {
-                /* segment [j, j+1] in the same units, intersected */
-                double x0 = (double)(j - k), x1 = x0 + 1.0, f0, f1;
-                double df = out[j + 1].f_factor - out[j].f_factor;
-                if (x0 < a)
-                    x0 = a;
-                if (x1 > b)
-                    x1 = b;
-                if (!(x1 > x0))
-                    continue;
-                f0 = out[j].f_factor + df * (x0 - (double)(j - k));
-                f1 = out[j].f_factor + df * (x1 - (double)(j - k));
-                area += 0.5 * (x1 - x0) * (f0 + f1);
-            }
+            /* whole segments j (point j to j+1) with a <= j-k, j+1-k <= b */
+            ca = ceil(a);
+            fb = floor(b);
+            fa_k = k + (int32_t)ca;
+            fb_k = k + (int32_t)fb;
+            for (; jb < fb_k; jb++)
+                ksum(&sum, &comp,
+                     0.5 * (out[jb].f_factor + out[jb + 1].f_factor));
+            for (; ja < fa_k; ja++)
+                ksum(&sum, &comp,
+                     -0.5 * (out[ja].f_factor + out[ja + 1].f_factor));
+            area = sum + comp;
+            /* the partial segments at the two ends (a <= 0 <= b, so they
+             * are distinct and lie within [lo, hi]) */
+            if (ca > a)
+                area += seg_part(out, k + (int32_t)ca - 1, a - (ca - 1.0),
+                                 1.0);
+            if (b > fb)
+                area += seg_part(out, k + (int32_t)fb, 0.0, b - fb);
             span = (b - a) * ds_m;
             p->f_factor_1km = span > 0.0 ? area * ds_m / span : p->f_factor;
             p->f_factor_1km_span_m = span;

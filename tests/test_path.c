@@ -449,6 +449,95 @@ static void test_microburst_path(void **state)
     ws_wind_free(w);
 }
 
+/* A smooth along-track wind (W_N = 5 sin(N/700 m), W_D = 2 cos(N/1300 m))
+ * with its exact gradients: cheap to sample, F varies on a km scale. */
+static int wave_fn(void *ud, double t, const double p[3], ws_wind_sample *o)
+{
+    (void)ud;
+    (void)t;
+    memset(o, 0, sizeof *o);
+    o->wind_ned_mps[0] = 5.0 * sin(p[0] / 700.0);
+    o->grad_ned_ps[0] = 5.0 / 700.0 * cos(p[0] / 700.0);
+    o->wind_ned_mps[2] = 2.0 * cos(p[0] / 1300.0);
+    o->grad_ned_ps[6] = -2.0 / 1300.0 * sin(p[0] / 1300.0);
+    return 0;
+}
+
+/* The 1 km mean at point k computed directly: F linear between points,
+ * integrated over [s_k - 500, s_k + 500] clipped to the path, in metres. */
+static double direct_mean_1km(const ws_path_point *p, int n, int k)
+{
+    double s0 = p[k].s_m - 500.0, s1 = p[k].s_m + 500.0, area = 0.0;
+    int j, j0 = k, j1 = k;
+    if (s0 < p[0].s_m)
+        s0 = p[0].s_m;
+    if (s1 > p[n - 1].s_m)
+        s1 = p[n - 1].s_m;
+    while (j0 > 0 && p[j0].s_m > s0) /* the segments that can overlap */
+        j0--;
+    while (j1 < n - 1 && p[j1].s_m < s1)
+        j1++;
+    for (j = j0; j < j1; j++) {
+        double x0 = p[j].s_m, x1 = p[j + 1].s_m, sl, f0, f1;
+        if (x1 <= s0 || x0 >= s1)
+            continue;
+        sl = (p[j + 1].f_factor - p[j].f_factor) / (x1 - x0);
+        f0 = p[j].f_factor + sl * ((x0 < s0 ? s0 : x0) - x0);
+        f1 = p[j].f_factor + sl * ((x1 > s1 ? s1 : x1) - x0);
+        area += 0.5 * ((x1 > s1 ? s1 : x1) - (x0 < s0 ? s0 : x0)) * (f0 + f1);
+    }
+    return area / (s1 - s0);
+}
+
+/* A long input: 200001 points 5 cm apart (10 km, 20000 segments per
+ * window side).  The running mean (one pass) equals the direct integral
+ * at a subsample of points and at its own peak, and the 1 km peak equals
+ * that of the same path sampled every 1 m.  (The earlier per-point window
+ * sum took O(n * 1000 m / ds) here, about 8e9 segment terms.) */
+static void test_long_input_1km_mean(void **state)
+{
+    const int n = 200001, nc = 10001;
+    const double start[3] = {-2000.0, 300.0, -400.0};
+    ws_path_point *p = malloc(sizeof *p * (size_t)n);
+    ws_path_point *c = malloc(sizeof *c * (size_t)nc);
+    ws_wind *w;
+    int k, kmax = 0, cmax = 0;
+    (void)state;
+    assert_non_null(p);
+    assert_non_null(c);
+    ws_assert_ok(ws_wind_create_callback(wave_fn, NULL, &w, NULL));
+    ws_assert_ok(ws_path_diagnostics(w, 0.0, start, 0.0, 0.0, 70.0, 0.05, n,
+                                     p, NULL));
+    for (k = 0; k < n; k++) {
+        assert_int_equal(p[k].status, WS_OK);
+        if (p[k].f_factor_1km > p[kmax].f_factor_1km)
+            kmax = k;
+    }
+    /* an interior peak, with a whole 1 km window */
+    assert_true(kmax > 10000 && kmax < n - 10000);
+    ws_assert_near(p[kmax].f_factor_1km_span_m, 1000.0, 1e-6, 0);
+    ws_assert_near(p[kmax].f_factor_1km, direct_mean_1km(p, n, kmax), 1e-12,
+                   0);
+    for (k = 0; k < n; k += 1999) {
+        double d = direct_mean_1km(p, n, k);
+        ws_assert_near(p[k].f_factor_1km, d, 1e-12, 0);
+        assert_true(d <= p[kmax].f_factor_1km + 1e-12);
+    }
+    ws_assert_near(p[n - 1].f_factor_1km, direct_mean_1km(p, n, n - 1),
+                   1e-12, 0);
+    /* the same path every 1 m: the same peak, up to the sampling */
+    ws_assert_ok(ws_path_diagnostics(w, 0.0, start, 0.0, 0.0, 70.0, 1.0, nc,
+                                     c, NULL));
+    for (k = 0; k < nc; k++)
+        if (c[k].f_factor_1km > c[cmax].f_factor_1km)
+            cmax = k;
+    ws_assert_near(p[kmax].f_factor_1km, c[cmax].f_factor_1km, 1e-7, 0);
+    ws_assert_near(p[kmax].s_m, c[cmax].s_m, 2.0, 0);
+    ws_wind_free(w);
+    free(p);
+    free(c);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -460,6 +549,7 @@ int main(void)
         cmocka_unit_test(test_ground_speed),
         cmocka_unit_test(test_errors),
         cmocka_unit_test(test_microburst_path),
+        cmocka_unit_test(test_long_input_1km_mean),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
