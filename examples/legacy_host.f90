@@ -89,7 +89,7 @@ contains
     o%wind_ned_mps = 0
     o%grad_ned_ps = 0
     o%dwdt_ned_mps2 = 0
-    o%wind_ned_mps(1) = 10.0_dp * tanh(x / (0.5_dp * L))        ! north wind
+    o%wind_ned_mps(1) = 10.0_dp * tanh(x / (0.5_dp * L)) ! toward N (from S)
     o%grad_ned_ps(1) = 10.0_dp / (0.5_dp * L) / cosh(x / (0.5_dp * L))**2
     rc = 0
     if (c_associated(ud) .or. t < 0) continue  ! ud, t unused, as in the C
