@@ -664,28 +664,13 @@ ws_status ws_aircraft_format(const ws_aircraft *ac, char *buf, size_t cap,
 ws_status ws_aircraft_save(const ws_aircraft *ac, const char *path,
                            ws_error *err)
 {
-    char text[WRITE_MAX_], *tmp;
+    char text[WRITE_MAX_];
     size_t n = 0;
-    FILE *f;
-    int bad;
     ws_status rc;
     if (!ac || !path)
         return ws__error(err, WS_E_NULL, "ws_aircraft_save: NULL %s",
                          ac ? "path" : "aircraft");
     if ((rc = format_text(ac, text, &n, err)) != WS_OK)
         return rc;
-    tmp = ws__tmp_path(path);
-    f = tmp ? fopen(tmp, "wb") : NULL;
-    if (!f) {
-        rc = tmp ? ws__error(err, WS_E_IO, "cannot open '%s' for writing",
-                             path)
-                 : ws__error(err, WS_E_NOMEM, "out of memory");
-        free(tmp);
-        return rc;
-    }
-    bad = fwrite(text, 1, n, f) != n;
-    bad |= fclose(f) != 0;
-    rc = ws__file_replace(tmp, path, !bad, err);
-    free(tmp);
-    return rc;
+    return ws__file_write(path, text, n, err);
 }

@@ -38,6 +38,27 @@ ws_status ws__file_replace(const char *tmp, const char *path, int write_ok,
     return WS_OK;
 }
 
+ws_status ws__file_write(const char *path, const void *buf, size_t size,
+                         ws_error *err)
+{
+    char *tmp = ws__tmp_path(path);
+    FILE *f = tmp ? fopen(tmp, "wb") : NULL;
+    ws_status rc;
+    int bad;
+    if (!f) {
+        rc = tmp ? ws__error(err, WS_E_IO, "cannot open '%s' for writing",
+                             path)
+                 : ws__error(err, WS_E_NOMEM, "out of memory");
+        free(tmp);
+        return rc;
+    }
+    bad = fwrite(buf, 1, size, f) != size;
+    bad |= fclose(f) != 0;
+    rc = ws__file_replace(tmp, path, !bad, err);
+    free(tmp);
+    return rc;
+}
+
 int ws__fmt_double(char *buf, size_t cap, int digits, double v)
 {
     const char *dp = localeconv()->decimal_point;

@@ -252,10 +252,7 @@ ws_status ws_grid_save(const ws_grid *g, const char *path, ws_error *err)
 {
     size_t size = 0;
     void *buf;
-    char *tmp;
-    FILE *f;
     ws_status rc;
-    int bad;
     if (!g || !path)
         return ws__error(err, WS_E_NULL, "grid or path is NULL");
     rc = ws_grid_save_buffer(g, NULL, 0, &size, err);
@@ -271,21 +268,8 @@ ws_status ws_grid_save(const ws_grid *g, const char *path, ws_error *err)
         return rc;
     }
     /* "<path>.tmp", renamed over path when complete (ws_file.c) */
-    tmp = ws__tmp_path(path);
-    f = tmp ? fopen(tmp, "wb") : NULL;
-    if (!f) {
-        free(buf);
-        rc = tmp ? ws__error(err, WS_E_IO, "cannot open '%s' for writing",
-                             path)
-                 : ws__error(err, WS_E_NOMEM, "out of memory");
-        free(tmp);
-        return rc;
-    }
-    bad = fwrite(buf, 1, size, f) != size;
-    bad |= fclose(f) != 0;
+    rc = ws__file_write(path, buf, size, err);
     free(buf);
-    rc = ws__file_replace(tmp, path, !bad, err);
-    free(tmp);
     return rc;
 }
 

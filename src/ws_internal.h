@@ -90,6 +90,10 @@ WS_HIDDEN char *ws__tmp_path(const char *path);
  * and return WS_E_IO "error writing".  tmp is removed on every failure. */
 WS_HIDDEN ws_status ws__file_replace(const char *tmp, const char *path,
                                      int write_ok, ws_error *err);
+/* The whole of buf (size bytes) to path that way: "<path>.tmp", then
+ * ws__file_replace.  WS_E_IO (cannot open, short write), WS_E_NOMEM. */
+WS_HIDDEN ws_status ws__file_write(const char *path, const void *buf,
+                                   size_t size, ws_error *err);
 /* "%.<digits>g" of v into buf with '.' as the decimal point whatever the
  * host's LC_NUMERIC: the locale's decimal point string, possibly several
  * bytes, is replaced by '.' (%g never groups digits, so the point is the

@@ -50,8 +50,13 @@ const char *ws_wind_kind(const ws_wind *wind)
     return wind ? wind->kind : "none";
 }
 
-ws_status ws_wind_sample_at(const ws_wind *wind, double t_s,
-                            const double pos_ned_m[3], ws_wind_sample *out)
+static ws_status mean_into(const ws_wind *w, double t, const double pos[3],
+                           ws_wind_sample *out);
+
+/* The public sampling calls: arguments checked, *out untouched on error. */
+static ws_status sample_checked(const ws_wind *wind, double t_s,
+                                const double pos_ned_m[3],
+                                ws_wind_sample *out, int mean)
 {
     ws_wind_sample s;
     ws_status rc;
@@ -59,11 +64,25 @@ ws_status ws_wind_sample_at(const ws_wind *wind, double t_s,
         return WS_E_NULL;
     if (!isfinite(t_s) || !ws__all_finite(pos_ned_m, 3))
         return WS_E_NONFINITE;
-    rc = wind->sample(wind->impl, t_s, pos_ned_m, &s);
+    rc = mean ? mean_into(wind, t_s, pos_ned_m, &s)
+              : wind->sample(wind->impl, t_s, pos_ned_m, &s);
     if (rc != WS_OK)
         return rc;
     *out = s;
     return WS_OK;
+}
+
+ws_status ws_wind_sample_at(const ws_wind *wind, double t_s,
+                            const double pos_ned_m[3], ws_wind_sample *out)
+{
+    return sample_checked(wind, t_s, pos_ned_m, out, 0);
+}
+
+ws_status ws_wind_sample_mean_at(const ws_wind *wind, double t_s,
+                                 const double pos_ned_m[3],
+                                 ws_wind_sample *out)
+{
+    return sample_checked(wind, t_s, pos_ned_m, out, 1);
 }
 
 ws_status ws__wind_sample_into(const ws_wind *wind, double t_s,
@@ -148,13 +167,23 @@ typedef struct sum_wind {
     const ws_wind *parts[1]; /* n entries (struct hack via over-allocation) */
 } sum_wind;
 
+static void add_sample(ws_wind_sample *acc, const ws_wind_sample *part)
+{
+    int i;
+    for (i = 0; i < 3; i++) {
+        acc->wind_ned_mps[i] += part->wind_ned_mps[i];
+        acc->dwdt_ned_mps2[i] += part->dwdt_ned_mps2[i];
+    }
+    for (i = 0; i < 9; i++)
+        acc->grad_ned_ps[i] += part->grad_ned_ps[i];
+}
+
 static ws_status sum_sample(const void *impl, double t_s, const double pos[3],
                             ws_wind_sample *out)
 {
     const sum_wind *s = impl;
     ws_wind_sample acc, part;
     int32_t k;
-    int i;
     /* the first part is the accumulator's start (n >= 1 by creation) */
     {
         ws_status rc = s->parts[0]->sample(s->parts[0]->impl, t_s, pos, &acc);
@@ -165,12 +194,7 @@ static ws_status sum_sample(const void *impl, double t_s, const double pos[3],
         ws_status rc = s->parts[k]->sample(s->parts[k]->impl, t_s, pos, &part);
         if (rc != WS_OK)
             return rc;
-        for (i = 0; i < 3; i++) {
-            acc.wind_ned_mps[i] += part.wind_ned_mps[i];
-            acc.dwdt_ned_mps2[i] += part.dwdt_ned_mps2[i];
-        }
-        for (i = 0; i < 9; i++)
-            acc.grad_ned_ps[i] += part.grad_ned_ps[i];
+        add_sample(&acc, &part);
     }
     *out = acc;
     return WS_OK;
@@ -246,7 +270,6 @@ ws_status ws_wind_create_time_shift(const ws_wind *base, double dt_s,
 static ws_status mean_into(const ws_wind *w, double t, const double pos[3],
                            ws_wind_sample *out)
 {
-    int i;
     if (w->zero_mean) {
         memset(out, 0, sizeof *out);
         return WS_OK;
@@ -256,15 +279,9 @@ static ws_status mean_into(const ws_wind *w, double t, const double pos[3],
         ws_wind_sample part;
         int32_t k;
         ws_status rc = mean_into(s->parts[0], t, pos, out);
-        for (k = 1; k < s->n && rc == WS_OK; k++) {
-            rc = mean_into(s->parts[k], t, pos, &part);
-            for (i = 0; i < 3 && rc == WS_OK; i++) {
-                out->wind_ned_mps[i] += part.wind_ned_mps[i];
-                out->dwdt_ned_mps2[i] += part.dwdt_ned_mps2[i];
-            }
-            for (i = 0; i < 9 && rc == WS_OK; i++)
-                out->grad_ned_ps[i] += part.grad_ned_ps[i];
-        }
+        for (k = 1; k < s->n && rc == WS_OK; k++)
+            if ((rc = mean_into(s->parts[k], t, pos, &part)) == WS_OK)
+                add_sample(out, &part);
         return rc;
     }
     if (w->sample == shift_sample) {
@@ -275,20 +292,4 @@ static ws_status mean_into(const ws_wind *w, double t, const double pos[3],
         return mean_into(s->base, ts, pos, out);
     }
     return w->sample(w->impl, t, pos, out);
-}
-
-ws_status ws_wind_sample_mean_at(const ws_wind *wind, double t_s,
-                                 const double pos_ned_m[3],
-                                 ws_wind_sample *out)
-{
-    ws_wind_sample s;
-    ws_status rc;
-    if (!wind || !pos_ned_m || !out)
-        return WS_E_NULL;
-    if (!isfinite(t_s) || !ws__all_finite(pos_ned_m, 3))
-        return WS_E_NONFINITE;
-    if ((rc = mean_into(wind, t_s, pos_ned_m, &s)) != WS_OK)
-        return rc;
-    *out = s;
-    return WS_OK;
 }
