@@ -592,16 +592,15 @@ static ws_status format_text(const ws_aircraft *ac, char *out, size_t *len,
     ws_status rc = ws_aircraft_check(ac, err);
     if (rc != WS_OK)
         return rc;
-    /* the reader trims blanks around a value and ends it at '#' */
-    if (nl == 0 || ac->name[0] == ' ' || ac->name[0] == '\t'
-        || ac->name[nl - 1] == ' ' || ac->name[nl - 1] == '\t'
-        || strchr(ac->name, '#'))
-        return ws__error(err, WS_E_FORMAT, "aircraft name '%s' cannot be "
-                         "written: empty, '#' or blanks at an end", ac->name);
     for (k = 0; k < nl; k++)
         if (!isprint((unsigned char)ac->name[k]))
             return ws__error(err, WS_E_FORMAT, "aircraft name has a "
                              "non-printable character");
+    /* the reader trims blanks around a value and ends it at '#' */
+    if (nl == 0 || ac->name[0] == ' ' || ac->name[nl - 1] == ' '
+        || strchr(ac->name, '#'))
+        return ws__error(err, WS_E_FORMAT, "aircraft name '%s' cannot be "
+                         "written: empty, '#' or blanks at an end", ac->name);
 #define PUT_(...) do { \
         int m_ = snprintf(out + n, WRITE_MAX_ - n, __VA_ARGS__); \
         if (m_ < 0 || (size_t)m_ >= WRITE_MAX_ - n) \

@@ -1125,7 +1125,6 @@ static ws_status check_flight(const ws_scenario *sc, int32_t flight,
     return WS_OK;
 }
 
-
 /* Written to "<path>.tmp" and renamed over path only when every byte was
  * written and the file closed cleanly: a failed write (disk full, file
  * size limit) removes the partial file and leaves an existing path
