@@ -517,8 +517,7 @@ ws_status ws_aircraft_parse(const char *text, size_t len, ws_aircraft *out,
 ws_status ws_aircraft_load(const char *path, ws_aircraft *out, ws_error *err)
 {
     FILE *f;
-    char *buf;
-    long n;
+    unsigned char *buf;
     size_t got;
     ws_status rc;
 
@@ -528,35 +527,18 @@ ws_status ws_aircraft_load(const char *path, ws_aircraft *out, ws_error *err)
     f = fopen(path, "rb");
     if (!f)
         return ws__error(err, WS_E_IO, "%s: cannot open", path);
-    if (fseek(f, 0, SEEK_END) != 0 || (n = ftell(f)) < 0
-        || fseek(f, 0, SEEK_SET) != 0) {
-        fclose(f);
-        return ws__error(err, WS_E_IO, "%s: cannot determine the size", path);
-    }
-    /* a directory opens and "seeks" on some systems; the first read tells */
-    if (fgetc(f) == EOF && ferror(f)) {
-        fclose(f);
-        return ws__error(err, WS_E_IO, "%s: cannot read (a directory?)", path);
-    }
-    rewind(f);
-    if (n > FILE_MAX_) {
-        fclose(f);
-        return ws__error(err, WS_E_FORMAT, "%s: %ld bytes is too large for "
-                         "an aircraft file", path, n);
-    }
-    buf = malloc((size_t)n + 1);
-    if (!buf) {
-        fclose(f);
-        return ws__error(err, WS_E_NOMEM, "%s: out of memory", path);
-    }
-    got = fread(buf, 1, (size_t)n, f);
-    if (got != (size_t)n || ferror(f)) {
-        free(buf);
-        fclose(f);
-        return ws__error(err, WS_E_IO, "%s: read error", path);
-    }
+    /* to the end of the stream, no ftell (pipes work); a directory reads
+     * as an error on Linux */
+    rc = ws__read_stream(f, NULL, 0, (size_t)FILE_MAX_, 4096, &buf, &got);
     fclose(f);
-    rc = parse_text(buf, got, path, out, err);
+    if (rc == WS_E_RANGE)
+        return ws__error(err, WS_E_FORMAT, "%s: more than %ld bytes is too "
+                         "large for an aircraft file", path, FILE_MAX_);
+    if (rc == WS_E_NOMEM)
+        return ws__error(err, rc, "%s: out of memory", path);
+    if (rc != WS_OK)
+        return ws__error(err, rc, "%s: read error (a directory?)", path);
+    rc = parse_text((const char *)buf, got, path, out, err);
     free(buf);
     return rc;
 }

@@ -76,3 +76,65 @@ int ws__fmt_double(char *buf, size_t cap, int digits, double v)
     }
     return len;
 }
+
+ws_status ws__read_stream(FILE *f, const void *lead, size_t nlead,
+                          size_t max, size_t hint, unsigned char **out,
+                          size_t *len)
+{
+    /* start at the hint (capped: a header may lie), then double */
+    const size_t first_cap = (size_t)1 << 26;
+    size_t cap, n = nlead;
+    unsigned char *buf;
+    *out = NULL;
+    *len = 0;
+    if (max < nlead)
+        max = nlead;
+    cap = hint < nlead ? nlead : hint;
+    if (cap > first_cap)
+        cap = first_cap;
+    if (cap > max)
+        cap = max;
+    cap += 1;  /* room to see one byte past max, or past the hint */
+    buf = malloc(cap);
+    if (!buf)
+        return WS_E_NOMEM;
+    if (nlead)
+        memcpy(buf, lead, nlead);
+    for (;;) {
+        size_t got = fread(buf + n, 1, cap - n, f);
+        n += got;
+        if (n > max) {
+            free(buf);
+            *len = n;
+            return WS_E_RANGE;
+        }
+        if (n < cap) {  /* a short read: the end, or an error */
+            if (ferror(f)) {
+                free(buf);
+                return WS_E_IO;
+            }
+            break;
+        }
+        {
+            /* the payload doubles (from 4 KiB); n == cap <= max, so the
+             * new payload, at most max, is at least one byte larger */
+            size_t p = cap - 1, np = p < 4096 ? 4096 : (p > max / 2 ? max
+                                                                : 2 * p);
+            size_t nc;
+            unsigned char *nb;
+            if (np > max)
+                np = max;
+            nc = np + 1;
+            nb = realloc(buf, nc);
+            if (!nb) {
+                free(buf);
+                return WS_E_NOMEM;
+            }
+            buf = nb;
+            cap = nc;
+        }
+    }
+    *out = buf;
+    *len = n;
+    return WS_OK;
+}

@@ -289,16 +289,10 @@ static const char *const VAR_NAME[4] = {"u", "v", "w", "dbz"};
 /* Checks 2-5 of doc/file-format.md section 3, which need only the first
  * WSG_HEADER bytes (at p) and the total length: ws_grid_load runs them on
  * the header before it reads a possibly huge file that is not a grid. */
-static ws_status check_lead(const unsigned char *p, uint64_t size,
-                            ws_error *err)
+/* Magic and version: the first 12 bytes (at least that many at p). */
+static ws_status check_magic(const unsigned char *p, ws_error *err)
 {
     uint32_t version;
-    uint64_t declared;
-    if (size < WSG_HEADER + WSG_CRC)
-        return ws__error(err, WS_E_FORMAT,
-                         "short file: %llu bytes, a grid file has at least "
-                         "%u",
-                         (unsigned long long)size, WSG_HEADER + WSG_CRC);
     if (memcmp(p, WSG_MAGIC, 8) != 0)
         return ws__error(err, WS_E_FORMAT,
                          "bad magic: not a libwindshear grid file");
@@ -308,13 +302,33 @@ static ws_status check_lead(const unsigned char *p, uint64_t size,
                          "grid file version %lu, this library reads "
                          "version %u",
                          (unsigned long)version, WSG_VERSION);
+    return WS_OK;
+}
+
+static ws_status length_mismatch(uint64_t size, uint64_t declared,
+                                 ws_error *err)
+{
+    return ws__error(err, WS_E_FORMAT,
+                     "length %llu bytes but the header says %llu "
+                     "(truncated or trailing data)",
+                     (unsigned long long)size, (unsigned long long)declared);
+}
+
+static ws_status check_lead(const unsigned char *p, uint64_t size,
+                            ws_error *err)
+{
+    uint64_t declared;
+    ws_status rc;
+    if (size < WSG_HEADER + WSG_CRC)
+        return ws__error(err, WS_E_FORMAT,
+                         "short file: %llu bytes, a grid file has at least "
+                         "%u",
+                         (unsigned long long)size, WSG_HEADER + WSG_CRC);
+    if ((rc = check_magic(p, err)) != WS_OK)
+        return rc;
     declared = rd_u64(p + 152);
     if (declared != size)
-        return ws__error(err, WS_E_FORMAT,
-                         "length %llu bytes but the header says %llu "
-                         "(truncated or trailing data)",
-                         (unsigned long long)size,
-                         (unsigned long long)declared);
+        return length_mismatch(size, declared, err);
     return WS_OK;
 }
 
@@ -496,9 +510,8 @@ ws_status ws_grid_load_buffer(const void *data, size_t size, ws_grid **out,
 ws_status ws_grid_load(const char *path, ws_grid **out, ws_error *err)
 {
     FILE *f;
-    long len;
-    void *buf;
-    size_t got;
+    unsigned char hdr[WSG_HEADER], *buf = NULL;
+    size_t nh, got = 0;
     ws_status rc;
     if (!out)
         return ws__error(err, WS_E_NULL, "output pointer is NULL");
@@ -508,41 +521,38 @@ ws_status ws_grid_load(const char *path, ws_grid **out, ws_error *err)
     f = fopen(path, "rb");
     if (!f)
         return ws__error(err, WS_E_IO, "cannot open '%s'", path);
-    if (fseek(f, 0, SEEK_END) != 0 || (len = ftell(f)) < 0 ||
-        fseek(f, 0, SEEK_SET) != 0) {
+    /* The header first: magic, version and the declared length, so a large
+     * file that is not a grid is refused without being read.  The rest is
+     * read to the end of the stream (ws__read_stream: no ftell, so no
+     * 2 GiB limit where long is 32-bit, and pipes work); one byte more
+     * than declared is trailing data. */
+    nh = fread(hdr, 1, sizeof hdr, f);
+    if (ferror(f)) {
         fclose(f);
-        return ws__error(err, WS_E_IO, "cannot determine the size of '%s'",
+        return ws__error(err, WS_E_IO, "cannot read '%s' (a directory?)",
                          path);
     }
-    {
-        /* magic, version and declared length first: a large file that is
-         * not a grid is refused without being read into memory.  (A
-         * directory opens and "seeks" on some systems; this read tells.) */
-        unsigned char hdr[WSG_HEADER];
-        size_t nh = fread(hdr, 1, sizeof hdr, f);
-        if (ferror(f) ||
-            (nh != sizeof hdr && (unsigned long)len >= WSG_HEADER + WSG_CRC)) {
-            fclose(f);
-            return ws__error(err, WS_E_IO, "cannot read '%s' (a directory?)",
-                             path);
-        }
-        rc = check_lead(hdr, (uint64_t)len, err);
-    }
+    if (nh < sizeof hdr)
+        rc = check_lead(hdr, nh, err);  /* the whole file: "short" */
+    else
+        rc = check_magic(hdr, err);
     if (rc == WS_OK) {
-        rewind(f);
-        buf = malloc(len > 0 ? (size_t)len : 1);
-        if (!buf) {
-            fclose(f);
-            return ws__error(err, WS_E_NOMEM, "out of memory reading '%s'",
-                             path);
-        }
-        got = fread(buf, 1, (size_t)len, f);
-        if (got != (size_t)len || ferror(f)) {
-            fclose(f);
-            free(buf);
-            return ws__error(err, WS_E_IO, "error reading '%s'", path);
-        }
-        rc = ws_grid_load_buffer(buf, got, out, err);
+        uint64_t declared = rd_u64(hdr + 152);
+        size_t max = declared > (uint64_t)SIZE_MAX - 1
+                         ? SIZE_MAX - 1 : (size_t)declared;
+        rc = ws__read_stream(f, hdr, nh, max, max, &buf, &got);
+        if (rc == WS_E_IO)
+            rc = ws__error(err, rc, "error reading '%s'", path);
+        else if (rc == WS_E_NOMEM)
+            rc = ws__error(err, rc, "out of memory reading '%s'", path);
+        else if (rc == WS_E_RANGE)
+            rc = ws__error(err, WS_E_FORMAT,
+                           "more than the %llu bytes the header says "
+                           "(trailing data)", (unsigned long long)declared);
+        else if (got != declared)
+            rc = check_lead(buf, got, err);  /* short, or truncated */
+        else
+            rc = ws_grid_load_buffer(buf, got, out, err);
         free(buf);
     }
     fclose(f);

@@ -9,6 +9,7 @@
 
 #include <math.h>
 #include <stdarg.h>
+#include <stdio.h>
 
 #define WS_PI 3.14159265358979323846
 #define WS_G0 9.80665
@@ -94,6 +95,17 @@ WS_HIDDEN ws_status ws__file_replace(const char *tmp, const char *path,
  * ws__file_replace.  WS_E_IO (cannot open, short write), WS_E_NOMEM. */
 WS_HIDDEN ws_status ws__file_write(const char *path, const void *buf,
                                    size_t size, ws_error *err);
+/* Read stream f to its end into a malloc'd buffer (*out, *len bytes; the
+ * caller frees it), the nlead bytes at lead (already read from f) first.
+ * hint: the expected total, where a header declares one (the first
+ * allocation; capped, and the buffer doubles beyond it).  No fseek/ftell:
+ * works for files over 2 GiB where long is 32-bit, and for pipes.
+ * WS_E_RANGE: more than max bytes in all (*len is then a count past max,
+ * not the file's length); WS_E_IO: a read error (ferror: a directory reads
+ * as one on Linux); WS_E_NOMEM.  *out is NULL on every failure. */
+WS_HIDDEN ws_status ws__read_stream(FILE *f, const void *lead, size_t nlead,
+                                    size_t max, size_t hint,
+                                    unsigned char **out, size_t *len);
 /* "%.<digits>g" of v into buf with '.' as the decimal point whatever the
  * host's LC_NUMERIC: the locale's decimal point string, possibly several
  * bytes, is replaced by '.' (%g never groups digits, so the point is the

@@ -11,6 +11,7 @@
 
 #include <locale.h>
 #include <stdlib.h>
+#include <unistd.h>
 
 #ifndef WS_TEST_OUTDIR
 #define WS_TEST_OUTDIR "build"
@@ -388,6 +389,66 @@ static void test_api_errors(void **state)
     assert_non_null(strstr(err.message, "missing key 'format'"));
 }
 
+/* ws_aircraft_load reads to the end of the stream (no ftell): a pipe
+ * loads like the file, and the 1 MiB limit is counted on the bytes read.
+ * Before, a pipe was "cannot determine the size". */
+static void test_load_stream(void **state)
+{
+    ws_aircraft ac, a, b;
+    ws_error err;
+    char text[4096], path[64], src[64];
+    size_t n = 0;
+    int fds[2];
+    FILE *f;
+    (void)state;
+    ws_assert_ok(ws_aircraft_builtin("EJ", &ac, &err));
+    ws_assert_ok(ws_aircraft_format(&ac, text, sizeof text, &n, &err));
+    ws_assert_ok(ws_aircraft_parse(text, n, &a, &err));
+    /* a pipe the test fills first (the text fits its buffer); skipped
+     * where there is no /proc */
+    f = fopen("/proc/self/fd/0", "rb");
+    if (f && pipe(fds) == 0) {
+        fclose(f);
+        assert_int_equal(write(fds[1], text, n), (long)n);
+        close(fds[1]);
+        snprintf(src, sizeof src, "/proc/self/fd/%d", fds[0]);
+        memset(&b, 0x5A, sizeof b);
+        if (ws_aircraft_load(src, &b, &err) != WS_OK)
+            fail_msg("pipe: %s", err.message);
+        close(fds[0]);
+        assert_memory_equal(&a, &b, sizeof b);
+    } else {
+        if (f)
+            fclose(f);
+        print_message("no /proc/self/fd: pipe part skipped\n");
+    }
+    /* the size limit: 1 MiB is read (and then rejected by the parser for
+     * its content), one byte more is "too large" and *out is unchanged */
+    snprintf(path, sizeof path, "/tmp/ws_test_ac_big_%ld.txt",
+             (long)getpid());
+    {
+        long k;
+        f = fopen(path, "wb");
+        assert_non_null(f);
+        for (k = 0; k < (1L << 20); k++)
+            fputc(k % 64 == 63 ? '\n' : '#', f);
+        assert_int_equal(fclose(f), 0);
+    }
+    memcpy(&b, &a, sizeof b);
+    assert_int_equal(ws_aircraft_load(path, &b, &err), WS_E_FORMAT);
+    assert_null(strstr(err.message, "too large"));
+    assert_non_null(strstr(err.message, "missing key"));
+    f = fopen(path, "ab");
+    assert_non_null(f);
+    fputc('#', f);
+    assert_int_equal(fclose(f), 0);
+    assert_int_equal(ws_aircraft_load(path, &b, &err), WS_E_FORMAT);
+    assert_non_null(strstr(err.message, "too large"));
+    assert_non_null(strstr(err.message, path));
+    assert_memory_equal(&a, &b, sizeof b);
+    remove(path);
+}
+
 /* format -> parse gives the same struct, every byte (the parser zeroes
  * the name's tail, as the built-ins and ws_aircraft_generic have it) */
 static void round_trip(const ws_aircraft *ac)
@@ -578,6 +639,7 @@ int main(void)
         cmocka_unit_test(test_error_bytes),
         cmocka_unit_test(test_accepted_variants),
         cmocka_unit_test(test_api_errors),
+        cmocka_unit_test(test_load_stream),
         cmocka_unit_test(test_write_round_trip),
         cmocka_unit_test(test_write_locale),
         cmocka_unit_test(test_write_errors),

@@ -299,6 +299,99 @@ static void expect_load(const unsigned char *b, size_t n, ws_status want,
     assert_true(strlen(e.message) > 10);
 }
 
+/* The same bytes through ws_grid_load from a file and from a pipe: the
+ * file loader reads the stream to its end (no ftell), so a pipe loads like
+ * a file and the size checks give the buffer loader's codes.  Before, a
+ * pipe could not be sized ("cannot determine the size"). */
+static void expect_load_stream(const unsigned char *b, size_t n,
+                               ws_status want, const char *what,
+                               const char *needle)
+{
+    char path[64];
+    FILE *f;
+    int k;
+    snprintf(path, sizeof path, "/tmp/ws_test_grid_stream_%ld.wsg",
+             (long)getpid());
+    f = fopen(path, "wb");
+    assert_non_null(f);
+    assert_int_equal(fwrite(b, 1, n, f), n);
+    assert_int_equal(fclose(f), 0);
+    for (k = 0; k < 2; k++) {
+        char src[64];
+        int fds[2] = {-1, -1};
+        ws_grid *h = (ws_grid *)0x1;
+        ws_error e;
+        ws_status rc;
+        if (k == 0) {
+            snprintf(src, sizeof src, "%s", path);
+        } else {
+            /* a pipe the test fills first: the grid fits its buffer */
+            FILE *probe;
+            if (n > 4096 || pipe(fds) != 0)
+                break;
+            snprintf(src, sizeof src, "/proc/self/fd/%d", fds[0]);
+            probe = fopen("/proc/self/fd/0", "rb");
+            if (!probe) { /* no /proc here: the pipe part is skipped */
+                close(fds[0]);
+                close(fds[1]);
+                break;
+            }
+            fclose(probe);
+            assert_int_equal(write(fds[1], b, n), (long)n);
+            close(fds[1]);
+        }
+        memset(&e, 0, sizeof e);
+        rc = ws_grid_load(src, &h, &e);
+        if (fds[0] >= 0)
+            close(fds[0]);
+        if (rc != want)
+            fail_msg("%s (%s): got %d (%s: %s), want %d", what,
+                     k ? "pipe" : "file", (int)rc, ws_strerror(rc),
+                     e.message, (int)want);
+        if (rc == WS_OK) {
+            ws_grid_free(h);
+            continue;
+        }
+        assert_null(h);
+        assert_non_null(strstr(e.message, src));
+        if (!strstr(e.message, needle))
+            fail_msg("%s (%s): '%s' lacks '%s'", what, k ? "pipe" : "file",
+                     e.message, needle);
+    }
+    remove(path);
+}
+
+static void test_corrupt_via_file_and_pipe(void **state)
+{
+    ws_grid *g = random_grid(1, 0, WS_STORE_Q16);
+    size_t n, i;
+    unsigned char *b0 = encode(g, &n), *b = malloc(n + 16);
+    (void)state;
+    assert_true(n <= 4096);  /* the pipe part needs it */
+    memcpy(b, b0, n);
+    expect_load_stream(b, n, WS_OK, "pristine", "");
+    for (i = 0; i < 164; i += 41)
+        expect_load_stream(b, i, WS_E_FORMAT, "short", "short");
+    b[3] = 'X';
+    expect_load_stream(b, n, WS_E_FORMAT, "magic", "magic");
+    memcpy(b, b0, n);
+    put32(b + 8, 7);
+    expect_load_stream(b, n, WS_E_VERSION, "version", "version");
+    memcpy(b, b0, n);
+    expect_load_stream(b, n - 1, WS_E_FORMAT, "truncated", "truncated");
+    expect_load_stream(b, 200 < n ? 200 : n - 1, WS_E_FORMAT, "truncated",
+                       "truncated");
+    memset(b + n, 0, 16);
+    expect_load_stream(b, n + 1, WS_E_FORMAT, "trailing", "trailing");
+    expect_load_stream(b, n + 16, WS_E_FORMAT, "trailing", "trailing");
+    /* a CRC error still comes from the buffer loader */
+    b[n - 10] ^= 1;
+    expect_load_stream(b, n, WS_E_CHECKSUM, "crc", "CRC-32");
+    free(b);
+    free(b0);
+    ws_grid_free(g);
+}
+
 static void test_corrupt_in_c(void **state)
 {
     ws_grid *g = random_grid(3, 1, WS_STORE_F32);
@@ -625,6 +718,7 @@ int main(void)
         cmocka_unit_test(test_roundtrip_q16_bound),
         cmocka_unit_test(test_q16_constant_exact),
         cmocka_unit_test(test_corrupt_in_c),
+        cmocka_unit_test(test_corrupt_via_file_and_pipe),
         cmocka_unit_test(test_null_and_io),
         cmocka_unit_test(test_save_is_atomic),
         cmocka_unit_test(test_corpus_manifest),
