@@ -1,7 +1,9 @@
 ! windshear.f90 -- Fortran 2003 (ISO_C_BINDING) interface to libwindshear.
 !
 ! The core a host needs (include/windshear.h, outside the BEGIN/END
-! sections) plus gridded winds and aircraft files.  Build and link:
+! sections) plus gridded winds, turbulence (MIL-F-8785C time-domain and
+! the spatial field) and aircraft files (reader and writer).  Build and
+! link:
 !   gfortran -c windshear.f90                    (gives windshear.mod)
 !   gfortran host.f90 windshear.o $(pkg-config --libs windshear)
 ! doc/fortran.md has the details; include/windshear.h stays the reference.
@@ -25,7 +27,8 @@
 !   Strings to C must be NUL-terminated: pass ws_c_string("PA").
 !   Structs with struct_size: always call their *_init first.
 !   uint32_t struct_size is mirrored as integer(c_int32_t) (same size;
-!          the values are small).
+!          the values are small); uint64_t seed as integer(c_int64_t)
+!          (same bits: a seed of 2^63 or more is negative here).
 !   Threads: one ws_sim per thread; winds and grids may be shared.  A
 !          Fortran callback used by sims on several threads must be
 !          thread-safe (compile it with -frecursive, keep no SAVEd state).
@@ -88,6 +91,14 @@ module windshear
       WS_INTERP_TRICUBIC = 1
   integer(c_int32_t), parameter :: WS_OUTSIDE_ERROR = 0, &
       WS_OUTSIDE_CLAMP = 1, WS_OUTSIDE_AMBIENT = 2
+  ! enum ws_turb_severity (W20 = 0 / 15 / 30 / 45 kt), ws_turb_form,
+  ! ws_turb_clock
+  integer(c_int32_t), parameter :: WS_TURB_NONE = 0, WS_TURB_LIGHT = 1, &
+      WS_TURB_MODERATE = 2, WS_TURB_SEVERE = 3
+  integer(c_int32_t), parameter :: WS_TURB_DRYDEN = 0, &
+      WS_TURB_VON_KARMAN = 1
+  integer(c_int32_t), parameter :: WS_TURB_CLOCK_TRACK = 0, &
+      WS_TURB_CLOCK_TIME = 1
 
   ! ---- structs (same fields, types and order as the header) ------------
   type, bind(C) :: ws_error
@@ -212,6 +223,73 @@ module windshear
     type(ws_wind_sample) :: wind
   end type ws_shear_terms
 
+  ! ---- turbulence (header TURBULENCE SECTION) ---------------------------
+  ! MIL-F-8785C intensities and scale lengths (ws_turb_mil_low_altitude,
+  ! ws_turb_mil_scales_at).
+  type, bind(C) :: ws_turb_mil_scales
+    real(c_double) :: sigma_mps(3)       ! sigma_u, sigma_v, sigma_w, m/s
+    real(c_double) :: scale_m(3)         ! L_u, L_v, L_w (8785C), m
+  end type ws_turb_mil_scales
+
+  ! Time-domain (along-track) MIL-F-8785C turbulence; gusts in path axes
+  ! (x_P along the track heading, y_P right, z_P down).
+  type, bind(C) :: ws_turb_params
+    integer(c_int32_t) :: struct_size    ! C uint32_t; ws_turb_params_init
+    integer(c_int32_t) :: form           ! WS_TURB_DRYDEN | _VON_KARMAN
+    integer(c_int32_t) :: clock          ! WS_TURB_CLOCK_*
+    integer(c_int32_t) :: use_custom     ! 1: sigma_mps/scale_m are used
+    integer(c_int64_t) :: seed           ! C uint64_t; same seed, same field
+    real(c_double) :: height_m           ! reference height AGL, m
+    real(c_double) :: w20_mps            ! ws_turb_w20_mps(); 0: none
+    real(c_double) :: sigma_mps(3)       ! custom sigma_u, _v, _w >= 0
+    real(c_double) :: scale_m(3)         ! custom L_u, L_v, L_w > 0
+    real(c_double) :: intensity_scale    ! multiplies every sigma; 0: zero
+    real(c_double) :: span_m             ! wing span b > 0
+    real(c_double) :: track_heading_rad  ! heading of x_P, north to east
+    real(c_double) :: track_origin_ned_m(3)  ! F_E point where xi = 0
+    real(c_double) :: advect_ned_mps(3)  ! F_E velocity carrying the field
+    real(c_double) :: airspeed_mps       ! xi rate of the TIME clock, > 0
+    real(c_double) :: t0_s               ! time origin, s
+    real(c_double) :: period_m           ! realisation period along xi
+    real(c_double) :: spacing_m          ! node spacing; 0 = automatic
+  end type ws_turb_params
+
+  ! What a MIL turbulence wind was built with (ws_turb_get_info).
+  type, bind(C) :: ws_turb_info
+    real(c_double) :: sigma_mps(3)       ! after intensity_scale
+    real(c_double) :: scale_m(3)
+    real(c_double) :: sigma_p_radps
+    real(c_double) :: sigma_q_radps
+    real(c_double) :: sigma_r_radps
+    real(c_double) :: spacing_m
+    real(c_double) :: period_m
+    integer(c_int32_t) :: n_nodes
+    integer(c_int32_t) :: reserved_
+    real(c_double) :: band_gain(4)       ! u, v, w, p
+  end type ws_turb_info
+
+  ! Spatial (frozen, isotropic, divergence-free von Karman) field, F_E.
+  type, bind(C) :: ws_turb_field_params
+    integer(c_int32_t) :: struct_size    ! C uint32_t; _field_params_init
+    integer(c_int32_t) :: n_modes        ! 1 .. 65536 (128)
+    integer(c_int64_t) :: seed           ! C uint64_t
+    real(c_double) :: sigma_mps          ! rms of each component >= 0
+    real(c_double) :: scale_m            ! L, longitudinal integral scale
+    real(c_double) :: wavelength_min_m
+    real(c_double) :: wavelength_max_m   ! > wavelength_min_m (0 = 20 L)
+    real(c_double) :: advect_ned_mps(3)  ! F_E velocity carrying the field
+    real(c_double) :: t0_s
+  end type ws_turb_field_params
+
+  type, bind(C) :: ws_turb_field_info
+    real(c_double) :: sigma_mps, scale_m
+    real(c_double) :: k_min_radpm, k_max_radpm
+    integer(c_int32_t) :: n_modes
+    integer(c_int32_t) :: reserved_
+    real(c_double) :: spectrum_gain      ! 1 / the band's share of E(k)
+    real(c_double) :: grad_rms_ps        ! gradient rms of this realisation
+  end type ws_turb_field_info
+
   ! ---- callbacks -------------------------------------------------------
   abstract interface
     ! Host wind (ws_wind_fn): fill out completely, return 0 (non-zero is
@@ -307,6 +385,32 @@ module windshear
       type(ws_wind_sample), intent(inout) :: out
       integer(c_int32_t) :: rc
     end function
+    ! base at t + dt_s; base is borrowed and must outlive the result.
+    function ws_wind_create_time_shift(base, dt_s, out, err) result(rc) &
+        bind(C, name="ws_wind_create_time_shift")
+      import :: c_ptr, c_double, c_int32_t, ws_error
+      type(c_ptr), value :: base
+      real(c_double), value :: dt_s
+      type(c_ptr), intent(out) :: out
+      type(ws_error), intent(inout) :: err
+      integer(c_int32_t) :: rc
+    end function
+    ! The mean field: the same without its turbulence parts (through sums
+    ! and time shifts).  The wind to trim in.
+    function ws_wind_sample_mean_at(wind, t_s, pos_ned_m, out) result(rc) &
+        bind(C, name="ws_wind_sample_mean_at")
+      import :: c_ptr, c_double, c_int32_t, ws_wind_sample
+      type(c_ptr), value :: wind
+      real(c_double), value :: t_s
+      real(c_double), intent(in) :: pos_ned_m(3)        ! F_E
+      type(ws_wind_sample), intent(inout) :: out
+      integer(c_int32_t) :: rc
+    end function
+    function ws_wind_kind(wind) result(p) bind(C, name="ws_wind_kind")
+      import :: c_ptr
+      type(c_ptr), value :: wind
+      type(c_ptr) :: p                   ! static C string; ws_wind_kind_f()
+    end function
     subroutine ws_wind_free(wind) bind(C, name="ws_wind_free")
       import :: c_ptr
       type(c_ptr), value :: wind                        ! null: no-op
@@ -366,6 +470,39 @@ module windshear
       import :: c_char, c_int32_t, ws_aircraft, ws_error
       character(kind=c_char), intent(in) :: path(*)
       type(ws_aircraft), intent(inout) :: out
+      type(ws_error), intent(inout) :: err
+      integer(c_int32_t) :: rc
+    end function
+    ! The same from memory: len characters of text (no NUL needed).
+    function ws_aircraft_parse(text, len, out, err) result(rc) &
+        bind(C, name="ws_aircraft_parse")
+      import :: c_char, c_size_t, c_int32_t, ws_aircraft, ws_error
+      character(kind=c_char), intent(in) :: text(*)
+      integer(c_size_t), value :: len
+      type(ws_aircraft), intent(inout) :: out
+      type(ws_error), intent(inout) :: err
+      integer(c_int32_t) :: rc
+    end function
+    ! The file text of ac (SI, 17 digits: it loads back bit for bit).
+    ! buf = c_loc of a target character(kind=c_char) array of cap
+    ! elements, or c_null_ptr for a size query; len_out = the length
+    ! without the NUL.  ws_aircraft_format_f does both calls.
+    function ws_aircraft_format(ac, buf, cap, len_out, err) result(rc) &
+        bind(C, name="ws_aircraft_format")
+      import :: c_ptr, c_size_t, c_int32_t, ws_aircraft, ws_error
+      type(ws_aircraft), intent(in) :: ac
+      type(c_ptr), value :: buf
+      integer(c_size_t), value :: cap
+      integer(c_size_t), intent(inout) :: len_out
+      type(ws_error), intent(inout) :: err
+      integer(c_int32_t) :: rc
+    end function
+    ! Writes path atomically ("<path>.tmp", then renamed).
+    function ws_aircraft_save(ac, path, err) result(rc) &
+        bind(C, name="ws_aircraft_save")
+      import :: c_char, c_int32_t, ws_aircraft, ws_error
+      type(ws_aircraft), intent(in) :: ac
+      character(kind=c_char), intent(in) :: path(*)     ! ws_c_string(path)
       type(ws_error), intent(inout) :: err
       integer(c_int32_t) :: rc
     end function
@@ -492,6 +629,94 @@ module windshear
       real(c_double), intent(in) :: euler_rad(3)
       real(c_double), intent(out) :: out(9)    ! row-major L_BE
     end subroutine
+
+    ! -- turbulence: ordinary winds, pure functions of (t, position) and
+    !    the seed; add one to a field with ws_wind_create_sum --
+    ! W20 for a WS_TURB_* severity, m/s (0 for NONE, NaN if unknown).
+    function ws_turb_w20_mps(severity) result(v) &
+        bind(C, name="ws_turb_w20_mps")
+      import :: c_int32_t, c_double
+      integer(c_int32_t), value :: severity
+      real(c_double) :: v
+    end function
+    ! h <= 1000 ft (304.8 m); WS_E_RANGE above or below 0.
+    function ws_turb_mil_low_altitude(height_m, w20_mps, out) result(rc) &
+        bind(C, name="ws_turb_mil_low_altitude")
+      import :: c_double, c_int32_t, ws_turb_mil_scales
+      real(c_double), value :: height_m, w20_mps
+      type(ws_turb_mil_scales), intent(inout) :: out
+      integer(c_int32_t) :: rc
+    end function
+    ! 0 .. 80000 ft, by severity and form (WS_TURB_DRYDEN | _VON_KARMAN).
+    function ws_turb_mil_scales_at(height_m, severity, form, out) result(rc) &
+        bind(C, name="ws_turb_mil_scales_at")
+      import :: c_double, c_int32_t, ws_turb_mil_scales
+      real(c_double), value :: height_m
+      integer(c_int32_t), value :: severity, form
+      type(ws_turb_mil_scales), intent(inout) :: out
+      integer(c_int32_t) :: rc
+    end function
+    subroutine ws_turb_params_init(p) bind(C, name="ws_turb_params_init")
+      import :: ws_turb_params
+      type(ws_turb_params), intent(out) :: p  ! Dryden, TRACK, seed 1, ...
+    end subroutine
+    function ws_wind_create_turb_mil(p, out, err) result(rc) &
+        bind(C, name="ws_wind_create_turb_mil")
+      import :: c_ptr, c_int32_t, ws_turb_params, ws_error
+      type(ws_turb_params), intent(in) :: p
+      type(c_ptr), intent(out) :: out
+      type(ws_error), intent(inout) :: err
+      integer(c_int32_t) :: rc
+    end function
+    ! WS_E_INVALID if wind is not a MIL turbulence wind.
+    function ws_turb_get_info(wind, out) result(rc) &
+        bind(C, name="ws_turb_get_info")
+      import :: c_ptr, c_int32_t, ws_turb_info
+      type(c_ptr), value :: wind
+      type(ws_turb_info), intent(inout) :: out
+      integer(c_int32_t) :: rc
+    end function
+    ! out_gusts = u_g, v_g, w_g (m/s), p_g, q_g, r_g (rad/s), path axes.
+    function ws_turb_gusts_at(wind, t_s, pos_ned_m, out_gusts) result(rc) &
+        bind(C, name="ws_turb_gusts_at")
+      import :: c_ptr, c_double, c_int32_t
+      type(c_ptr), value :: wind
+      real(c_double), value :: t_s
+      real(c_double), intent(in) :: pos_ned_m(3)        ! F_E
+      real(c_double), intent(inout) :: out_gusts(6)
+      integer(c_int32_t) :: rc
+    end function
+    subroutine ws_turb_field_params_init(p) &
+        bind(C, name="ws_turb_field_params_init")
+      import :: ws_turb_field_params
+      type(ws_turb_field_params), intent(out) :: p
+    end subroutine
+    ! sigma_mps and scale_m from MIL-F-8785C (von Karman) at height_m;
+    ! p is unchanged on error.
+    function ws_turb_field_preset(p, severity, height_m) result(rc) &
+        bind(C, name="ws_turb_field_preset")
+      import :: c_double, c_int32_t, ws_turb_field_params
+      type(ws_turb_field_params), intent(inout) :: p
+      integer(c_int32_t), value :: severity
+      real(c_double), value :: height_m
+      integer(c_int32_t) :: rc
+    end function
+    function ws_wind_create_turb_field(p, out, err) result(rc) &
+        bind(C, name="ws_wind_create_turb_field")
+      import :: c_ptr, c_int32_t, ws_turb_field_params, ws_error
+      type(ws_turb_field_params), intent(in) :: p
+      type(c_ptr), intent(out) :: out
+      type(ws_error), intent(inout) :: err
+      integer(c_int32_t) :: rc
+    end function
+    ! WS_E_INVALID if wind is not a spatial turbulence field.
+    function ws_turb_field_get_info(wind, out) result(rc) &
+        bind(C, name="ws_turb_field_get_info")
+      import :: c_ptr, c_int32_t, ws_turb_field_info
+      type(c_ptr), value :: wind
+      type(ws_turb_field_info), intent(inout) :: out
+      integer(c_int32_t) :: rc
+    end function
   end interface
 
   interface
@@ -561,6 +786,36 @@ contains
     character(len=:), allocatable :: s
     s = ws_f_string(ws_version_string())
   end function ws_version_f
+
+  function ws_wind_kind_f(wind) result(s)
+    type(c_ptr), intent(in) :: wind
+    character(len=:), allocatable :: s
+    s = ws_f_string(ws_wind_kind(wind))
+  end function ws_wind_kind_f
+
+  ! ws_aircraft_format into a Fortran string: a size query, then the
+  ! text.  On error text is "" and err has the message.
+  function ws_aircraft_format_f(ac, text, err) result(rc)
+    type(ws_aircraft), intent(in) :: ac
+    character(len=:), allocatable, intent(out) :: text
+    type(ws_error), intent(inout) :: err
+    integer(c_int32_t) :: rc
+    character(kind=c_char), allocatable, target :: buf(:)
+    integer(c_size_t) :: n
+    integer :: i
+    n = 0
+    text = ""
+    rc = ws_aircraft_format(ac, c_null_ptr, 0_c_size_t, n, err)
+    if (rc /= WS_OK) return
+    allocate(buf(n + 1))
+    rc = ws_aircraft_format(ac, c_loc(buf(1)), n + 1, n, err)
+    if (rc /= WS_OK) return
+    deallocate(text)
+    allocate(character(len=n) :: text)
+    do i = 1, int(n)
+      text(i:i) = buf(i)
+    end do
+  end function ws_aircraft_format_f
 
   ! ws_wind_create_callback with the callback's interface checked.
   function ws_wind_create_callback_f(fn, user_data, out, err) result(rc)

@@ -20,7 +20,9 @@ F90 = os.path.join(header.REPO, "bindings", "fortran", "windshear.f90")
 REQUIRED_TYPES = {
     "ws_state", "ws_controls", "ws_sim_config", "ws_error", "ws_aircraft",
     "ws_aero_coeffs", "ws_grid_wind_opts", "ws_wind_sample", "ws_air_data",
-    "ws_force_in", "ws_force_out", "ws_shear_terms"}
+    "ws_force_in", "ws_force_out", "ws_shear_terms", "ws_turb_mil_scales",
+    "ws_turb_params", "ws_turb_info", "ws_turb_field_params",
+    "ws_turb_field_info"}
 REQUIRED_FUNCS = {
     "ws_version_string", "ws_version_number", "ws_strerror",
     "ws_sim_config_init", "ws_sim_config_case", "ws_aircraft_builtin",
@@ -29,10 +31,18 @@ REQUIRED_FUNCS = {
     "ws_sim_errmsg", "ws_derivatives", "ws_shear_terms_at",
     "ws_wind_create_constant", "ws_wind_create_callback", "ws_wind_free",
     "ws_grid_load", "ws_grid_free", "ws_grid_wind_opts_init",
-    "ws_wind_create_grid", "ws_wind_sample_at", "ws_sim_set_force_model"}
+    "ws_wind_create_grid", "ws_wind_sample_at", "ws_sim_set_force_model",
+    "ws_wind_create_sum", "ws_wind_sample_mean_at", "ws_turb_w20_mps",
+    "ws_turb_mil_low_altitude", "ws_turb_mil_scales_at",
+    "ws_turb_params_init", "ws_wind_create_turb_mil", "ws_turb_get_info",
+    "ws_turb_gusts_at", "ws_turb_field_params_init", "ws_turb_field_preset",
+    "ws_wind_create_turb_field", "ws_turb_field_get_info",
+    "ws_aircraft_parse", "ws_aircraft_format", "ws_aircraft_save"}
 
 SCALAR = {"int32_t": "integer(c_int32_t)", "ws_status": "integer(c_int32_t)",
           "uint32_t": "integer(c_int32_t)",   # struct_size: same size
+          "uint64_t": "integer(c_int64_t)",   # seed: same size and bits
+          "size_t": "integer(c_size_t)",
           "double": "real(c_double)", "int": "integer(c_int)",
           "char": "character(kind=c_char)"}
 
@@ -242,9 +252,16 @@ def _check_params(where, proc, cparams):
         elif stars == 2 and base in opaque:
             ok = (ftype == "type(c_ptr)" and not value and dims is None
                   and intent == "intent(out)")     # constructor handle
-        elif stars == 1 and base == "char":
+        elif stars == 1 and base == "char" and const:
             ok = (ftype == "character(kind=c_char)" and dims == "*"
-                  and const and intent == "intent(in)")
+                  and intent == "intent(in)")
+        elif stars == 1 and base == "char":
+            # a buffer C writes that may be NULL (ws_aircraft_format's
+            # size query): c_loc of a target array, or c_null_ptr
+            ok = ftype == "type(c_ptr)" and value
+        elif stars == 1 and base in ("size_t", "int32_t"):
+            ok = (ftype == SCALAR[base] and not value and dims is None
+                  and (intent == "intent(in)") == const)
         elif stars == 1 and base == "double":
             ok = (ftype == "real(c_double)" and not value
                   and dims is not None
