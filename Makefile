@@ -232,7 +232,7 @@ fortran: $(FMOD_OBJ) $(FEXAMPLE)
 # The test program, then the Fortran example against the C one: the same
 # final x and h (printed to 1 m; a difference of more than 1 m fails).
 test-fortran: $(FTEST) $(FEXAMPLE) $(BUILD)/examples/legacy_host
-	@echo "== $(FTEST)"; $(TEST_WRAP) $(abspath $(FTEST)) data
+	@echo "== $(FTEST)"; $(TEST_WRAP) $(abspath $(FTEST)) data $(FBUILD)
 	@echo "== $(FEXAMPLE) against $(BUILD)/examples/legacy_host"; \
 	f=$$($(TEST_WRAP) $(abspath $(FEXAMPLE))) && \
 	c=$$($(abspath $(BUILD))/examples/legacy_host) && echo "$$f" && \
