@@ -878,10 +878,13 @@ WS_API ws_status ws_sim_get_state(const ws_sim *sim, ws_state *out);
 
 /* Advance one host frame of dt_s > 0 with the controls held.  RK4 takes
  * ceil(dt/max_substep) equal substeps; CVODE integrates to t + dt.  The
- * thrust is put back inside thrust_min..thrust_max after every substep.
+ * thrust is put back inside thrust_min..thrust_max after every substep
+ * (and in WS_ENGINE_RATE a thrust rate pointing past the limit is zeroed:
+ * it cannot wind up there).
  * Returns WS_OK, or WS_EVENT_GROUND (the step was taken and ends with the
  * cg at or below the F_E origin plane), or an error: WS_E_RANGE (dt not
- * finite and > 0 or needing more than 10^6 substeps; airspeed near zero;
+ * finite and > 0, below the resolution of time_s (t + dt == t), or
+ * needing more than 10^6 substeps; airspeed near zero;
  * a frame that would end with |theta| >= 90 deg, where the Euler angles
  * of Eq. 2.8 are singular; rate sensitivities that make the alpha-dot/
  * beta-dot system singular), WS_E_NONFINITE (a force, sensitivity, wind or

@@ -354,13 +354,26 @@ ws_status ws__eom_eval_trig(const ws__eom *e, double t, const ws_state *x,
         xdot->thrust_N = (cmd - x->thrust_N) / ac->engine_tau_s;
         xdot->thrust_rate_Nps = 0.0;
     } else {
+        /* At a limit the thrust cannot move outward, so neither may its
+         * rate state: Fdot_T is taken as zero there, and the lag may only
+         * bring it back inward.  Without the second clamp the rate wound
+         * up (about +60 kN/s reported while F_T sat at its maximum) and a
+         * reversed command waited t_c ln 2 before the thrust moved. */
         double fd = x->thrust_rate_Nps;
-        if ((x->thrust_N >= ac->thrust_max_N && fd > 0.0)
-            || (x->thrust_N <= ac->thrust_min_N && fd < 0.0))
-            fd = 0.0;
+        double fdd = (u->thrust_cmd - x->thrust_rate_Nps) / ac->engine_tau_s;
+        if (x->thrust_N >= ac->thrust_max_N) {
+            if (fd > 0.0)
+                fd = 0.0;
+            if (fdd > 0.0)
+                fdd = 0.0;
+        } else if (x->thrust_N <= ac->thrust_min_N) {
+            if (fd < 0.0)
+                fd = 0.0;
+            if (fdd < 0.0)
+                fdd = 0.0;
+        }
         xdot->thrust_N = fd;
-        xdot->thrust_rate_Nps =
-            (u->thrust_cmd - x->thrust_rate_Nps) / ac->engine_tau_s;
+        xdot->thrust_rate_Nps = fdd;
     }
     xdot->time_s = 1.0;
 

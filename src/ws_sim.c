@@ -351,12 +351,20 @@ static ws_status backward_prepare(ws_sim *s, ws__eom *e, double *wb,
 
 #define WS_RK4_MAX_SUBSTEPS 1000000
 
+/* F_T back on a limit it passed; a rate state (y[13]) that still points
+ * outward is zeroed with it, since F_T cannot move that way (the
+ * equations hold it there, ws_eom.c).  Level mode keeps y[13] = 0. */
 static void clamp_thrust(const ws_aircraft *ac, double y[WS_NSTATE])
 {
-    if (y[12] > ac->thrust_max_N)
+    if (y[12] >= ac->thrust_max_N) {
         y[12] = ac->thrust_max_N;
-    else if (y[12] < ac->thrust_min_N)
+        if (y[13] > 0.0)
+            y[13] = 0.0;
+    } else if (y[12] <= ac->thrust_min_N) {
         y[12] = ac->thrust_min_N;
+        if (y[13] < 0.0)
+            y[13] = 0.0;
+    }
 }
 
 static ws_status rk4_advance(ws_sim *s, const ws__eom *e, double dt,
@@ -432,6 +440,13 @@ ws_status ws_step(ws_sim *s, double dt, const ws_controls *u)
     if (!(isfinite(dt) && dt > 0.0))
         return ws__error(&s->last, WS_E_RANGE, "dt = %g s must be finite and > 0",
                          dt);
+    /* A dt below the resolution of time_s (t + dt == t, e.g. 0.05 s at
+     * t = 1e17 s) would move the aircraft without moving its clock, and a
+     * host loop "while (t < T)" would never end. */
+    if (!(s->x.time_s + dt > s->x.time_s))
+        return ws__error(&s->last, WS_E_RANGE, "dt = %g s is below the "
+                         "resolution of time_s = %g s (t + dt == t)", dt,
+                         s->x.time_s);
     if ((rc = check_controls(u, &s->last)) != WS_OK)
         return rc;
     e = s->eom;
@@ -446,7 +461,10 @@ ws_status ws_step(ws_sim *s, double dt, const ws_controls *u)
         if (rc == WS_OK) {
             double y[WS_NSTATE];
             ws__state_pack(&xn, y);
-            if (y[12] > s->ac.thrust_max_N || y[12] < s->ac.thrust_min_N) {
+            if ((y[12] >= s->ac.thrust_max_N && y[13] > 0.0)
+                || (y[12] <= s->ac.thrust_min_N && y[13] < 0.0)
+                || y[12] > s->ac.thrust_max_N
+                || y[12] < s->ac.thrust_min_N) {
                 clamp_thrust(&s->ac, y);
                 ws__state_unpack(y, xn.time_s, &xn);
                 ws__cvode_reset(s->cv);  /* its history holds the old value */

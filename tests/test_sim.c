@@ -531,6 +531,97 @@ static void thrust_stays_within_limits(void **st)
     ws_sim_free(s);
 }
 
+/* Rate mode at a limit: the rate state does not wind up.  Held at the
+ * maximum with delta_T = +5000 N/s, Fdot_T stays 0 (it wound up toward
+ * +5000); reversed to -5000 N/s, the thrust leaves the limit at once on
+ * the closed form of Eq. 4.10-4.11 from rest, F = Fmax - 5000 (t - t_c
+ * (1 - exp(-t/t_c))), where the wound-up rate held it for t_c ln 2.
+ * Both integrators; the lower limit mirrors it. */
+static void thrust_rate_does_not_wind_up(void **st)
+{
+    ws_sim_config cfg;
+    ws_aircraft ac;
+    ws_sim *s;
+    ws_state x, y;
+    ws_controls u;
+    int n, integ, lim;
+    (void)st;
+    for (integ = 0; integ < 2; integ++)
+        for (lim = 0; lim < 2; lim++) {
+            double sg = lim ? -1.0 : 1.0, tau, t = 0.5, want, F0;
+            ws_sim_config_init(&cfg);
+            if (integ) {
+                if (!ws_has_feature(WS_FEATURE_CVODE))
+                    continue;
+                cfg.integrator = WS_INTEG_CVODE;
+            }
+            ws_aircraft_generic(&ac);
+            ac.engine_mode = WS_ENGINE_RATE;
+            ac.thrust_min_N = 20000.0;
+            tau = ac.engine_tau_s;
+            ws_assert_ok(ws_sim_create(&cfg, &ac, NULL, &s, NULL));
+            start(&x, &u);
+            F0 = lim ? ac.thrust_min_N : ac.thrust_max_N;
+            x.thrust_N = F0 - sg * 100.0;
+            x.thrust_rate_Nps = sg * 5000.0;
+            u.thrust_cmd = sg * 5000.0;
+            ws_assert_ok(ws_sim_set_state(s, &x));
+            for (n = 0; n < 20; n++)
+                ws_assert_ok(ws_step(s, 0.05, &u));
+            ws_assert_ok(ws_sim_get_state(s, &y));
+            ws_assert_near(y.thrust_N, F0, 0, 0);
+            ws_assert_near(y.thrust_rate_Nps, 0.0, 0, 0);
+            u.thrust_cmd = -sg * 5000.0;
+            for (n = 0; n < 10; n++)
+                ws_assert_ok(ws_step(s, 0.05, &u));
+            ws_assert_ok(ws_sim_get_state(s, &y));
+            want = F0 - sg * 5000.0 * (t - tau * (1.0 - exp(-t / tau)));
+            /* RK4 on the smooth law from rest: rounding; CVODE: its
+             * tolerance on a 500 N change */
+            ws_assert_near(y.thrust_N, want, integ ? 0.5 : 1e-6, 0);
+            ws_assert_near(y.thrust_rate_Nps,
+                           -sg * 5000.0 * (1.0 - exp(-t / tau)),
+                           integ ? 5.0 : 1e-6, 0);
+            ws_sim_free(s);
+        }
+}
+
+/* A dt lost in the clock's resolution (t + dt == t) is WS_E_RANGE with
+ * the state unchanged: RK4 used to move the aircraft and keep time_s, so
+ * a host's "while (t < T)" never ended; CVODE failed with a solver
+ * message.  Just above the resolution the step goes ahead. */
+static void dt_below_time_resolution(void **st)
+{
+    ws_sim_config cfg;
+    ws_sim *s;
+    ws_state x, y;
+    ws_controls u;
+    int integ;
+    (void)st;
+    for (integ = 0; integ < 2; integ++) {
+        ws_sim_config_init(&cfg);
+        if (integ) {
+            if (!ws_has_feature(WS_FEATURE_CVODE))
+                continue;
+            cfg.integrator = WS_INTEG_CVODE;
+        }
+        s = make(&cfg, NULL);
+        start(&x, &u);
+        x.time_s = 1e17;   /* spacing of doubles there: 16 s */
+        ws_assert_ok(ws_sim_set_state(s, &x));
+        assert_int_equal(ws_step(s, 0.05, &u), WS_E_RANGE);
+        ws_assert_ok(ws_sim_get_state(s, &y));
+        assert_memory_equal(&x, &y, sizeof x);
+        assert_non_null(strstr(ws_sim_errmsg(s), "resolution"));
+        if (!integ) {
+            ws_assert_ok(ws_step(s, 16.0, &u));
+            ws_assert_ok(ws_sim_get_state(s, &y));
+            assert_true(y.time_s > x.time_s);
+        }
+        ws_sim_free(s);
+    }
+}
+
 /* dt / max_substep beyond the substep cap is an error, not an overflow. */
 static void substep_count_bounded(void **st)
 {
@@ -564,6 +655,8 @@ int main(void)
         cmocka_unit_test(position_failure_is_an_error),
         cmocka_unit_test(thrust_stays_within_limits),
         cmocka_unit_test(substep_count_bounded),
+        cmocka_unit_test(thrust_rate_does_not_wind_up),
+        cmocka_unit_test(dt_below_time_resolution),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
