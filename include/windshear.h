@@ -211,7 +211,9 @@ WS_API ws_status ws_wind_create_sum(const ws_wind *const *parts, int32_t n,
 WS_API ws_status ws_wind_create_time_shift(const ws_wind *base, double dt_s,
                                            ws_wind **out, ws_error *err);
 /* Sample a field.  Returns WS_OK or the field's error (e.g. WS_E_OUTSIDE,
- * WS_E_BELOW_GROUND for a grid); *out is untouched on error. */
+ * WS_E_BELOW_GROUND for a grid), WS_E_NONFINITE for a non-finite t or
+ * position or a sample that is not finite (a field overflowing at extreme
+ * input); *out is untouched on error. */
 WS_API ws_status ws_wind_sample_at(const ws_wind *wind, double t_s,
                                    const double pos_ned_m[3],
                                    ws_wind_sample *out);
@@ -604,7 +606,9 @@ typedef struct ws_path_point {
     double f_factor;            /* F                                     */
     double f_factor_1km;        /* 1 km centred running mean of F        */
     double f_factor_1km_span_m; /* path length the mean covers           */
-    int32_t status;             /* WS_OK, or the wind query's error      */
+    int32_t status;             /* WS_OK, the wind query's error, or
+                                   WS_E_RANGE (not flyable at V) /
+                                   WS_E_NONFINITE (values overflow)       */
     int32_t reserved_;
 } ws_path_point;
 
@@ -1477,7 +1481,11 @@ WS_API void ws_autopilot_reset(ws_autopilot *ap);
 /* One frame of Eq. 4.6-4.9: fills *out (held over the next ws_step of
  * dt_s).  Surfaces are clipped to their limits; the thrust command is
  * bounded so that the lagged engine (Eq. 4.10-4.11) approaches, but does
- * not overshoot, thrust_min_N/thrust_max_N.  Updates the internal state. */
+ * not overshoot, thrust_min_N/thrust_max_N.  Updates the internal state.
+ * Errors (ap and *out unchanged): WS_E_NULL; WS_E_VERSION (struct_size);
+ * WS_E_RANGE (dt_s not > 0; crossed or negative limits, engine_tau_s not
+ * > 0, theta_cmd_rate < 0, a sense not +-1); WS_E_NONFINITE (a NaN or Inf
+ * input or autopilot field); WS_E_OPTION (an unknown mode). */
 WS_API ws_status ws_autopilot_update(ws_autopilot *ap,
                                      const ws_control_input *in, double dt_s,
                                      ws_controls *out);

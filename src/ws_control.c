@@ -204,10 +204,42 @@ static double clampd(double x, double lo, double hi)
     return x < lo ? lo : (x > hi ? hi : x);
 }
 
+/* The autopilot is a public struct the host may edit between frames
+ * (modes, references, limits): every number in it is checked before it is
+ * used, so a NaN gain or crossed limits are an error, not NaN or
+ * out-of-limit controls with WS_OK. */
+static ws_status check_autopilot(const ws_autopilot *ap)
+{
+    const ws_control_gains *g = &ap->gains;
+    const ws_controls *tr = &ap->trim;
+    const double v[28] = {
+        g->kE_zdot, g->kE_theta, g->kR_ydot, g->kR_psi, g->kA_ydot,
+        g->kA_phi, g->kT_xdot, tr->elevator_rad, tr->aileron_rad,
+        tr->rudder_rad, tr->stabilizer_rad, tr->thrust_cmd,
+        ap->theta_ref_rad, ap->phi_ref_rad, ap->psi_ref_rad,
+        ap->airspeed_ref_mps, ap->theta_cmd_rad, ap->theta_cmd_rate_radps,
+        ap->elevator_min_rad, ap->elevator_max_rad, ap->aileron_max_rad,
+        ap->rudder_max_rad, ap->thrust_min_N, ap->thrust_max_N,
+        ap->engine_tau_s, ap->sense_elevator, ap->sense_aileron,
+        ap->sense_rudder};
+    const double st[2] = {ap->theta_target_rad, ap->thrust_level_cmd_N};
+    if (!ws__all_finite(v, 28) || !ws__all_finite(st, 2))
+        return WS_E_NONFINITE;
+    if (!(ap->elevator_min_rad <= ap->elevator_max_rad)
+        || !(ap->aileron_max_rad >= 0.0) || !(ap->rudder_max_rad >= 0.0)
+        || !(ap->thrust_min_N <= ap->thrust_max_N)
+        || !(ap->engine_tau_s > 0.0) || !(ap->theta_cmd_rate_radps >= 0.0)
+        || fabs(ap->sense_elevator) != 1.0 || fabs(ap->sense_aileron) != 1.0
+        || fabs(ap->sense_rudder) != 1.0)
+        return WS_E_RANGE;
+    return WS_OK;
+}
+
 ws_status ws_autopilot_update(ws_autopilot *ap, const ws_control_input *in,
                               double dt_s, ws_controls *out)
 {
     double de, da, dr, dT, dT_hi, dT_lo, tc, zerr, yerr, phi, theta, psi;
+    ws_status rc;
     if (!ap || !in || !out)
         return WS_E_NULL;
     if (ap->struct_size != sizeof *ap || in->struct_size != sizeof *in)
@@ -229,6 +261,10 @@ ws_status ws_autopilot_update(ws_autopilot *ap, const ws_control_input *in,
         return WS_E_OPTION;
     if (ap->thrust_mode < WS_THRUST_LAW || ap->thrust_mode > WS_THRUST_FULL)
         return WS_E_OPTION;
+    if (ap->engine_mode != WS_ENGINE_RATE && ap->engine_mode != WS_ENGINE_LEVEL)
+        return WS_E_OPTION;
+    if ((rc = check_autopilot(ap)) != WS_OK)
+        return rc;
     phi = in->euler_rad[0];
     theta = in->euler_rad[1];
     psi = in->euler_rad[2];

@@ -186,9 +186,18 @@ ws_status ws_path_diagnostics(const ws_wind *wind, double t_s,
                 have_prev = 0;
                 continue;
             }
+            point_values(p, h, e, cp, sp, airspeed_mps, u);
+            /* extreme but finite input (an airspeed of 1e300 m/s) can
+             * overflow here: a failed point, not an OK one full of NaN */
+            if (!isfinite(u) || !isfinite(p->f_factor)
+                || !isfinite(p->dwx_dt_mps2) || !isfinite(p->t_s)) {
+                p->status = WS_E_NONFINITE;
+                fill_nan(p);
+                have_prev = 0;
+                continue;
+            }
             have_prev = 1;
             inv_u_prev = 1.0 / u;
-            point_values(p, h, e, cp, sp, airspeed_mps, u);
         }
     }
 

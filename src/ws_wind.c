@@ -68,6 +68,14 @@ static ws_status sample_checked(const ws_wind *wind, double t_s,
               : wind->sample(wind->impl, t_s, pos_ned_m, &s);
     if (rc != WS_OK)
         return rc;
+    /* A field can overflow inside itself at extreme but finite input
+     * (turbulence phases at t = 1e308, advection of 1e300 m/s): such a
+     * sample is an error, never a WS_OK full of NaN.  The equations check
+     * their own derivatives instead (ws_eom.c), so only the public calls
+     * pay for this. */
+    if (!ws__all_finite(s.wind_ned_mps, 3) || !ws__all_finite(s.grad_ned_ps, 9)
+        || !ws__all_finite(s.dwdt_ned_mps2, 3))
+        return WS_E_NONFINITE;
     *out = s;
     return WS_OK;
 }

@@ -392,6 +392,81 @@ static void test_each_field_checked(void **state)
     ws_assert_ok(ws_autopilot_update(&ap, &in, 0.1, &u));
 }
 
+/* Every number of the (host-editable) autopilot struct is checked by
+ * ws_autopilot_update: a NaN in any of its 30 doubles is WS_E_NONFINITE,
+ * crossed or negative limits, a non-positive engine lag, a negative pitch
+ * rate or a sense other than +-1 are WS_E_RANGE, an unknown engine mode is
+ * WS_E_OPTION; the autopilot and the output are unchanged.  Before, a NaN
+ * gain gave WS_OK with NaN controls and crossed elevator limits were used. */
+static void test_autopilot_fields_checked(void **state)
+{
+    ws_autopilot ap, base, keep;
+    ws_aircraft ac;
+    ws_control_input in;
+    ws_controls u, ukeep;
+    size_t i;
+    (void)state;
+    ap_for("PA", &base, &ac);
+    in = trimmed_input(&base);
+    for (i = 0; i < 30; i++) {
+        double *f[30];
+        ap = base;
+        f[0] = &ap.gains.kE_zdot;  f[1] = &ap.gains.kE_theta;
+        f[2] = &ap.gains.kR_ydot;  f[3] = &ap.gains.kR_psi;
+        f[4] = &ap.gains.kA_ydot;  f[5] = &ap.gains.kA_phi;
+        f[6] = &ap.gains.kT_xdot;  f[7] = &ap.trim.elevator_rad;
+        f[8] = &ap.trim.aileron_rad;  f[9] = &ap.trim.rudder_rad;
+        f[10] = &ap.trim.stabilizer_rad;  f[11] = &ap.trim.thrust_cmd;
+        f[12] = &ap.theta_ref_rad;  f[13] = &ap.phi_ref_rad;
+        f[14] = &ap.psi_ref_rad;  f[15] = &ap.airspeed_ref_mps;
+        f[16] = &ap.theta_cmd_rad;  f[17] = &ap.theta_cmd_rate_radps;
+        f[18] = &ap.elevator_min_rad;  f[19] = &ap.elevator_max_rad;
+        f[20] = &ap.aileron_max_rad;  f[21] = &ap.rudder_max_rad;
+        f[22] = &ap.thrust_min_N;  f[23] = &ap.thrust_max_N;
+        f[24] = &ap.engine_tau_s;  f[25] = &ap.sense_elevator;
+        f[26] = &ap.sense_aileron;  f[27] = &ap.sense_rudder;
+        f[28] = &ap.theta_target_rad;  f[29] = &ap.thrust_level_cmd_N;
+        *f[i] = NAN;
+        keep = ap;
+        memset(&u, 0x5A, sizeof u);
+        ukeep = u;
+        if (ws_autopilot_update(&ap, &in, 0.1, &u) != WS_E_NONFINITE)
+            fail_msg("field %zu: NaN not refused", i);
+        assert_memory_equal(&ap, &keep, sizeof ap);
+        assert_memory_equal(&u, &ukeep, sizeof u);
+    }
+    {
+        /* each ordering or sign rule on its own */
+        int k;
+        for (k = 0; k < 9; k++) {
+            ap = base;
+            switch (k) {
+            case 0: ap.elevator_min_rad = ap.elevator_max_rad + 0.01; break;
+            case 1: ap.aileron_max_rad = -0.1; break;
+            case 2: ap.rudder_max_rad = -0.1; break;
+            case 3: ap.thrust_min_N = ap.thrust_max_N + 1.0; break;
+            case 4: ap.engine_tau_s = 0.0; break;
+            case 5: ap.theta_cmd_rate_radps = -0.05; break;
+            case 6: ap.sense_elevator = 0.5; break;
+            case 7: ap.sense_aileron = 0.0; break;
+            default: ap.sense_rudder = 2.0; break;
+            }
+            keep = ap;
+            if (ws_autopilot_update(&ap, &in, 0.1, &u) != WS_E_RANGE)
+                fail_msg("rule %d not enforced", k);
+            assert_memory_equal(&ap, &keep, sizeof ap);
+        }
+    }
+    ap = base;
+    ap.engine_mode = 7;
+    assert_int_equal(ws_autopilot_update(&ap, &in, 0.1, &u), WS_E_OPTION);
+    /* equal elevator limits (a locked surface) are allowed */
+    ap = base;
+    ap.elevator_min_rad = ap.elevator_max_rad = 0.0;
+    ws_assert_ok(ws_autopilot_update(&ap, &in, 0.1, &u));
+    ws_assert_near(u.elevator_rad, 0.0, 0, 0);
+}
+
 /* On the beam the reference sink is the glide slope's; off it, the rate
  * that reaches the touchdown point. */
 static void test_reference_rates(void **state)
@@ -489,6 +564,7 @@ int main(void)
         cmocka_unit_test(test_pitch_ramp),
         cmocka_unit_test(test_autopilot_errors),
         cmocka_unit_test(test_each_field_checked),
+        cmocka_unit_test(test_autopilot_fields_checked),
         cmocka_unit_test(test_reference_rates),
         cmocka_unit_test(test_cone),
         cmocka_unit_test(test_severity),

@@ -379,6 +379,33 @@ static void test_ground_speed(void **state)
     ws_wind_free(w);
 }
 
+/* An airspeed of 1e300 m/s is finite and accepted, and overflows the
+ * point values: each point is then a failed one (WS_E_NONFINITE, NaN
+ * values), never WS_OK with a NaN F-factor as before. */
+static void test_overflow_points_fail(void **state)
+{
+    linfield f = LIN;
+    ws_wind *w;
+    ws_path_point p[8];
+    ws_error err;
+    const double s0[3] = {0, 0, -100};
+    int k;
+    (void)state;
+    ws_assert_ok(ws_wind_create_callback(lin_fn, &f, &w, NULL));
+    ws_assert_ok(ws_path_diagnostics(w, 0, s0, 0.3, 0, 1e300, 10, 8, p,
+                                     &err));
+    for (k = 0; k < 8; k++) {
+        if (p[k].status == WS_OK) {
+            assert_true(isfinite(p[k].f_factor));
+            assert_true(isfinite(p[k].f_factor_1km));
+        } else {
+            assert_int_equal(p[k].status, WS_E_NONFINITE);
+            assert_true(isnan(p[k].f_factor));
+        }
+    }
+    ws_wind_free(w);
+}
+
 static void test_errors(void **state)
 {
     linfield f = LIN;
@@ -548,6 +575,7 @@ int main(void)
         cmocka_unit_test(test_clock_at_failed_point),
         cmocka_unit_test(test_ground_speed),
         cmocka_unit_test(test_errors),
+        cmocka_unit_test(test_overflow_points_fail),
         cmocka_unit_test(test_microburst_path),
         cmocka_unit_test(test_long_input_1km_mean),
     };

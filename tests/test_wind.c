@@ -148,6 +148,44 @@ static void argument_errors(void **st)
     ws_wind_free(NULL);
 }
 
+static int nan_grad_fn(void *ud, double t, const double pos[3],
+                       ws_wind_sample *out)
+{
+    (void)ud;
+    (void)t;
+    (void)pos;
+    memset(out, 0, sizeof *out);
+    out->grad_ned_ps[4] = NAN;
+    return 0;
+}
+
+/* A field that overflows at extreme but finite input gives
+ * WS_E_NONFINITE with *out untouched, not WS_OK full of NaN: the spatial
+ * turbulence advected at 10 m/s at t = 1.7e308 s (its phase is -inf), and
+ * a host callback returning a NaN gradient.  Before, both were WS_OK. */
+static void overflowing_sample_is_an_error(void **st)
+{
+    ws_turb_field_params tp;
+    ws_wind *w, *cb;
+    ws_wind_sample o, keep;
+    const double X[3] = {100.0, 50.0, -300.0};
+    (void)st;
+    ws_turb_field_params_init(&tp);
+    tp.advect_ned_mps[0] = 10.0;
+    ws_assert_ok(ws_wind_create_turb_field(&tp, &w, NULL));
+    ws_assert_ok(ws_wind_sample_at(w, 0.0, X, &o));
+    memset(&o, 0x5A, sizeof o);
+    keep = o;
+    assert_int_equal(ws_wind_sample_at(w, 1.7e308, X, &o), WS_E_NONFINITE);
+    assert_memory_equal(&o, &keep, sizeof o);
+    ws_assert_ok(ws_wind_create_callback(nan_grad_fn, NULL, &cb, NULL));
+    assert_int_equal(ws_wind_sample_at(cb, 0.0, X, &o), WS_E_NONFINITE);
+    assert_int_equal(ws_wind_sample_mean_at(cb, 0.0, X, &o), WS_E_NONFINITE);
+    assert_memory_equal(&o, &keep, sizeof o);
+    ws_wind_free(cb);
+    ws_wind_free(w);
+}
+
 static void expect_same_sample(const ws_wind_sample *a, const ws_wind_sample *b)
 {
     int i;
@@ -227,6 +265,7 @@ int main(void)
         cmocka_unit_test(argument_errors),
         cmocka_unit_test(time_shift),
         cmocka_unit_test(mean_field),
+        cmocka_unit_test(overflowing_sample_is_an_error),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
