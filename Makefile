@@ -310,7 +310,7 @@ asan:
 	  LDFLAGS="-fsanitize=address,undefined" test-c test-fortran
 
 # ThreadSanitizer over the programs that run sims on several threads (the
-# sweep's pool, ws-study --threads): one handle per thread and read-only
+# sweep's pool, ws-study -j 2): one handle per thread and read-only
 # shared winds must show no data race.
 TSAN_TESTS := test_sweep test_study
 tsan:

@@ -68,7 +68,11 @@ class Grid(_Handle):
         d.spacing_m[:] = [float(v) for v in spacing_m]
         d.has_reflectivity = 1 if has_reflectivity else 0
         d.storage = _enum(STORAGE, storage, "storage")
-        d.name = name.encode()[:63]
+        bname = name.encode()
+        if len(bname) > 63:  # the C field is char[64]: never cut silently
+            raise ValueError("grid name is %d bytes in UTF-8, at most 63"
+                             % len(bname))
+        d.name = bname
         return cls._load("ws_grid_create", ctypes.byref(d),
                          _dvec(times, times.size, "times_s"))
 
@@ -84,6 +88,15 @@ class Grid(_Handle):
             if dbz.ndim == 3:
                 dbz = dbz[None]
         nt, nz, ny, nx = arrs[0].shape
+        ntimes = np.atleast_1d(np.asarray(times_s, dtype=float)).size
+        if ntimes != nt:
+            raise ValueError("%d snapshot times for %d snapshots of u"
+                             % (ntimes, nt))
+        for a, nm in zip(arrs[1:] + ([dbz] if dbz is not None else []),
+                         ("v", "w", "dbz")):
+            if a.shape != arrs[0].shape:
+                raise ValueError("%s has shape %s, u has %s"
+                                 % (nm, a.shape, arrs[0].shape))
         g = cls.create((nx, ny, nz), times_s, origin_m, spacing_m,
                        dbz is not None, storage, name)
         try:

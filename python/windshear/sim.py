@@ -181,7 +181,10 @@ class Sim(_Handle):
         .trajectory attribute with the states flown so far (its last state
         is the sim's state; if only its evaluation failed, that row of
         .air/.xdot/.shear is NaN)."""
+        n_in = n
         n = int(n)
+        if n != n_in or n < 0:
+            raise ValueError("n = %r steps: a whole number >= 0" % (n_in,))
         if callable(controls) and not isinstance(controls, ws_controls):
             get_u = lambda k, t, x: _to_ccontrols(controls(t, x))  # noqa
         else:
@@ -190,8 +193,9 @@ class Sim(_Handle):
                     controls, (ws_controls, dict)):
                 a = np.asarray(controls, dtype=float)
                 if a.ndim == 2:
-                    if a.shape != (n, 5):
-                        raise ValueError("control schedule must be (n, 5)")
+                    if a.shape != (n, 5) or n == 0:
+                        raise ValueError("control schedule must be (n, 5) "
+                                         "with n >= 1")
                     sched = [_to_ccontrols(r) for r in a]
             if sched is not None:
                 get_u = lambda k, t, x: sched[min(k, n - 1)]  # noqa

@@ -230,3 +230,19 @@ def test_set_var_is_refused_once_a_wind_uses_the_grid():
     with pytest.raises(ValueError, match="wind"):  # stays read-only
         g.set_var("u", 0, np.zeros(g.shape, np.float32))
     g.save_buffer()                                # reading is fine
+
+
+def test_from_arrays_refuses_mismatched_input():
+    z = np.zeros((2, 3, 4))
+    # times for snapshots that are not there used to become zero snapshots
+    with pytest.raises(ValueError, match="snapshot times"):
+        ws.Grid.from_arrays(z, z, z, times_s=(0.0, 60.0))
+    with pytest.raises(ValueError, match="shape"):
+        ws.Grid.from_arrays(z, z, np.zeros((2, 3, 5)))
+    # a name the C field cannot hold is refused, not cut (possibly inside
+    # a UTF-8 character)
+    with pytest.raises(ValueError, match="63"):
+        ws.Grid.from_arrays(z, z, z, name="é" * 32)
+    g = ws.Grid.from_arrays(z, z, z, name="é" * 31 + "x")
+    assert g.desc["nx"] == 4
+    g.close()

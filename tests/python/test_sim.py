@@ -499,3 +499,19 @@ def test_sim_keeps_its_own_copy_of_the_config():
     assert sim.config.gradient_scale == 1.0
     sim.config.gradient_scale = 3.0               # a copy as well
     assert sim.config.gradient_scale == 1.0
+
+
+def test_run_refuses_bad_step_counts():
+    # n = -1 used to allocate a 0-row array that ws_sim_get_state wrote
+    # 120 bytes into (a heap overflow, then a segfault); an empty schedule
+    # raised IndexError; a fractional n was truncated
+    sim, _ = fly(n=1)
+    before = sim.get_state().copy()
+    for n in (-1, -5, 2.5):
+        with pytest.raises(ValueError, match="whole number"):
+            sim.run(n, 0.02)
+    with pytest.raises(ValueError, match="n >= 1"):
+        sim.run(0, 0.02, np.zeros((0, 5)))
+    assert np.array_equal(sim.get_state(), before)
+    tr = sim.run(0, 0.02)   # zero steps: the current state alone
+    assert tr.x.shape == (1, 15) and np.array_equal(tr.x[0], before)
