@@ -286,10 +286,9 @@ ws_status ws_grid_set_storage(ws_grid *g, int32_t storage)
 /* ---- loader ------------------------------------------------------------ */
 static const char *const VAR_NAME[4] = {"u", "v", "w", "dbz"};
 
-/* Checks 2-5 of doc/file-format.md section 3, which need only the first
- * WSG_HEADER bytes (at p) and the total length: ws_grid_load runs them on
- * the header before it reads a possibly huge file that is not a grid. */
-/* Magic and version: the first 12 bytes (at least that many at p). */
+/* Magic and version: the first 12 bytes (at least that many at p).
+ * ws_grid_load runs this on the header before it reads the rest of a
+ * possibly huge file that is not a grid. */
 static ws_status check_magic(const unsigned char *p, ws_error *err)
 {
     uint32_t version;
@@ -314,6 +313,8 @@ static ws_status length_mismatch(uint64_t size, uint64_t declared,
                      (unsigned long long)size, (unsigned long long)declared);
 }
 
+/* Checks 2-5 of doc/file-format.md section 3, which need only the first
+ * WSG_HEADER bytes (at p) and the total length. */
 static ws_status check_lead(const unsigned char *p, uint64_t size,
                             ws_error *err)
 {
