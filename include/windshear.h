@@ -313,9 +313,11 @@ WS_API ws_status ws_grid_load(const char *path, ws_grid **out, ws_error *err);
 WS_API ws_status ws_grid_load_buffer(const void *data, size_t size,
                                      ws_grid **out, ws_error *err);
 /* Write g in the format of doc/file-format.md with the descriptor's
- * storage.  ws_grid_save writes "<path>.tmp" and renames it: on WS_E_IO
- * no partial file is left and an existing file at path is unchanged
- * (as for every file the library writes: doc/api.md, conventions).
+ * storage.  ws_grid_save writes a temporary file of its own beside path
+ * (the first free name of "<path>.tmp", "<path>.1.tmp", ...; an existing
+ * one is never touched) and renames it: on WS_E_IO no partial file is
+ * left and an existing file at path is unchanged (as for every file the
+ * library writes: doc/api.md, conventions).
  * ws_grid_save_buffer encodes into buf[cap]: *out_size is always set to
  * the file size; buf == NULL only queries it; cap too small is
  * WS_E_RANGE. */
@@ -1213,7 +1215,8 @@ WS_API ws_status ws_aircraft_parse(const char *text, size_t len,
  * text to buf: *len_out = its length without the NUL; buf = NULL is a
  * size query (WS_OK); cap <= length is WS_E_RANGE with *len_out set and
  * buf untouched.  ws_aircraft_save writes path atomically (doc/api.md:
- * "<path>.tmp", then renamed); WS_E_IO if it cannot. */
+ * a temporary of its own, "<path>.tmp" or the next free "<path>.N.tmp",
+ * then renamed); WS_E_IO if it cannot. */
 WS_API ws_status ws_aircraft_format(const ws_aircraft *ac, char *buf,
                                     size_t cap, size_t *len_out,
                                     ws_error *err);
@@ -1803,8 +1806,10 @@ WS_API const double *ws_scenario_trajectory(const ws_scenario *sc,
 WS_API const char *ws_traj_column_name(int32_t col);
 /* Write flight i as CSV (header line of column names; numbers "%.10g"
  * with '.' as the decimal point whatever LC_NUMERIC is).  The file is
- * written as "<path>.tmp" and renamed: on WS_E_IO no partial file is left
- * and an existing file at path is unchanged.  NetCDF needs a WITH_NETCDF
+ * written to a temporary of its own ("<path>.tmp" or the next free
+ * "<path>.N.tmp"; an existing one is never touched) and renamed: on
+ * WS_E_IO no partial file is left and an existing file at path is
+ * unchanged.  NetCDF needs a WITH_NETCDF
  * build (WS_E_UNSUPPORTED otherwise) and, like every NetCDF call, one
  * thread at a time (NetCDF-C is not thread-safe). */
 WS_API ws_status ws_scenario_write_csv(const ws_scenario *sc, int32_t flight,

@@ -1,27 +1,141 @@
 /*
  * ws_file.c -- how the library writes files.  Every writer (grid files,
- * NetCDF exports, trajectory CSV and NetCDF) writes to "<path>.tmp" and
- * moves it over path only when every byte is written and the file closed
- * cleanly, so a failed write (disk full, file-size limit, a crash) never
- * leaves a truncated file at path and never destroys the file that was
- * there.  rename() within one directory is atomic on POSIX systems.
+ * aircraft files, NetCDF exports, trajectory CSV and NetCDF) writes to a
+ * temporary file beside path and moves it over path only when every byte
+ * is written and the file closed cleanly, so a failed write (disk full,
+ * file-size limit, a crash) never leaves a truncated file at path and
+ * never destroys the file that was there.  rename() within one directory
+ * is atomic on POSIX systems, hence the same directory.
+ *
+ * The temporary is always one the writer created itself, exclusively:
+ * the first of "<path>.tmp", "<path>.1.tmp", ... "<path>.<N-1>.tmp"
+ * (N = WS__TMP_TRIES) that does not exist, created with O_EXCL (fopen
+ * mode "x", nc_create NC_NOCLOBBER).  A name already taken -- a user's
+ * own "<path>.tmp", a symlink, another writer's temporary -- is skipped
+ * and never opened, truncated, renamed or removed.  Only the name
+ * created is renamed over path or, on failure, removed.
  */
+#define _POSIX_C_SOURCE 200809L   /* lstat, where there is one */
+
 #include "ws_internal.h"
 
+#include <errno.h>
 #include <locale.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
+#if defined(__unix__) || defined(__unix) || \
+    (defined(__APPLE__) && defined(__MACH__))
+#include <sys/stat.h>
+#define WS_HAVE_LSTAT 1
+#endif
+
 char *ws__tmp_path(const char *path)
 {
-    size_t n = strlen(path);
-    char *t = malloc(n + 5);
+    return ws__tmp_name(path, 0);
+}
+
+char *ws__tmp_name(const char *path, int k)
+{
+    size_t n = strlen(path), cap = n + 24;   /* ".<int>.tmp" and NUL */
+    char *t = malloc(cap);
     if (t) {
-        memcpy(t, path, n);
-        memcpy(t + n, ".tmp", 5);
+        if (k == 0)
+            snprintf(t, cap, "%s.tmp", path);
+        else
+            snprintf(t, cap, "%s.%d.tmp", path, k);
     }
     return t;
+}
+
+int ws__file_exists(const char *name)
+{
+#ifdef WS_HAVE_LSTAT
+    /* lstat: a dangling symlink exists too, and a FIFO is not opened
+     * (an fopen "rb" of one would wait for a writer) */
+    struct stat st;
+    return lstat(name, &st) == 0;
+#else
+    FILE *f = fopen(name, "rb");
+    if (f)
+        fclose(f);
+    return f != NULL;
+#endif
+}
+
+ws_status ws__tmp_create(const char *path, ws__tmp_create_fn create,
+                         void *ctx, char **tmp, ws_error *err)
+{
+    int k;
+    *tmp = NULL;
+    for (k = 0; k < WS__TMP_TRIES; k++) {
+        char *name = ws__tmp_name(path, k);
+        int r;
+        if (!name)
+            return ws__error(err, WS_E_NOMEM, "%s: out of memory", path);
+        if (ws__file_exists(name)) {   /* somebody's: not ours to touch */
+            free(name);
+            continue;
+        }
+        r = create(name, ctx, err);
+        if (r == WS_OK) {
+            *tmp = name;
+            return WS_OK;
+        }
+        free(name);
+        if (r != WS__TMP_TAKEN)   /* a failure no other name would fix */
+            return (ws_status)r;
+        /* taken between the check and the creation: the next name */
+    }
+    return ws__error(err, WS_E_IO,
+                     "cannot open '%s' for writing: the temporary names "
+                     "'%s.tmp' to '%s.%d.tmp' all exist", path, path,
+                     path, WS__TMP_TRIES - 1);
+}
+
+typedef struct {
+    const char *path, *mode;
+    FILE *fp;
+} fopen_ctx;
+
+/* fopen with mode "...x": C11 libcs (glibc, musl, current BSDs and
+ * macOS, the Windows UCRT) create the file with O_EXCL, failing if the name exists
+ * in any form (a dangling symlink too, which is not followed).  A C99
+ * libc without "x" either ignores it, making this a plain "wb" that
+ * truncates -- then the ws__file_exists check just before still keeps
+ * every name that already existed safe, and only a file created in the
+ * instant between the check and the open could be clobbered -- or it
+ * rejects the mode, and every write fails with WS_E_IO, touching
+ * nothing. */
+static int create_stdio(const char *name, void *vctx, ws_error *err)
+{
+    fopen_ctx *c = vctx;
+    errno = 0;
+    c->fp = fopen(name, c->mode);
+    if (c->fp)
+        return WS_OK;
+#ifdef EEXIST
+    if (errno == EEXIST)   /* created since the check: not ours */
+        return WS__TMP_TAKEN;
+#endif
+    if (ws__file_exists(name))
+        return WS__TMP_TAKEN;
+    return ws__error(err, WS_E_IO, "cannot open '%s' for writing",
+                     c->path);
+}
+
+ws_status ws__tmp_fopen(const char *path, const char *mode, FILE **fp,
+                        char **tmp, ws_error *err)
+{
+    fopen_ctx c;
+    ws_status rc;
+    c.path = path;
+    c.mode = mode;
+    c.fp = NULL;
+    rc = ws__tmp_create(path, create_stdio, &c, tmp, err);
+    *fp = rc == WS_OK ? c.fp : NULL;
+    return rc;
 }
 
 ws_status ws__file_replace(const char *tmp, const char *path, int write_ok,
@@ -41,17 +155,12 @@ ws_status ws__file_replace(const char *tmp, const char *path, int write_ok,
 ws_status ws__file_write(const char *path, const void *buf, size_t size,
                          ws_error *err)
 {
-    char *tmp = ws__tmp_path(path);
-    FILE *f = tmp ? fopen(tmp, "wb") : NULL;
-    ws_status rc;
+    char *tmp;
+    FILE *f;
+    ws_status rc = ws__tmp_fopen(path, "wbx", &f, &tmp, err);
     int bad;
-    if (!f) {
-        rc = tmp ? ws__error(err, WS_E_IO, "cannot open '%s' for writing",
-                             path)
-                 : ws__error(err, WS_E_NOMEM, "out of memory");
-        free(tmp);
+    if (rc != WS_OK)
         return rc;
-    }
     bad = fwrite(buf, 1, size, f) != size;
     bad |= fclose(f) != 0;
     rc = ws__file_replace(tmp, path, !bad, err);

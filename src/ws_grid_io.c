@@ -267,7 +267,7 @@ ws_status ws_grid_save(const ws_grid *g, const char *path, ws_error *err)
         free(buf);
         return rc;
     }
-    /* "<path>.tmp", renamed over path when complete (ws_file.c) */
+    /* a temporary of its own, renamed over path when complete (ws_file.c) */
     rc = ws__file_write(path, buf, size, err);
     free(buf);
     return rc;

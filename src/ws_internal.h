@@ -83,15 +83,42 @@ WS_HIDDEN ws_status ws__wind_new(const char *kind, ws__wind_sample_fn sample,
                                  ws_wind **out, ws_error *err);
 
 /* ---- writing files (ws_file.c) ------------------------------------- */
-/* Writers write "<path>.tmp" and then ws__file_replace: a failed write
- * leaves path as it was.  ws__tmp_path returns malloc'd "<path>.tmp" (NULL:
- * no memory). */
+/* Writers write a temporary file beside path, one they created
+ * exclusively (ws__tmp_create: the first free name of "<path>.tmp",
+ * "<path>.1.tmp", ... "<path>.<WS__TMP_TRIES-1>.tmp"; a name that exists
+ * is skipped, never touched), then ws__file_replace: a failed write
+ * leaves path as it was and every other file too. */
+#define WS__TMP_TRIES 100
+/* Candidate k of those names, malloc'd (NULL: no memory): k = 0
+ * "<path>.tmp", k >= 1 "<path>.<k>.tmp".  ws__tmp_path is candidate 0. */
+WS_HIDDEN char *ws__tmp_name(const char *path, int k);
 WS_HIDDEN char *ws__tmp_path(const char *path);
+/* 1 if name exists as anything (a dangling symlink too, where lstat is
+ * available), without opening it. */
+WS_HIDDEN int ws__file_exists(const char *name);
+/* Create name exclusively (failing if it exists); ctx is the caller's.
+ * Returns WS_OK (created), WS__TMP_TAKEN (it exists: try the next name)
+ * or a negative ws_status, err already set (no other name would help). */
+#define WS__TMP_TAKEN 1
+typedef int (*ws__tmp_create_fn)(const char *name, void *ctx,
+                                 ws_error *err);
+/* Try the names in turn, skipping existing ones, until create makes one:
+ * WS_OK with *tmp the malloc'd name created (the caller renames or
+ * removes it and frees the string); else *tmp = NULL and WS_E_NOMEM,
+ * create's error, or WS_E_IO naming path when every name is taken. */
+WS_HIDDEN ws_status ws__tmp_create(const char *path, ws__tmp_create_fn create,
+                                   void *ctx, char **tmp, ws_error *err);
+/* ws__tmp_create with fopen(name, mode); mode must create exclusively
+ * ("wbx", "wx").  WS_OK: *fp open on the new file *tmp.  Else *fp and
+ * *tmp NULL and WS_E_IO "cannot open '<path>' for writing", WS_E_NOMEM. */
+WS_HIDDEN ws_status ws__tmp_fopen(const char *path, const char *mode,
+                                  FILE **fp, char **tmp, ws_error *err);
 /* write_ok: rename tmp over path (WS_E_IO if that fails); else remove tmp
- * and return WS_E_IO "error writing".  tmp is removed on every failure. */
+ * and return WS_E_IO "error writing".  tmp is removed on every failure;
+ * it must be a temporary the caller created (ws__tmp_create). */
 WS_HIDDEN ws_status ws__file_replace(const char *tmp, const char *path,
                                      int write_ok, ws_error *err);
-/* The whole of buf (size bytes) to path that way: "<path>.tmp", then
+/* The whole of buf (size bytes) to path that way: ws__tmp_fopen, then
  * ws__file_replace.  WS_E_IO (cannot open, short write), WS_E_NOMEM. */
 WS_HIDDEN ws_status ws__file_write(const char *path, const void *buf,
                                    size_t size, ws_error *err);
@@ -284,8 +311,8 @@ WS_HIDDEN ws_status ws__mb_wind_new(const ws__mb_cell *cells, int32_t n,
  * per column named names[c] (a valid NetCDF name; duplicates are
  * WS_E_INVALID) with a "units" attribute units[c] (units, or any units[c],
  * may be NULL), global attributes Conventions, title (if not NULL) and
- * source.  Written to "<path>.tmp" and renamed, so a failed write leaves
- * path untouched.  WS_E_UNSUPPORTED in a build without NetCDF.  For
+ * source.  Written to an exclusive temporary (ws__tmp_create) and
+ * renamed, so a failed write leaves path and every other file untouched.  WS_E_UNSUPPORTED in a build without NetCDF.  For
  * trajectory output of the scenarios. */
 WS_HIDDEN ws_status ws__netcdf_write_table(const char *path, int32_t ncols,
                                            const char *const *names,

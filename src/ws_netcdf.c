@@ -918,8 +918,12 @@ ws_status ws_grid_import_netcdf(const char *path, ws_grid **out,
 
 /* ---- export ---------------------------------------------------------------- */
 
-/* Writes go to "<path>.tmp" (ws__tmp_path) and are renamed over path only
- * when complete, so a failed export leaves any existing file untouched. */
+/* Writes go to a temporary file beside path that the writer created
+ * itself, exclusively (create_tmp: the first free name of "<path>.tmp",
+ * "<path>.1.tmp", ... from ws__tmp_create, made with NC_NOCLOBBER, which
+ * is O_EXCL), and are renamed over path only when complete, so a failed
+ * export leaves any existing file untouched -- a user's own
+ * "<path>.tmp" included: it is skipped, never opened or removed. */
 
 #define NCX(call, what)                                                      \
     do {                                                                     \
@@ -960,6 +964,52 @@ static int def_field(int ncid, const char *name, const int dims[4],
     return s;
 }
 
+typedef struct {
+    const char *path;
+    int ncid;
+} nc_create_ctx;
+
+static int create_nc(const char *name, void *vctx, ws_error *err)
+{
+    nc_create_ctx *c = vctx;
+    int s = nc_create(name, NC_NOCLOBBER | NC_64BIT_OFFSET, &c->ncid);
+    if (s == NC_NOERR)
+        return WS_OK;
+    c->ncid = -1;
+    /* NC_NOCLOBBER fails on an existing name (EEXIST, NC_EEXIST): if the
+     * name is there now, somebody made it since the check */
+    if (s == NC_EEXIST || ws__file_exists(name))
+        return WS__TMP_TAKEN;
+    return nc_status(err, s, s > 0 ? WS_E_IO : WS_E_FORMAT, "create",
+                     c->path);
+}
+
+/* Create a new temporary NetCDF file for path: WS_OK with *ncid open (in
+ * define mode) on the file *tmp, which the caller renames or removes;
+ * else *ncid = -1, *tmp = NULL and nothing was created. */
+static ws_status create_tmp(const char *path, int *ncid, char **tmp,
+                            ws_error *err)
+{
+    nc_create_ctx c;
+    ws_status rc;
+    c.path = path;
+    c.ncid = -1;
+    rc = ws__tmp_create(path, create_nc, &c, tmp, err);
+    *ncid = rc == WS_OK ? c.ncid : -1;
+    return rc;
+}
+
+/* Remove what a failed export made: nc_abort (which may delete a file
+ * still in its first define mode itself), then the temporary if it is
+ * still there.  tmp is ours (create_tmp), or NULL. */
+static void discard_tmp(int ncid, const char *tmp)
+{
+    if (ncid >= 0)
+        nc_abort(ncid);
+    if (tmp && ws__file_exists(tmp))
+        remove(tmp);
+}
+
 /* Close the finished temporary file and move it over path: a failed
  * write never leaves a partial file at path.  *ncid is closed either way. */
 static ws_status commit_file(int *ncid, const char *tmp, const char *path,
@@ -997,15 +1047,16 @@ ws_status ws_grid_export_netcdf(const ws_grid *g, const char *path,
     if ((size_t)d.ny > nmax) nmax = (size_t)d.ny;
     if ((size_t)d.nz > nmax) nmax = (size_t)d.nz;
     if ((size_t)d.nt > nmax) nmax = (size_t)d.nt;
-    tmp = ws__tmp_path(path);
     coord = malloc(nmax * sizeof *coord);
     vals = malloc(npts * sizeof *vals);
-    if (!tmp || !coord || !vals) {
+    if (!coord || !vals) {
         rc = ws__error(err, WS_E_NOMEM, "%s: out of memory", path);
         goto fail;
     }
 
-    NCX(nc_create(tmp, NC_CLOBBER | NC_64BIT_OFFSET, &ncid), "create");
+    rc = create_tmp(path, &ncid, &tmp, err);
+    if (rc != WS_OK)
+        goto fail;
     NCX(nc_def_dim(ncid, "time", (size_t)d.nt, &dim[0]), "define time");
     NCX(nc_def_dim(ncid, "z", (size_t)d.nz, &dim[1]), "define z");
     NCX(nc_def_dim(ncid, "y", (size_t)d.ny, &dim[2]), "define y");
@@ -1096,12 +1147,8 @@ ws_status ws_grid_export_netcdf(const ws_grid *g, const char *path,
         }
     rc = commit_file(&ncid, tmp, path, err);
 fail:
-    if (rc != WS_OK) {   /* nothing left behind: no .tmp, path as it was */
-        if (ncid >= 0)
-            nc_abort(ncid);
-        if (tmp)
-            remove(tmp);
-    }
+    if (rc != WS_OK)   /* nothing left behind: no temporary, path as it was */
+        discard_tmp(ncid, tmp);
     free(tmp);
     free(coord);
     free(vals);
@@ -1132,14 +1179,15 @@ ws_status ws__netcdf_write_table(const char *path, int32_t ncols,
         if (!names[c] || !names[c][0])
             return ws__error(err, WS_E_NULL, "table column %d has no name",
                              (int)c);
-    tmp = ws__tmp_path(path);
     varids = malloc((size_t)ncols * sizeof *varids);
     col = malloc(((size_t)nrows + 1) * sizeof *col);
-    if (!tmp || !varids || !col) {
+    if (!varids || !col) {
         rc = ws__error(err, WS_E_NOMEM, "%s: out of memory", path);
         goto fail;
     }
-    NCX(nc_create(tmp, NC_CLOBBER | NC_64BIT_OFFSET, &ncid), "create");
+    rc = create_tmp(path, &ncid, &tmp, err);
+    if (rc != WS_OK)
+        goto fail;
     /* Unlimited: a table of zero rows is valid, and tools can append. */
     NCX(nc_def_dim(ncid, "row", NC_UNLIMITED, &dim), "define row");
     for (c = 0; c < ncols; c++) {
@@ -1169,12 +1217,8 @@ ws_status ws__netcdf_write_table(const char *path, int32_t ncols,
     }
     rc = commit_file(&ncid, tmp, path, err);
 fail:
-    if (rc != WS_OK) {   /* nothing left behind: no .tmp, path as it was */
-        if (ncid >= 0)
-            nc_abort(ncid);
-        if (tmp)
-            remove(tmp);
-    }
+    if (rc != WS_OK)   /* nothing left behind: no temporary, path as it was */
+        discard_tmp(ncid, tmp);
     free(tmp);
     free(varids);
     free(col);

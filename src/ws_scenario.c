@@ -1125,7 +1125,9 @@ static ws_status check_flight(const ws_scenario *sc, int32_t flight,
     return WS_OK;
 }
 
-/* Written to "<path>.tmp" and renamed over path only when every byte was
+/* Written to a temporary file of its own beside path (ws__tmp_fopen: the
+ * first free name of "<path>.tmp", "<path>.1.tmp", ...; an existing one
+ * is never touched) and renamed over path only when every byte was
  * written and the file closed cleanly: a failed write (disk full, file
  * size limit) removes the partial file and leaves an existing path
  * untouched, as ws_grid_export_netcdf does. */
@@ -1141,14 +1143,10 @@ ws_status ws_scenario_write_csv(const ws_scenario *sc, int32_t flight,
     if (rc != WS_OK)
         return rc;
     t = &sc->traj[flight];
-    tmp = ws__tmp_path(path);
-    if (!tmp)
-        return ws__error(err, WS_E_NOMEM, "out of memory");
-    fp = fopen(tmp, "w");
-    if (!fp) {
-        free(tmp);
-        return ws__error(err, WS_E_IO, "cannot open '%s' for writing", path);
-    }
+    /* a temporary of our own, created exclusively (ws_file.c) */
+    rc = ws__tmp_fopen(path, "wx", &fp, &tmp, err);
+    if (rc != WS_OK)
+        return rc;
     for (j = 0; j < WS_TRAJ_NCOLS && !bad; j++) {
         size_t cl = strlen(COLS[j]);
         bad |= fwrite(COLS[j], 1, cl, fp) != cl;
