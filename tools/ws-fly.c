@@ -270,9 +270,32 @@ static int parse_triple(const char *s, double v[3])
     return 0;
 }
 
-/* Can the output be written?  The library writes "<path>.tmp" and renames
- * it over path, so create (and remove) that file now, before any flying,
- * and refuse a path that is a directory. */
+/* "<base>.tmp", or the first of "<base>.1.tmp" .. "<base>.99.tmp" that
+ * does not exist, created exclusively (fopen "wx": O_EXCL), so a file of
+ * the user's by that name is never opened, truncated or removed; the
+ * library's writers use the same scheme.  name receives the name. */
+static FILE *create_excl(const char *base, char *name, size_t cap)
+{
+    int k;
+    for (k = 0; k < 100; k++) {
+        FILE *fp;
+        if (k == 0)
+            snprintf(name, cap, "%s.tmp", base);
+        else
+            snprintf(name, cap, "%s.%d.tmp", base, k);
+        errno = 0;
+        if ((fp = fopen(name, "wx")) != NULL)
+            return fp;
+        if (errno != EEXIST)
+            return NULL;
+    }
+    errno = EEXIST;
+    return NULL;
+}
+
+/* Can the output be written?  The library writes a temporary next to
+ * path and renames it over path, so create (and remove) one now, before
+ * any flying, and refuse a path that is a directory. */
 static int check_output(const char *path)
 {
     char tmp[1100];
@@ -287,8 +310,7 @@ static int check_output(const char *path)
                 strerror(EISDIR));
         return -1;
     }
-    snprintf(tmp, sizeof tmp, "%s.tmp", path);
-    if (!(fp = fopen(tmp, "w"))) {
+    if (!(fp = create_excl(path, tmp, sizeof tmp))) {
         fprintf(stderr, "ws-fly: cannot write %s: %s\n", tmp,
                 strerror(errno));
         return -1;

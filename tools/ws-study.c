@@ -29,7 +29,8 @@
  * s and m; no duplicate SI columns; the list is in doc/scenarios.md) and,
  * where a figure shows time histories, <study>_traj.csv (every 5th frame,
  * 0.25 s; SI columns named by ws_traj_column_name).
- * Each file is written to <name>.tmp and renamed when complete.  The plots
+ * Each file is written to <name>.tmp (or <name>.1.tmp ... if a file of
+ * that name exists: never touched) and renamed when complete.  The plots
  * are drawn by scripts/study_plots.py from those files.  Definitions and
  * the choices the text leaves open: doc/validation.md.
  *
@@ -249,9 +250,32 @@ static void set_aircraft_trim(flight *f, const char *name)
 }
 
 /* ---- output ---------------------------------------------------------- */
-/* An output file: written to "<path>.tmp", renamed over path only when
- * every byte reached the file (a full disk, a file size limit or an I/O
- * error leave no partial CSV under the final name). */
+/* "<base>.tmp", or the first of "<base>.1.tmp" .. "<base>.99.tmp" that
+ * does not exist, created exclusively (fopen "wx": O_EXCL), so a file of
+ * the user's by that name is never opened, truncated or removed; the
+ * library's writers use the same scheme.  name receives the name. */
+static FILE *create_excl(const char *base, char *name, size_t cap)
+{
+    int k;
+    for (k = 0; k < 100; k++) {
+        FILE *fp;
+        if (k == 0)
+            snprintf(name, cap, "%s.tmp", base);
+        else
+            snprintf(name, cap, "%s.%d.tmp", base, k);
+        errno = 0;
+        if ((fp = fopen(name, "wx")) != NULL)
+            return fp;
+        if (errno != EEXIST)
+            return NULL;
+    }
+    errno = EEXIST;
+    return NULL;
+}
+
+/* An output file: written to a temporary (create_excl), renamed over path
+ * only when every byte reached the file (a full disk, a file size limit or
+ * an I/O error leave no partial CSV under the final name). */
 typedef struct outf {
     FILE *fp;
     char path[1024];
@@ -261,8 +285,7 @@ typedef struct outf {
 static int out_open(ctx *c, outf *o, const char *name)
 {
     snprintf(o->path, sizeof o->path, "%s/%s", c->outdir, name);
-    snprintf(o->tmp, sizeof o->tmp, "%s.tmp", o->path);
-    o->fp = fopen(o->tmp, "w");
+    o->fp = create_excl(o->path, o->tmp, sizeof o->tmp);
     if (!o->fp) {
         fprintf(stderr, "ws-study: cannot write %s: %s\n", o->tmp,
                 strerror(errno));
@@ -1228,7 +1251,7 @@ static int parse_num(const char *s, double lo, double hi, int lo_open,
  * file: checked before anything is flown. */
 static int check_outdir(const char *dir, int given)
 {
-    char p[1100];
+    char p[1100], base[1000];
     struct stat sb;
     FILE *fp;
     if (mkdir(dir, 0777) != 0 && errno != EEXIST) {
@@ -1244,8 +1267,8 @@ static int check_outdir(const char *dir, int given)
                 strerror(ENOTDIR), given ? "" : " (give -o DIR)");
         return -1;
     }
-    snprintf(p, sizeof p, "%s/.ws-study-probe.tmp", dir);
-    if (strlen(dir) > 900 || !(fp = fopen(p, "w"))) {
+    snprintf(base, sizeof base, "%s/.ws-study-probe", dir);
+    if (strlen(dir) > 900 || !(fp = create_excl(base, p, sizeof p))) {
         fprintf(stderr, "ws-study: cannot write in %s: %s%s\n", dir,
                 strlen(dir) > 900 ? "path too long" : strerror(errno),
                 given ? "" : " (give -o DIR)");
