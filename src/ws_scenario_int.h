@@ -83,5 +83,47 @@ WS_HIDDEN int ws__gear_force(void *user_data, const ws_force_in *in,
 WS_HIDDEN void ws__gear_loads(const ws_gear *g, const ws_state *x,
                               const double wind_ned_mps[3], double *nose_N,
                               double *main_N);
+/* The largest strut compression of the three legs at a state, m: > 0
+ * while a wheel is on the runway, <= 0 once every wheel is clear of it
+ * (minus the lowest wheel's height above the runway). */
+WS_HIDDEN double ws__gear_compression(const ws_gear *g, const ws_state *x);
+
+/* Liftoff detector (doc/theory-control.md section 6): geometric, from the
+ * largest strut compression of each host frame.  The wheels clear when it
+ * goes <= 0 (the crossing is interpolated within the frame); the
+ * clearance becomes the liftoff once the lowest wheel is clear_m above
+ * the runway.  A wheel back on the runway before that is a hop of the
+ * roll (not a liftoff, not a ground contact) and the clearance is over,
+ * unless it is a graze: shallower than touch_m and over within graze_s.
+ * After the liftoff any compression > 0 is a ground contact. */
+enum {
+    WS__LO_ON_WHEELS = 0,     /* a wheel on the runway, no liftoff yet   */
+    WS__LO_CLEAR = 1,         /* every wheel clear, by less than clear_m */
+    WS__LO_AIRBORNE = 2       /* the liftoff is confirmed                */
+};
+enum {
+    WS__LO_EV_NONE = 0,
+    WS__LO_EV_CLEARED,        /* this frame: the wheels cleared          */
+    WS__LO_EV_HOP,            /* a clearance ended on the runway early   */
+    WS__LO_EV_LIFTOFF,        /* the lowest wheel reached clear_m        */
+    WS__LO_EV_CONTACT         /* a wheel on the runway after the liftoff */
+};
+typedef struct ws__liftoff {
+    double clear_m;           /* height of the lowest wheel that confirms */
+    double touch_m, graze_s;  /* a contact shallower and shorter than
+                                 these, while clear, is a graze          */
+    int32_t state;            /* WS__LO_*                                */
+    int32_t n_hops;           /* clearances that ended early             */
+    int32_t have_prev, grazing;
+    double graze_t;           /* where the present graze began           */
+    double prev_t, prev_s, prev_V, prev_c;
+    double t, s, V;           /* where the current clearance began       */
+} ws__liftoff;
+WS_HIDDEN void ws__liftoff_init(ws__liftoff *d, double clear_m,
+                                double touch_m, double graze_s);
+/* One frame: time, distance along the track, airspeed, the largest strut
+ * compression.  Returns a WS__LO_EV_*. */
+WS_HIDDEN int ws__liftoff_update(ws__liftoff *d, double t, double s,
+                                 double V, double comp_m);
 
 #endif

@@ -138,6 +138,104 @@ void ws__gear_loads(const ws_gear *g, const ws_state *x,
         *main_N = legs[1].normal_N + legs[2].normal_N;
 }
 
+double ws__gear_compression(const ws_gear *g, const ws_state *x)
+{
+    double L[9], r[3], rE[3], c, cmax, ht = 0.5 * g->main_track_m;
+    const double xl[3] = {g->nose_x_m, g->main_x_m, g->main_x_m};
+    const double yl[3] = {0.0, -ht, ht};
+    int j;
+    ws_dcm_body_from_ned(x->euler_rad, L);
+    cmax = -HUGE_VAL;
+    for (j = 0; j < 3; j++) {
+        r[0] = xl[j];
+        r[1] = yl[j];
+        r[2] = g->strut_z_m;
+        ws__mat3t_vec(L, r, rE);
+        c = x->pos_ned_m[2] + rE[2]; /* as in leg_force */
+        if (c > cmax)
+            cmax = c;
+    }
+    return cmax;
+}
+
+/* ---- liftoff ---------------------------------------------------------
+ * Geometric, not by force: leg_force gives N = 0 also while a strut is
+ * still compressed and extending (the damper cancels the spring), and a
+ * frame that falls in such a rebound is no liftoff.  The wheels are clear
+ * when the largest compression is <= 0; the clearance is a liftoff once
+ * the lowest wheel is clear_m above the runway with no wheel back on it
+ * in between, and the liftoff point is where that clearance began
+ * (interpolated linearly in the compression between the last frame on
+ * the runway and the first clear one).  A clearance that ends on the
+ * runway before clear_m is a hop of the roll.  The margin makes the
+ * liftoff well conditioned: near the liftoff speed lift balances the
+ * weight and a wheel can skim the runway within a millimetre for seconds,
+ * where an exact zero crossing, and what follows from it, hang on the
+ * host frame (doc/theory-control.md section 6). */
+void ws__liftoff_init(ws__liftoff *d, double clear_m, double touch_m,
+                      double graze_s)
+{
+    memset(d, 0, sizeof *d);
+    d->clear_m = clear_m;
+    d->touch_m = touch_m;
+    d->graze_s = graze_s;
+    d->state = WS__LO_ON_WHEELS;
+    d->t = d->s = d->V = NAN;
+}
+
+int ws__liftoff_update(ws__liftoff *d, double t, double s, double V,
+                       double comp_m)
+{
+    int ev = WS__LO_EV_NONE;
+    const int on = comp_m > 0.0; /* NaN counts as clear: never happens */
+    if (d->state == WS__LO_ON_WHEELS && !on) {
+        double a = 0.0; /* the crossing, as a fraction of the frame */
+        if (d->have_prev && d->prev_c > 0.0) {
+            a = d->prev_c / (d->prev_c - comp_m); /* in (0, 1] */
+            d->t = d->prev_t + a * (t - d->prev_t);
+            d->s = d->prev_s + a * (s - d->prev_s);
+            d->V = d->prev_V + a * (V - d->prev_V);
+        } else {   /* clear at the first frame */
+            d->t = t;
+            d->s = s;
+            d->V = V;
+        }
+        d->state = WS__LO_CLEAR;
+        ev = WS__LO_EV_CLEARED;
+    } else if (d->state == WS__LO_CLEAR && on) {
+        /* back on the runway: a graze while shallower than touch_m and
+         * shorter than graze_s, else a hop and the clearance is over */
+        if (!d->grazing) {
+            double a = 1.0;
+            if (d->have_prev && !(d->prev_c > 0.0))
+                a = -d->prev_c / (comp_m - d->prev_c); /* in [0, 1) */
+            d->grazing = 1;
+            d->graze_t = d->have_prev ? d->prev_t + a * (t - d->prev_t) : t;
+        }
+        if (comp_m > d->touch_m || t - d->graze_t > d->graze_s) {
+            d->state = WS__LO_ON_WHEELS;
+            d->grazing = 0;
+            d->n_hops++;
+            d->t = d->s = d->V = NAN;
+            ev = WS__LO_EV_HOP;
+        }
+    } else if (d->state == WS__LO_AIRBORNE && on) {
+        ev = WS__LO_EV_CONTACT;
+    }
+    if (d->state == WS__LO_CLEAR && !on)
+        d->grazing = 0;
+    if (d->state == WS__LO_CLEAR && -comp_m >= d->clear_m) {
+        d->state = WS__LO_AIRBORNE;
+        ev = WS__LO_EV_LIFTOFF;
+    }
+    d->have_prev = 1;
+    d->prev_t = t;
+    d->prev_s = s;
+    d->prev_V = V;
+    d->prev_c = comp_m;
+    return ev;
+}
+
 /* ---- preparation ------------------------------------------------------ */
 ws_status ws__takeoff_prepare(ws_scenario *sc, ws_error *err)
 {
@@ -250,8 +348,11 @@ ws_status ws__takeoff_fly(ws_scenario *sc)
     ws__gear_ctx gctx;
     double row[WS_TRAJ_NCOLS], W[3] = {0.0, 0.0, 0.0}, L[9], VA[3];
     r->min_height_m = NAN;
-    double h_static, liftoff_h = 0.0;
-    int rotating = 0, airborne = 0, held = 0, mode = 0, passed50 = 0;
+    double h_static;
+    /* flying: the flight law engaged (at the liftoff); lo: the liftoff
+     * detector (doc/theory-control.md section 6) */
+    int rotating = 0, flying = 0, held = 0, mode = 0, passed50 = 0, lo_ev;
+    ws__liftoff lo;
     int32_t outcome = WS_OUTCOME_FAILED;
 
     rc = ws_sim_create(&p->sim, &sc->ac, sc->wind, &sim, &err);
@@ -321,9 +422,15 @@ ws_status ws__takeoff_fly(ws_scenario *sc)
     u = ap.trim;
     u.thrust_cmd = 0.0;
     ws_control_input_init(&in);
+    /* the liftoff margin: the static compression d_s = m g / k (0.25 m
+     * with ws_gear_init); a graze: shallower than d_s / 20 and shorter
+     * than half the gear's period, pi sqrt(m / k) */
+    ws__liftoff_init(&lo, gear->strut_z_m - h_static,
+                     0.05 * (gear->strut_z_m - h_static),
+                     WS_PI * sqrt(sc->ac.mass_kg / gear->stiffness_Npm));
 
     for (;;) {
-        double zr, yr, nose_N, main_N, dz, d_lift;
+        double zr, yr, nose_N, main_N, dz, d_lift, comp;
         if ((rc = ws_sim_get_state(sim, &x)) != WS_OK)
             break;
         rc = ws_derivatives(sim, &x, &u, &xd, &air);
@@ -338,6 +445,8 @@ ws_status ws__takeoff_fly(ws_scenario *sc)
         }
         ws__scn_frame(sc, &x, &xd, &air, g, &f);
         ws__gear_loads(gear, &x, air.wind.wind_ned_mps, &nose_N, &main_N);
+        comp = ws__gear_compression(gear, &x);
+        lo_ev = ws__liftoff_update(&lo, x.time_s, f.s, f.V, comp);
 
         /* ---- phase logic -------------------------------------------- */
         /* "increased through the thrust control law until the aircraft
@@ -365,10 +474,10 @@ ws_status ws__takeoff_fly(ws_scenario *sc)
             ap.theta_cmd_rad = p->rotate_pitch_rad;
             ap.theta_cmd_rate_radps = p->rotate_rate_radps;
         }
-        if (!airborne && nose_N == 0.0 && main_N == 0.0) {
-            /* all wheels off the runway: airborne, also if that comes
+        if (!flying && lo_ev == WS__LO_EV_LIFTOFF) {
+            /* the liftoff: the flight law takes over, also if that comes
              * before the rotation speed (then the rotation starts now) */
-            airborne = 1;
+            flying = 1;
             if (!rotating) {
                 rotating = 1;
                 mode = 2;
@@ -381,21 +490,23 @@ ws_status ws__takeoff_fly(ws_scenario *sc)
             ap.gains.kE_theta = sc->gains.kE_theta;
             ap.pitch_mode = WS_PITCH_PATH;
             ap.theta_ref_rad = p->rotate_pitch_rad;
-            liftoff_h = f.h;
-            r->liftoff_distance_m = f.s;
-            r->liftoff_airspeed_mps = f.V;
-            r->liftoff_time_s = x.time_s;
+        }
+        if (lo_ev == WS__LO_EV_LIFTOFF) {
+            /* where the clearance that lasted began */
+            r->liftoff_distance_m = lo.s;
+            r->liftoff_airspeed_mps = lo.V;
+            r->liftoff_time_s = lo.t;
         }
         /* lateral reference: back to the centreline over at least 1 km on
          * the ground; airborne, hold the track (as in a go-around) */
         d_lift = p->ref_ground_run_m - f.s;
         ws_reference_rates(0.0, f.y, d_lift > 1000.0 ? d_lift : 1000.0, f.vg,
                            p->ref_dmin_m, &zr, &yr);
-        if (airborne)
+        if (flying)
             yr = 0.0;
         in.sink_rate_mps = f.zdot;
         in.sink_rate_ref_mps =
-            airborne ? -f.vg * tan(sc->trim.theta_rad - sc->trim.alpha_rad)
+            flying ? -f.vg * tan(sc->trim.theta_rad - sc->trim.alpha_rad)
                      : f.zdot; /* on the ground: attitude only */
         in.side_speed_mps = f.ydot;
         in.side_speed_ref_mps = yr;
@@ -418,7 +529,7 @@ ws_status ws__takeoff_fly(ws_scenario *sc)
             }
             /* on the wheels the rudder's heading term aims at the same
              * heading command; airborne it holds the track */
-            ap.psi_ref_rad = airborne ? sc->psi_track
+            ap.psi_ref_rad = flying ? sc->psi_track
                                       : ws__wrap_pi(sc->psi_track + hcmd);
         }
         memcpy(in.euler_rad, x.euler_rad, sizeof in.euler_rad);
@@ -450,7 +561,8 @@ ws_status ws__takeoff_fly(ws_scenario *sc)
             r->ffactor_peak = f.F;
 
         /* ---- end conditions ----------------------------------------- */
-        if (airborne && main_N > 0.0 && f.h < liftoff_h) {
+        if (lo_ev == WS__LO_EV_CONTACT) {
+            /* a wheel back on the runway after the liftoff */
             outcome = WS_OUTCOME_GROUND_CONTACT;
             break;
         }
@@ -458,7 +570,7 @@ ws_status ws__takeoff_fly(ws_scenario *sc)
             outcome = WS_OUTCOME_CLIMB_OUT;
             break;
         }
-        if (!airborne && f.s > p->takeoff_runway_m) {
+        if (lo.state == WS__LO_ON_WHEELS && f.s > p->takeoff_runway_m) {
             outcome = WS_OUTCOME_NO_LIFTOFF;
             break;
         }
@@ -466,7 +578,7 @@ ws_status ws__takeoff_fly(ws_scenario *sc)
          * beyond runway_half_width_m the roll has left the runway's side.
          * Reported, not an end condition: the dissertation's takeoffs are
          * judged by their climb, and its runway has no edges. */
-        if (!airborne) {
+        if (lo.state == WS__LO_ON_WHEELS) {
             double off = fabs(f.y) + 0.5 * gear->main_track_m;
             if (isnan(r->roll_max_offset_m) || off > r->roll_max_offset_m)
                 r->roll_max_offset_m = off;
@@ -497,6 +609,14 @@ ws_status ws__takeoff_fly(ws_scenario *sc)
     ws_sim_free(sim);
     if (rc != WS_OK)
         return rc;
+    /* the wheels were clear at the end, by less than the margin: that
+     * clearance is the liftoff (a flight that leaves the field or runs
+     * out of time just after it) */
+    if (lo.state == WS__LO_CLEAR) {
+        r->liftoff_distance_m = lo.s;
+        r->liftoff_airspeed_mps = lo.V;
+        r->liftoff_time_s = lo.t;
+    }
 
     sc->outcome[0] = outcome;
     r->outcome = outcome;
@@ -509,7 +629,7 @@ ws_status ws__takeoff_fly(ws_scenario *sc)
     r->end_sink_rate_mps = f.zdot;
     ws__scn_ffactor_1km(traj, &r->ffactor_1km_peak);
     /* climb-out figures: means over the last 20 s of airborne frames */
-    if (airborne && traj->n > 1) {
+    if (lo.state != WS__LO_ON_WHEELS && traj->n > 1) {
         double tend = traj->rows[(size_t)(traj->n - 1) * WS_TRAJ_NCOLS];
         double sg = 0.0, sr = 0.0, sv = 0.0, st = 0.0;
         int32_t k, n = 0;

@@ -459,6 +459,191 @@ static void test_first_evaluation_fails(void **state)
     ws_wind_free(w);
 }
 
+/* ---- liftoff: geometric, confirmed by a margin, independent of dt ---- */
+
+/* A strut still compressed and extending fast has no normal force (the
+ * damper cancels the spring) but its wheel is on the runway: no liftoff.
+ * The force-based test of the past took such a frame for one. */
+static void test_strut_rebound_not_liftoff(void **state)
+{
+    ws_aircraft ac = pa_to();
+    ws_gear g;
+    ws_state x;
+    ws__liftoff lo;
+    double W0[3] = {0, 0, 0}, nose, mainl, h, ds;
+    (void)state;
+    ws_gear_init(&g, ac.mass_kg);
+    ds = ac.mass_kg * WS_G0 / g.stiffness_Npm;
+    h = g.strut_z_m - ds;
+    memset(&x, 0, sizeof x);
+    x.vel_air_body_mps[0] = 60.0;
+    /* 5 cm compressed, rising at 2 m/s: k c + c v < 0 on every leg */
+    x.pos_ned_m[2] = -(g.strut_z_m - 0.05);
+    x.vel_air_body_mps[2] = -2.0;
+    ws__gear_loads(&g, &x, W0, &nose, &mainl);
+    assert_true(nose == 0.0 && mainl == 0.0);
+    ws_assert_near(ws__gear_compression(&g, &x), 0.05, 1e-12, 0);
+    ws__liftoff_init(&lo, ds, 0.05 * ds, 0.5);
+    assert_int_equal(ws__liftoff_update(&lo, 0.0, 0.0, 60.0, 0.2),
+                     WS__LO_EV_NONE);
+    assert_int_equal(ws__liftoff_update(&lo, 0.1, 6.0, 60.0,
+                                        ws__gear_compression(&g, &x)),
+                     WS__LO_EV_NONE);
+    assert_int_equal(lo.state, WS__LO_ON_WHEELS);
+    /* at rest on the gear the compression is the static one */
+    x.pos_ned_m[2] = -h;
+    x.vel_air_body_mps[2] = 0.0;
+    ws_assert_near(ws__gear_compression(&g, &x), ds, 1e-12, 0);
+    /* pitched up 10 deg with the nose 3 m up: the mains are the lowest */
+    x.euler_rad[1] = 10.0 * DEG;
+    x.pos_ned_m[2] = -(g.strut_z_m * cos(10.0 * DEG) -
+                       g.main_x_m * sin(10.0 * DEG)) - 0.1;
+    ws_assert_near(ws__gear_compression(&g, &x), -0.1, 1e-12, 0);
+}
+
+/* The detector on made-up compressions: the clearance interpolated within
+ * the frame, a graze kept, a hop discarded, the margin confirming, a wheel
+ * back on the runway after that a contact. */
+static void test_liftoff_detector(void **state)
+{
+    ws__liftoff lo;
+    (void)state;
+    ws__liftoff_init(&lo, 0.25, 0.0125, 0.5);
+    assert_int_equal(ws__liftoff_update(&lo, 1.0, 100.0, 70.0, 0.01),
+                     WS__LO_EV_NONE);
+    /* clear: the crossing halfway through the frame */
+    assert_int_equal(ws__liftoff_update(&lo, 1.1, 107.0, 70.2, -0.01),
+                     WS__LO_EV_CLEARED);
+    ws_assert_near(lo.t, 1.05, 1e-12, 0);
+    ws_assert_near(lo.s, 103.5, 1e-9, 0);
+    ws_assert_near(lo.V, 70.1, 1e-12, 0);
+    /* a hop: back on the runway 2 cm deep */
+    assert_int_equal(ws__liftoff_update(&lo, 1.2, 114.0, 70.3, 0.02),
+                     WS__LO_EV_HOP);
+    assert_int_equal(lo.state, WS__LO_ON_WHEELS);
+    assert_int_equal(lo.n_hops, 1);
+    assert_true(isnan(lo.s));
+    /* clear again at t = 1.3 exactly */
+    assert_int_equal(ws__liftoff_update(&lo, 1.3, 121.0, 70.4, 0.0),
+                     WS__LO_EV_CLEARED);
+    ws_assert_near(lo.t, 1.3, 1e-12, 0);
+    /* a graze: 2 mm for 0.2 s, the clearance goes on */
+    assert_int_equal(ws__liftoff_update(&lo, 1.4, 128.0, 70.5, 0.002),
+                     WS__LO_EV_NONE);
+    assert_int_equal(ws__liftoff_update(&lo, 1.5, 135.0, 70.6, 0.002),
+                     WS__LO_EV_NONE);
+    assert_int_equal(ws__liftoff_update(&lo, 1.6, 142.0, 70.7, -0.1),
+                     WS__LO_EV_NONE);
+    assert_int_equal(lo.state, WS__LO_CLEAR);
+    /* the lowest wheel at the margin: liftoff where the clearance began */
+    assert_int_equal(ws__liftoff_update(&lo, 1.7, 149.0, 70.8, -0.25),
+                     WS__LO_EV_LIFTOFF);
+    ws_assert_near(lo.t, 1.3, 1e-12, 0);
+    ws_assert_near(lo.s, 121.0, 1e-12, 0);
+    assert_int_equal(ws__liftoff_update(&lo, 1.8, 156.0, 70.9, -0.01),
+                     WS__LO_EV_NONE);
+    assert_int_equal(ws__liftoff_update(&lo, 1.9, 163.0, 71.0, 0.001),
+                     WS__LO_EV_CONTACT);
+    /* a shallow contact that lasts beyond graze_s is a hop too */
+    ws__liftoff_init(&lo, 0.25, 0.0125, 0.5);
+    ws__liftoff_update(&lo, 0.0, 0.0, 70.0, 0.01);
+    ws__liftoff_update(&lo, 0.1, 7.0, 70.0, -0.001);
+    assert_int_equal(ws__liftoff_update(&lo, 0.2, 14.0, 70.0, 0.001),
+                     WS__LO_EV_NONE);
+    assert_int_equal(ws__liftoff_update(&lo, 0.6, 42.0, 70.0, 0.001),
+                     WS__LO_EV_NONE);
+    assert_int_equal(ws__liftoff_update(&lo, 0.7, 49.0, 70.0, 0.001),
+                     WS__LO_EV_HOP);
+}
+
+/* The reviewer's case: PA-TO on GH through the synthetic 4-snapshot grid
+ * (time clamp, 60 s after its first snapshot), Cases A, C and E of Table
+ * 5.3, host frames 0.1 to 0.01 s.  Before the geometric liftoff a frame in
+ * a strut rebound (N = 0, strut compressed) counted as the liftoff and the
+ * next frame's contact ended Case C as a ground contact at 0.05-0.02 s,
+ * Case E at 0.05 and 0.04 s.  Now every flight climbs out.  On GH the
+ * aircraft rolls on one main wheel for about 4 s with lift close to the
+ * weight before that wheel leaves, a near-tangency that turns the
+ * trajectory's first-order change with the frame (millimetres at the
+ * wheel) into up to 0.45 s of liftoff time (doc/theory-control.md,
+ * section 6): the bound asserted, 0.6 s and 45 m. */
+static void test_liftoff_dt_sweep(void **state)
+{
+    static const double dts[] = {0.1, 0.05, 0.04, 0.025, 0.02, 0.01};
+    static const char cases[] = "ACE";
+    ws_grid *g;
+    ws_wind *w;
+    ws_grid_wind_opts o;
+    ws_error err;
+    double t1;
+    int c, k;
+    (void)state;
+    ws_assert_ok(ws_grid_load("data/jaws_synthetic_4snap.wsg", &g, &err));
+    ws_assert_ok(ws_grid_get_time(g, 0, &t1));
+    ws_grid_wind_opts_init(&o);
+    o.outside = WS_OUTSIDE_CLAMP;
+    o.time_clamp = 1;
+    o.time_offset_s = t1 + 60.0;
+    ws_assert_ok(ws_wind_create_grid(g, &o, &w, &err));
+    for (c = 0; cases[c]; c++) {
+        double smin = HUGE_VAL, smax = -HUGE_VAL;
+        double tmin = HUGE_VAL, tmax = -HUGE_VAL;
+        for (k = 0; k < 6; k++) {
+            ws_scenario_spec s;
+            ws_scenario_results r;
+            ws_scenario_spec_init(&s, WS_PHASE_TAKEOFF);
+            ws_assert_ok(ws_sim_config_case(&s.sim, cases[c]));
+            s.dt_s = dts[k];
+            ws_assert_ok(ws_path_preset("GH", WS_PHASE_TAKEOFF, &s.path));
+            r = takeoff(&s, w, NULL);
+            print_message("case %c dt %.3f: %s, liftoff %.1f m at %.2f s\n",
+                          cases[c], dts[k], ws_outcome_name(r.outcome),
+                          r.liftoff_distance_m, r.liftoff_time_s);
+            assert_int_equal(r.outcome, WS_OUTCOME_CLIMB_OUT);
+            assert_true(isfinite(r.liftoff_distance_m));
+            if (r.liftoff_distance_m < smin) smin = r.liftoff_distance_m;
+            if (r.liftoff_distance_m > smax) smax = r.liftoff_distance_m;
+            if (r.liftoff_time_s < tmin) tmin = r.liftoff_time_s;
+            if (r.liftoff_time_s > tmax) tmax = r.liftoff_time_s;
+        }
+        assert_true(tmax - tmin < 0.6);
+        assert_true(smax - smin < 45.0);
+    }
+    ws_wind_free(w);
+    ws_grid_free(g);
+}
+
+/* Still air, host frames 0.1 to 0.01 s: one outcome, and the liftoff
+ * distance (interpolated within the frame) spreads by less than the
+ * 7 m covered in one 0.1 s frame at the liftoff speed; from 0.05 s down
+ * by less than 3 m. */
+static void test_liftoff_dt_still_air(void **state)
+{
+    static const double dts[] = {0.1, 0.05, 0.04, 0.025, 0.02, 0.01};
+    double smin = HUGE_VAL, smax = -HUGE_VAL, s05 = NAN, vlo = NAN;
+    int k;
+    (void)state;
+    for (k = 0; k < 6; k++) {
+        ws_scenario_spec s;
+        ws_scenario_results r;
+        ws_scenario_spec_init(&s, WS_PHASE_TAKEOFF);
+        s.dt_s = dts[k];
+        r = takeoff(&s, NULL, NULL);
+        print_message("still air dt %.3f: liftoff %.2f m at %.3f s\n",
+                      dts[k], r.liftoff_distance_m, r.liftoff_time_s);
+        assert_int_equal(r.outcome, WS_OUTCOME_CLIMB_OUT);
+        if (r.liftoff_distance_m < smin) smin = r.liftoff_distance_m;
+        if (r.liftoff_distance_m > smax) smax = r.liftoff_distance_m;
+        if (k == 0)
+            vlo = r.liftoff_airspeed_mps;
+        if (k == 1)
+            s05 = r.liftoff_distance_m;
+        if (k >= 1)
+            assert_true(fabs(r.liftoff_distance_m - s05) < 3.0);
+    }
+    assert_true(smax - smin < vlo * 0.1);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -474,6 +659,10 @@ int main(void)
         cmocka_unit_test(test_errors),
         cmocka_unit_test(test_tailwind_start),
         cmocka_unit_test(test_first_evaluation_fails),
+        cmocka_unit_test(test_strut_rebound_not_liftoff),
+        cmocka_unit_test(test_liftoff_detector),
+        cmocka_unit_test(test_liftoff_dt_sweep),
+        cmocka_unit_test(test_liftoff_dt_still_air),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
