@@ -294,7 +294,8 @@ void ws__scn_fill_row(const ws_state *x, const ws_air_data *air,
 /* Largest mean of F over 1 km of track (centred windows lying wholly on
  * the flown track; the whole track's mean if it is shorter than 1 km;
  * trapezoidal in the along-track distance, which must increase). */
-void ws__scn_ffactor_1km(const ws__traj *t, double *out_peak)
+ws_status ws__scn_ffactor_1km(ws_scenario *sc, const ws__traj *t,
+                              double *out_peak)
 {
     double *cum, best = NAN;
     int32_t k, lo = 0, hi = 0, n = t->n;
@@ -303,10 +304,13 @@ void ws__scn_ffactor_1km(const ws__traj *t, double *out_peak)
 #define F_(i) r[(size_t)(i) * WS_TRAJ_NCOLS + WS_TRAJ_FFACTOR]
     *out_peak = NAN;
     if (n < 2)
-        return;
+        return WS_OK;
     cum = malloc((size_t)n * sizeof *cum);
-    if (!cum)
-        return;
+    if (!cum) {  /* an error, not a quietly missing figure */
+        if (sc)
+            ws__scn_fail(sc, "out of memory for the 1 km F-factor mean");
+        return WS_E_NOMEM;
+    }
     cum[0] = 0.0;
     for (k = 1; k < n; k++) {
         double ds = S_(k) - S_(k - 1);
@@ -353,6 +357,7 @@ void ws__scn_ffactor_1km(const ws__traj *t, double *out_peak)
 #undef F_
     free(cum);
     *out_peak = best;
+    return WS_OK;
 }
 
 /* ---- create / free --------------------------------------------------- */
@@ -991,7 +996,9 @@ static ws_status run_approach(ws_scenario *sc)
     r->ns_time_ratio2 = ar.ns_n ? (double)ar.ns_n2 / ar.ns_n : 0.0;
     r->ns_max_abs_ps2 = ar.ns_max;
     r->ffactor_peak = ar.F_peak;
-    ws__scn_ffactor_1km(&sc->traj[0], &r->ffactor_1km_peak);
+    if ((rc = ws__scn_ffactor_1km(sc, &sc->traj[0], &r->ffactor_1km_peak))
+        != WS_OK)
+        return rc;
     r->cell.n_frames = ar.cell.n;
     {
         double d[11];

@@ -65,7 +65,10 @@ WS_HIDDEN void ws__scn_fail(ws_scenario *sc, const char *fmt, ...)
  * which (the caller frees the sim). */
 WS_HIDDEN ws_status ws__scn_start(ws_scenario *sc, ws_sim *sim,
                                   const ws_state *x, ws_autopilot *ap);
-WS_HIDDEN void ws__scn_ffactor_1km(const ws__traj *t, double *out_peak);
+/* WS_E_NOMEM (with sc's message set, sc may be NULL) if its buffer
+ * cannot be had. */
+WS_HIDDEN ws_status ws__scn_ffactor_1km(ws_scenario *sc, const ws__traj *t,
+                                        double *out_peak);
 
 /* ws_takeoff.c */
 WS_HIDDEN ws_status ws__takeoff_prepare(ws_scenario *sc, ws_error *err);

@@ -627,7 +627,8 @@ ws_status ws__takeoff_fly(ws_scenario *sc)
     r->end_y_m = f.y;
     r->end_height_m = f.h - h_static;
     r->end_sink_rate_mps = f.zdot;
-    ws__scn_ffactor_1km(traj, &r->ffactor_1km_peak);
+    if ((rc = ws__scn_ffactor_1km(sc, traj, &r->ffactor_1km_peak)) != WS_OK)
+        return rc;
     /* climb-out figures: means over the last 20 s of airborne frames */
     if (lo.state != WS__LO_ON_WHEELS && traj->n > 1) {
         double tend = traj->rows[(size_t)(traj->n - 1) * WS_TRAJ_NCOLS];

@@ -840,7 +840,7 @@ static void test_ffactor_1km(void **state)
         row[WS_TRAJ_FFACTOR] = 1e-4 * 10.0 * k;
         ws_assert_ok(ws__scn_push(&t, row));
     }
-    ws__scn_ffactor_1km(&t, &peak);
+    ws_assert_ok(ws__scn_ffactor_1km(NULL, &t, &peak));
     ws_assert_near(peak, 1e-4 * 2500.0, 1e-9, 0);
     free(t.rows);
 }
