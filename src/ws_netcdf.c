@@ -24,6 +24,7 @@
 
 #include <ctype.h>
 #include <float.h>
+#include <inttypes.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -889,6 +890,410 @@ done:
     return rc;
 }
 
+/* ---- classic formats: the file must be as long as its header says ------ */
+
+/* NetCDF-C reads the classic formats (CDF-1, CDF-2 64-bit offset, CDF-5)
+ * through its own I/O layer, which returns zeros, without an error, for
+ * bytes past the end of the file: a truncated file would import with
+ * silently zeroed values.  The variables' begin offsets are not in
+ * NetCDF-C's API, so the header is read here (the NetCDF "classic format
+ * specification" and its CDF-5 extension) just far enough to know where
+ * the last variable's data end, and a shorter file is refused.
+ *
+ * The bytes are untrusted: every count is read as an unsigned integer,
+ * every size computed in uint64_t with overflow checks, and skipping a
+ * name or an attribute's values reads them (so a count larger than the
+ * file ends the header at the end of the file, "truncated", instead of
+ * an allocation or a seek).  Only the dimension lengths are stored, in an
+ * array grown as they are read (each costs at least 8 bytes of header).
+ *
+ * The file's length is established by reading it to the required end, in
+ * 4 KiB pieces into a stack buffer, counting bytes: constant memory for a
+ * file of any size, and no fseek/ftell, whose long offsets stop at 2 GiB
+ * where long is 32-bit (Windows, 32-bit POSIX without large-file
+ * support).  The cost is one sequential read of the data, which the
+ * import then reads again through NetCDF-C (mostly from the page cache).
+ * An import holds at most 2^28 values per component, a few GB of winds;
+ * other variables in the file, which the import skips, are read here
+ * too when they lie before the required end. */
+
+typedef enum {
+    CDF_OK = 0,
+    CDF_SHORT, /* the file ends first: truncated */
+    CDF_BAD,   /* inconsistent header */
+    CDF_NOMEM,
+    CDF_IO
+} cdf_rc;
+
+typedef struct cdf_reader {
+    FILE *f;
+    uint64_t pos;       /* bytes read so far */
+    uint64_t need;      /* on CDF_SHORT: the bytes the header requires */
+    int in_header;      /* on CDF_SHORT: 1 if the header itself is cut */
+    const char *why;    /* on CDF_BAD */
+    int nn;             /* bytes of a count / size: 4, or 8 in CDF-5 */
+    int version;        /* 1, 2 or 5 */
+} cdf_reader;
+
+static cdf_rc cdf_read(cdf_reader *r, unsigned char *b, size_t n)
+{
+    size_t got = fread(b, 1, n, r->f);
+    r->pos += got;
+    if (got == n)
+        return CDF_OK;
+    if (ferror(r->f))
+        return CDF_IO;
+    r->need = r->pos - got + n;
+    return CDF_SHORT;
+}
+
+/* Skip n bytes by reading them. */
+static cdf_rc cdf_skip(cdf_reader *r, uint64_t n)
+{
+    unsigned char b[4096];
+    uint64_t target = n > UINT64_MAX - r->pos ? UINT64_MAX : r->pos + n;
+    while (n > 0) {
+        size_t k = n < sizeof b ? (size_t)n : sizeof b;
+        cdf_rc rc = cdf_read(r, b, k);
+        if (rc != CDF_OK) {
+            if (rc == CDF_SHORT)
+                r->need = target;
+            return rc;
+        }
+        n -= k;
+    }
+    return CDF_OK;
+}
+
+/* A big-endian unsigned integer of n (4 or 8) bytes. */
+static cdf_rc cdf_uint(cdf_reader *r, int n, uint64_t *v)
+{
+    unsigned char b[8];
+    int i;
+    cdf_rc rc = cdf_read(r, b, (size_t)n);
+    if (rc != CDF_OK)
+        return rc;
+    *v = 0;
+    for (i = 0; i < n; i++)
+        *v = (*v << 8) | b[i];
+    return CDF_OK;
+}
+
+static cdf_rc cdf_bad(cdf_reader *r, const char *why)
+{
+    r->why = why;
+    return CDF_BAD;
+}
+
+/* A count or size (NON_NEG): 4 bytes, or a non-negative INT64 in CDF-5. */
+static cdf_rc cdf_count(cdf_reader *r, uint64_t *v)
+{
+    cdf_rc rc = cdf_uint(r, r->nn, v);
+    if (rc == CDF_OK && r->nn == 8 && *v > (uint64_t)INT64_MAX)
+        return cdf_bad(r, "a negative count");
+    return rc;
+}
+
+/* Bytes per value of an external type; 0 if not a classic type. */
+static unsigned cdf_type_size(const cdf_reader *r, uint64_t t)
+{
+    static const unsigned char sz[12] = {0, 1, 1, 2, 4, 4, 8,
+                                         1, 2, 4, 8, 8};
+    if (t < 1 || t > (r->version == 5 ? 11u : 6u))
+        return 0;
+    return sz[t];
+}
+
+/* n rounded up to a multiple of 4; 0 on overflow of a nonzero n. */
+static int cdf_pad4(uint64_t n, uint64_t *out)
+{
+    if (n > UINT64_MAX - 3)
+        return 0;
+    *out = (n + 3) & ~(uint64_t)3;
+    return 1;
+}
+
+/* name = nelems namestring, padded to 4 bytes */
+static cdf_rc cdf_skip_name(cdf_reader *r)
+{
+    uint64_t n, p;
+    cdf_rc rc = cdf_count(r, &n);
+    if (rc != CDF_OK)
+        return rc;
+    if (!cdf_pad4(n, &p))
+        return cdf_bad(r, "a name longer than any file");
+    return cdf_skip(r, p);
+}
+
+/* A list's tag and count.  NetCDF-C accepts any tag on an empty list
+ * (ABSENT is two zeros, but it does not insist), so only a non-empty list
+ * must carry its tag. */
+static cdf_rc cdf_list(cdf_reader *r, uint64_t want, uint64_t *n)
+{
+    uint64_t tag;
+    cdf_rc rc = cdf_uint(r, 4, &tag);
+    if (rc == CDF_OK)
+        rc = cdf_count(r, n);
+    if (rc == CDF_OK && *n > 0 && tag != want)
+        return cdf_bad(r, "a list with the wrong tag");
+    return rc;
+}
+
+/* att_list: skipped, values and all. */
+static cdf_rc cdf_skip_atts(cdf_reader *r)
+{
+    uint64_t n, i;
+    cdf_rc rc = cdf_list(r, 0x0C, &n);
+    for (i = 0; rc == CDF_OK && i < n; i++) {
+        uint64_t type, len, bytes;
+        unsigned sz;
+        rc = cdf_skip_name(r);
+        if (rc == CDF_OK)
+            rc = cdf_uint(r, 4, &type);
+        if (rc == CDF_OK)
+            rc = cdf_count(r, &len);
+        if (rc != CDF_OK)
+            break;
+        sz = cdf_type_size(r, type);
+        if (!sz)
+            return cdf_bad(r, "an attribute of an unknown type");
+        if (len > UINT64_MAX / sz || !cdf_pad4(len * sz, &bytes))
+            return cdf_bad(r, "an attribute longer than any file");
+        rc = cdf_skip(r, bytes);
+    }
+    return rc;
+}
+
+/* Parse the header of a classic file open at its first byte and read on
+ * to where its data end; *required is that length and *have the bytes
+ * read: the file's whole length if it is shorter (CDF_SHORT), else
+ * *required (CDF_OK). */
+static cdf_rc cdf_check(cdf_reader *r, uint64_t *required, uint64_t *have)
+{
+    unsigned char magic[4];
+    uint64_t numrecs, ndims, nvars, i, *dims = NULL, cap = 0;
+    uint64_t end = 0;             /* end of the non-record data */
+    uint64_t rec_end = 0;         /* max begin + one record's data */
+    uint64_t recsize = 0, last_rec = 0, nrecvars = 0;
+    int streaming, offsize;
+    cdf_rc rc;
+
+    *required = *have = 0;
+    r->in_header = 1;
+    rc = cdf_read(r, magic, 4);
+    if (rc == CDF_SHORT) /* no signature: no claim to be classic NetCDF */
+        rc = cdf_bad(r, "no classic-format signature");
+    if (rc != CDF_OK)
+        goto out;
+    if (memcmp(magic, "CDF", 3) != 0 ||
+        (magic[3] != 1 && magic[3] != 2 && magic[3] != 5)) {
+        rc = cdf_bad(r, "not a classic-format signature");
+        goto out;
+    }
+    r->version = magic[3];
+    r->nn = r->version == 5 ? 8 : 4;
+    offsize = r->version == 1 ? 4 : 8;
+
+    /* numrecs: a count, or all ones for "streaming" (records to the end
+     * of the file, which then cannot be short by a whole record) */
+    rc = cdf_uint(r, r->nn, &numrecs);
+    if (rc != CDF_OK)
+        goto out;
+    streaming = numrecs == (r->nn == 8 ? UINT64_MAX : (uint64_t)0xFFFFFFFFu);
+    if (!streaming && r->nn == 8 && numrecs > (uint64_t)INT64_MAX) {
+        rc = cdf_bad(r, "a negative record count");
+        goto out;
+    }
+
+    rc = cdf_list(r, 0x0A, &ndims);
+    for (i = 0; rc == CDF_OK && i < ndims; i++) {
+        if (i == cap) {
+            uint64_t nc = cap ? 2 * cap : 16;
+            uint64_t *nd = nc > SIZE_MAX / sizeof *dims
+                               ? NULL
+                               : realloc(dims, (size_t)nc * sizeof *dims);
+            if (!nd) {
+                rc = CDF_NOMEM;
+                break;
+            }
+            dims = nd;
+            cap = nc;
+        }
+        rc = cdf_skip_name(r);
+        if (rc == CDF_OK)
+            rc = cdf_count(r, &dims[i]); /* 0: the record dimension */
+    }
+    if (rc == CDF_OK)
+        rc = cdf_skip_atts(r); /* global attributes */
+    if (rc == CDF_OK)
+        rc = cdf_list(r, 0x0B, &nvars);
+    for (i = 0; rc == CDF_OK && i < nvars; i++) {
+        uint64_t rank, j, id, type, vsize, begin, bytes = 1, stop, padded;
+        unsigned sz;
+        int is_rec = 0;
+        rc = cdf_skip_name(r);
+        if (rc == CDF_OK)
+            rc = cdf_count(r, &rank);
+        for (j = 0; rc == CDF_OK && j < rank; j++) {
+            rc = cdf_count(r, &id);
+            if (rc != CDF_OK)
+                break;
+            if (id >= ndims)
+                rc = cdf_bad(r, "a variable on an undefined dimension");
+            else if (dims[id] == 0 && j > 0)
+                rc = cdf_bad(r, "the record dimension not first");
+            else if (dims[id] == 0)
+                is_rec = 1;
+            else if (bytes > UINT64_MAX / dims[id])
+                rc = cdf_bad(r, "a variable larger than any file");
+            else
+                bytes *= dims[id];
+        }
+        if (rc == CDF_OK)
+            rc = cdf_skip_atts(r);
+        if (rc == CDF_OK)
+            rc = cdf_uint(r, 4, &type);
+        if (rc == CDF_OK)
+            rc = cdf_count(r, &vsize); /* redundant: recomputed */
+        if (rc == CDF_OK)
+            rc = cdf_uint(r, offsize, &begin);
+        if (rc != CDF_OK)
+            break;
+        (void)vsize;
+        sz = cdf_type_size(r, type);
+        if (!sz) {
+            rc = cdf_bad(r, "a variable of an unknown type");
+            break;
+        }
+        if (bytes > UINT64_MAX / sz) {
+            rc = cdf_bad(r, "a variable larger than any file");
+            break;
+        }
+        bytes *= sz;
+        if (begin > (uint64_t)INT64_MAX || begin > UINT64_MAX - bytes ||
+            !cdf_pad4(bytes, &padded)) {
+            rc = cdf_bad(r, "a variable past any file's end");
+            break;
+        }
+        stop = begin + bytes; /* the last value's end; trailing padding
+                               * is not data, so not required */
+        if (!is_rec) {
+            if (stop > end)
+                end = stop;
+        } else {
+            if (recsize > UINT64_MAX - padded) {
+                rc = cdf_bad(r, "records larger than any file");
+                break;
+            }
+            recsize += padded;
+            last_rec = bytes;
+            nrecvars++;
+            if (stop > rec_end)
+                rec_end = stop;
+        }
+    }
+    if (rc != CDF_OK)
+        goto out;
+
+    if (r->pos > end)
+        end = r->pos; /* the header itself */
+    if (nrecvars > 0 && numrecs > 0 && !streaming) {
+        /* A lone record variable's records are not padded (the format's
+         * "note on padding"; NetCDF-C packs them whatever the type). */
+        if (nrecvars == 1)
+            recsize = last_rec;
+        if (recsize > 0 && numrecs - 1 > (UINT64_MAX - rec_end) / recsize) {
+            rc = cdf_bad(r, "records past any file's end");
+            goto out;
+        }
+        rec_end += (numrecs - 1) * recsize;
+        if (rec_end > end)
+            end = rec_end;
+    }
+    *required = end;
+    r->in_header = 0;
+
+    /* Count the rest, up to the required end (see above). */
+    {
+        unsigned char buf[4096];
+        while (r->pos < end) {
+            uint64_t left = end - r->pos;
+            size_t k = left < sizeof buf ? (size_t)left : sizeof buf;
+            size_t got = fread(buf, 1, k, r->f);
+            r->pos += got;
+            if (got < k) {
+                rc = ferror(r->f) ? CDF_IO : CDF_SHORT;
+                r->need = end;
+                break;
+            }
+        }
+    }
+out:
+    free(dims);
+    *have = r->pos;
+    if (rc == CDF_SHORT && *required < r->need)
+        *required = r->need;
+    return rc;
+}
+
+/* The length check of a file NetCDF-C opened (opened = 1: every problem
+ * is reported), or failed to open (opened = 0: only a truncation is, so
+ * that a header cut short says so; anything else returns WS_OK and the
+ * caller reports NetCDF-C's error). */
+static ws_status classic_check(const char *path, ws_error *err, int opened)
+{
+    cdf_reader r;
+    uint64_t need, have;
+    cdf_rc rc;
+    FILE *f = fopen(path, "rb");
+    if (!f)
+        return opened ? ws__error(err, WS_E_IO, "%s: cannot reopen it to "
+                                  "check its length", path)
+                      : WS_OK;
+    memset(&r, 0, sizeof r);
+    r.f = f;
+    rc = cdf_check(&r, &need, &have);
+    fclose(f);
+    if (rc == CDF_SHORT)
+        return ws__error(err, WS_E_FORMAT, "%s: truncated: the file has %"
+                         PRIu64 " bytes, but its NetCDF classic (CDF-%d) "
+                         "header requires %s%" PRIu64, path, have,
+                         r.version ? r.version : 1,
+                         r.in_header ? "at least " : "", need);
+    if (!opened)
+        return WS_OK;
+    switch (rc) {
+    case CDF_OK:
+        return WS_OK;
+    case CDF_BAD:
+        return ws__error(err, WS_E_FORMAT, "%s: inconsistent NetCDF classic "
+                         "header (%s, before byte %" PRIu64 ")", path,
+                         r.why, have);
+    case CDF_NOMEM:
+        return ws__error(err, WS_E_NOMEM, "%s: out of memory", path);
+    default:
+        return ws__error(err, WS_E_IO, "%s: read error after %" PRIu64
+                         " bytes", path, have);
+    }
+}
+
+/* 1 if ncid is a classic-format file (CDF-1, CDF-2, CDF-5) read from
+ * disk by NetCDF-C's own layer (not a DAP server's answer). */
+static int is_classic_file(int ncid)
+{
+    int fmt = 0, fx = 0, mode = 0;
+    if (nc_inq_format(ncid, &fmt) != NC_NOERR ||
+        nc_inq_format_extended(ncid, &fx, &mode) != NC_NOERR)
+        return 0;
+    if (fx != NC_FORMATX_NC3 && fx != NC_FORMATX_PNETCDF)
+        return 0;
+    return fmt == NC_FORMAT_CLASSIC || fmt == NC_FORMAT_64BIT_OFFSET
+#ifdef NC_FORMAT_CDF5
+           || fmt == NC_FORMAT_CDF5
+#endif
+        ;
+}
+
 ws_status ws_grid_import_netcdf(const char *path, ws_grid **out,
                                 ws_error *err)
 {
@@ -902,14 +1307,22 @@ ws_status ws_grid_import_netcdf(const char *path, ws_grid **out,
     if (!path)
         return ws__error(err, WS_E_NULL, "path is NULL");
     nc = nc_open(path, NC_NOWRITE, &s.ncid);
-    if (nc != NC_NOERR)
+    if (nc != NC_NOERR) {
+        /* A classic header cut short is "truncated", not "not NetCDF". */
+        if (nc < 0 && (rc = classic_check(path, err, 0)) != WS_OK)
+            return rc;
         /* Positive codes are the system's errno (missing file,
          * permissions); negative ones mean the bytes are not NetCDF. */
         return nc_status(err, nc, nc > 0 ? WS_E_IO : WS_E_FORMAT,
                          "cannot open as NetCDF", path);
+    }
     s.path = path;
     s.err = err;
-    rc = import_open(&s, &g);
+    /* NetCDF-C reads zeros past the end of a classic file: check the
+     * length first (above). */
+    rc = is_classic_file(s.ncid) ? classic_check(path, err, 1) : WS_OK;
+    if (rc == WS_OK)
+        rc = import_open(&s, &g);
     nc_close(s.ncid);
     if (rc == WS_OK)
         *out = g;

@@ -571,6 +571,174 @@ static void test_import_too_large(void **state)
 
 /* .wsg -> .nc -> .wsg keeps the spacing bit for bit, also where the
  * end-point mean of the written coordinates is a few ulp off it. */
+/* ---- truncated classic files ---------------------------------------------
+ * NetCDF-C reads zeros past the end of a classic file (CDF-1, CDF-2,
+ * CDF-5) without an error, so the importer checks the length the header
+ * requires.  Every cut of a file, from 0 bytes to one byte short, must be
+ * refused; from the 4-byte signature on, as "truncated" with the file's
+ * length. */
+
+static unsigned char *read_bytes(const char *path, size_t *len)
+{
+    FILE *f = fopen(path, "rb");
+    unsigned char *b = NULL;
+    size_t cap = 0, n = 0, got;
+    assert_non_null(f);
+    do {
+        if (n == cap) {
+            cap = cap ? 2 * cap : 4096;
+            b = realloc(b, cap);
+            assert_non_null(b);
+        }
+        got = fread(b + n, 1, cap - n, f);
+        n += got;
+    } while (got > 0);
+    fclose(f);
+    *len = n;
+    return b;
+}
+
+static void write_bytes(const char *path, const unsigned char *b, size_t n)
+{
+    FILE *f = fopen(path, "wb");
+    assert_non_null(f);
+    assert_int_equal(fwrite(b, 1, n, f), n);
+    assert_int_equal(fclose(f), 0);
+}
+
+/* Every cut of path, 0 .. full length - 1 bytes, is refused. */
+static void expect_all_cuts_refused(const char *path)
+{
+    char cut[256], part[64];
+    size_t len, n;
+    unsigned char *b = read_bytes(path, &len);
+    assert_true(len > 4);
+    snprintf(cut, sizeof cut, "%s/cut.nc", g_dir);
+    write_bytes(cut, b, len);
+    free(b);
+    for (n = len; n-- > 0;) { /* shorter and shorter: one truncate each */
+        assert_int_equal(truncate(cut, (off_t)n), 0);
+        snprintf(part, sizeof part, "truncated: the file has %zu bytes", n);
+        expect_error(cut, WS_E_FORMAT, n >= 4 ? part : "");
+    }
+}
+
+/* The CDF version byte of a file (1, 2 or 5). */
+static int cdf_version(const char *path)
+{
+    size_t len;
+    unsigned char *b = read_bytes(path, &len);
+    int v = len >= 4 && !memcmp(b, "CDF", 3) ? b[3] : -1;
+    free(b);
+    return v;
+}
+
+static void expect_same_grid(const ws_grid *a, const char *path)
+{
+    ws_grid *b = NULL;
+    float va[NPTS], vb[NPTS];
+    int var, it;
+    ws_assert_ok(ws_grid_import_netcdf(path, &b, NULL));
+    check_desc(b);
+    for (it = 0; it < NT; it++)
+        for (var = 0; var < 4; var++) {
+            ws_assert_ok(ws_grid_get_var(a, var, it, va));
+            ws_assert_ok(ws_grid_get_var(b, var, it, vb));
+            assert_memory_equal(va, vb, sizeof va);
+        }
+    ws_grid_free(b);
+}
+
+/* The exporter's 64-bit-offset file, and classic and CDF-5 copies of it
+ * (nccopy -k): every cut refused, the full file and one with trailing
+ * bytes imported unchanged. */
+static void test_import_truncated_exported(void **state)
+{
+    static const struct { const char *kind; int version; } kinds[] = {
+        {NULL, 2}, {"classic", 1}, {"cdf5", 5}};
+    char p[256], q[256], r[256], cmd[700];
+    ws_grid *a = NULL;
+    size_t k;
+    (void)state;
+    NEED_NCGEN();
+    make_nc(p, sizeof p, "tr_in", NULL);
+    ws_assert_ok(ws_grid_import_netcdf(p, &a, NULL));
+    snprintf(q, sizeof q, "%s/tr_out.nc", g_dir);
+    ws_assert_ok(ws_grid_export_netcdf(a, q, NULL));
+    for (k = 0; k < sizeof kinds / sizeof kinds[0]; k++) {
+        size_t len;
+        unsigned char *b;
+        if (kinds[k].kind) {
+            snprintf(r, sizeof r, "%s/tr_%s.nc", g_dir, kinds[k].kind);
+            snprintf(cmd, sizeof cmd, "nccopy -k %s '%s' '%s'",
+                     kinds[k].kind, q, r);
+            if (system(cmd) != 0)
+                fail_msg("%s failed", cmd);
+        } else {
+            snprintf(r, sizeof r, "%s", q);
+        }
+        assert_int_equal(cdf_version(r), kinds[k].version);
+        expect_same_grid(a, r);
+        expect_all_cuts_refused(r);
+        /* Trailing bytes are accepted, as NetCDF-C accepts them: the data
+         * the header describes are all there (doc/netcdf.md). */
+        b = read_bytes(r, &len);
+        b = realloc(b, len + 1000);
+        assert_non_null(b);
+        memset(b + len, 0xA5, 1000);
+        snprintf(cmd, sizeof cmd, "%s/tr_long.nc", g_dir);
+        write_bytes(cmd, b, len + 1000);
+        free(b);
+        expect_same_grid(a, cmd);
+    }
+    ws_grid_free(a);
+}
+
+/* Record variables (an UNLIMITED time, classic format from ncgen): the
+ * records end where numrecs x the record size says. */
+static void test_import_truncated_records(void **state)
+{
+    char p[256];
+    ws_grid *g = NULL;
+    (void)state;
+    NEED_NCGEN();
+    make_nc(p, sizeof p, "tr_rec", "\ttime = 2 ;",
+            "\ttime = UNLIMITED ; // (2 currently)", NULL);
+    assert_int_equal(cdf_version(p), 1);
+    ws_assert_ok(ws_grid_import_netcdf(p, &g, NULL));
+    check_desc(g);
+    check_nodes(g, 0, 1.0);
+    ws_grid_free(g);
+    expect_all_cuts_refused(p);
+}
+
+/* A lone record variable of bytes: its records are packed, 3 bytes apart,
+ * not padded to 4 (the format's "note on padding").  The full file is no
+ * grid but is not truncated either; one byte less is. */
+static void test_import_truncated_packed_records(void **state)
+{
+    static const char cdl[] =
+        "netcdf packed {\n"
+        "dimensions:\n t = UNLIMITED ; n = 3 ;\n"
+        "variables:\n byte b(t, n) ; short s(n) ;\n"
+        "data:\n s = 1, 2, 3 ;\n b = 1, 2, 3, 4, 5, 6, 7, 8, 9 ;\n}\n";
+    char c[256], p[256], cmd[600];
+    (void)state;
+    NEED_NCGEN();
+    snprintf(c, sizeof c, "%s/packed.cdl", g_dir);
+    snprintf(p, sizeof p, "%s/packed.nc", g_dir);
+    write_text(c, cdl);
+    snprintf(cmd, sizeof cmd, "ncgen -o '%s' '%s'", p, c);
+    assert_int_equal(system(cmd), 0);
+    expect_error(p, WS_E_FORMAT, "no wind variable 'u'");
+    expect_all_cuts_refused(p);
+    snprintf(cmd, sizeof cmd, "ncgen -k cdf5 -o '%s' '%s'", p, c);
+    assert_int_equal(system(cmd), 0);
+    assert_int_equal(cdf_version(p), 5);
+    expect_error(p, WS_E_FORMAT, "no wind variable 'u'");
+    expect_all_cuts_refused(p);
+}
+
 static void test_export_spacing_exact(void **state)
 {
     char q[256];
@@ -871,6 +1039,9 @@ int main(void)
         cmocka_unit_test(test_import_errors),
         cmocka_unit_test(test_import_null),
         cmocka_unit_test(test_import_too_large),
+        cmocka_unit_test(test_import_truncated_exported),
+        cmocka_unit_test(test_import_truncated_records),
+        cmocka_unit_test(test_import_truncated_packed_records),
         cmocka_unit_test(test_export_spacing_exact),
         cmocka_unit_test(test_export_round_trip),
         cmocka_unit_test(test_export_keeps_storage),
