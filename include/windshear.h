@@ -751,7 +751,9 @@ typedef struct ws_air_data {
     double alpha_dot_radps;     /* Eq. 2.13, solved with the forces     */
     double beta_dot_radps;
     double omega_rel_body_radps[3]; /* p, q, r relative to the air (2.17) */
-    double omega_wind_body_radps[3];/* L_BE * (1/2) curl W, always filled;
+    double omega_wind_body_radps[3];/* the air-mass rotation of the
+                                   wind_rotation model (L_BE (1/2) curl W
+                                   for 1 and for 0), always filled;
                                    Cases C and E do not subtract it     */
     double rho_kgpm3;
     double qbar_Pa;             /* rho V^2 / 2                          */
@@ -816,6 +818,20 @@ enum ws_deriv_mode {
                              last host step for W_B-dot, alpha-dot, beta-dot */
 };
 enum ws_density_mode { WS_DENSITY_ISA = 0, WS_DENSITY_CONSTANT = 1 };
+/* ws_sim_config.wind_rotation: the air-mass rotation omega_W subtracted
+ * from the body rates for the aerodynamics (Eq. 2.15-2.17; doc/theory.md
+ * section 6).  Both models give exactly omega for a rigidly rotating
+ * wind; they differ for shear (e.g. dW_Y/dZ alone: half-curl roll
+ * -dW_Y/dZ/2, spanwise roll 0 at wings level). */
+enum ws_wind_rotation {
+    WS_ROTATION_NONE = 0,      /* p_rel = p (Cases C, E)                  */
+    WS_ROTATION_HALF_CURL = 1, /* Eq. 2.16-2.17: L_BE (1/2) curl W; the
+                                  default (Cases A, B, D)                */
+    WS_ROTATION_SPANWISE = 2   /* Etkin's equivalent gust rates (the
+                                  MIL-F-8785C rotary-gust definition) in
+                                  body axes from G_B = L_BE G L_BE^T:
+                                  p_W = dw/dy, q_W = -dw/dx, r_W = dv/dx */
+};
 
 typedef struct ws_sim_config {
     uint32_t struct_size;       /* set by ws_sim_config_init            */
@@ -824,9 +840,12 @@ typedef struct ws_sim_config {
     double cvode_rtol, cvode_atol; /* one atol for every state entry (m,
                                    m/s, rad, N alike): 1e-8 default     */
     int32_t deriv_mode;         /* enum ws_deriv_mode                   */
-    int32_t wind_rotation;      /* 1: Eq. 2.17; 0: p_rel = p (Case C, E).
-                                   Needs gradient_terms = 1: the rotation
-                                   is (1/2) curl W, a gradient term      */
+    int32_t wind_rotation;      /* enum ws_wind_rotation: 1 (default)
+                                   Eq. 2.17, L_BE (1/2) curl W; 2 body-
+                                   axis spanwise gust rates (dw/dy, -dw/dx,
+                                   dv/dx); 0 p_rel = p (Case C, E).  Else
+                                   WS_E_OPTION.  Needs gradient_terms = 1:
+                                   the rotation is a gradient term      */
     int32_t lateral_gradients;  /* 1; 0 zeroes dW/dY_lat (Case D)       */
     int32_t gradient_terms;     /* 1; 0: Case E, alpha/beta-dot from the
                                    inertial accelerations (Eq. 5.2-5.3),
@@ -847,6 +866,8 @@ typedef struct ws_sim_config {
 
 WS_API void ws_sim_config_init(ws_sim_config *cfg);
 /* 'A'..'E' (Table 5.3) on top of the current fields; WS_E_OPTION else.
+ * Each preset writes wind_rotation (A, B, D: WS_ROTATION_HALF_CURL; C, E:
+ * WS_ROTATION_NONE): set WS_ROTATION_SPANWISE after it.
  * 'D' does not touch lateral_track_rad (default 0, a northbound track):
  * set it to the track's heading (the scenarios do). */
 WS_API ws_status ws_sim_config_case(ws_sim_config *cfg, char model_case);
@@ -940,8 +961,12 @@ typedef struct ws_shear_terms {
     double wind_dot_ned_mps2[3];    /* Wdot_XE.. (Eq. 2.6)              */
     double omega_wind_ned_radps[3]; /* (1/2) curl W, F_E (Eq. 2.16); zero
                                        when cfg drops the rotation (C, E),
-                                       i.e. what the host must subtract */
-    double omega_wind_body_radps[3];/* L_BE omega_W (Eq. 2.17), ditto     */
+                                       i.e. what the host must subtract;
+                                       WS_ROTATION_SPANWISE: L_BE^T times
+                                       the body value below            */
+    double omega_wind_body_radps[3];/* L_BE omega_W (Eq. 2.17), ditto;
+                                       SPANWISE: (G_B[2][1], -G_B[2][0],
+                                       G_B[1][0]), G_B = L_BE G L_BE^T  */
     double vel_inertial_ned_mps[3]; /* Xdot_E.. (Eq. 2.9)               */
     ws_wind_sample wind;            /* after the cfg options            */
 } ws_shear_terms;

@@ -71,7 +71,7 @@ ws_status ws__wind_effective(const ws_wind *wind, const ws_sim_config *cfg,
 
 void ws__shear_kinematics(const double L[9], const ws_wind_sample *w,
                           const double V[3], const double om[3],
-                          ws__shear *out)
+                          int rotation, ws__shear *out)
 {
     const double *G = w->grad_ned_ps;
     double tmp[3];
@@ -90,8 +90,27 @@ void ws__shear_kinematics(const double L[9], const ws_wind_sample *w,
     ws__cross(om, out->wind_body, tmp);
     for (i = 0; i < 3; i++)
         out->wind_dot_body[i] = out->l_wind_dot[i] - tmp[i];
+    if (rotation == WS_ROTATION_SPANWISE) {
+        /* Etkin's equivalent gust rates in body axes (doc/theory.md
+         * section 6): with G_B = L_BE G L_BE^T, G_B[i][j] = l_i . G l_j
+         * for the rows l_i of L_BE, and
+         *   p_W = dw/dy = G_B[2][1], q_W = -dw/dx = -G_B[2][0],
+         *   r_W = dv/dx = G_B[1][0].
+         * For a rigid rotation G = [omega x], G_B = [L omega x] and these
+         * are exactly L_BE omega, like the half curl. */
+        double g0[3], g1[3];
+        ws__mat3_vec(G, L + 0, g0);   /* G l_0 */
+        ws__mat3_vec(G, L + 3, g1);   /* G l_1 */
+        out->omega_wind_body[0] = L[6] * g1[0] + L[7] * g1[1] + L[8] * g1[2];
+        out->omega_wind_body[1] = -(L[6] * g0[0] + L[7] * g0[1]
+                                    + L[8] * g0[2]);
+        out->omega_wind_body[2] = L[3] * g0[0] + L[4] * g0[1] + L[5] * g0[2];
+        ws__mat3t_vec(L, out->omega_wind_body, out->omega_wind_ned);
+        return;
+    }
     /* Eq. 2.16: omega_W = (1/2) curl W in F_E from G[i][j] = dW_i/dX_j;
-     * Eq. 2.17 takes it to body axes. */
+     * Eq. 2.17 takes it to body axes.  (Also for WS_ROTATION_NONE, where
+     * the air data still report it.) */
     out->omega_wind_ned[0] = 0.5 * (G[2 * 3 + 1] - G[1 * 3 + 2]);
     out->omega_wind_ned[1] = 0.5 * (G[0 * 3 + 2] - G[2 * 3 + 0]);
     out->omega_wind_ned[2] = 0.5 * (G[1 * 3 + 0] - G[0 * 3 + 1]);
@@ -176,15 +195,16 @@ ws_status ws__eom_eval_trig(const ws__eom *e, double t, const ws_state *x,
     if (rc != WS_OK)
         return rc;
 
-    ws__shear_kinematics(L, &ad.wind, V, om, &sk);
+    ws__shear_kinematics(L, &ad.wind, V, om, cfg->wind_rotation, &sk);
     WB = sk.wind_body;
     VE = sk.vel_inertial_ned;
     LWdot = sk.l_wind_dot;
 
     /* Eq. 2.15-2.17: the aerodynamic rates are relative to the rotating
-     * air mass.  Cases C and E drop the rotation. */
+     * air mass (half curl or spanwise, by wind_rotation).  Cases C and E
+     * drop the rotation. */
     {
-        int rot = cfg->wind_rotation && cfg->gradient_terms;
+        int rot = cfg->wind_rotation != WS_ROTATION_NONE && cfg->gradient_terms;
         for (i = 0; i < 3; i++) {
             ad.omega_wind_body_radps[i] = sk.omega_wind_body[i];
             ad.omega_rel_body_radps[i] =

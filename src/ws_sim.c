@@ -23,7 +23,7 @@ void ws_sim_config_init(ws_sim_config *cfg)
     cfg->cvode_rtol = 1e-8;
     cfg->cvode_atol = 1e-8;
     cfg->deriv_mode = WS_DERIV_EXACT;
-    cfg->wind_rotation = 1;
+    cfg->wind_rotation = WS_ROTATION_HALF_CURL;
     cfg->lateral_gradients = 1;
     cfg->gradient_terms = 1;
     cfg->lateral_track_rad = 0.0;
@@ -41,31 +41,31 @@ ws_status ws_sim_config_case(ws_sim_config *cfg, char c)
     switch (c) {
     case 'A': case 'a':   /* reference: everything exact */
         cfg->deriv_mode = WS_DERIV_EXACT;
-        cfg->wind_rotation = 1;
+        cfg->wind_rotation = WS_ROTATION_HALF_CURL;
         cfg->lateral_gradients = 1;
         cfg->gradient_terms = 1;
         break;
     case 'B': case 'b':   /* backward differences (Eq. 5.1) */
         cfg->deriv_mode = WS_DERIV_BACKWARD;
-        cfg->wind_rotation = 1;
+        cfg->wind_rotation = WS_ROTATION_HALF_CURL;
         cfg->lateral_gradients = 1;
         cfg->gradient_terms = 1;
         break;
     case 'C': case 'c':   /* no rotation of the wind field */
         cfg->deriv_mode = WS_DERIV_EXACT;
-        cfg->wind_rotation = 0;
+        cfg->wind_rotation = WS_ROTATION_NONE;
         cfg->lateral_gradients = 1;
         cfg->gradient_terms = 1;
         break;
     case 'D': case 'd':   /* two-dimensional field: no lateral gradients */
         cfg->deriv_mode = WS_DERIV_EXACT;
-        cfg->wind_rotation = 1;
+        cfg->wind_rotation = WS_ROTATION_HALF_CURL;
         cfg->lateral_gradients = 0;
         cfg->gradient_terms = 1;
         break;
     case 'E': case 'e':   /* uncorrected simulator (Eq. 5.2-5.3) */
         cfg->deriv_mode = WS_DERIV_EXACT;
-        cfg->wind_rotation = 0;
+        cfg->wind_rotation = WS_ROTATION_NONE;
         cfg->lateral_gradients = 1;
         cfg->gradient_terms = 0;
         break;
@@ -91,10 +91,14 @@ static ws_status check_config(const ws_sim_config *c, ws_error *err)
     if (c->density_mode != WS_DENSITY_ISA && c->density_mode != WS_DENSITY_CONSTANT)
         return ws__error(err, WS_E_OPTION, "unknown density_mode %d",
                          (int)c->density_mode);
-    if ((c->wind_rotation & ~1) || (c->lateral_gradients & ~1)
-        || (c->gradient_terms & ~1))
-        return ws__error(err, WS_E_OPTION, "wind_rotation, lateral_gradients "
-                         "and gradient_terms must be 0 or 1");
+    if (c->wind_rotation != WS_ROTATION_NONE
+        && c->wind_rotation != WS_ROTATION_HALF_CURL
+        && c->wind_rotation != WS_ROTATION_SPANWISE)
+        return ws__error(err, WS_E_OPTION, "unknown wind_rotation %d (0 none, "
+                         "1 half curl, 2 spanwise)", (int)c->wind_rotation);
+    if ((c->lateral_gradients & ~1) || (c->gradient_terms & ~1))
+        return ws__error(err, WS_E_OPTION, "lateral_gradients and "
+                         "gradient_terms must be 0 or 1");
     num[0] = c->max_substep_s;
     num[1] = c->cvode_rtol;
     num[2] = c->cvode_atol;
@@ -567,9 +571,10 @@ ws_status ws_shear_terms_at(const ws_wind *wind, const ws_sim_config *cfg,
     if (rc != WS_OK)
         return rc;
     ws_dcm_body_from_ned(euler, L);
-    ws__shear_kinematics(L, &r.wind, vel_air_body, om, &sk);
+    ws__shear_kinematics(L, &r.wind, vel_air_body, om, cfg->wind_rotation,
+                         &sk);
     /* what the host must subtract: nothing when cfg drops the rotation */
-    rot = cfg->wind_rotation && cfg->gradient_terms;
+    rot = cfg->wind_rotation != WS_ROTATION_NONE && cfg->gradient_terms;
     for (i = 0; i < 3; i++) {
         r.wind_body_mps[i] = sk.wind_body[i];
         r.wind_dot_body_mps2[i] = sk.wind_dot_body[i];

@@ -55,21 +55,24 @@ WS_HIDDEN int ws__force_builtin_pre(void *thrust_dir, const ws_force_in *in,
                                     ws_force_out *out);
 
 /* The wind-shear kinematics shared by the equations of motion and
- * ws_shear_terms_at (Eq. 2.3, 2.5, 2.6, 2.9, 2.16, 2.17). */
+ * ws_shear_terms_at (Eq. 2.3, 2.5, 2.6, 2.9, 2.16, 2.17).  rotation is
+ * ws_sim_config.wind_rotation: WS_ROTATION_SPANWISE selects the body-axis
+ * gust rates for omega_wind_*, anything else the half curl. */
 typedef struct ws__shear {
     double wind_body[3];         /* W_B = L_BE W_E                        */
     double vel_inertial_ned[3];  /* Xdot_E = L_BE^T V + W_E               */
     double wind_dot_ned[3];      /* Wdot_E = dW/dt + G Xdot_E             */
     double l_wind_dot[3];        /* L_BE Wdot_E                           */
     double wind_dot_body[3];     /* W_B-dot = L_BE Wdot_E - omega x W_B   */
-    double omega_wind_ned[3];    /* (1/2) curl W                          */
-    double omega_wind_body[3];   /* L_BE (1/2) curl W                     */
+    double omega_wind_ned[3];    /* (1/2) curl W; SPANWISE: L_BE^T body   */
+    double omega_wind_body[3];   /* L_BE (1/2) curl W; SPANWISE: the body-
+                                    axis gust rates (dw/dy, -dw/dx, dv/dx) */
 } ws__shear;
 
 WS_HIDDEN void ws__shear_kinematics(const double L[9],
                                     const ws_wind_sample *w,
                                     const double V[3], const double om[3],
-                                    ws__shear *out);
+                                    int rotation, ws__shear *out);
 
 /* Pack/unpack the WS_NSTATE integrated scalars (time excluded).  Inline:
  * RK4 does both at every stage. */

@@ -1009,6 +1009,209 @@ static void own_equations_on_shear_terms(void **st)
     ws_wind_free(wind);
 }
 
+/* ---- the two air-mass rotation models (ws_sim_config.wind_rotation) --
+ * A linear wind W = G X with a constant gradient G (ud: double[9],
+ * row-major G[i][j] = dW_i/dX_j) and dW/dt = 0. */
+static int linear_wind(void *ud, double t, const double X[3], ws_wind_sample *o)
+{
+    const double *G = ud;
+    int i;
+    (void)t;
+    memset(o, 0, sizeof *o);
+    for (i = 0; i < 3; i++)
+        o->wind_ned_mps[i] = G[i * 3] * X[0] + G[i * 3 + 1] * X[1] + G[i * 3 + 2] * X[2];
+    memcpy(o->grad_ned_ps, G, 9 * sizeof(double));
+    return 0;
+}
+
+/* omega_wind_body (from ws_shear_terms_at) and omega_rel (through a sim's
+ * ws_derivatives) for one rotation model at attitude e. */
+static void rotation_of(const double G[9], int32_t model, const double e[3],
+                        double omB[3], double omN[3], double rel[3],
+                        ws_state *xo)
+{
+    ws_wind *wind;
+    ws_sim_config cfg;
+    ws_aircraft ac;
+    ws_sim *sim;
+    ws_state x, xd;
+    ws_controls u;
+    ws_air_data ad;
+    ws_shear_terms sh;
+    int i;
+    ws_assert_ok(ws_wind_create_callback(linear_wind, (void *)G, &wind, NULL));
+    initial_state(&x);
+    memcpy(x.euler_rad, e, sizeof x.euler_rad);
+    default_controls(&u);
+    ws_sim_config_init(&cfg);
+    cfg.wind_rotation = model;
+    ws_assert_ok(ws_shear_terms_at(wind, &cfg, 0.0, x.pos_ned_m, x.vel_air_body_mps,
+                                   x.euler_rad, x.omega_body_radps, &sh));
+    ws_aircraft_generic(&ac);
+    ws_assert_ok(ws_sim_create(&cfg, &ac, wind, &sim, NULL));
+    ws_assert_ok(ws_derivatives(sim, &x, &u, &xd, &ad));
+    for (i = 0; i < 3; i++) {
+        omB[i] = sh.omega_wind_body_radps[i];
+        omN[i] = sh.omega_wind_ned_radps[i];
+        rel[i] = ad.omega_rel_body_radps[i];
+        /* the sim subtracts what ws_shear_terms_at reports */
+        ws_assert_near(rel[i], x.omega_body_radps[i] - omB[i], 1e-15, 0);
+        if (model != WS_ROTATION_NONE)
+            ws_assert_near(ad.omega_wind_body_radps[i], omB[i], 0, 0);
+    }
+    *xo = x;
+    ws_sim_free(sim);
+    ws_wind_free(wind);
+}
+
+/* A rigid rotation v = Omega x r (G = [Omega x], antisymmetric): both
+ * models give L_BE Omega at any attitude. */
+static void rotation_models_agree_on_rigid_rotation(void **st)
+{
+    const double Om[3] = {0.004, -0.003, 0.006};
+    const double G[9] = {0.0, -Om[2], Om[1],
+                         Om[2], 0.0, -Om[0],
+                         -Om[1], Om[0], 0.0};
+    const double e[3] = {25.0 * DEG, -12.0 * DEG, 130.0 * DEG};
+    double hb[3], hn[3], hr[3], sb[3], sn[3], sr[3], L[9];
+    ws_state x;
+    int i;
+    (void)st;
+    rotation_of(G, WS_ROTATION_HALF_CURL, e, hb, hn, hr, &x);
+    rotation_of(G, WS_ROTATION_SPANWISE, e, sb, sn, sr, &x);
+    ws_dcm_body_from_ned(e, L);
+    for (i = 0; i < 3; i++) {
+        double ob = L[i * 3] * Om[0] + L[i * 3 + 1] * Om[1] + L[i * 3 + 2] * Om[2];
+        ws_assert_near(hn[i], Om[i], 1e-18, 1e-14);
+        ws_assert_near(sn[i], Om[i], 1e-18, 1e-14);
+        ws_assert_near(hb[i], ob, 1e-18, 1e-14);
+        ws_assert_near(sb[i], hb[i], 1e-18, 1e-14);
+        ws_assert_near(sr[i], hr[i], 1e-17, 1e-14);
+    }
+}
+
+/* Only dW_Y/dZ = s (a crosswind growing with depth).  With the rows
+ * l_i of L_BE, G = s e_Y e_Z^T gives G_B = s (L e_Y)(L e_Z)^T, i.e.
+ * G_B[i][j] = s L[i][1] L[j][2], so
+ *   SPANWISE:  p = s L21 L12, q = -s L21 L02, r = s L11 L02
+ *   HALF_CURL: omega_W = (-s/2, 0, 0) in F_E, L_BE times it:
+ *              (p, q, r) = -s/2 (L00, L10, L20)
+ * with L02 = -st, L12 = sf ct, L00 = ct cp, L10 = sf st cp - cf sp,
+ * L11 = sf st sp + cf cp, L20 = cf st cp + sf sp, L21 = cf st sp - sf cp.
+ * Wings level (phi = 0): L12 = 0 and the spanwise roll is exactly 0. */
+static void crosswind_vertical_shear_is_no_spanwise_roll(void **st)
+{
+    const double s = 0.02;
+    const double G[9] = {0, 0, 0, 0, 0, s, 0, 0, 0};
+    static const double att[2][3] = {{0.0, 8.0 * DEG, 70.0 * DEG},
+                                     {20.0 * DEG, 8.0 * DEG, 70.0 * DEG}};
+    double hb[3], hn[3], hr[3], sb[3], sn[3], sr[3];
+    ws_state x;
+    int k;
+    (void)st;
+    for (k = 0; k < 2; k++) {
+        const double *e = att[k];
+        double sf = sin(e[0]), cf = cos(e[0]), sth = sin(e[1]), cth = cos(e[1]);
+        double sp = sin(e[2]), cp = cos(e[2]);
+        double L00 = cth * cp, L02 = -sth, L10 = sf * sth * cp - cf * sp;
+        double L11 = sf * sth * sp + cf * cp, L12 = sf * cth;
+        double L20 = cf * sth * cp + sf * sp, L21 = cf * sth * sp - sf * cp;
+        rotation_of(G, WS_ROTATION_HALF_CURL, e, hb, hn, hr, &x);
+        rotation_of(G, WS_ROTATION_SPANWISE, e, sb, sn, sr, &x);
+        ws_assert_near(hn[0], -0.5 * s, 0, 0);
+        ws_assert_near(hb[0], -0.5 * s * L00, 1e-18, 1e-14);
+        ws_assert_near(hb[1], -0.5 * s * L10, 1e-18, 1e-14);
+        ws_assert_near(hb[2], -0.5 * s * L20, 1e-18, 1e-14);
+        ws_assert_near(sb[0], s * L21 * L12, 1e-18, 1e-14);
+        ws_assert_near(sb[1], -s * L21 * L02, 1e-18, 1e-14);
+        ws_assert_near(sb[2], s * L11 * L02, 1e-18, 1e-14);
+        if (k == 0) {
+            /* wings level: no air-mass roll at all under SPANWISE, and the
+             * aerodynamics see the inertial p; the half curl rolls it at
+             * -s/2 ct cp (-0.17 s here) */
+            ws_assert_near(sb[0], 0.0, 0, 0);
+            ws_assert_near(sr[0], x.omega_body_radps[0], 0, 0);
+            assert_true(hb[0] < -0.15 * s);
+        }
+    }
+}
+
+/* Only dW_Z/dY = g (the downdraft varies along the span), level attitude
+ * heading north: SPANWISE rolls the air at g, the half curl at g/2. */
+static void spanwise_gradient_of_vertical_wind(void **st)
+{
+    const double g = 0.01;
+    const double G[9] = {0, 0, 0, 0, 0, 0, 0, g, 0};
+    const double e[3] = {0.0, 0.0, 0.0};
+    double hb[3], hn[3], hr[3], sb[3], sn[3], sr[3], nb[3], nn[3], nr[3];
+    ws_state x;
+    int i;
+    (void)st;
+    rotation_of(G, WS_ROTATION_HALF_CURL, e, hb, hn, hr, &x);
+    rotation_of(G, WS_ROTATION_SPANWISE, e, sb, sn, sr, &x);
+    rotation_of(G, WS_ROTATION_NONE, e, nb, nn, nr, &x);
+    ws_assert_near(hb[0], 0.5 * g, 0, 0);
+    ws_assert_near(sb[0], g, 0, 0);
+    ws_assert_near(sn[0], g, 0, 0);
+    for (i = 1; i < 3; i++) {
+        ws_assert_near(hb[i], 0.0, 0, 0);
+        ws_assert_near(sb[i], 0.0, 0, 0);
+    }
+    ws_assert_near(sr[0], x.omega_body_radps[0] - g, 0, 0);
+    /* NONE: nothing to subtract, omega_rel = omega */
+    for (i = 0; i < 3; i++) {
+        ws_assert_near(nb[i], 0.0, 0, 0);
+        ws_assert_near(nn[i], 0.0, 0, 0);
+        ws_assert_near(nr[i], x.omega_body_radps[i], 0, 0);
+    }
+}
+
+/* Chang's half curl stays the default and the Table 5.3 presets keep it;
+ * only 0, 1, 2 are accepted. */
+static void rotation_option_values(void **st)
+{
+    const double G[9] = {0};
+    ws_sim_config cfg;
+    ws_aircraft ac;
+    ws_wind *wind;
+    ws_sim *sim = NULL;
+    ws_error err;
+    ws_shear_terms sh;
+    ws_state x;
+    static const int32_t bad[] = {3, -1, 4, 0x10001};
+    size_t k;
+    (void)st;
+    ws_sim_config_init(&cfg);
+    assert_int_equal(cfg.wind_rotation, WS_ROTATION_HALF_CURL);
+    assert_int_equal(WS_ROTATION_HALF_CURL, 1);
+    assert_int_equal(WS_ROTATION_NONE, 0);
+    assert_int_equal(WS_ROTATION_SPANWISE, 2);
+    ws_assert_ok(ws_sim_config_case(&cfg, 'C'));
+    assert_int_equal(cfg.wind_rotation, WS_ROTATION_NONE);
+    ws_assert_ok(ws_sim_config_case(&cfg, 'D'));
+    assert_int_equal(cfg.wind_rotation, WS_ROTATION_HALF_CURL);
+    ws_aircraft_generic(&ac);
+    ws_assert_ok(ws_wind_create_callback(linear_wind, (void *)G, &wind, NULL));
+    initial_state(&x);
+    for (k = 0; k < sizeof bad / sizeof bad[0]; k++) {
+        ws_sim_config_init(&cfg);
+        cfg.wind_rotation = bad[k];
+        sim = NULL;
+        assert_int_equal(ws_sim_create(&cfg, &ac, wind, &sim, &err), WS_E_OPTION);
+        assert_null(sim);
+        assert_non_null(strstr(err.message, "wind_rotation"));
+        assert_int_equal(ws_shear_terms_at(wind, &cfg, 0.0, x.pos_ned_m,
+                                           x.vel_air_body_mps, x.euler_rad,
+                                           x.omega_body_radps, &sh),
+                         WS_E_OPTION);
+    }
+    ws_sim_config_init(&cfg);
+    cfg.wind_rotation = WS_ROTATION_SPANWISE;
+    ws_assert_ok(ws_sim_create(&cfg, &ac, wind, &sim, &err));
+    ws_sim_free(sim);
+    ws_wind_free(wind);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -1023,6 +1226,10 @@ int main(void)
         cmocka_unit_test(gradient_scale_in_every_case),
         cmocka_unit_test(backward_history_resets),
         cmocka_unit_test(own_equations_on_shear_terms),
+        cmocka_unit_test(rotation_models_agree_on_rigid_rotation),
+        cmocka_unit_test(crosswind_vertical_shear_is_no_spanwise_roll),
+        cmocka_unit_test(spanwise_gradient_of_vertical_wind),
+        cmocka_unit_test(rotation_option_values),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -795,6 +795,56 @@ static void test_rates_in_air_data(void **st)
     ws_wind_free(w);
 }
 
+/* Under WS_ROTATION_SPANWISE the encoded path-axis gradient (section 1.6
+ * of doc/theory-turbulence.md) reads, for a body aligned with the path,
+ * p_W = G_zy = p_g exactly, and q_W = -G_zx = -dw/dxi, r_W = G_yx =
+ * dv/dxi: the along-track column d, not the span-filtered q_g, r_g. */
+static void test_spanwise_reading_of_mil_gradient(void **st)
+{
+    ws_turb_params p;
+    ws_wind *w;
+    ws_sim_config cfg;
+    ws_shear_terms sh;
+    ws_wind_sample smp;
+    double g[6], xe[3], gx[3], d[3];
+    double psi = 0.7, pos[3] = {500.0, 200.0, -300.0};
+    double e[3] = {0.0, 0.0, 0.7}, V[3] = {70.0, 0.0, 0.0}, om[3] = {0, 0, 0};
+    double dq = 0.0, dr = 0.0;
+    int j, k, n = 0;
+    (void)st;
+    base_params(&p, WS_TURB_DRYDEN, 5);
+    p.clock = WS_TURB_CLOCK_TRACK;
+    p.intensity_scale = 3.0;
+    ws_assert_ok(ws_wind_create_turb_mil(&p, &w, NULL));
+    ws_sim_config_init(&cfg);
+    cfg.wind_rotation = WS_ROTATION_SPANWISE;
+    xe[0] = cos(psi);
+    xe[1] = sin(psi);
+    xe[2] = 0.0;
+    for (k = 0; k < 40; k++, pos[0] += 37.0 * cos(psi), pos[1] += 37.0 * sin(psi)) {
+        ws_assert_ok(ws_shear_terms_at(w, &cfg, 0.0, pos, V, e, om, &sh));
+        ws_assert_ok(ws_turb_gusts_at(w, 0.0, pos, g));
+        ws_assert_ok(ws_wind_sample_at(w, 0.0, pos, &smp));
+        /* d = R^T (grad W_E) x_P: the along-track column in path axes */
+        for (j = 0; j < 3; j++)
+            gx[j] = smp.grad_ned_ps[j * 3] * xe[0] + smp.grad_ned_ps[j * 3 + 1] * xe[1];
+        d[0] = cos(psi) * gx[0] + sin(psi) * gx[1];
+        d[1] = -sin(psi) * gx[0] + cos(psi) * gx[1];
+        d[2] = gx[2];
+        ws_assert_near(sh.omega_wind_body_radps[0], g[3], 1e-15, 1e-12);
+        ws_assert_near(sh.omega_wind_body_radps[1], -d[2], 1e-15, 1e-12);
+        ws_assert_near(sh.omega_wind_body_radps[2], d[1], 1e-15, 1e-12);
+        dq = fmax(dq, fabs(sh.omega_wind_body_radps[1] + g[4]));
+        dr = fmax(dr, fabs(sh.omega_wind_body_radps[2] + g[5]));
+        n++;
+    }
+    print_message("SPANWISE on the MIL gradient, %d points: max |q_W - (-q_g)| "
+                  "%.2e, max |r_W - (-r_g)| %.2e rad/s\n", n, dq, dr);
+    /* the unfiltered along-track derivatives are not the MIL q_g, r_g */
+    assert_true(dq > 1e-6 && dr > 1e-6);
+    ws_wind_free(w);
+}
+
 /* Host frame rate: the same turbulent flight flown by a 50 Hz and a 20 Hz
  * host.  With max_substep_s = 0.01 both hosts take the same RK4 substeps
  * (2 per 0.02 s frame, 5 per 0.05 s frame), and since the turbulence is a
@@ -897,6 +947,7 @@ int main(void)
         cmocka_unit_test(test_spectra_von_karman),
         cmocka_unit_test(test_flights),
         cmocka_unit_test(test_rates_in_air_data),
+        cmocka_unit_test(test_spanwise_reading_of_mil_gradient),
         cmocka_unit_test(test_flight_frame_rate),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);

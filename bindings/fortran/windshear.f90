@@ -87,6 +87,9 @@ module windshear
   integer(c_int32_t), parameter :: WS_INTEG_RK4 = 0, WS_INTEG_CVODE = 1
   integer(c_int32_t), parameter :: WS_DERIV_EXACT = 0, WS_DERIV_BACKWARD = 1
   integer(c_int32_t), parameter :: WS_DENSITY_ISA = 0, WS_DENSITY_CONSTANT = 1
+  ! enum ws_wind_rotation (ws_sim_config%wind_rotation)
+  integer(c_int32_t), parameter :: WS_ROTATION_NONE = 0, &
+      WS_ROTATION_HALF_CURL = 1, WS_ROTATION_SPANWISE = 2
   integer(c_int32_t), parameter :: WS_INTERP_TRILINEAR = 0, &
       WS_INTERP_TRICUBIC = 1
   integer(c_int32_t), parameter :: WS_OUTSIDE_ERROR = 0, &
@@ -172,7 +175,7 @@ module windshear
     real(c_double) :: airspeed_mps, alpha_rad, beta_rad
     real(c_double) :: alpha_dot_radps, beta_dot_radps
     real(c_double) :: omega_rel_body_radps(3)   ! rates relative to the air
-    real(c_double) :: omega_wind_body_radps(3)  ! L_BE (1/2) curl W
+    real(c_double) :: omega_wind_body_radps(3)  ! L_BE (1/2) curl W (or spanwise)
     real(c_double) :: rho_kgpm3, qbar_Pa
     real(c_double) :: height_m                  ! -Z_E
     real(c_double) :: wind_body_mps(3)          ! W_B
@@ -200,7 +203,7 @@ module windshear
     real(c_double) :: max_substep_s      ! RK4 substep bound
     real(c_double) :: cvode_rtol, cvode_atol
     integer(c_int32_t) :: deriv_mode     ! WS_DERIV_*
-    integer(c_int32_t) :: wind_rotation
+    integer(c_int32_t) :: wind_rotation  ! WS_ROTATION_*
     integer(c_int32_t) :: lateral_gradients
     integer(c_int32_t) :: gradient_terms
     real(c_double) :: lateral_track_rad

@@ -309,6 +309,36 @@ def test_case_presets():
     assert ws.Config(case="D").lateral_gradients == 0
     e = ws.Config(case="E")
     assert e.gradient_terms == 0 and e.wind_rotation == 0
+    assert ws.Config().wind_rotation == ws._lib.WS_ROTATION_HALF_CURL
+
+
+def test_rotation_models():
+    # only dW_Z/dY = g, level attitude heading north: the spanwise model
+    # rolls the air at g, the half curl (Eq. 2.17) at g/2, none at 0
+    g = 0.01
+    G = np.zeros((3, 3))
+    G[2, 1] = g
+
+    def lin(t, X):
+        return G @ np.asarray(X), G, np.zeros(3)
+
+    wind = ws.Wind.callback(lin)
+    x = start_state()
+    x[7:10] = 0.0
+    got = {}
+    for m in ("NONE", "HALF_CURL", "SPANWISE"):
+        cfg = ws.Config(wind_rotation=getattr(ws._lib, "WS_ROTATION_" + m))
+        st = ws.shear_terms(wind, 0.0, x[10:13], x[1:4], x[7:10], x[4:7],
+                            config=cfg)
+        got[m] = np.array(st["omega_wind_body_radps"])
+    assert np.array_equal(got["NONE"], [0.0, 0.0, 0.0])
+    assert np.array_equal(got["HALF_CURL"], [0.5 * g, 0.0, 0.0])
+    assert np.array_equal(got["SPANWISE"], [g, 0.0, 0.0])
+    cfg = ws.Config(wind_rotation=3)
+    with pytest.raises(ws.WindshearError) as e:
+        ws.Sim(config=cfg)
+    assert e.value.code == ws.STATUS["WS_E_OPTION"]
+    assert "wind_rotation" in e.value.message
 
 
 def test_ground_event_stops_the_run():
