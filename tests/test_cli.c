@@ -522,6 +522,7 @@ static void test_fly_strict_numbers(void **state)
          "'4294968146' for --analytic-time"},
         {"approach --analytic-time 1860", "'1860' for --analytic-time"},
         {"approach --case AB", "'AB' for --case"},
+        {"approach --rotation curl", "'curl' for --rotation"},
         {"approach --z0 300feet", "'300feet' for --z0"},
         {"approach --outside wrap --wind data/5AU1847.wsg",
          "'wrap' for --outside"}};
@@ -537,6 +538,9 @@ static void test_fly_strict_numbers(void **state)
                 "--gradient-scale 2 --const 1,2,0", 0, "outcome    time limit");
     expect_tool("ws-fly", "approach --analytic-time 1850 --time-limit 1", 0,
                 "from 18:50 MDT");
+    /* --rotation wins over --case's preset wherever it stands */
+    expect_tool("ws-fly", "approach --rotation spanwise --case C "
+                "--time-limit 1 --const 1,2,0", 0, "rotation   spanwise");
 }
 
 static void test_fly_help_anywhere(void **state)

@@ -118,6 +118,13 @@ static void usage(FILE *f)
         "  --dt S               host frame, s, in (0, 1] (default 0.05)\n"
         "  --time-limit S       s, >= 0 (default 0: automatic)\n"
         "  --case A..E          equations case (Table 5.3; default A)\n"
+        "  --rotation M         air-mass rotation in the aerodynamic rates: "
+        "half-curl\n"
+        "                       (Eq. 2.17), spanwise (body-axis gust rates "
+        "dw/dy,\n"
+        "                       -dw/dx, dv/dx) or none; overrides --case's "
+        "(A, B, D\n"
+        "                       half-curl; C, E none), wherever it stands\n"
         "  --gradient-scale K   multiply the wind-gradient terms "
         "(Fig. 5.22)\n"
         "  --isa                ISA density (default: constant, the "
@@ -202,6 +209,7 @@ static const optdef OPTS[] = {
     {"--airspeed", 1, APPROACH_ONLY},    {"--glide", 1, APPROACH_ONLY},
     {"--dt", 1, ANY_PHASE},              {"--time-limit", 1, ANY_PHASE},
     {"--case", 1, ANY_PHASE},            {"--gradient-scale", 1, ANY_PHASE},
+    {"--rotation", 1, ANY_PHASE},
     {"--isa", 0, ANY_PHASE},             {"--rudder-ydot-scale", 1, ANY_PHASE},
     {"--roll-thrust", 1, TAKEOFF_ONLY},  {"--rotate-speed", 1, TAKEOFF_ONLY},
     {"--rotate-gain", 1, TAKEOFF_ONLY},  {"--no-classify", 0, APPROACH_ONLY},
@@ -436,6 +444,7 @@ int main(int argc, char **argv)
     const char *windname = "still air";
     int phase, i, analytic = 0, have_const = 0, outside = WS_OUTSIDE_CLAMP;
     int have_gust = 0, have_airspeed = 0, have_glide = 0, have_outside = 0;
+    int rotation = -1;   /* --rotation: enum ws_wind_rotation, -1 unset */
     const char *gains_from = NULL;
     double analytic_t0 = 18.0 * 3600.0 + 47.0 * 60.0;
     ws_wind *analytic_base = NULL;
@@ -610,6 +619,16 @@ int main(int argc, char **argv)
             NEED();
             if (!a[0] || a[1] || ws_sim_config_case(&sp.sim, a[0]) != WS_OK)
                 return bad_value(o, a, "want A, B, C, D or E");
+        } else if (!strcmp(o, "--rotation")) {
+            NEED();
+            if (!strcmp(a, "half-curl"))
+                rotation = WS_ROTATION_HALF_CURL;
+            else if (!strcmp(a, "spanwise"))
+                rotation = WS_ROTATION_SPANWISE;
+            else if (!strcmp(a, "none"))
+                rotation = WS_ROTATION_NONE;
+            else
+                return bad_value(o, a, "want half-curl, spanwise or none");
         } else if (!strcmp(o, "--gradient-scale")) {
             NUM(-HUGE_VAL, HUGE_VAL, 0, "want a finite number",
                 sp.sim.gradient_scale);
@@ -641,6 +660,8 @@ int main(int argc, char **argv)
 #undef VAL
 #undef NEED
     }
+    if (rotation >= 0) /* after the loop: --case does not undo it */
+        sp.sim.wind_rotation = rotation;
 
     if (ws_path_preset(pathname, phase, &sp.path) != WS_OK) {
         fprintf(stderr, "ws-fly: unknown path '%s'\n", pathname);
@@ -831,6 +852,11 @@ int main(int argc, char **argv)
         goto done;
     }
     print_results(&r, &sp, ac.name, windname, turb_sev != WS_TURB_NONE);
+    if (rotation >= 0)
+        printf("rotation   %s (--rotation)\n",
+               sp.sim.wind_rotation == WS_ROTATION_SPANWISE ? "spanwise"
+               : sp.sim.wind_rotation == WS_ROTATION_NONE   ? "none"
+                                                            : "half-curl");
     {
         /* lateral excursion of the primary flight above the window */
         int32_t n, k;
