@@ -89,13 +89,21 @@ extern "C" {
  * ws_wind_sample_mean_at (a field without its turbulence).  The approach
  * scenario trims on the mean wind (it trimmed on the gust at its start);
  * the built-in model fades to drag below 5 m/s forward airspeed.
+ * 0.2.2 (same ABI): wind_rotation = WS_ROTATION_SPANWISE (Etkin's body-axis
+ * gust rates) besides Eq. 2.17's half curl; takeoff liftoff is geometric
+ * (wheels clear by a margin; a strut rebound is no liftoff); the rate-mode
+ * thrust rate no longer winds up on a limit; ws_step refuses t + dt == t;
+ * non-finite wind samples and overflowing path points are errors; the
+ * autopilot struct is checked on every update; readers need no ftell
+ * (pipes, > 2 GiB); writers never touch an existing <path>.tmp; truncated
+ * classic NetCDF files are refused.
  * ---------------------------------------------------------------------- */
 #define WS_VERSION_MAJOR 0
 #define WS_VERSION_MINOR 2
-#define WS_VERSION_PATCH 1
+#define WS_VERSION_PATCH 2
 #define WS_VERSION_NUMBER \
     (WS_VERSION_MAJOR * 10000 + WS_VERSION_MINOR * 100 + WS_VERSION_PATCH)
-#define WS_VERSION_STRING "0.2.1"
+#define WS_VERSION_STRING "0.2.2"
 
 WS_API int32_t ws_version_number(void);       /* == WS_VERSION_NUMBER */
 WS_API const char *ws_version_string(void);   /* static, never NULL */
