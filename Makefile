@@ -185,7 +185,7 @@ $(SHARED): $(LIB_OBJS)
 	ln -sf libwindshear.so.$(VERSION) $(BUILD)/libwindshear.so
 
 # Programs link the static library so they run from the tree.
-$(BUILD)/bin/%: tools/%.c $(STATIC)
+$(BUILD)/bin/%: tools/%.c tools/ws_tool_file.h $(STATIC)
 	@mkdir -p $(dir $@)
 	$(CC) $(CFLAGS) $(WS_CFLAGS) $< -o $@ $(STATIC) $(LDFLAGS) $(LIBS)
 

@@ -235,13 +235,19 @@ static ws_status check_autopilot(const ws_autopilot *ap)
     return WS_OK;
 }
 
-ws_status ws_autopilot_update(ws_autopilot *ap, const ws_control_input *in,
-                              double dt_s, ws_controls *out)
+ws_status ws_autopilot_update(ws_autopilot *ap_io, const ws_control_input *in,
+                              double dt_s, ws_controls *out_io)
 {
     double de, da, dr, dT, dT_hi, dT_lo, tc, zerr, yerr, phi, theta, psi;
     ws_status rc;
-    if (!ap || !in || !out)
+    /* The laws run on copies, committed only when every output is finite:
+     * finite but extreme inputs (gains of 1e308, a lag of 1e-320 s) can
+     * still overflow inside them. */
+    ws_autopilot a, *ap = &a;
+    ws_controls o, *out = &o;
+    if (!ap_io || !in || !out_io)
         return WS_E_NULL;
+    a = *ap_io;
     if (ap->struct_size != sizeof *ap || in->struct_size != sizeof *in)
         return WS_E_VERSION;
     if (!(dt_s > 0.0) || !isfinite(dt_s))
@@ -261,7 +267,8 @@ ws_status ws_autopilot_update(ws_autopilot *ap, const ws_control_input *in,
         return WS_E_OPTION;
     if (ap->thrust_mode < WS_THRUST_LAW || ap->thrust_mode > WS_THRUST_FULL)
         return WS_E_OPTION;
-    if (ap->engine_mode != WS_ENGINE_RATE && ap->engine_mode != WS_ENGINE_LEVEL)
+    if (ap->engine_mode != WS_ENGINE_RATE
+        && ap->engine_mode != WS_ENGINE_LEVEL)
         return WS_E_OPTION;
     if ((rc = check_autopilot(ap)) != WS_OK)
         return rc;
@@ -352,6 +359,15 @@ ws_status ws_autopilot_update(ws_autopilot *ap, const ws_control_input *in,
     } else {
         out->thrust_cmd = dT;
     }
+    {
+        const double v[7] = {o.elevator_rad, o.aileron_rad, o.rudder_rad,
+                             o.stabilizer_rad, o.thrust_cmd,
+                             a.theta_target_rad, a.thrust_level_cmd_N};
+        if (!ws__all_finite(v, 7))
+            return WS_E_NONFINITE;
+    }
+    *ap_io = a;
+    *out_io = o;
     return WS_OK;
 }
 

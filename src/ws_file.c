@@ -100,9 +100,9 @@ typedef struct {
 } fopen_ctx;
 
 /* fopen with mode "...x": C11 libcs (glibc, musl, current BSDs and
- * macOS, the Windows UCRT) create the file with O_EXCL, failing if the name exists
- * in any form (a dangling symlink too, which is not followed).  A C99
- * libc without "x" either ignores it, making this a plain "wb" that
+ * macOS, the Windows UCRT) create the file with O_EXCL, failing if the
+ * name exists in any form (a dangling symlink too, which is not
+ * followed).  A C99 libc without "x" either ignores it, making this a plain "wb" that
  * truncates -- then the ws__file_exists check just before still keeps
  * every name that already existed safe, and only a file created in the
  * instant between the check and the open could be clobbered -- or it
@@ -190,8 +190,9 @@ ws_status ws__read_stream(FILE *f, const void *lead, size_t nlead,
                           size_t max, size_t hint, unsigned char **out,
                           size_t *len)
 {
-    /* start at the hint (capped: a header may lie), then double */
-    const size_t first_cap = (size_t)1 << 26;
+    /* start at the hint, capped at 1 MiB (a header may lie: 200 bytes
+     * that claim 2^40 must not cost more than that), then double */
+    const size_t first_cap = (size_t)1 << 20;
     size_t cap, n = nlead;
     unsigned char *buf;
     *out = NULL;

@@ -542,10 +542,16 @@ ws_status ws_grid_load(const char *path, ws_grid **out, ws_error *err)
         size_t max = declared > (uint64_t)SIZE_MAX - 1
                          ? SIZE_MAX - 1 : (size_t)declared;
         rc = ws__read_stream(f, hdr, nh, max, max, &buf, &got);
+        /* (the file name is put in front of these below) */
         if (rc == WS_E_IO)
-            rc = ws__error(err, rc, "error reading '%s'", path);
+            rc = ws__error(err, rc, "read error");
         else if (rc == WS_E_NOMEM)
-            rc = ws__error(err, rc, "out of memory reading '%s'", path);
+            rc = ws__error(err, rc, "out of memory");
+        else if (rc == WS_E_RANGE && declared < WSG_HEADER + WSG_CRC)
+            rc = ws__error(err, WS_E_FORMAT,
+                           "the header says %llu bytes, less than a grid "
+                           "file's minimum %u", (unsigned long long)declared,
+                           WSG_HEADER + WSG_CRC);
         else if (rc == WS_E_RANGE)
             rc = ws__error(err, WS_E_FORMAT,
                            "more than the %llu bytes the header says "

@@ -312,8 +312,9 @@ WS_HIDDEN ws_status ws__mb_wind_new(const ws__mb_cell *cells, int32_t n,
  * WS_E_INVALID) with a "units" attribute units[c] (units, or any units[c],
  * may be NULL), global attributes Conventions, title (if not NULL) and
  * source.  Written to an exclusive temporary (ws__tmp_create) and
- * renamed, so a failed write leaves path and every other file untouched.  WS_E_UNSUPPORTED in a build without NetCDF.  For
- * trajectory output of the scenarios. */
+ * renamed, so a failed write leaves path and every other file untouched.
+ * WS_E_UNSUPPORTED in a build without NetCDF.  For trajectory output of
+ * the scenarios. */
 WS_HIDDEN ws_status ws__netcdf_write_table(const char *path, int32_t ncols,
                                            const char *const *names,
                                            const char *const *units,

@@ -1412,26 +1412,31 @@ static ws_status create_tmp(const char *path, int *ncid, char **tmp,
     return rc;
 }
 
-/* Remove what a failed export made: nc_abort (which may delete a file
- * still in its first define mode itself), then the temporary if it is
- * still there.  tmp is ours (create_tmp), or NULL. */
-static void discard_tmp(int ncid, const char *tmp)
+/* Remove what a failed export made.  nc_close, not nc_abort: nc_abort
+ * deletes a file still in its first define mode itself, and a remove()
+ * after it could then hit a file someone else has just created under that
+ * name.  Closed (header written, possibly incomplete), the file is still
+ * ours, so it is removed by name.  ours: tmp exists and was created by
+ * this call (create_tmp) and not yet renamed or removed (commit_file). */
+static void discard_tmp(int ncid, const char *tmp, int ours)
 {
-    if (ncid >= 0)
-        nc_abort(ncid);
-    if (tmp && ws__file_exists(tmp))
+    if (ncid >= 0 && nc_close(ncid) != NC_NOERR)
+        nc_abort(ncid);  /* release the handle whatever it does */
+    if (ours && tmp)
         remove(tmp);
 }
 
 /* Close the finished temporary file and move it over path: a failed
- * write never leaves a partial file at path.  *ncid is closed either way. */
+ * write never leaves a partial file at path.  *ncid is closed either way;
+ * *ours becomes 0 once tmp is renamed or removed (ws__file_replace). */
 static ws_status commit_file(int *ncid, const char *tmp, const char *path,
-                             ws_error *err)
+                             int *ours, ws_error *err)
 {
     int s_ = nc_close(*ncid);
     *ncid = -1;
     if (s_ != NC_NOERR)
         return nc_status(err, s_, WS_E_IO, "close", path);
+    *ours = 0;
     return ws__file_replace(tmp, path, 1, err);
 }
 
@@ -1440,7 +1445,7 @@ ws_status ws_grid_export_netcdf(const ws_grid *g, const char *path,
 {
     ws_grid_desc d;
     char *tmp = NULL;
-    int ncid = -1, dim[4], vx, vy, vz, vt, vf[4], k, it, nfields;
+    int ncid = -1, dim[4], vx, vy, vz, vt, vf[4], k, it, nfields, ours = 0;
     double *coord = NULL;
     float *vals = NULL;
     size_t npts, nmax, i;
@@ -1470,6 +1475,7 @@ ws_status ws_grid_export_netcdf(const ws_grid *g, const char *path,
     rc = create_tmp(path, &ncid, &tmp, err);
     if (rc != WS_OK)
         goto fail;
+    ours = 1;
     NCX(nc_def_dim(ncid, "time", (size_t)d.nt, &dim[0]), "define time");
     NCX(nc_def_dim(ncid, "z", (size_t)d.nz, &dim[1]), "define z");
     NCX(nc_def_dim(ncid, "y", (size_t)d.ny, &dim[2]), "define y");
@@ -1558,10 +1564,10 @@ ws_status ws_grid_export_netcdf(const ws_grid *g, const char *path,
             NCX(nc_put_vara_float(ncid, vf[k], start, count, vals),
                 "write data");
         }
-    rc = commit_file(&ncid, tmp, path, err);
+    rc = commit_file(&ncid, tmp, path, &ours, err);
 fail:
     if (rc != WS_OK)   /* nothing left behind: no temporary, path as it was */
-        discard_tmp(ncid, tmp);
+        discard_tmp(ncid, tmp, ours);
     free(tmp);
     free(coord);
     free(vals);
@@ -1577,7 +1583,7 @@ ws_status ws__netcdf_write_table(const char *path, int32_t ncols,
                                  const char *title, ws_error *err)
 {
     char *tmp = NULL, source[128];
-    int ncid = -1, dim, *varids = NULL;
+    int ncid = -1, dim, *varids = NULL, ours = 0;
     double *col = NULL;
     int32_t c, r;
     ws_status rc = WS_OK;
@@ -1601,6 +1607,7 @@ ws_status ws__netcdf_write_table(const char *path, int32_t ncols,
     rc = create_tmp(path, &ncid, &tmp, err);
     if (rc != WS_OK)
         goto fail;
+    ours = 1;
     /* Unlimited: a table of zero rows is valid, and tools can append. */
     NCX(nc_def_dim(ncid, "row", NC_UNLIMITED, &dim), "define row");
     for (c = 0; c < ncols; c++) {
@@ -1628,10 +1635,10 @@ ws_status ws__netcdf_write_table(const char *path, int32_t ncols,
         NCX(nc_put_vara_double(ncid, varids[c], &start, &count, col),
             "write column");
     }
-    rc = commit_file(&ncid, tmp, path, err);
+    rc = commit_file(&ncid, tmp, path, &ours, err);
 fail:
     if (rc != WS_OK)   /* nothing left behind: no temporary, path as it was */
-        discard_tmp(ncid, tmp);
+        discard_tmp(ncid, tmp, ours);
     free(tmp);
     free(varids);
     free(col);

@@ -190,7 +190,8 @@ ws_status ws_path_diagnostics(const ws_wind *wind, double t_s,
             /* extreme but finite input (an airspeed of 1e300 m/s) can
              * overflow here: a failed point, not an OK one full of NaN */
             if (!isfinite(u) || !isfinite(p->f_factor)
-                || !isfinite(p->dwx_dt_mps2) || !isfinite(p->t_s)) {
+                || !isfinite(p->dwx_dt_mps2) || !isfinite(p->dwx_dx_ps)
+                || isinf(p->ns_ps2) || !isfinite(p->t_s)) {
                 p->status = WS_E_NONFINITE;
                 fill_nan(p);
                 have_prev = 0;

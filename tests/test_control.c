@@ -467,6 +467,46 @@ static void test_autopilot_fields_checked(void **state)
     ws_assert_near(u.elevator_rad, 0.0, 0, 0);
 }
 
+/* Finite but extreme numbers can overflow inside the laws: the outputs are
+ * checked too, and then the autopilot and *out stay as they were (gains
+ * of 1e308 against opposite sink and pitch errors gave NaN elevator, a lag
+ * of 1e-320 s with full thrust an infinite command, both with WS_OK). */
+static void test_autopilot_outputs_checked(void **state)
+{
+    ws_autopilot base, ap, keep;
+    ws_aircraft ac;
+    ws_control_input in;
+    ws_controls u, ukeep;
+    int k, nonfinite = 0;
+    (void)state;
+    ap_for("PA", &base, &ac);
+    for (k = 0; k < 2; k++) {
+        ap = base;
+        ap.gains.kE_zdot = ap.gains.kE_theta = 1e308;
+        in = trimmed_input(&ap);
+        in.sink_rate_mps += 10.0;
+        in.euler_rad[1] += k ? 10.0 : -10.0;  /* rad: both terms overflow */
+        keep = ap;
+        memset(&u, 0x5A, sizeof u);
+        ukeep = u;
+        if (ws_autopilot_update(&ap, &in, 0.1, &u) == WS_OK) {
+            assert_true(isfinite(u.elevator_rad));
+        } else {
+            nonfinite++;
+            assert_memory_equal(&ap, &keep, sizeof ap);
+            assert_memory_equal(&u, &ukeep, sizeof u);
+        }
+    }
+    assert_int_equal(nonfinite, 1);  /* the combination where inf - inf */
+    ap = base;
+    ap.thrust_mode = WS_THRUST_FULL;
+    ap.engine_tau_s = 1e-320;
+    in = trimmed_input(&ap);
+    keep = ap;
+    assert_int_equal(ws_autopilot_update(&ap, &in, 0.1, &u), WS_E_NONFINITE);
+    assert_memory_equal(&ap, &keep, sizeof ap);
+}
+
 /* On the beam the reference sink is the glide slope's; off it, the rate
  * that reaches the touchdown point. */
 static void test_reference_rates(void **state)
@@ -565,6 +605,7 @@ int main(void)
         cmocka_unit_test(test_autopilot_errors),
         cmocka_unit_test(test_each_field_checked),
         cmocka_unit_test(test_autopilot_fields_checked),
+        cmocka_unit_test(test_autopilot_outputs_checked),
         cmocka_unit_test(test_reference_rates),
         cmocka_unit_test(test_cone),
         cmocka_unit_test(test_severity),

@@ -569,8 +569,6 @@ static void test_import_too_large(void **state)
     expect_error(nc, WS_E_RANGE, "axis 'x'");
 }
 
-/* .wsg -> .nc -> .wsg keeps the spacing bit for bit, also where the
- * end-point mean of the written coordinates is a few ulp off it. */
 /* ---- truncated classic files ---------------------------------------------
  * NetCDF-C reads zeros past the end of a classic file (CDF-1, CDF-2,
  * CDF-5) without an error, so the importer checks the length the header
@@ -739,6 +737,8 @@ static void test_import_truncated_packed_records(void **state)
     expect_all_cuts_refused(p);
 }
 
+/* .wsg -> .nc -> .wsg keeps the spacing bit for bit, also where the
+ * end-point mean of the written coordinates is a few ulp off it. */
 static void test_export_spacing_exact(void **state)
 {
     char q[256];

@@ -389,12 +389,13 @@ static void test_overflow_points_fail(void **state)
     ws_path_point p[8];
     ws_error err;
     const double s0[3] = {0, 0, -100};
-    int k;
+    int k, nfail = 0;
     (void)state;
     ws_assert_ok(ws_wind_create_callback(lin_fn, &f, &w, NULL));
     ws_assert_ok(ws_path_diagnostics(w, 0, s0, 0.3, 0, 1e300, 10, 8, p,
                                      &err));
     for (k = 0; k < 8; k++) {
+        nfail += p[k].status != WS_OK;
         if (p[k].status == WS_OK) {
             assert_true(isfinite(p[k].f_factor));
             assert_true(isfinite(p[k].f_factor_1km));
@@ -403,6 +404,7 @@ static void test_overflow_points_fail(void **state)
             assert_true(isnan(p[k].f_factor));
         }
     }
+    assert_true(nfail > 0);  /* the case does overflow */
     ws_wind_free(w);
 }
 

@@ -29,6 +29,7 @@
 #include <sys/stat.h>
 
 #include "windshear.h"
+#include "ws_tool_file.h"
 
 #define FT 0.3048
 #define KT (1852.0 / 3600.0)
@@ -276,29 +277,6 @@ static int parse_triple(const char *s, double v[3])
         p = end + 1;
     }
     return 0;
-}
-
-/* "<base>.tmp", or the first of "<base>.1.tmp" .. "<base>.99.tmp" that
- * does not exist, created exclusively (fopen "wx": O_EXCL), so a file of
- * the user's by that name is never opened, truncated or removed; the
- * library's writers use the same scheme.  name receives the name. */
-static FILE *create_excl(const char *base, char *name, size_t cap)
-{
-    int k;
-    for (k = 0; k < 100; k++) {
-        FILE *fp;
-        if (k == 0)
-            snprintf(name, cap, "%s.tmp", base);
-        else
-            snprintf(name, cap, "%s.%d.tmp", base, k);
-        errno = 0;
-        if ((fp = fopen(name, "wx")) != NULL)
-            return fp;
-        if (errno != EEXIST)
-            return NULL;
-    }
-    errno = EEXIST;
-    return NULL;
 }
 
 /* Can the output be written?  The library writes a temporary next to

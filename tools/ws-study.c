@@ -56,6 +56,8 @@
 #include <sys/stat.h>
 #include <time.h>
 
+#include "ws_tool_file.h"
+
 #define FT 0.3048
 #define KT (1852.0 / 3600.0)
 #define DEG (3.14159265358979323846 / 180.0)
@@ -250,29 +252,6 @@ static void set_aircraft_trim(flight *f, const char *name)
 }
 
 /* ---- output ---------------------------------------------------------- */
-/* "<base>.tmp", or the first of "<base>.1.tmp" .. "<base>.99.tmp" that
- * does not exist, created exclusively (fopen "wx": O_EXCL), so a file of
- * the user's by that name is never opened, truncated or removed; the
- * library's writers use the same scheme.  name receives the name. */
-static FILE *create_excl(const char *base, char *name, size_t cap)
-{
-    int k;
-    for (k = 0; k < 100; k++) {
-        FILE *fp;
-        if (k == 0)
-            snprintf(name, cap, "%s.tmp", base);
-        else
-            snprintf(name, cap, "%s.%d.tmp", base, k);
-        errno = 0;
-        if ((fp = fopen(name, "wx")) != NULL)
-            return fp;
-        if (errno != EEXIST)
-            return NULL;
-    }
-    errno = EEXIST;
-    return NULL;
-}
-
 /* An output file: written to a temporary (create_excl), renamed over path
  * only when every byte reached the file (a full disk, a file size limit or
  * an I/O error leave no partial CSV under the final name). */

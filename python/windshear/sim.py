@@ -182,8 +182,11 @@ class Sim(_Handle):
         is the sim's state; if only its evaluation failed, that row of
         .air/.xdot/.shear is NaN)."""
         n_in = n
-        n = int(n)
-        if n != n_in or n < 0:
+        try:
+            n = int(n)
+        except (OverflowError, TypeError, ValueError):
+            n = -1
+        if isinstance(n_in, bool) or n != n_in or n < 0:
             raise ValueError("n = %r steps: a whole number >= 0" % (n_in,))
         if callable(controls) and not isinstance(controls, ws_controls):
             get_u = lambda k, t, x: _to_ccontrols(controls(t, x))  # noqa

@@ -537,7 +537,7 @@ def test_run_refuses_bad_step_counts():
     # raised IndexError; a fractional n was truncated
     sim, _ = fly(n=1)
     before = sim.get_state().copy()
-    for n in (-1, -5, 2.5):
+    for n in (-1, -5, 2.5, float("inf"), float("nan"), True, "3"):
         with pytest.raises(ValueError, match="whole number"):
             sim.run(n, 0.02)
     with pytest.raises(ValueError, match="n >= 1"):
