@@ -663,37 +663,16 @@ static void test_fly_output_checked_first(void **state)
  * used to create and remove "<csv>.tmp" in its output check, ws-study
  * wrote "<name>.tmp" with "w" (the library's writers were fixed the same
  * way, tests/test_file.c). */
-static void put_text(const char *path, const char *text)
-{
-    FILE *f = fopen(path, "w");
-    assert_non_null(f);
-    fputs(text, f);
-    assert_int_equal(fclose(f), 0);
-}
-
-static int has_text(const char *path, const char *text)
-{
-    char buf[64] = {0};
-    FILE *f = fopen(path, "r");
-    size_t n;
-    if (!f)
-        return 0;
-    n = fread(buf, 1, sizeof buf - 1, f);
-    fclose(f);
-    buf[n] = '\0';
-    return strcmp(buf, text) == 0;
-}
-
 static void test_tools_keep_user_tmp_files(void **state)
 {
     char args[600], p[400], q[400];
     (void)state;
     snprintf(p, sizeof p, "%s/mine.csv.tmp", g_dir);
-    put_text(p, "my notes");
+    ws_test_put_text(p, "my notes");
     snprintf(args, sizeof args, "approach --time-limit 2 --csv '%s/mine.csv'",
              g_dir);
     expect_tool("ws-fly", args, 0, "wrote");
-    assert_true(has_text(p, "my notes"));
+    assert_true(ws_test_has_text(p, "my notes"));
     snprintf(q, sizeof q, "%s/mine.csv.1.tmp", g_dir);
     assert_false(exists(q));
     snprintf(q, sizeof q, "%s/mine.csv", g_dir);
@@ -702,13 +681,13 @@ static void test_tools_keep_user_tmp_files(void **state)
     snprintf(q, sizeof q, "%s/keep", g_dir);
     mkdir(q, 0700);
     snprintf(p, sizeof p, "%s/keep/time.csv.tmp", g_dir);
-    put_text(p, "mine too");
+    ws_test_put_text(p, "mine too");
     snprintf(q, sizeof q, "%s/keep/.ws-study-probe.tmp", g_dir);
-    put_text(q, "and this");
+    ws_test_put_text(q, "and this");
     snprintf(args, sizeof args, "-d data -o '%s/keep' time", g_dir);
     expect_tool("ws-study", args, 0, "flights");
-    assert_true(has_text(p, "mine too"));
-    assert_true(has_text(q, "and this"));
+    assert_true(ws_test_has_text(p, "mine too"));
+    assert_true(ws_test_has_text(q, "and this"));
     snprintf(q, sizeof q, "%s/keep/time.csv", g_dir);
     assert_true(exists(q));
     snprintf(q, sizeof q, "%s/keep/time.csv.1.tmp", g_dir);

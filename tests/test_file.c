@@ -16,27 +16,6 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
-static void put(const char *path, const char *text)
-{
-    FILE *f = fopen(path, "w");
-    assert_non_null(f);
-    fputs(text, f);
-    assert_int_equal(fclose(f), 0);
-}
-
-static int has(const char *path, const char *text)
-{
-    char buf[64] = {0};
-    FILE *f = fopen(path, "r");
-    size_t n;
-    if (!f)
-        return 0;
-    n = fread(buf, 1, sizeof buf - 1, f);
-    fclose(f);
-    buf[n] = '\0';
-    return strcmp(buf, text) == 0;
-}
-
 static int exists(const char *path)
 {
     FILE *f = fopen(path, "r");
@@ -55,23 +34,23 @@ static void test_replace_protocol(void **state)
     assert_non_null(tmp);
     assert_int_equal(strlen(tmp), strlen(path) + 4);
     assert_string_equal(tmp + strlen(path), ".tmp");
-    put(path, "old");
+    ws_test_put_text(path, "old");
 
     /* a failed write: the old file stays, the temporary goes */
-    put(tmp, "half");
+    ws_test_put_text(tmp, "half");
     assert_int_equal(ws__file_replace(tmp, path, 0, &e), WS_E_IO);
     assert_non_null(strstr(e.message, path));
-    assert_true(has(path, "old"));
+    assert_true(ws_test_has_text(path, "old"));
     assert_false(exists(tmp));
 
     /* a complete write replaces it */
-    put(tmp, "new");
+    ws_test_put_text(tmp, "new");
     ws_assert_ok(ws__file_replace(tmp, path, 1, &e));
-    assert_true(has(path, "new"));
+    assert_true(ws_test_has_text(path, "new"));
     assert_false(exists(tmp));
 
     /* a rename that cannot happen (the target is a directory) */
-    put(tmp, "x");
+    ws_test_put_text(tmp, "x");
     assert_int_equal(ws__file_replace(tmp, "/", 1, &e), WS_E_IO);
     assert_non_null(strstr(e.message, "cannot replace"));
     assert_false(exists(tmp));
@@ -236,7 +215,7 @@ static void test_tmp_names_exclusive(void **state)
     free(tmp);
 
     snprintf(name, sizeof name, "%s.tmp", path);
-    put(name, USER_TEXT);
+    ws_test_put_text(name, USER_TEXT);
     snprintf(name, sizeof name, "%s.1.tmp", path);
     assert_int_equal(symlink("target", name), 0);   /* dangling */
     ws_assert_ok(ws__tmp_fopen(path, "wbx", &fp, &tmp, &e));
@@ -246,7 +225,7 @@ static void test_tmp_names_exclusive(void **state)
     assert_true(fputs("mine", fp) >= 0);
     assert_int_equal(fclose(fp), 0);
     snprintf(name, sizeof name, "%s.tmp", path);
-    assert_true(has(name, USER_TEXT));
+    assert_true(ws_test_has_text(name, USER_TEXT));
     assert_dir_is(dir, "out.1.tmp|out.2.tmp|out.tmp");   /* no "target" */
     assert_int_equal(remove(tmp), 0);
     free(tmp);
@@ -256,7 +235,7 @@ static void test_tmp_names_exclusive(void **state)
         if (k == 1)
             continue;   /* the symlink */
         snprintf(name, sizeof name, "%s.%d.tmp", path, k);
-        put(name, USER_TEXT);
+        ws_test_put_text(name, USER_TEXT);
     }
     fp = (FILE *)&fp;
     tmp = (char *)&tmp;
@@ -271,7 +250,7 @@ static void test_tmp_names_exclusive(void **state)
             snprintf(name, sizeof name, "%s.%d.tmp", path, k);
         else
             snprintf(name, sizeof name, "%s.tmp", path);
-        assert_true(has(name, USER_TEXT));
+        assert_true(ws_test_has_text(name, USER_TEXT));
     }
     {
         /* exactly the WS__TMP_TRIES names: no "out", no "target", no
@@ -362,9 +341,9 @@ static void check_writer(ws_status (*w)(const char *, ws_error *),
     make_dir(dir, sizeof dir, tag);
     snprintf(path, sizeof path, "%s/out", dir);
     snprintf(tmp, sizeof tmp, "%s.tmp", path);
-    put(tmp, USER_TEXT);
+    ws_test_put_text(tmp, USER_TEXT);
     ws_assert_ok(w(path, &e));
-    assert_true(has(tmp, USER_TEXT));
+    assert_true(ws_test_has_text(tmp, USER_TEXT));
     got = ws_test_slurp(path, &ngot);
     assert_non_null(got);
     assert_int_equal(ngot, nwant);
@@ -374,7 +353,7 @@ static void check_writer(ws_status (*w)(const char *, ws_error *),
 
     /* again over the file just written: replaced, the .tmp kept */
     ws_assert_ok(w(path, &e));
-    assert_true(has(tmp, USER_TEXT));
+    assert_true(ws_test_has_text(tmp, USER_TEXT));
     assert_dir_is(dir, "out|out.tmp");
 
     /* a failed save: path is a directory */
@@ -383,7 +362,7 @@ static void check_writer(ws_status (*w)(const char *, ws_error *),
     e.message[0] = '\0';
     assert_int_equal(w(path, &e), WS_E_IO);
     assert_non_null(strstr(e.message, path));
-    assert_true(has(tmp, USER_TEXT));
+    assert_true(ws_test_has_text(tmp, USER_TEXT));
     assert_dir_is(dir, "out|out.tmp");
     assert_dir_is(path, "");
 
@@ -441,10 +420,10 @@ static void test_netcdf_define_failure_keeps_user_tmp(void **state)
     make_dir(dir, sizeof dir, "ncdef");
     snprintf(path, sizeof path, "%s/out", dir);
     snprintf(tmp, sizeof tmp, "%s.tmp", path);
-    put(tmp, USER_TEXT);
+    ws_test_put_text(tmp, USER_TEXT);
     assert_int_equal(ws__netcdf_write_table(path, 2, names, NULL, data, 1,
                                             NULL, &e), WS_E_INVALID);
-    assert_true(has(tmp, USER_TEXT));
+    assert_true(ws_test_has_text(tmp, USER_TEXT));
     assert_dir_is(dir, "out.tmp");
     remove_dir(dir);
 }

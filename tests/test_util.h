@@ -27,6 +27,30 @@
                      e_, tol_);                                              \
     } while (0)
 
+/* Write text to path (the test fails if it cannot), and: is path's whole
+ * content text (at most 63 bytes)?  For the writers' and tools' file
+ * tests. */
+static inline void ws_test_put_text(const char *path, const char *text)
+{
+    FILE *f = fopen(path, "w");
+    assert_non_null(f);
+    fputs(text, f);
+    assert_int_equal(fclose(f), 0);
+}
+
+static inline int ws_test_has_text(const char *path, const char *text)
+{
+    char buf[64] = {0};
+    FILE *f = fopen(path, "r");
+    size_t n;
+    if (!f)
+        return 0;
+    n = fread(buf, 1, sizeof buf - 1, f);
+    fclose(f);
+    buf[n] = '\0';
+    return strcmp(buf, text) == 0;
+}
+
 /* The whole file, malloc'ed and NUL-terminated (NULL if unreadable);
  * *len its size.  Static inline: unused in most test programs. */
 static inline char *ws_test_slurp(const char *path, size_t *len)
