@@ -1521,7 +1521,8 @@ WS_API void ws_autopilot_reset(ws_autopilot *ap);
  * Errors (ap and *out unchanged): WS_E_NULL; WS_E_VERSION (struct_size);
  * WS_E_RANGE (dt_s not > 0; crossed or negative limits, engine_tau_s not
  * > 0, theta_cmd_rate < 0, a sense not +-1); WS_E_NONFINITE (a NaN or Inf
- * input or autopilot field); WS_E_OPTION (an unknown mode). */
+ * input or autopilot field, or a control or internal value that overflows
+ * with finite but extreme numbers); WS_E_OPTION (an unknown mode). */
 WS_API ws_status ws_autopilot_update(ws_autopilot *ap,
                                      const ws_control_input *in, double dt_s,
                                      ws_controls *out);
