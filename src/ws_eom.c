@@ -19,6 +19,7 @@
  * wind following the aircraft (Eq. 2.6): dW/dt + (grad W) Xdot_E.
  */
 #include "ws_sim.h"
+#include "ws_aero_model.h"
 
 #include <string.h>
 
@@ -69,9 +70,14 @@ ws_status ws__wind_effective(const ws_wind *wind, const ws_sim_config *cfg,
     return WS_OK;
 }
 
-void ws__shear_kinematics(const double L[9], const ws_wind_sample *w,
-                          const double V[3], const double om[3],
-                          int rotation, ws__shear *out)
+/* Inline in the equations of motion (the struct then lives in registers);
+ * ws__shear_kinematics below is the same for ws_shear_terms_at. */
+#if defined(__GNUC__)
+__attribute__((always_inline))
+#endif
+static inline void shear_kinematics(const double L[9], const ws_wind_sample *w,
+                                    const double V[3], const double om[3],
+                                    int rotation, ws__shear *out)
 {
     const double *G = w->grad_ned_ps;
     double tmp[3];
@@ -115,6 +121,13 @@ void ws__shear_kinematics(const double L[9], const ws_wind_sample *w,
     out->omega_wind_ned[1] = 0.5 * (G[0 * 3 + 2] - G[2 * 3 + 0]);
     out->omega_wind_ned[2] = 0.5 * (G[1 * 3 + 0] - G[0 * 3 + 1]);
     ws__mat3_vec(L, out->omega_wind_ned, out->omega_wind_body);
+}
+
+void ws__shear_kinematics(const double L[9], const ws_wind_sample *w,
+                          const double V[3], const double om[3],
+                          int rotation, ws__shear *out)
+{
+    shear_kinematics(L, w, V, om, rotation, out);
 }
 
 /* Eq. 2.13 (and 5.3, with the corrected u^2 + w^2) as linear functionals
@@ -167,6 +180,28 @@ ws_status ws__eom_eval(const ws__eom *e, double t, const ws_state *x,
     return ws__eom_eval_trig(e, t, x, &tr, u, xdot, air_out, err);
 }
 
+/* The air data the force model and ws_derivatives see, from the locals
+ * of one evaluation (only built for a host force model or an air_out). */
+static void fill_air(ws_air_data *ad, double Vt, double al, double be,
+                     double adot, double bdot, const double om_rel[3],
+                     const ws__shear *sk, double rho, double qbar,
+                     double height, const ws_wind_sample *w)
+{
+    ad->airspeed_mps = Vt;
+    ad->alpha_rad = al;
+    ad->beta_rad = be;
+    ad->alpha_dot_radps = adot;
+    ad->beta_dot_radps = bdot;
+    memcpy(ad->omega_rel_body_radps, om_rel, 3 * sizeof(double));
+    memcpy(ad->omega_wind_body_radps, sk->omega_wind_body, 3 * sizeof(double));
+    ad->rho_kgpm3 = rho;
+    ad->qbar_Pa = qbar;
+    ad->height_m = height;
+    memcpy(ad->wind_body_mps, sk->wind_body, 3 * sizeof(double));
+    memcpy(ad->wind_dot_body_mps2, sk->wind_dot_body, 3 * sizeof(double));
+    ad->wind = *w;
+}
+
 ws_status ws__eom_eval_trig(const ws__eom *e, double t, const ws_state *x,
                             const ws__trig *tr, const ws_controls *u,
                             ws_state *xdot, ws_air_data *air_out,
@@ -176,26 +211,44 @@ ws_status ws__eom_eval_trig(const ws__eom *e, double t, const ws_state *x,
     const ws_aircraft *ac = e->ac;
     const double *V = x->vel_air_body_mps;
     const double *om = x->omega_body_radps;
-    double L[9], VEb[3], gB[3], tmp[3], a0[3], aA[3], aB[3];
+    double L[9], VEb[3], gB[3], tmp[3], a0[3], aA[3], aB[3], om_rel[3];
     const double *WB, *VE, *LWdot;
     ws__shear sk;
-    double adot, bdot, uw2, V2, Vt;
-    ws_air_data ad;
-    ws_force_in fin;
+    double adot, bdot, uw2, V2, Vt, al, be, height, rho, qbar;
+    ws_wind_sample wsmp;
     ws_force_out fo;
     ws_status rc = WS_OK;
     double im = e->inv_mass;
     rate_fn rf;
     int i;
 
-    /* every field of ad is assigned below (no memset: hot path) */
-    ws__dcm_from_trig(tr, L);
+    /* The air data are locals (a ws_air_data is only built for a host
+     * force model or an air_out).  The library calls (atan, asin, the
+     * density, the wind) come first, while few values are live: x86-64
+     * keeps no floating-point register across a call. */
+    /* Eq. 2.12 */
+    uw2 = V[0] * V[0] + V[2] * V[2];
+    V2 = uw2 + V[1] * V[1];
+    Vt = sqrt(V2);
+    if (!(Vt > 1e-3) || !(uw2 > 0.0))
+        return ws__error(err, WS_E_RANGE,
+                         "airspeed %.3g m/s too small for alpha and beta", Vt);
+    /* atan(w/u) is atan2(w, u) for u > 0 and about half the cost */
+    al = V[0] > 0.0 ? atan(V[2] / V[0]) : atan2(V[2], V[0]);
+    be = asin(V[1] / Vt);
+    height = -x->pos_ned_m[2];
+    rho = air_density(e, height, &rc);
+    if (rc != WS_OK)
+        return ws__error(err, rc, "altitude %.1f m MSL outside the standard "
+                         "atmosphere table", cfg->field_elevation_m + height);
+    qbar = 0.5 * rho * V2;
 
-    rc = ws__wind_effective(e->wind, cfg, t, x->pos_ned_m, &ad.wind, err);
+    rc = ws__wind_effective(e->wind, cfg, t, x->pos_ned_m, &wsmp, err);
     if (rc != WS_OK)
         return rc;
 
-    ws__shear_kinematics(L, &ad.wind, V, om, cfg->wind_rotation, &sk);
+    ws__dcm_from_trig(tr, L);
+    shear_kinematics(L, &wsmp, V, om, cfg->wind_rotation, &sk);
     WB = sk.wind_body;
     VE = sk.vel_inertial_ned;
     LWdot = sk.l_wind_dot;
@@ -205,47 +258,32 @@ ws_status ws__eom_eval_trig(const ws__eom *e, double t, const ws_state *x,
      * drop the rotation. */
     {
         int rot = cfg->wind_rotation != WS_ROTATION_NONE && cfg->gradient_terms;
-        for (i = 0; i < 3; i++) {
-            ad.omega_wind_body_radps[i] = sk.omega_wind_body[i];
-            ad.omega_rel_body_radps[i] =
-                rot ? om[i] - sk.omega_wind_body[i] : om[i];
-        }
+        for (i = 0; i < 3; i++)
+            om_rel[i] = rot ? om[i] - sk.omega_wind_body[i] : om[i];
     }
-
-    /* Eq. 2.12 */
-    uw2 = V[0] * V[0] + V[2] * V[2];
-    V2 = uw2 + V[1] * V[1];
-    Vt = sqrt(V2);
-    if (!(Vt > 1e-3) || !(uw2 > 0.0))
-        return ws__error(err, WS_E_RANGE,
-                         "airspeed %.3g m/s too small for alpha and beta", Vt);
-    ad.airspeed_mps = Vt;
-    /* atan(w/u) is atan2(w, u) for u > 0 and about half the cost */
-    ad.alpha_rad = V[0] > 0.0 ? atan(V[2] / V[0]) : atan2(V[2], V[0]);
-    ad.beta_rad = asin(V[1] / Vt);
-    ad.height_m = -x->pos_ned_m[2];
-    ad.rho_kgpm3 = air_density(e, ad.height_m, &rc);
-    if (rc != WS_OK)
-        return ws__error(err, rc, "altitude %.1f m MSL outside the standard "
-                         "atmosphere table", cfg->field_elevation_m + ad.height_m);
-    ad.qbar_Pa = 0.5 * ad.rho_kgpm3 * V2;
-    memcpy(ad.wind_body_mps, sk.wind_body, sizeof sk.wind_body);
-    memcpy(ad.wind_dot_body_mps2, sk.wind_dot_body, sizeof sk.wind_dot_body);
-    /* the force model sees zero rates (ws_force_in); solved below */
-    ad.alpha_dot_radps = 0.0;
-    ad.beta_dot_radps = 0.0;
 
     /* Forces with alpha-dot = beta-dot = 0 plus their (linear) sensitivity
      * to the rates: the rates can then be solved exactly (Case A). */
-    memset(&fo, 0, sizeof fo);
-    fin.t_s = t;
-    fin.state = x;
-    fin.controls = u;
-    fin.air = &ad;
-    fin.aircraft = ac;
-    if (e->force(e->force_ud, &fin, &fo) != 0)
-        return ws__error(err, WS_E_CALLBACK,
-                         "force model reported failure at t=%.3f s", t);
+    if (e->force == ws__force_builtin_pre) {
+        /* the built-in model, inlined: it writes every field of fo */
+        ws__aero_eval(ac, u, Vt, al, be, qbar, om_rel, V, x->thrust_N,
+                      e->thrust_dir[0], e->thrust_dir[1], &fo);
+    } else {
+        /* the force model sees zero rates (ws_force_in); solved below */
+        ws_air_data ad;
+        ws_force_in fin;
+        fill_air(&ad, Vt, al, be, 0.0, 0.0, om_rel, &sk, rho, qbar, height,
+                 &wsmp);
+        fin.t_s = t;
+        fin.state = x;
+        fin.controls = u;
+        fin.air = &ad;
+        fin.aircraft = ac;
+        memset(&fo, 0, sizeof fo);
+        if (e->force(e->force_ud, &fin, &fo) != 0)
+            return ws__error(err, WS_E_CALLBACK,
+                             "force model reported failure at t=%.3f s", t);
+    }
     /* A non-finite force or sensitivity reaches xdot, which is checked
      * at the end: one check on the hot path instead of two. */
 
@@ -303,8 +341,6 @@ ws_status ws__eom_eval_trig(const ws__eom *e, double t, const ws_state *x,
         adot = (f0a * m22 - m12 * f0b) * idet;
         bdot = (m11 * f0b - m21 * f0a) * idet;
     }
-    ad.alpha_dot_radps = adot;
-    ad.beta_dot_radps = bdot;
 
     {
         double M[3], Ixx = ac->Ixx_kgm2, Iyy = ac->Iyy_kgm2;
@@ -406,6 +442,7 @@ ws_status ws__eom_eval_trig(const ws__eom *e, double t, const ws_state *x,
                          "non-finite state derivative at t=%.3f s (a force "
                          "model or wind returned NaN or Inf)", t);
     if (air_out)
-        *air_out = ad;
+        fill_air(air_out, Vt, al, be, adot, bdot, om_rel, &sk, rho, qbar,
+                 height, &wsmp);
     return WS_OK;
 }

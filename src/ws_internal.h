@@ -53,9 +53,12 @@ static inline int ws__all_finite(const double *v, int n)
 
 /* ---- wind fields (ws_wind.c) ---------------------------------------- */
 /* A wind kind supplies a sample function and a destructor for its private
- * data.  sample returns WS_OK or a negative ws_status and must not change
- * *out on failure.  It must be pure (no mutation of impl): a ws_wind is
- * shared between threads. */
+ * data.  sample returns WS_OK or a negative ws_status; on failure it may
+ * leave *out partly written, so every caller samples into a local that it
+ * drops then (the public ws_wind_sample_at copies only a good sample out):
+ * writing in place saves a 120-byte copy per sample on the hot path.  It
+ * must be pure (no mutation of impl): a ws_wind is shared between
+ * threads. */
 typedef ws_status (*ws__wind_sample_fn)(const void *impl, double t_s,
                                         const double pos_ned_m[3],
                                         ws_wind_sample *out);
@@ -71,10 +74,16 @@ struct ws_wind {
 };
 
 /* ws_wind_sample_at without its copy: out may be partly written on
- * failure.  For the equations of motion, which sample into locals. */
-WS_HIDDEN ws_status ws__wind_sample_into(const ws_wind *wind, double t_s,
-                                         const double pos_ned_m[3],
-                                         ws_wind_sample *out);
+ * failure.  For the equations of motion, which sample into locals; inline,
+ * since they call it at every evaluation. */
+static inline ws_status ws__wind_sample_into(const ws_wind *wind, double t_s,
+                                             const double pos_ned_m[3],
+                                             ws_wind_sample *out)
+{
+    if (!isfinite(t_s) || !ws__all_finite(pos_ned_m, 3))
+        return WS_E_NONFINITE;
+    return wind->sample(wind->impl, t_s, pos_ned_m, out);
+}
 
 /* Allocate a ws_wind around impl (ownership of impl passes to the wind,
  * also on failure, where destroy(impl) is called). */
@@ -204,7 +213,24 @@ WS_HIDDEN void ws__trig_of(const double euler_rad[3], ws__trig *tr);
 WS_HIDDEN void ws__trig_advance(const ws__trig *base,
                                 const double euler_rad[3], const double d[3],
                                 ws__trig *out);
-WS_HIDDEN void ws__dcm_from_trig(const ws__trig *tr, double L[9]);
+/* L_BE from the sines and cosines (inline: every evaluation builds it).
+ * Eq. 2.4 with the scan's row 3, column 2 corrected to
+ * c(ph)s(th)s(ps) - s(ph)c(ps). */
+static inline void ws__dcm_from_trig(const ws__trig *tr, double L[9])
+{
+    double sph = tr->s[0], cph = tr->c[0];
+    double sth = tr->s[1], cth = tr->c[1];
+    double sps = tr->s[2], cps = tr->c[2];
+    L[0] = cth * cps;
+    L[1] = cth * sps;
+    L[2] = -sth;
+    L[3] = sph * sth * cps - cph * sps;
+    L[4] = sph * sth * sps + cph * cps;
+    L[5] = sph * cth;
+    L[6] = cph * sth * cps + sph * sps;
+    L[7] = cph * sth * sps - sph * cps;
+    L[8] = cph * cth;
+}
 
 /* ---- standard atmosphere (ws_atmos.c) ------------------------------ */
 /* Density of ws_atmosphere_isa tabulated every 50 m from -500 to 11000 m

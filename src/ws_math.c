@@ -4,24 +4,6 @@
  */
 #include "ws_internal.h"
 
-/* Eq. 2.4 with the scan's row 3, column 2 corrected to
- * c(ph)s(th)s(ps) - s(ph)c(ps). */
-void ws__dcm_from_trig(const ws__trig *tr, double L[9])
-{
-    double sph = tr->s[0], cph = tr->c[0];
-    double sth = tr->s[1], cth = tr->c[1];
-    double sps = tr->s[2], cps = tr->c[2];
-    L[0] = cth * cps;
-    L[1] = cth * sps;
-    L[2] = -sth;
-    L[3] = sph * sth * cps - cph * sps;
-    L[4] = sph * sth * sps + cph * cps;
-    L[5] = sph * cth;
-    L[6] = cph * sth * cps + sph * sps;
-    L[7] = cph * sth * sps - sph * cps;
-    L[8] = cph * cth;
-}
-
 void ws__trig_of(const double euler_rad[3], ws__trig *tr)
 {
     /* written out: the compiler pairs each sin and cos into one sincos */

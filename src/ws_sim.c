@@ -358,24 +358,59 @@ static ws_status backward_prepare(ws_sim *s, ws__eom *e, double *wb,
 /* F_T back on a limit it passed; a rate state (y[13]) that still points
  * outward is zeroed with it, since F_T cannot move that way (the
  * equations hold it there, ws_eom.c).  Level mode keeps y[13] = 0. */
-static void clamp_thrust(const ws_aircraft *ac, double y[WS_NSTATE])
+static void clamp_thrust(const ws_aircraft *ac, ws_state *y)
 {
-    if (y[12] >= ac->thrust_max_N) {
-        y[12] = ac->thrust_max_N;
-        if (y[13] > 0.0)
-            y[13] = 0.0;
-    } else if (y[12] <= ac->thrust_min_N) {
-        y[12] = ac->thrust_min_N;
-        if (y[13] < 0.0)
-            y[13] = 0.0;
+    if (y->thrust_N >= ac->thrust_max_N) {
+        y->thrust_N = ac->thrust_max_N;
+        if (y->thrust_rate_Nps > 0.0)
+            y->thrust_rate_Nps = 0.0;
+    } else if (y->thrust_N <= ac->thrust_min_N) {
+        y->thrust_N = ac->thrust_min_N;
+        if (y->thrust_rate_Nps < 0.0)
+            y->thrust_rate_Nps = 0.0;
     }
 }
+
+/* out = a + c k over the WS_NSTATE integrated members (not time_s).  The
+ * stages work on ws_state itself, member by member: packing each stage
+ * into a double[14] and back cost two 14-double copies per evaluation. */
+static void state_axpy(ws_state *out, const ws_state *a, double c,
+                       const ws_state *k)
+{
+    int i;
+    for (i = 0; i < 3; i++) {
+        out->vel_air_body_mps[i] = a->vel_air_body_mps[i]
+                                   + c * k->vel_air_body_mps[i];
+        out->omega_body_radps[i] = a->omega_body_radps[i]
+                                   + c * k->omega_body_radps[i];
+        out->euler_rad[i] = a->euler_rad[i] + c * k->euler_rad[i];
+        out->pos_ned_m[i] = a->pos_ned_m[i] + c * k->pos_ned_m[i];
+    }
+    out->thrust_N = a->thrust_N + c * k->thrust_N;
+    out->thrust_rate_Nps = a->thrust_rate_Nps + c * k->thrust_rate_Nps;
+}
+
+/* y += c (k0 + 2 k1 + 2 k2 + k3), the RK4 combination */
+#define WS_RK4_SUM(m) (k[0].m + 2.0 * k[1].m + 2.0 * k[2].m + k[3].m)
+static void state_rk4_update(ws_state *y, double c, const ws_state k[4])
+{
+    int i;
+    for (i = 0; i < 3; i++) {
+        y->vel_air_body_mps[i] += c * WS_RK4_SUM(vel_air_body_mps[i]);
+        y->omega_body_radps[i] += c * WS_RK4_SUM(omega_body_radps[i]);
+        y->euler_rad[i] += c * WS_RK4_SUM(euler_rad[i]);
+        y->pos_ned_m[i] += c * WS_RK4_SUM(pos_ned_m[i]);
+    }
+    y->thrust_N += c * WS_RK4_SUM(thrust_N);
+    y->thrust_rate_Nps += c * WS_RK4_SUM(thrust_rate_Nps);
+}
+#undef WS_RK4_SUM
 
 static ws_status rk4_advance(ws_sim *s, const ws__eom *e, double dt,
                              const ws_controls *u, ws_state *xo)
 {
-    double y[WS_NSTATE], yt[WS_NSTATE], k[4][WS_NSTATE], h, t0;
-    ws_state xs, xd;
+    ws_state y, xs, k[4];
+    double h, t0;
     ws_status rc;
     int n, i, j, st;
 
@@ -389,7 +424,7 @@ static ws_status rk4_advance(ws_sim *s, const ws__eom *e, double dt,
         n = nd < 1.0 ? 1 : (int)nd;
     }
     h = dt / n;
-    ws__state_pack(&s->x, y);
+    y = s->x;
     t0 = s->x.time_s;
     for (i = 0; i < n; i++) {
         double t = t0 + i * h;
@@ -397,34 +432,32 @@ static ws_status rk4_advance(ws_sim *s, const ws__eom *e, double dt,
         ws__trig tr0, tr;
         for (st = 0; st < 4; st++) {
             if (st == 0) {
-                memcpy(yt, y, sizeof yt);
-                ws__trig_of(y + 6, &tr0);
+                xs = y;
+                ws__trig_of(y.euler_rad, &tr0);
                 tr = tr0;
             } else {
                 double d[3];
-                for (j = 0; j < WS_NSTATE; j++)
-                    yt[j] = y[j] + c[st] * h * k[st - 1][j];
+                state_axpy(&xs, &y, c[st] * h, &k[st - 1]);
                 /* the stage moves the Euler angles by d: sin and cos of
                  * the moved angles from tr0 (the hot path's trig) */
                 for (j = 0; j < 3; j++)
-                    d[j] = yt[6 + j] - y[6 + j];
-                ws__trig_advance(&tr0, yt + 6, d, &tr);
+                    d[j] = xs.euler_rad[j] - y.euler_rad[j];
+                ws__trig_advance(&tr0, xs.euler_rad, d, &tr);
             }
-            ws__state_unpack(yt, t + c[st] * h, &xs);
-            rc = ws__eom_eval_trig(e, xs.time_s, &xs, &tr, u, &xd, NULL,
+            xs.time_s = t + c[st] * h;
+            rc = ws__eom_eval_trig(e, xs.time_s, &xs, &tr, u, &k[st], NULL,
                                    &s->last);
             if (rc != WS_OK)
                 return rc;
-            ws__state_pack(&xd, k[st]);
         }
-        for (j = 0; j < WS_NSTATE; j++)
-            y[j] += h / 6.0 * (k[0][j] + 2.0 * k[1][j] + 2.0 * k[2][j] + k[3][j]);
+        state_rk4_update(&y, h / 6.0, k);
         /* The thrust limits are a constraint, not part of the smooth ODE:
          * a substep may carry F_T past them; put it back on the limit. */
-        clamp_thrust(&s->ac, y);
+        clamp_thrust(&s->ac, &y);
     }
     /* t0 + dt exactly, not a sum of substeps, so host clocks agree. */
-    ws__state_unpack(y, t0 + dt, xo);
+    y.time_s = t0 + dt;
+    *xo = y;
     return WS_OK;
 }
 
@@ -432,11 +465,13 @@ ws_status ws_step(ws_sim *s, double dt, const ws_controls *u)
 {
     ws_state xn;
     ws__eom e;
+    const ws__eom *ep;
     double wb[3] = {0, 0, 0}, al = 0.0, be = 0.0;
     ws_status rc;
 
     if (!s)
         return WS_E_NULL;
+    ep = &s->eom;
     if (!u)
         return fail(s, WS_E_NULL, "controls are NULL");
     if (!s->have_state)
@@ -453,24 +488,26 @@ ws_status ws_step(ws_sim *s, double dt, const ws_controls *u)
                          s->x.time_s);
     if ((rc = check_controls(u, &s->last)) != WS_OK)
         return rc;
-    e = s->eom;
+    /* Case B holds new derivatives over this step: they go into a copy of
+     * the equations' context, committed only when the step succeeds (no
+     * copy otherwise: it is a tenth of an RK4 step's memory traffic). */
     if (s->cfg.deriv_mode == WS_DERIV_BACKWARD) {
+        e = s->eom;
         if ((rc = backward_prepare(s, &e, wb, &al, &be)) != WS_OK)
             return rc;
+        ep = &e;
     }
     if (s->cv) {
         ws__eom saved = s->eom;
-        s->eom = e;  /* CVODE's right-hand side reads the held values */
+        if (ep == &e)
+            s->eom = e;  /* CVODE's right-hand side reads the held values */
         rc = ws__cvode_advance(s, dt, u, &xn, &s->last);
         if (rc == WS_OK) {
-            double y[WS_NSTATE];
-            ws__state_pack(&xn, y);
-            if ((y[12] >= s->ac.thrust_max_N && y[13] > 0.0)
-                || (y[12] <= s->ac.thrust_min_N && y[13] < 0.0)
-                || y[12] > s->ac.thrust_max_N
-                || y[12] < s->ac.thrust_min_N) {
-                clamp_thrust(&s->ac, y);
-                ws__state_unpack(y, xn.time_s, &xn);
+            double ft = xn.thrust_N, fd = xn.thrust_rate_Nps;
+            if ((ft >= s->ac.thrust_max_N && fd > 0.0)
+                || (ft <= s->ac.thrust_min_N && fd < 0.0)
+                || ft > s->ac.thrust_max_N || ft < s->ac.thrust_min_N) {
+                clamp_thrust(&s->ac, &xn);
                 ws__cvode_reset(s->cv);  /* its history holds the old value */
             }
             rc = check_state(&xn, &s->last);
@@ -481,12 +518,13 @@ ws_status ws_step(ws_sim *s, double dt, const ws_controls *u)
             return rc;
         }
     } else {
-        rc = rk4_advance(s, &e, dt, u, &xn);
+        rc = rk4_advance(s, ep, dt, u, &xn);
         if (rc == WS_OK)
             rc = check_state(&xn, &s->last);
         if (rc != WS_OK)
             return rc;
-        s->eom = e;
+        if (ep == &e)
+            s->eom = e;
     }
     if (s->cfg.deriv_mode == WS_DERIV_BACKWARD) {
         s->hist_valid = 1;

@@ -93,14 +93,6 @@ ws_status ws_wind_sample_mean_at(const ws_wind *wind, double t_s,
     return sample_checked(wind, t_s, pos_ned_m, out, 1);
 }
 
-ws_status ws__wind_sample_into(const ws_wind *wind, double t_s,
-                               const double pos_ned_m[3], ws_wind_sample *out)
-{
-    if (!isfinite(t_s) || !ws__all_finite(pos_ned_m, 3))
-        return WS_E_NONFINITE;
-    return wind->sample(wind->impl, t_s, pos_ned_m, out);
-}
-
 /* ---- constant ------------------------------------------------------- */
 static ws_status constant_sample(const void *impl, double t_s,
                                  const double pos[3], ws_wind_sample *out)
@@ -140,15 +132,14 @@ static ws_status callback_sample(const void *impl, double t_s,
                                  const double pos[3], ws_wind_sample *out)
 {
     const callback_wind *c = impl;
-    ws_wind_sample s;
-    memset(&s, 0, sizeof s);
-    if (c->fn(c->user, t_s, pos, &s) != 0)
+    /* straight into out (partly written on failure: ws_internal.h) */
+    memset(out, 0, sizeof *out);
+    if (c->fn(c->user, t_s, pos, out) != 0)
         return WS_E_CALLBACK;
-    if (!ws__all_finite(s.wind_ned_mps, 3) ||
-        !ws__all_finite(s.grad_ned_ps, 9) ||
-        !ws__all_finite(s.dwdt_ned_mps2, 3))
+    if (!ws__all_finite(out->wind_ned_mps, 3) ||
+        !ws__all_finite(out->grad_ned_ps, 9) ||
+        !ws__all_finite(out->dwdt_ned_mps2, 3))
         return WS_E_NONFINITE;
-    *out = s;
     return WS_OK;
 }
 
@@ -190,11 +181,12 @@ static ws_status sum_sample(const void *impl, double t_s, const double pos[3],
                             ws_wind_sample *out)
 {
     const sum_wind *s = impl;
-    ws_wind_sample acc, part;
+    ws_wind_sample part;
     int32_t k;
-    /* the first part is the accumulator's start (n >= 1 by creation) */
+    /* the first part starts the sum in out itself (n >= 1 by creation;
+     * out may be left partly written on failure, see ws_internal.h) */
     {
-        ws_status rc = s->parts[0]->sample(s->parts[0]->impl, t_s, pos, &acc);
+        ws_status rc = s->parts[0]->sample(s->parts[0]->impl, t_s, pos, out);
         if (rc != WS_OK)
             return rc;
     }
@@ -202,9 +194,8 @@ static ws_status sum_sample(const void *impl, double t_s, const double pos[3],
         ws_status rc = s->parts[k]->sample(s->parts[k]->impl, t_s, pos, &part);
         if (rc != WS_OK)
             return rc;
-        add_sample(&acc, &part);
+        add_sample(out, &part);
     }
-    *out = acc;
     return WS_OK;
 }
 
