@@ -189,9 +189,14 @@ static void field_sums(const turb_field *f, const double x[3], double w[3],
 }
 
 #ifdef WS_FIELD_AVX2
-static inline double hsum4(const double v[4])
+/* {sum a, sum b, sum c, sum d}, each as (x0 + x1) + (x2 + x3) */
+__attribute__((target("avx2,fma"))) static inline __m256d
+hsum4x4(__m256d a, __m256d b, __m256d c, __m256d d)
 {
-    return (v[0] + v[1]) + (v[2] + v[3]);
+    __m256d ab = _mm256_hadd_pd(a, b);   /* a01 b01 a23 b23 */
+    __m256d cd = _mm256_hadd_pd(c, d);   /* c01 d01 c23 d23 */
+    return _mm256_add_pd(_mm256_permute2f128_pd(ab, cd, 0x20),
+                         _mm256_permute2f128_pd(ab, cd, 0x31));
 }
 
 /* field_sums with one block of four modes per 256-bit register and fused
@@ -212,7 +217,6 @@ field_sums_avx2(const turb_field *f, const double x[3], double w[3],
     __m256d w0 = _mm256_setzero_pd(), w1 = w0, w2 = w0;
     __m256d g0 = w0, g1 = w0, g2 = w0, g3 = w0, g4 = w0, g5 = w0, g6 = w0,
             g7 = w0, g8 = w0;
-    double t[4];
     int32_t b;
     int i;
     for (b = 0; b < f->nblk; b++) {
@@ -290,20 +294,18 @@ field_sums_avx2(const turb_field *f, const double x[3], double w[3],
         g7 = _mm256_fnmadd_pd(a2, ky, g7);
         g8 = _mm256_fnmadd_pd(a2, kz, g8);
     }
-#define WS_HSUM(v, dst) (_mm256_storeu_pd(t, (v)), (dst) = hsum4(t))
-    WS_HSUM(w0, w[0]);
-    WS_HSUM(w1, w[1]);
-    WS_HSUM(w2, w[2]);
-    WS_HSUM(g0, gr[0]);
-    WS_HSUM(g1, gr[1]);
-    WS_HSUM(g2, gr[2]);
-    WS_HSUM(g3, gr[3]);
-    WS_HSUM(g4, gr[4]);
-    WS_HSUM(g5, gr[5]);
-    WS_HSUM(g6, gr[6]);
-    WS_HSUM(g7, gr[7]);
-    WS_HSUM(g8, gr[8]);
-#undef WS_HSUM
+    /* The twelve horizontal sums four at a time: hadd pairs neighbours,
+     * the lane swap and one add finish (v0 + v1) + (v2 + v3), the same
+     * order as hsum4, so results are unchanged; storing each register and
+     * adding its four doubles cost about twice the instructions. */
+    {
+        double r[12];
+        _mm256_storeu_pd(r + 0, hsum4x4(w0, w1, w2, g0));
+        _mm256_storeu_pd(r + 4, hsum4x4(g1, g2, g3, g4));
+        _mm256_storeu_pd(r + 8, hsum4x4(g5, g6, g7, g8));
+        memcpy(w, r, 3 * sizeof *w);
+        memcpy(gr, r + 3, 9 * sizeof *gr);
+    }
 }
 #endif
 

@@ -166,7 +166,8 @@ typedef struct sum_wind {
     const ws_wind *parts[1]; /* n entries (struct hack via over-allocation) */
 } sum_wind;
 
-static void add_sample(ws_wind_sample *acc, const ws_wind_sample *part)
+static void add_sample(ws_wind_sample *restrict acc,
+                       const ws_wind_sample *restrict part)
 {
     int i;
     for (i = 0; i < 3; i++) {
