@@ -74,8 +74,8 @@ WS_HIDDEN void ws__shear_kinematics(const double L[9],
                                     const double V[3], const double om[3],
                                     int rotation, ws__shear *out);
 
-/* Pack/unpack the WS_NSTATE integrated scalars (time excluded).  Inline:
- * RK4 does both at every stage. */
+/* Pack/unpack the WS_NSTATE integrated scalars (time excluded), for
+ * CVODE's vectors and the state checks (RK4 works on ws_state itself). */
 static inline void ws__state_pack(const ws_state *x, double y[WS_NSTATE])
 {
     memcpy(y + 0, x->vel_air_body_mps, 3 * sizeof(double));
