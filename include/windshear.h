@@ -720,8 +720,10 @@ typedef struct ws_aircraft {
  * for tests and examples; the calibrated aircraft come with their data
  * files. */
 WS_API void ws_aircraft_generic(ws_aircraft *ac);
-/* WS_OK if every field is finite and in range, else WS_E_RANGE/WS_E_OPTION
- * with a description in err. */
+/* WS_OK if every field is finite and in range and 1/m and the inverse
+ * inertia a sim derives are finite; else WS_E_RANGE, WS_E_OPTION or
+ * WS_E_NONFINITE (a coefficient, named in err) with a description in
+ * err. */
 WS_API ws_status ws_aircraft_check(const ws_aircraft *ac, ws_error *err);
 
 /* ------------------------------------------------------------------------
@@ -1642,6 +1644,11 @@ typedef struct ws_gear {
  * with mass_kg so that the static compression is 0.25 m at zeta 0.7. */
 WS_API void ws_gear_init(ws_gear *g, double mass_kg);
 
+/* At most this many host frames per flight (time limit / dt_s): every
+ * frame adds a trajectory row of WS_TRAJ_NCOLS doubles, so this is about
+ * 1 GB.  ws_scenario_create refuses more with WS_E_RANGE. */
+#define WS_SCENARIO_MAX_STEPS 4000000
+
 typedef struct ws_scenario_spec {
     uint32_t struct_size;     /* set by ws_scenario_spec_init            */
     int32_t phase;            /* enum ws_phase                           */
@@ -1651,8 +1658,10 @@ typedef struct ws_scenario_spec {
                                  ISA density of field_elevation_m, so that
                                  the 1968 ft trim holds down the glide
                                  slope (doc/theory-control.md)           */
-    double dt_s;              /* host frame (0.05 s)                      */
-    double time_limit_s;      /* 0: automatic (from the path length)      */
+    double dt_s;              /* host frame (0.05 s), in (0, 1] s         */
+    double time_limit_s;      /* 0: automatic (from the path length); the
+                                 limit over dt_s may not exceed
+                                 WS_SCENARIO_MAX_STEPS (WS_E_RANGE)       */
     int32_t gains_from_table; /* 1: Table 4.2 by aircraft name; 0: gains  */
     int32_t trim_surface;     /* WS_TRIM_STABILIZER or WS_TRIM_ELEVATOR;
                                  -1: from the aircraft (stabilizer if

@@ -11,6 +11,7 @@
  */
 #include "ws_internal.h"
 
+#include <stddef.h>
 #include <string.h>
 
 #define FT 0.3048
@@ -79,10 +80,28 @@ void ws_aircraft_generic(ws_aircraft *ac)
     k->moment_axes = WS_AXES_STABILITY;
 }
 
+/* Every double of ws_aero_coeffs, by name (the check reports which). */
+#define F(m) {#m, offsetof(ws_aero_coeffs, m)}
+static const struct {
+    const char *name;
+    size_t off;
+} AERO_FIELDS[] = {
+    F(CL0), F(CLa), F(CLa2), F(alpha_star_rad), F(CLadot), F(CLq), F(CLde),
+    F(CLit), F(CD0), F(CDa), F(CDa2), F(CDde), F(CYb), F(CYp), F(CYr),
+    F(CYbdot), F(CYda), F(CYdr), F(Clb), F(Clp), F(Clr), F(Clbdot), F(Clda),
+    F(Cldr), F(Cm0), F(Cma), F(Cmadot), F(Cmq), F(Cmde), F(Cmit), F(Cnb),
+    F(Cnp), F(Cnr), F(Cnbdot), F(Cnda), F(Cndr)
+};
+#undef F
+/* a coefficient added to ws_aero_coeffs but not above fails to compile */
+typedef char ws__aero_fields_complete[
+    sizeof AERO_FIELDS / sizeof AERO_FIELDS[0]
+    == (offsetof(ws_aero_coeffs, Cndr) - offsetof(ws_aero_coeffs, CL0))
+       / sizeof(double) + 1 ? 1 : -1];
+
 ws_status ws_aircraft_check(const ws_aircraft *ac, ws_error *err)
 {
-    const double *k;
-    size_t i, n;
+    size_t i;
     if (!ac)
         return ws__error(err, WS_E_NULL, "aircraft is NULL");
     if (memchr(ac->name, '\0', sizeof ac->name) == NULL)
@@ -105,6 +124,22 @@ ws_status ws_aircraft_check(const ws_aircraft *ac, ws_error *err)
         return ws__error(err, WS_E_RANGE, "aircraft Izx = %g makes the inertia "
                          "tensor singular or not positive definite",
                          ac->Izx_kgm2);
+    {
+        /* What a sim derives (ws_sim.c): each finite positive input above
+         * can still give an infinite 1/m (m = 1e-310 kg) or an infinite
+         * determinant, whose inverse inertia would be a silent zero. */
+        double D = ac->Ixx_kgm2 * ac->Izz_kgm2 - ac->Izx_kgm2 * ac->Izx_kgm2;
+        if (!isfinite(1.0 / ac->mass_kg))
+            return ws__error(err, WS_E_RANGE, "aircraft mass_kg = %g has no "
+                             "finite inverse", ac->mass_kg);
+        if (!(isfinite(D) && D > 0.0) || !isfinite(ac->Izz_kgm2 / D)
+            || !isfinite(ac->Ixx_kgm2 / D) || !isfinite(ac->Izx_kgm2 / D)
+            || !isfinite(1.0 / ac->Iyy_kgm2))
+            return ws__error(err, WS_E_RANGE, "aircraft inertia (Ixx %g, Iyy "
+                             "%g, Izz %g, Izx %g kg m^2) has no finite inverse",
+                             ac->Ixx_kgm2, ac->Iyy_kgm2, ac->Izz_kgm2,
+                             ac->Izx_kgm2);
+    }
     if (!isfinite(ac->thrust_z_m) || !isfinite(ac->thrust_incidence_rad))
         return ws__error(err, WS_E_NONFINITE, "aircraft thrust geometry is "
                          "not finite");
@@ -119,11 +154,12 @@ ws_status ws_aircraft_check(const ws_aircraft *ac, ws_error *err)
         && ac->aero.moment_axes != WS_AXES_BODY)
         return ws__error(err, WS_E_OPTION, "aircraft moment_axes %d unknown",
                          (int)ac->aero.moment_axes);
-    k = &ac->aero.CL0;
-    n = (size_t)(&ac->aero.Cndr - &ac->aero.CL0) + 1;
-    for (i = 0; i < n; i++)
-        if (!isfinite(k[i]))
+    for (i = 0; i < sizeof AERO_FIELDS / sizeof AERO_FIELDS[0]; i++) {
+        double v;
+        memcpy(&v, (const char *)&ac->aero + AERO_FIELDS[i].off, sizeof v);
+        if (!isfinite(v))
             return ws__error(err, WS_E_NONFINITE, "aerodynamic coefficient "
-                             "%u of ws_aero_coeffs is not finite", (unsigned)i);
+                             "%s = %g is not finite", AERO_FIELDS[i].name, v);
+    }
     return WS_OK;
 }

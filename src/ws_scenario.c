@@ -617,6 +617,16 @@ ws_status ws_scenario_create(const ws_scenario_spec *spec,
         rc = approach_prepare(sc, err);
     else
         rc = ws__takeoff_prepare(sc, err);
+    if (rc == WS_OK && !(sc->time_limit_s / spec->dt_s
+                         <= WS_SCENARIO_MAX_STEPS))
+        /* A trajectory row per frame: refuse here what no memory holds,
+         * rather than grow to a gigabyte and then fail with WS_E_NOMEM
+         * (dt_s = 1e-17 s did), or step for ever (time_limit_s = 1e300). */
+        rc = ws__error(err, WS_E_RANGE, "time limit %g s at dt_s = %g s is "
+                       "%.3g frames per flight, more than "
+                       "WS_SCENARIO_MAX_STEPS (%d)", sc->time_limit_s,
+                       spec->dt_s, sc->time_limit_s / spec->dt_s,
+                       WS_SCENARIO_MAX_STEPS);
     if (rc != WS_OK) {
         free(sc);
         return rc;

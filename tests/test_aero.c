@@ -187,7 +187,31 @@ static void aircraft_check(void **st)
     ws_aircraft_generic(&ac);
     ac.aero.Cndr = NAN;   /* the last coefficient is checked too */
     assert_int_equal(ws_aircraft_check(&ac, &err), WS_E_NONFINITE);
+    assert_non_null(strstr(err.message, "Cndr"));   /* named */
+    ws_aircraft_generic(&ac);
+    ac.aero.CLq = -INFINITY;
+    assert_int_equal(ws_aircraft_check(&ac, &err), WS_E_NONFINITE);
+    assert_non_null(strstr(err.message, "CLq"));
     assert_int_equal(ws_aircraft_check(NULL, &err), WS_E_NULL);
+    /* finite and positive, but a sim's derived constants would not be:
+     * 1/m overflows, or the inertia determinant does (its inverse would
+     * then be a silent zero angular acceleration) */
+    ws_aircraft_generic(&ac);
+    ac.mass_kg = 1e-310;
+    assert_int_equal(ws_aircraft_check(&ac, &err), WS_E_RANGE);
+    assert_non_null(strstr(err.message, "mass"));
+    ws_aircraft_generic(&ac);
+    ac.Ixx_kgm2 = 1e200;
+    ac.Izz_kgm2 = 1e200;
+    assert_int_equal(ws_aircraft_check(&ac, &err), WS_E_RANGE);
+    assert_non_null(strstr(err.message, "inertia"));
+    ws_aircraft_generic(&ac);
+    ac.Iyy_kgm2 = 1e-310;
+    assert_int_equal(ws_aircraft_check(&ac, &err), WS_E_RANGE);
+    ws_aircraft_generic(&ac);   /* large but fine */
+    ac.mass_kg = 1e30;
+    ac.Ixx_kgm2 = ac.Izz_kgm2 = ac.Iyy_kgm2 = 1e100;
+    ws_assert_ok(ws_aircraft_check(&ac, &err));
 }
 
 /* Below WS_AERO_FADE_MPS of forward airspeed u the model blends (smoothstep

@@ -694,6 +694,30 @@ static void test_errors(void **state)
     s.dt_s = 0.0;
     assert_int_equal(ws_scenario_create(&s, &ac, NULL, &sc, &err),
                      WS_E_RANGE);
+    /* more frames than WS_SCENARIO_MAX_STEPS: refused at creation (it
+     * used to run until the trajectory's allocation failed, after about
+     * a gigabyte), with the automatic time limit or a given one */
+    spec_east(&s, 0.0);
+    s.dt_s = 1e-17;
+    assert_int_equal(ws_scenario_create(&s, &ac, NULL, &sc, &err),
+                     WS_E_RANGE);
+    assert_non_null(strstr(err.message, "WS_SCENARIO_MAX_STEPS"));
+    assert_null(sc);
+    spec_east(&s, 0.0);
+    s.time_limit_s = 1e300;
+    assert_int_equal(ws_scenario_create(&s, &ac, NULL, &sc, &err),
+                     WS_E_RANGE);
+    spec_east(&s, 0.0);   /* exactly at the limit: accepted */
+    s.time_limit_s = WS_SCENARIO_MAX_STEPS * s.dt_s;
+    ws_assert_ok(ws_scenario_create(&s, &ac, NULL, &sc, &err));
+    ws_scenario_free(sc);
+    sc = NULL;
+    spec_east(&s, 0.0);   /* takeoff too */
+    s.phase = WS_PHASE_TAKEOFF;
+    s.time_limit_s = 2.0 * WS_SCENARIO_MAX_STEPS * s.dt_s;
+    assert_int_equal(ws_scenario_create(&s, &ac, NULL, &sc, &err),
+                     WS_E_RANGE);
+    assert_non_null(strstr(err.message, "WS_SCENARIO_MAX_STEPS"));
     spec_east(&s, 0.0);
     s.phase = 5;
     assert_int_equal(ws_scenario_create(&s, &ac, NULL, &sc, &err),

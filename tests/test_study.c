@@ -192,6 +192,41 @@ static void tool_csv_deterministic_and_complete(void **state)
     assert_int_equal(system(args), 0);
 }
 
+/* --rotation: half-curl is the default bit for bit; spanwise and none
+ * fly differently (table51's SYNTHETIC paths have lateral shear). */
+static void tool_rotation_option(void **state)
+{
+    static const char *const opt[4] = {"", "--rotation half-curl",
+                                       "--rotation spanwise",
+                                       "--rotation none"};
+    char d[4][64], args[512], p[128];
+    char *csv[4];
+    size_t n[4];
+    int k;
+    (void)state;
+    for (k = 0; k < 4; k++) {
+        snprintf(d[k], sizeof d[k], "/tmp/ws_test_study_rot_%ld_%d",
+                 (long)getpid(), k);
+        snprintf(args, sizeof args, "-j 1 --dt 0.1 %s -o %s table51", opt[k],
+                 d[k]);
+        assert_int_equal(run_tool(args), 0);
+        snprintf(p, sizeof p, "%s/table51.csv", d[k]);
+        csv[k] = ws_test_slurp(p, &n[k]);
+        assert_non_null(csv[k]);
+    }
+    assert_true(n[0] == n[1] && memcmp(csv[0], csv[1], n[0]) == 0);
+    assert_false(n[0] == n[2] && memcmp(csv[0], csv[2], n[0]) == 0);
+    assert_false(n[0] == n[3] && memcmp(csv[0], csv[3], n[0]) == 0);
+    assert_false(n[2] == n[3] && memcmp(csv[2], csv[3], n[2]) == 0);
+    for (k = 0; k < 4; k++) {
+        free(csv[k]);
+        snprintf(args, sizeof args, "rm -rf '%s'", d[k]);
+        assert_int_equal(system(args), 0);
+    }
+    assert_int_equal(run_tool("--rotation curl table51"), 2);
+    assert_int_equal(run_tool("table51 --rotation"), 2);
+}
+
 static void tool_usage_errors(void **state)
 {
     (void)state;
@@ -209,6 +244,7 @@ int main(int argc, char **argv)
         cmocka_unit_test(wagon_wheel_spokes_symmetric),
         cmocka_unit_test(twice_the_gradients_ordering),
         cmocka_unit_test(tool_csv_deterministic_and_complete),
+        cmocka_unit_test(tool_rotation_option),
         cmocka_unit_test(tool_usage_errors),
     };
     /* $(BUILD)/tests/test_study -> $(BUILD)/bin/ws-study */

@@ -21,6 +21,10 @@
  *   --field-scale K, --w-scale K   diagnostic experiments only: multiply
  *                the loaded winds (all, or w alone) by K
  *   --thrust-scale K   diagnostic only: PA thrust_max times K (> 0)
+ *   --rotation M  the air-mass rotation model wherever a study's case has
+ *                rotation on: half-curl (Eq. 2.17, the default) or
+ *                spanwise (Etkin's gust rates); none turns it off in
+ *                every flight (ws_sim_config.wind_rotation)
  *   -h, --help   usage on stdout
  *
  * Every study writes <study>.csv (one row per flight; the CAT II window
@@ -73,6 +77,8 @@ typedef struct ctx {
     double dt;
     double field_scale;        /* diagnostic: multiplies u, v, w */
     double thrust_scale;       /* diagnostic: PA thrust_max multiplier */
+    int rotation;              /* --rotation: enum ws_wind_rotation, or -1
+                                  for what each study's case sets */
     int synth;                 /* grids from ws_jaws_synth (the built-in
                                   parameter block) instead of files */
     double w_scale;            /* diagnostic: multiplies w only (breaks
@@ -169,6 +175,12 @@ static void fly(ctx *c, flight *fl, int n, const char *name)
         exit(1);
     }
     for (i = 0; i < n; i++) {
+        ws_sim_config *sc = &fl[i].job.spec.sim;
+        /* --rotation: the model where the case has rotation on, or off */
+        if (c->rotation == WS_ROTATION_NONE)
+            sc->wind_rotation = WS_ROTATION_NONE;
+        else if (c->rotation >= 0 && sc->wind_rotation != WS_ROTATION_NONE)
+            sc->wind_rotation = c->rotation;
         jobs[i] = fl[i].job;
         jobs[i].user_data = &fl[i];
     }
@@ -1160,6 +1172,8 @@ static const char USAGE[] =
     "  --field-scale K   diagnostic: winds times K\n"
     "  --w-scale K       diagnostic: w times K\n"
     "  --thrust-scale K  diagnostic: PA thrust_max times K (> 0)\n"
+    "  --rotation M      half-curl (default), spanwise, or none: the air-mass\n"
+    "                    rotation where a case has it on (none: everywhere off)\n"
     "  -h, --help        this text\n"
     "Exit status: 0 all flown and written, 1 a flight failed or an output "
     "was not\n"
@@ -1192,7 +1206,7 @@ static int takes_value(const char *o)
 {
     static const char *const with_value[] = {
         "-j", "-o", "-d", "--seeds", "--dt", "--field-scale",
-        "--thrust-scale", "--w-scale"};
+        "--thrust-scale", "--w-scale", "--rotation"};
     size_t k;
     for (k = 0; k < sizeof with_value / sizeof with_value[0]; k++)
         if (!strcmp(o, with_value[k]))
@@ -1273,6 +1287,7 @@ int main(int argc, char **argv)
     c.field_scale = 1.0;
     c.w_scale = 1.0;
     c.thrust_scale = 1.0;
+    c.rotation = -1;
     /* -h/--help anywhere (but not as an option's value) */
     for (i = 1; i < argc; i++) {
         if (!strcmp(argv[i], "-h") || !strcmp(argv[i], "--help")) {
@@ -1319,6 +1334,16 @@ int main(int argc, char **argv)
             if (parse_num(a, 0.0, HUGE_VAL, 1, &c.thrust_scale) != 0)
                 return usage_error("bad value '%s' for %s: want a finite "
                                    "number > 0", a, o);
+        } else if (!strcmp(o, "--rotation")) {
+            if (!strcmp(a, "half-curl"))
+                c.rotation = WS_ROTATION_HALF_CURL;
+            else if (!strcmp(a, "spanwise"))
+                c.rotation = WS_ROTATION_SPANWISE;
+            else if (!strcmp(a, "none"))
+                c.rotation = WS_ROTATION_NONE;
+            else
+                return usage_error("bad value '%s' for %s: want half-curl, "
+                                   "spanwise or none", a, o);
         } else if (o[0] == '-') {
             return usage_error("unknown option '%s'%s", o, "");
         } else {
@@ -1339,10 +1364,14 @@ int main(int argc, char **argv)
         return 1;
     t0 = now_s();
     load_fields(&c);
-    printf("ws-study: %d threads, dt %.3f s, output %s/  (the wind field is "
-           "SYNTHETIC, not JAWS data)\n",
+    printf("ws-study: %d threads, dt %.3f s, output %s/%s  (the wind field "
+           "is SYNTHETIC, not JAWS data)\n",
            c.threads > 0 ? c.threads : ws_sweep_default_threads(), c.dt,
-           c.outdir);
+           c.outdir,
+           c.rotation == WS_ROTATION_SPANWISE ? ", rotation spanwise"
+           : c.rotation == WS_ROTATION_NONE   ? ", rotation none"
+           : c.rotation == WS_ROTATION_HALF_CURL ? ", rotation half-curl"
+                                                 : "");
     for (i = 0; i < nstudy; i++) {
         const char *s = studies[i];
         int full = !strcmp(s, "full");

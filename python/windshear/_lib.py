@@ -142,6 +142,7 @@ WS_TRAJ_FFACTOR = 28
 WS_TRAJ_NS = 29
 WS_TRAJ_MODE = 30
 WS_TRAJ_NCOLS = 31
+WS_SCENARIO_MAX_STEPS = 4000000   # frames per flight (time limit / dt_s)
 # aircraft / sim enums
 WS_AXES_STABILITY, WS_AXES_BODY = 0, 1
 WS_ENGINE_RATE, WS_ENGINE_LEVEL = 0, 1
