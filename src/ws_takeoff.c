@@ -20,21 +20,36 @@ typedef struct leg_out {
     double moment_body_Nm[3];
 } leg_out;
 
-/* One leg at body point r = (x, y, strut_z) with stiffness k, damping c.
- * The runway is the plane Z_E = 0.  VE: inertial velocity of the cg. */
-static void leg_force(const ws_gear *g, double x_leg, double y_leg, double k,
-                      double c, double steer, const ws_state *st,
-                      const double L[9], const double VE[3], leg_out *o)
+/* The body point r = (x, y, strut_z) of leg j: 0 nose, 1 left main,
+ * 2 right main.  The one place the leg geometry is written. */
+static void leg_point(const ws_gear *g, int j, double r[3])
 {
-    double r[3], rE[3], wr[3], vP[3], pz, comp, N, hx[2], hl, lat[2];
+    double ht = 0.5 * g->main_track_m;
+    r[0] = j == 0 ? g->nose_x_m : g->main_x_m;
+    r[1] = j == 0 ? 0.0 : j == 1 ? -ht : ht;
+    r[2] = g->strut_z_m;
+}
+
+/* Compression of the strut at body point r, m: the depth of its wheel
+ * below the runway plane Z_E = 0 (> 0 compressed). */
+static double leg_compression(const ws_state *st, const double L[9],
+                              const double r[3])
+{
+    double rE[3];
+    ws__mat3t_vec(L, r, rE);
+    return st->pos_ned_m[2] + rE[2];
+}
+
+/* Leg j with stiffness k, damping c.  VE: inertial velocity of the cg. */
+static void leg_force(const ws_gear *g, int j, double k, double c,
+                      double steer, const ws_state *st, const double L[9],
+                      const double VE[3], leg_out *o)
+{
+    double r[3], wr[3], vP[3], comp, N, hx[2], hl, lat[2];
     double vroll, vside, FE[3], FB[3];
     memset(o, 0, sizeof *o);
-    r[0] = x_leg;
-    r[1] = y_leg;
-    r[2] = g->strut_z_m;
-    ws__mat3t_vec(L, r, rE);
-    pz = st->pos_ned_m[2] + rE[2];
-    comp = pz; /* below the runway plane = compressed */
+    leg_point(g, j, r);
+    comp = leg_compression(st, L, r);
     if (comp <= 0.0)
         return;
     ws__cross(st->omega_body_radps, r, wr);
@@ -93,17 +108,17 @@ static double nose_share(const ws_gear *g)
 static void gear_all(const ws_gear *g, double steer, const ws_state *st,
                      const double W[3], leg_out legs[3])
 {
-    double L[9], VE[3], fn = nose_share(g), ht = 0.5 * g->main_track_m;
+    double L[9], VE[3], fn = nose_share(g);
     ws_dcm_body_from_ned(st->euler_rad, L);
     ws__mat3t_vec(L, st->vel_air_body_mps, VE);
     VE[0] += W[0];
     VE[1] += W[1];
     VE[2] += W[2];
-    leg_force(g, g->nose_x_m, 0.0, g->stiffness_Npm * fn,
-              g->damping_Nspm * fn, steer, st, L, VE, &legs[0]);
-    leg_force(g, g->main_x_m, -ht, 0.5 * g->stiffness_Npm * (1.0 - fn),
+    leg_force(g, 0, g->stiffness_Npm * fn, g->damping_Nspm * fn, steer, st,
+              L, VE, &legs[0]);
+    leg_force(g, 1, 0.5 * g->stiffness_Npm * (1.0 - fn),
               0.5 * g->damping_Nspm * (1.0 - fn), 0.0, st, L, VE, &legs[1]);
-    leg_force(g, g->main_x_m, ht, 0.5 * g->stiffness_Npm * (1.0 - fn),
+    leg_force(g, 2, 0.5 * g->stiffness_Npm * (1.0 - fn),
               0.5 * g->damping_Nspm * (1.0 - fn), 0.0, st, L, VE, &legs[2]);
 }
 
@@ -140,18 +155,12 @@ void ws__gear_loads(const ws_gear *g, const ws_state *x,
 
 double ws__gear_compression(const ws_gear *g, const ws_state *x)
 {
-    double L[9], r[3], rE[3], c, cmax, ht = 0.5 * g->main_track_m;
-    const double xl[3] = {g->nose_x_m, g->main_x_m, g->main_x_m};
-    const double yl[3] = {0.0, -ht, ht};
+    double L[9], r[3], c, cmax = -HUGE_VAL;
     int j;
     ws_dcm_body_from_ned(x->euler_rad, L);
-    cmax = -HUGE_VAL;
     for (j = 0; j < 3; j++) {
-        r[0] = xl[j];
-        r[1] = yl[j];
-        r[2] = g->strut_z_m;
-        ws__mat3t_vec(L, r, rE);
-        c = x->pos_ned_m[2] + rE[2]; /* as in leg_force */
+        leg_point(g, j, r);
+        c = leg_compression(x, L, r);
         if (c > cmax)
             cmax = c;
     }
