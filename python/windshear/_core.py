@@ -524,6 +524,46 @@ class _Handle:
         self.close()
 
 
+class _pin:
+    """with _pin(h) as p, or with _pin(a, b, ...) as (pa, pb, ...): the
+    library pointers of the handles (None for a None handle), valid to the
+    end of the block even if another thread closes a handle meanwhile.  A
+    call in flight counts as one more borrower, so close() defers the free
+    to the block's end, as it does for a borrowing handle; a handle
+    already closed raises ValueError before anything is pinned.  Every
+    call that passes a handle's pointer to the library runs inside one."""
+
+    __slots__ = ("_all",)
+
+    def __init__(self, *handles):
+        self._all = handles
+
+    # Written for speed (a Sim.step is about 2 us of Python in all): no
+    # generators, one lock round trip each way.
+    def __enter__(self):
+        hs = self._all
+        with _HANDLES:
+            for h in hs:
+                if h is not None and (not h._open or h._ptr is None):
+                    raise ValueError(h._closed_message())
+            for h in hs:
+                if h is not None:
+                    h._users += 1
+        if len(hs) == 1:
+            h = hs[0]
+            return None if h is None else h._ptr
+        return tuple([None if h is None else h._ptr for h in hs])
+
+    def __exit__(self, et, ev, tb):
+        with _HANDLES:
+            for h in self._all:
+                if h is not None:
+                    h._users -= 1
+                    if h._users == 0 and not h._open:
+                        h._free()
+        return False
+
+
 GRID_VARS = {"u": _lib.WS_VAR_U, "v": _lib.WS_VAR_V, "w": _lib.WS_VAR_W,
              "dbz": _lib.WS_VAR_DBZ}
 

@@ -7,7 +7,7 @@ from . import _lib
 from ._lib import ws_error
 from ._core import (_L, WindshearError, _raise_err, strerror, _dvec,
                     struct_to_dict, _safe_init, _Handle, GRID_VARS, INTERP,
-                    OUTSIDE, STORAGE, _enum, NETCDF_LOCK)
+                    OUTSIDE, STORAGE, _enum, NETCDF_LOCK, _pin)
 from .wind import Wind
 
 
@@ -47,8 +47,9 @@ class Grid(_Handle):
         times), e.g. the four 5AU18xx files for time interpolation."""
         if len(parts) == 1 and isinstance(parts[0], (list, tuple)):
             parts = tuple(parts[0])
-        arr = (ctypes.c_void_p * len(parts))(*[p.handle for p in parts])
-        return cls._load("ws_grid_join_time", arr, len(parts))
+        with _pin(*parts):
+            arr = (ctypes.c_void_p * len(parts))(*[p._ptr for p in parts])
+            return cls._load("ws_grid_join_time", arr, len(parts))
 
     @classmethod
     def import_netcdf(cls, path):
@@ -114,7 +115,8 @@ class Grid(_Handle):
     def desc(self):
         """Descriptor as a dict (nx, ny, nz, nt, origin_m, spacing_m, ...)."""
         d = _safe_init(_lib.ws_grid_desc(), "ws_grid_desc_init")
-        rc = _L().ws_grid_get_desc(self.handle, d)
+        with _pin(self) as h:
+            rc = _L().ws_grid_get_desc(h, d)
         if rc < 0:
             raise WindshearError(rc, None, "ws_grid_get_desc")
         out = struct_to_dict(d)
@@ -132,11 +134,12 @@ class Grid(_Handle):
         nt = self.desc["nt"]
         out = np.empty(nt)
         t = ctypes.c_double()
-        for it in range(nt):
-            rc = _L().ws_grid_get_time(self.handle, it, ctypes.byref(t))
-            if rc < 0:
-                raise WindshearError(rc, None, "ws_grid_get_time")
-            out[it] = t.value
+        with _pin(self) as h:
+            for it in range(nt):
+                rc = _L().ws_grid_get_time(h, it, ctypes.byref(t))
+                if rc < 0:
+                    raise WindshearError(rc, None, "ws_grid_get_time")
+                out[it] = t.value
         return out
 
     def axes(self):
@@ -149,9 +152,10 @@ class Grid(_Handle):
         """Variable 'u', 'v', 'w' or 'dbz' of snapshot it: float32
         (nz, ny, nx); m/s, ENU (w up) or dBZ."""
         out = np.empty(self.shape, dtype=np.float32)
-        rc = _L().ws_grid_get_var(
-            self.handle, _enum(GRID_VARS, var, "grid variable"), int(it),
-            out.ctypes.data_as(ctypes.POINTER(ctypes.c_float)))
+        with _pin(self) as h:
+            rc = _L().ws_grid_get_var(
+                h, _enum(GRID_VARS, var, "grid variable"), int(it),
+                out.ctypes.data_as(ctypes.POINTER(ctypes.c_float)))
         if rc < 0:
             raise WindshearError(rc, "get_var(%r, %d): %s" %
                                  (var, it, strerror(rc)), "ws_grid_get_var")
@@ -170,17 +174,19 @@ class Grid(_Handle):
         if a.shape != self.shape:
             raise ValueError("values must have shape %s (nz, ny, nx), got %s"
                              % (self.shape, a.shape))
-        rc = _L().ws_grid_set_var(
-            self.handle, _enum(GRID_VARS, var, "grid variable"), int(it),
-            a.ctypes.data_as(ctypes.POINTER(ctypes.c_float)))
+        with _pin(self) as h:
+            rc = _L().ws_grid_set_var(
+                h, _enum(GRID_VARS, var, "grid variable"), int(it),
+                a.ctypes.data_as(ctypes.POINTER(ctypes.c_float)))
         if rc < 0:
             raise WindshearError(rc, "set_var(%r, %d): %s" %
                                  (var, it, strerror(rc)), "ws_grid_set_var")
 
     def set_storage(self, storage):
         """'f32' or 'q16': how save/save_buffer write the values."""
-        rc = _L().ws_grid_set_storage(self.handle,
-                                      _enum(STORAGE, storage, "storage"))
+        with _pin(self) as h:
+            rc = _L().ws_grid_set_storage(h, _enum(STORAGE, storage,
+                                                   "storage"))
         if rc < 0:
             raise WindshearError(rc, "storage %r: %s" % (storage,
                                                          strerror(rc)),
@@ -190,13 +196,15 @@ class Grid(_Handle):
         """The file image (bytes) that save() would write."""
         size = ctypes.c_size_t()
         err = ws_error()
-        rc = _L().ws_grid_save_buffer(self.handle, None, 0,
-                                      ctypes.byref(size), ctypes.byref(err))
-        if rc < 0:
-            _raise_err(rc, err, "ws_grid_save_buffer")
-        buf = ctypes.create_string_buffer(size.value)
-        rc = _L().ws_grid_save_buffer(self.handle, buf, size.value,
-                                      ctypes.byref(size), ctypes.byref(err))
+        with _pin(self) as h:
+            rc = _L().ws_grid_save_buffer(h, None, 0, ctypes.byref(size),
+                                          ctypes.byref(err))
+            if rc < 0:
+                _raise_err(rc, err, "ws_grid_save_buffer")
+            buf = ctypes.create_string_buffer(size.value)
+            rc = _L().ws_grid_save_buffer(h, buf, size.value,
+                                          ctypes.byref(size),
+                                          ctypes.byref(err))
         if rc < 0:
             _raise_err(rc, err, "ws_grid_save_buffer")
         return buf.raw[:size.value]
@@ -209,15 +217,15 @@ class Grid(_Handle):
 
     def save(self, path):
         err = ws_error()
-        rc = _L().ws_grid_save(self.handle, str(path).encode(),
-                               ctypes.byref(err))
+        with _pin(self) as h:
+            rc = _L().ws_grid_save(h, str(path).encode(), ctypes.byref(err))
         if rc < 0:
             _raise_err(rc, err, "ws_grid_save")
 
     def export_netcdf(self, path):
         err = ws_error()
-        with NETCDF_LOCK:
-            rc = _L().ws_grid_export_netcdf(self.handle, str(path).encode(),
+        with NETCDF_LOCK, _pin(self) as h:
+            rc = _L().ws_grid_export_netcdf(h, str(path).encode(),
                                             ctypes.byref(err))
         if rc < 0:
             _raise_err(rc, err, "ws_grid_export_netcdf")
@@ -242,8 +250,9 @@ class Grid(_Handle):
             o.blend_m = float(blend_m)
         if time_offset_s is not None:
             o.time_offset_s = float(time_offset_s)
-        w = Wind._create("ws_wind_create_grid", self.handle,
-                         ctypes.byref(o), keep=(self,))
+        with _pin(self) as h:
+            w = Wind._create("ws_wind_create_grid", h, ctypes.byref(o),
+                             keep=(self,))
         # Permanently, not just while w lives: when a wind is freed
         # depends on the garbage collector.
         self._has_wind = True

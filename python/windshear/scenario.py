@@ -9,7 +9,7 @@ from ._lib import (STATUS, ws_error)
 from ._core import (_L, WindshearError, _raise_err, _raise_status,
                     _cb_clear, struct_to_dict, _scratch_call, _safe_init,
                     Controls, Aircraft, _Handle, _enum, _set_fields,
-                    NETCDF_LOCK)
+                    NETCDF_LOCK, _pin)
 
 
 PHASES = {"approach": _lib.WS_PHASE_APPROACH, "takeoff": _lib.WS_PHASE_TAKEOFF}
@@ -163,18 +163,18 @@ class Scenario(_Handle):
         out = ctypes.c_void_p()
         err = ws_error()
         _cb_clear()                  # the trim samples the wind
-        rc = _L().ws_scenario_create(
-            self.spec, self.aircraft,
-            wind.handle if wind is not None else None, ctypes.byref(out),
-            ctypes.byref(err))
-        if rc < 0:
-            _raise_err(rc, err, "ws_scenario_create")
-        self._own(out.value, [wind] if wind is not None else [])
+        with _pin(wind) as wh:       # until the scenario borrows it
+            rc = _L().ws_scenario_create(self.spec, self.aircraft, wh,
+                                         ctypes.byref(out), ctypes.byref(err))
+            if rc < 0:
+                _raise_err(rc, err, "ws_scenario_create")
+            self._own(out.value, [wind] if wind is not None else [])
 
     @property
     def errmsg(self):
-        m = _L().ws_scenario_errmsg(self.handle)
-        return m.decode("utf-8", "replace") if m else ""
+        with _pin(self) as h:
+            m = _L().ws_scenario_errmsg(h)
+            return m.decode("utf-8", "replace") if m else ""
 
     def _check(self, rc, func):
         if rc < 0:
@@ -185,15 +185,17 @@ class Scenario(_Handle):
         """Fly (primary flight, and go-around re-runs when classifying).
         Returns the results dict."""
         _cb_clear()
-        self._check(_L().ws_scenario_run(self.handle), "ws_scenario_run")
-        return self.results
+        with _pin(self) as h:
+            self._check(_L().ws_scenario_run(h), "ws_scenario_run")
+            return self.results
 
     @property
     def results(self):
         r = _lib.ws_scenario_results()
         r.struct_size = ctypes.sizeof(r)
-        self._check(_L().ws_scenario_get_results(self.handle, r),
-                    "ws_scenario_get_results")
+        with _pin(self) as h:
+            self._check(_L().ws_scenario_get_results(h, r),
+                        "ws_scenario_get_results")
         d = struct_to_dict(r)
         d.pop("struct_size", None)
         d["outcome_name"] = outcome_name(r.outcome)
@@ -204,12 +206,12 @@ class Scenario(_Handle):
         """Flight 0 (primary), 1 (15 deg go-around) or 2 (20 deg): a copy
         of the (n, WS_TRAJ_NCOLS) table, or None if not flown."""
         n = ctypes.c_int32()
-        p = _L().ws_scenario_trajectory(self.handle, int(flight),
-                                        ctypes.byref(n))
-        if not p:
-            return None
-        return np.ctypeslib.as_array(p, shape=(n.value, _lib.WS_TRAJ_NCOLS)
-                                     ).copy()
+        with _pin(self) as h:        # the table is the scenario's memory
+            p = _L().ws_scenario_trajectory(h, int(flight), ctypes.byref(n))
+            if not p:
+                return None
+            return np.ctypeslib.as_array(
+                p, shape=(n.value, _lib.WS_TRAJ_NCOLS)).copy()
 
     def columns(self, flight=0):
         """The trajectory as {column name: (n,) array}."""
@@ -220,15 +222,17 @@ class Scenario(_Handle):
 
     def write_csv(self, path, flight=0):
         err = ws_error()
-        rc = _L().ws_scenario_write_csv(self.handle, int(flight),
-                                        str(path).encode(), ctypes.byref(err))
+        with _pin(self) as h:
+            rc = _L().ws_scenario_write_csv(h, int(flight),
+                                            str(path).encode(),
+                                            ctypes.byref(err))
         if rc < 0:
             _raise_err(rc, err, "ws_scenario_write_csv")
 
     def write_netcdf(self, path, flight=0):
         err = ws_error()
-        with NETCDF_LOCK:
-            rc = _L().ws_scenario_write_netcdf(self.handle, int(flight),
+        with NETCDF_LOCK, _pin(self) as h:
+            rc = _L().ws_scenario_write_netcdf(h, int(flight),
                                                str(path).encode(),
                                                ctypes.byref(err))
         if rc < 0:
@@ -271,6 +275,14 @@ def sweep(jobs, threads=0, on_done=None):
     plus 'status' and 'error' (the job's message, "" if it ran)."""
     jobs = list(jobs)
     n = len(jobs)
+    # The winds stay pinned from before their pointers are read until the
+    # library's threads are done with them, even if another thread closes
+    # one meanwhile.
+    with _pin(*[w for _, _, w in jobs if w is not None]):
+        return _sweep_pinned(jobs, n, threads, on_done)
+
+
+def _sweep_pinned(jobs, n, threads, on_done):
     arr = (_lib.ws_sweep_job * max(n, 1))()
     keep = []
     for i, (spec, ac, wind) in enumerate(jobs):
@@ -283,7 +295,7 @@ def sweep(jobs, threads=0, on_done=None):
                        ctypes.sizeof(_lib.ws_scenario_spec))
         job.aircraft = ctypes.cast(ctypes.pointer(ac),
                                    ctypes.POINTER(_lib.ws_aircraft))
-        job.wind = wind.handle if wind is not None else None
+        job.wind = wind._ptr if wind is not None else None   # pinned
         arr[i] = job
         keep.append((spec, ac, wind))
     # The library strides out[] by its own sizeof(ws_scenario_results):
@@ -317,16 +329,9 @@ def sweep(jobs, threads=0, on_done=None):
                 if borrowed is not None:
                     borrowed.close()
         hook = _lib.ws_sweep_done_fn(trampoline)
-    # The winds stay borrowed while the library's threads read them, even
-    # if another thread closes one meanwhile.
-    user = _Handle()
-    user._borrow([w for _, _, w in keep if w is not None])
-    try:
-        _cb_clear()
-        rc = _L().ws_sweep_run(arr, n, int(threads), hook, out, status,
-                               job_err, ctypes.byref(err))
-    finally:
-        user._unborrow(list(user._borrowed))
+    _cb_clear()
+    rc = _L().ws_sweep_run(arr, n, int(threads), hook, out, status,
+                           job_err, ctypes.byref(err))
     if rc < 0:
         _raise_err(rc, err, "ws_sweep_run")
     for i in range(n):

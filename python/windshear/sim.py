@@ -10,7 +10,7 @@ from ._lib import (STATUS_NAME, ws_state, ws_controls, ws_air_data,
 from ._core import (_L, STATE_INDEX, NSTATE_ALL, WindshearError, _raise_err,
                     _raise_status, _cb_clear, _cb_store, struct_to_dict,
                     _dtype, _safe_init, _to_cstate, _from_cstate, Controls,
-                    _to_ccontrols, Aircraft, Config, _Handle, _enum)
+                    _to_ccontrols, Aircraft, Config, _Handle, _enum, _pin)
 from .wind import _shear_terms_at
 
 
@@ -76,12 +76,12 @@ class Sim(_Handle):
         self._force = None
         out = ctypes.c_void_p()
         err = ws_error()
-        rc = _L().ws_sim_create(self._config, self.aircraft,
-                                wind.handle if wind is not None else None,
-                                ctypes.byref(out), ctypes.byref(err))
-        if rc < 0:
-            _raise_err(rc, err, "ws_sim_create")
-        self._own(out.value, [wind] if wind is not None else [])
+        with _pin(wind) as wh:       # until the sim borrows it
+            rc = _L().ws_sim_create(self._config, self.aircraft, wh,
+                                    ctypes.byref(out), ctypes.byref(err))
+            if rc < 0:
+                _raise_err(rc, err, "ws_sim_create")
+            self._own(out.value, [wind] if wind is not None else [])
         if state is not None:
             self.set_state(state)
 
@@ -94,8 +94,9 @@ class Sim(_Handle):
     # -- errors
     @property
     def errmsg(self):
-        m = _L().ws_sim_errmsg(self.handle)
-        return m.decode("utf-8", "replace") if m else ""
+        with _pin(self) as h:
+            m = _L().ws_sim_errmsg(h)
+            return m.decode("utf-8", "replace") if m else ""
 
     def _check(self, rc, func):
         if rc < 0:
@@ -105,7 +106,8 @@ class Sim(_Handle):
     def _call(self, func, *args):
         """func(handle, *args) checked; callbacks may run in it."""
         _cb_clear()
-        return self._check(getattr(_L(), func)(self.handle, *args), func)
+        with _pin(self) as h:
+            return self._check(getattr(_L(), func)(h, *args), func)
 
     # -- wind and force model
     @property
@@ -113,12 +115,12 @@ class Sim(_Handle):
         return self._wind
 
     def set_wind(self, wind):
-        self._call("ws_sim_set_wind",
-                   wind.handle if wind is not None else None)
-        old, self._wind = self._wind, wind
-        # the new wind first: set_wind(sim.wind) must not free it
-        self._borrow([wind] if wind is not None else [])
-        self._unborrow([old] if old is not None else [])
+        with _pin(wind) as wh:       # until the sim borrows it
+            self._call("ws_sim_set_wind", wh)
+            old, self._wind = self._wind, wind
+            # the new wind first: set_wind(sim.wind) must not free it
+            self._borrow([wind] if wind is not None else [])
+            self._unborrow([old] if old is not None else [])
 
     def set_force_model(self, fn):
         """fn(fin, fout) with fin a ws_force_in (fin.air[0].alpha_rad,
@@ -205,92 +207,94 @@ class Sim(_Handle):
             else:
                 u0 = _to_ccontrols(controls)
                 get_u = lambda k, t, x: u0  # noqa
-        L = _L()
-        h = self.handle
-        xs = np.empty((n + 1, NSTATE_ALL))
-        xds = np.full((n + 1, NSTATE_ALL), np.nan) if air else None
-        adt = _dtype(ws_air_data)
-        airs = np.zeros(n + 1, dtype=adt) if air else None
-        sdt = _dtype(ws_shear_terms)
-        shs = np.zeros(n + 1, dtype=sdt) if shear else None
-        # _cptr: the sim may use its wind after the Wind was closed
-        whandle = self._wind._cptr if self._wind is not None else None
-        # The library writes straight into the numpy rows (same layout as
-        # the mirrors: ws_state is 15 doubles, the structured arrays have
-        # the mirrors' dtypes).
-        xsz = ctypes.sizeof(ws_state)
-        xbase = xs.ctypes.data
-        xdbase = xds.ctypes.data if air else 0
-        abase = airs.ctypes.data if air else 0
-        asz = ctypes.sizeof(ws_air_data)
-        sbase = shs.ctypes.data if shear else 0
-        ssz = ctypes.sizeof(ws_shear_terms)
-        dsz = ctypes.sizeof(ctypes.c_double)
-        PD = ctypes.POINTER(ctypes.c_double)
-        step, get_state, deriv = L.ws_step, L.ws_sim_get_state, \
-            L.ws_derivatives
-        shear_at = L.ws_shear_terms_at
-        dt = float(dt_s)
-        status = 0
-        k = 0
+        # pinned for the whole run: another thread's close() waits for it
+        with _pin(self) as h:
+            L = _L()
+            xs = np.empty((n + 1, NSTATE_ALL))
+            xds = np.full((n + 1, NSTATE_ALL), np.nan) if air else None
+            adt = _dtype(ws_air_data)
+            airs = np.zeros(n + 1, dtype=adt) if air else None
+            sdt = _dtype(ws_shear_terms)
+            shs = np.zeros(n + 1, dtype=sdt) if shear else None
+            # _cptr: the sim may use its wind after the Wind was closed (the
+            # pinned sim keeps borrowing it)
+            whandle = self._wind._cptr if self._wind is not None else None
+            # The library writes straight into the numpy rows (same layout as
+            # the mirrors: ws_state is 15 doubles, the structured arrays have
+            # the mirrors' dtypes).
+            xsz = ctypes.sizeof(ws_state)
+            xbase = xs.ctypes.data
+            xdbase = xds.ctypes.data if air else 0
+            abase = airs.ctypes.data if air else 0
+            asz = ctypes.sizeof(ws_air_data)
+            sbase = shs.ctypes.data if shear else 0
+            ssz = ctypes.sizeof(ws_shear_terms)
+            dsz = ctypes.sizeof(ctypes.c_double)
+            PD = ctypes.POINTER(ctypes.c_double)
+            step, get_state, deriv = L.ws_step, L.ws_sim_get_state, \
+                L.ws_derivatives
+            shear_at = L.ws_shear_terms_at
+            dt = float(dt_s)
+            status = 0
+            k = 0
 
-        def fail(rc, func, nan_row=False):
-            if nan_row:
-                for arr in (airs, shs):
-                    if arr is not None:
-                        arr[k:k + 1].view(np.float64)[:] = np.nan
-            try:
-                self._check(rc, func)
-            except WindshearError as e:
-                e.trajectory = Trajectory(
-                    xs[:k + 1, 0].copy(), xs[:k + 1],
-                    airs[:k + 1] if air else None, rc,
-                    xds[:k + 1] if air else None,
-                    shs[:k + 1] if shear else None)
-                raise
+            def fail(rc, func, nan_row=False):
+                if nan_row:
+                    for arr in (airs, shs):
+                        if arr is not None:
+                            arr[k:k + 1].view(np.float64)[:] = np.nan
+                try:
+                    self._check(rc, func)
+                except WindshearError as e:
+                    e.trajectory = Trajectory(
+                        xs[:k + 1, 0].copy(), xs[:k + 1],
+                        airs[:k + 1] if air else None, rc,
+                        xds[:k + 1] if air else None,
+                        shs[:k + 1] if shear else None)
+                    raise
 
-        def evaluate(k, u):
-            xa = xbase + k * xsz
-            if air:
+            def evaluate(k, u):
+                xa = xbase + k * xsz
+                if air:
+                    _cb_clear()
+                    rc = deriv(h, ws_state.from_address(xa), u,
+                               ws_state.from_address(xdbase + k * xsz),
+                               ws_air_data.from_address(abase + k * asz))
+                    if rc < 0:
+                        fail(rc, "ws_derivatives", True)
+                if shear:
+                    x = xs[k]
+                    _cb_clear()
+                    rc = shear_at(whandle, self._config, x[0],
+                                  ctypes.cast(xa + 10 * dsz, PD),
+                                  ctypes.cast(xa + 1 * dsz, PD),
+                                  ctypes.cast(xa + 7 * dsz, PD),
+                                  ctypes.cast(xa + 4 * dsz, PD),
+                                  ws_shear_terms.from_address(sbase + k * ssz))
+                    if rc < 0:
+                        fail(rc, "ws_shear_terms_at", True)
+
+            self._check(get_state(h, ws_state.from_address(xbase)),
+                        "ws_sim_get_state")
+            while k < n:
+                u = get_u(k, xs[k, 0], xs[k])
+                evaluate(k, u)
                 _cb_clear()
-                rc = deriv(h, ws_state.from_address(xa), u,
-                           ws_state.from_address(xdbase + k * xsz),
-                           ws_air_data.from_address(abase + k * asz))
-                if rc < 0:
-                    fail(rc, "ws_derivatives", True)
-            if shear:
-                x = xs[k]
-                _cb_clear()
-                rc = shear_at(whandle, self._config, x[0],
-                              ctypes.cast(xa + 10 * dsz, PD),
-                              ctypes.cast(xa + 1 * dsz, PD),
-                              ctypes.cast(xa + 7 * dsz, PD),
-                              ctypes.cast(xa + 4 * dsz, PD),
-                              ws_shear_terms.from_address(sbase + k * ssz))
-                if rc < 0:
-                    fail(rc, "ws_shear_terms_at", True)
-
-        self._check(get_state(h, ws_state.from_address(xbase)),
-                    "ws_sim_get_state")
-        while k < n:
-            u = get_u(k, xs[k, 0], xs[k])
-            evaluate(k, u)
-            _cb_clear()
-            status = step(h, dt, u)
-            if status < 0:
-                fail(status, "ws_step")
-            k += 1
-            get_state(h, ws_state.from_address(xbase + k * xsz))
-            if status > 0 and stop_on_event:
-                break
-        if k == n or (status > 0 and stop_on_event):
-            # the last state: evaluated with the controls that would come
-            # next (the schedule's last row, or f(t, x))
-            evaluate(k, get_u(k, xs[k, 0], xs[k]))
-        xs = xs[:k + 1]
-        return Trajectory(xs[:, 0].copy(), xs, airs[:k + 1] if air else None,
-                          status, xds[:k + 1] if air else None,
-                          shs[:k + 1] if shear else None)
+                status = step(h, dt, u)
+                if status < 0:
+                    fail(status, "ws_step")
+                k += 1
+                get_state(h, ws_state.from_address(xbase + k * xsz))
+                if status > 0 and stop_on_event:
+                    break
+            if k == n or (status > 0 and stop_on_event):
+                # the last state: evaluated with the controls that would come
+                # next (the schedule's last row, or f(t, x))
+                evaluate(k, get_u(k, xs[k, 0], xs[k]))
+            xs = xs[:k + 1]
+            return Trajectory(xs[:, 0].copy(), xs, airs[:k + 1] if air else None,
+                              status, xds[:k + 1] if air else None,
+                              shs[:k + 1] if shear else None)
 
     # -- evaluation
     def derivatives(self, x=None, controls=None, air=False):
@@ -315,10 +319,10 @@ class Sim(_Handle):
         """ws_shear_terms_at with this sim's wind and config at state x
         (default: the current state)."""
         x = self.get_state() if x is None else np.asarray(x, dtype=float)
-        self.handle                                  # refuse a closed sim
-        return _shear_terms_at(
-            self._wind._cptr if self._wind is not None else None, x[0],
-            x[10:13], x[1:4], x[7:10], x[4:7], self._config)
+        with _pin(self):             # refuse a closed sim; keep its wind
+            return _shear_terms_at(
+                self._wind._cptr if self._wind is not None else None, x[0],
+                x[10:13], x[1:4], x[7:10], x[4:7], self._config)
 
 
 def builtin_force(fin, fout):

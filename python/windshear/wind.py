@@ -8,7 +8,7 @@ import numpy as np
 from . import _lib
 from ._lib import ws_wind_sample, ws_shear_terms, ws_error
 from ._core import (WindshearError, _Handle, _L, _arr, _dtype, _dvec, _enum,
-                    _raise_err, _raise_status, _cb_clear, _cb_store,
+                    _pin, _raise_err, _raise_status, _cb_clear, _cb_store,
                     _safe_init, _set_fields, strerror, struct_to_dict)
 
 
@@ -94,20 +94,23 @@ class Wind(_Handle):
         """Superposition of fields (gradients and dW/dt add)."""
         if len(parts) == 1 and isinstance(parts[0], (list, tuple)):
             parts = tuple(parts[0])
-        arr = (ctypes.c_void_p * len(parts))(*[p.handle for p in parts])
-        return cls._create("ws_wind_create_sum", arr, len(parts),
-                           keep=parts)
+        with _pin(*parts):
+            arr = (ctypes.c_void_p * len(parts))(*[p._ptr for p in parts])
+            return cls._create("ws_wind_create_sum", arr, len(parts),
+                               keep=parts)
 
     def time_shift(self, dt_s):
         """This field on a shifted clock: sampled at t, it gives self at
         t + dt_s (e.g. Wind.jaws_analytic(), whose clock is seconds after
         midnight MDT, flown from t = 0 at 18:47: time_shift(67620))."""
-        return Wind._create("ws_wind_create_time_shift", self.handle,
-                            float(dt_s), keep=(self,))
+        with _pin(self) as h:
+            return Wind._create("ws_wind_create_time_shift", h,
+                                float(dt_s), keep=(self,))
 
     @property
     def kind(self):
-        return _L().ws_wind_kind(self.handle).decode()
+        with _pin(self) as h:
+            return _L().ws_wind_kind(h).decode()
 
     def sample(self, t_s, pos_ned_m, mean=False):
         """Sample at time t_s and F_E position(s).
@@ -125,21 +128,22 @@ class Wind(_Handle):
         n = pos.shape[0]
         ts = np.broadcast_to(np.asarray(t_s, dtype=float), (n,))
         out = np.empty(n, dtype=_dtype(ws_wind_sample))
-        fn, h = getattr(_L(), fname), self.handle
+        fn = getattr(_L(), fname)
         PD = ctypes.POINTER(ctypes.c_double)
         pbase, obase = pos.ctypes.data, out.ctypes.data
         osz = ctypes.sizeof(ws_wind_sample)
-        for k in range(n):
-            # the library writes each sample straight into its row
-            _cb_clear()
-            rc = fn(h, float(ts[k]), ctypes.cast(pbase + 24 * k, PD),
-                    ws_wind_sample.from_address(obase + k * osz))
-            if rc < 0:
-                p = pos[k]
-                _raise_status(rc, "%s at point %d: t = %g s, pos_ned = "
-                              "(%g, %g, %g) m" % (strerror(rc), k, ts[k],
-                                                  p[0], p[1], p[2]),
-                              fname)
+        with _pin(self) as h:
+            for k in range(n):
+                # the library writes each sample straight into its row
+                _cb_clear()
+                rc = fn(h, float(ts[k]), ctypes.cast(pbase + 24 * k, PD),
+                        ws_wind_sample.from_address(obase + k * osz))
+                if rc < 0:
+                    p = pos[k]
+                    _raise_status(rc, "%s at point %d: t = %g s, pos_ned = "
+                                  "(%g, %g, %g) m" % (strerror(rc), k, ts[k],
+                                                      p[0], p[1], p[2]),
+                                  fname)
         return WindSample(out["wind_ned_mps"].copy(),
                           out["grad_ned_ps"].reshape(n, 3, 3).copy(),
                           out["dwdt_ned_mps2"].copy())
@@ -147,8 +151,9 @@ class Wind(_Handle):
     def _sample1(self, t, p, fname):
         s = ws_wind_sample()
         _cb_clear()
-        rc = getattr(_L(), fname)(self.handle, t, _dvec(p, 3, "pos_ned_m"),
-                                  ctypes.byref(s))
+        with _pin(self) as h:
+            rc = getattr(_L(), fname)(h, t, _dvec(p, 3, "pos_ned_m"),
+                                      ctypes.byref(s))
         if rc < 0:
             _raise_status(rc, "%s at t = %g s, pos_ned = (%g, %g, %g) m" %
                           (strerror(rc), t, p[0], p[1], p[2]), fname)
@@ -163,9 +168,9 @@ def shear_terms(wind, t_s, pos_ned_m, vel_air_body_mps, euler_rad,
     """ws_shear_terms_at: the wind-shear terms for a host with its own
     equations.  Returns a dict of numpy arrays (field names of
     ws_shear_terms; 'wind' is a dict of the sample after the options)."""
-    return _shear_terms_at(wind.handle if wind is not None else None,
-                           t_s, pos_ned_m, vel_air_body_mps, euler_rad,
-                           omega_body_radps, config)
+    with _pin(wind) as wh:
+        return _shear_terms_at(wh, t_s, pos_ned_m, vel_air_body_mps,
+                               euler_rad, omega_body_radps, config)
 
 
 def _shear_terms_at(whandle, t_s, pos_ned_m, vel_air_body_mps, euler_rad,
@@ -291,10 +296,11 @@ def path_diagnostics(wind, t_s, start_ned_m, heading_rad, gamma_rad,
     pts = (_lib.ws_path_point * max(n, 1))()
     err = ws_error()
     _cb_clear()
-    rc = _L().ws_path_diagnostics(
-        wind.handle, float(t_s), _dvec(start_ned_m, 3, "start_ned_m"),
-        float(heading_rad), float(gamma_rad), float(airspeed_mps),
-        float(ds_m), n, pts, ctypes.byref(err))
+    with _pin(wind) as wh:
+        rc = _L().ws_path_diagnostics(
+            wh, float(t_s), _dvec(start_ned_m, 3, "start_ned_m"),
+            float(heading_rad), float(gamma_rad), float(airspeed_mps),
+            float(ds_m), n, pts, ctypes.byref(err))
     if rc < 0:
         _raise_err(rc, err, "ws_path_diagnostics")
     return np.frombuffer(bytes(pts), dtype=_dtype(_lib.ws_path_point))[:n] \
@@ -400,7 +406,8 @@ def _turb_info(self):
         out, fn = _lib.ws_turb_field_info(), "ws_turb_field_get_info"
     else:
         out, fn = _lib.ws_turb_info(), "ws_turb_get_info"
-    rc = getattr(_L(), fn)(self.handle, out)
+    with _pin(self) as h:
+        rc = getattr(_L(), fn)(h, out)
     if rc < 0:
         raise WindshearError(rc, "%s wind has no turbulence info" %
                              self.kind, fn)
@@ -410,8 +417,9 @@ def _turb_info(self):
 def _gusts_at(self, t_s, pos_ned_m):
     """MIL turbulence gusts in path axes: (u_g, v_g, w_g, p_g, q_g, r_g)."""
     out = (ctypes.c_double * 6)()
-    rc = _L().ws_turb_gusts_at(self.handle, float(t_s),
-                               _dvec(pos_ned_m, 3, "pos_ned_m"), out)
+    with _pin(self) as h:
+        rc = _L().ws_turb_gusts_at(h, float(t_s),
+                                   _dvec(pos_ned_m, 3, "pos_ned_m"), out)
     if rc < 0:
         raise WindshearError(rc, "%s wind: %s" % (self.kind, strerror(rc)),
                              "ws_turb_gusts_at")

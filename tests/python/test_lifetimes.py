@@ -50,13 +50,64 @@ CRASHERS = {
         a.close()
         print(repr(a), s.sample(0.0, [0, 0, -10]).wind[0])
         """,
+    # A call in flight pins its handles: closing one from inside the call
+    # (a callback here; another thread in practice) used to free the sim
+    # or wind under the running library code.
+    "sim_closed_inside_its_own_run": """
+        box = []
+        def fn(t, p):
+            if t > 0.1 and box:
+                box.pop().close()
+            return [2.0, 0.0, 0.0]
+        sim = ws.Sim(ws.Aircraft.generic(), ws.Wind.callback(fn), None, %s)
+        box.append(sim)
+        tr = sim.run(10, 0.05, ws.Controls(thrust_cmd=6e4))
+        try:
+            sim.step(0.05)
+        except ValueError as e:
+            print("(closed)", len(tr), e)
+        """ % X0,
+    "wind_closed_inside_its_own_sample": """
+        box = []
+        def fn(t, p):
+            if t > 2.5 and box:
+                box.pop().close()
+            return [t, 0.0, 0.0]
+        w = ws.Wind.callback(fn)
+        box.append(w)
+        s = w.sample(np.arange(6.0), np.zeros((6, 3)))
+        print(repr(w), s.wind[:, 0].tolist())
+        """,
+    "sim_closed_by_another_thread_while_running": """
+        import threading
+        sim = ws.Sim(ws.Aircraft.generic(),
+                     ws.Grid.jaws_synth("5AU1847").wind(outside="clamp"),
+                     None, %s)
+        runs = []
+        def fly():
+            try:
+                while True:
+                    runs.append(len(sim.run(20, 0.05,
+                                            ws.Controls(thrust_cmd=6e4))))
+                    sim.set_state(%s)
+            except ValueError:
+                pass
+        th = threading.Thread(target=fly)
+        th.start()
+        while not runs:
+            pass
+        sim.close()
+        th.join()
+        print("(closed)", len(runs) > 0)
+        """ % (X0, X0),
 }
 
 
 @pytest.mark.parametrize("name", sorted(CRASHERS))
 def test_closing_a_borrowed_handle_does_not_crash(name):
     env = dict(os.environ, PYTHONPATH=os.path.join(REPO, "python"))
-    code = "import windshear as ws\n" + textwrap.dedent(CRASHERS[name])
+    code = "import numpy as np\nimport windshear as ws\n" + \
+        textwrap.dedent(CRASHERS[name])
     p = subprocess.run([sys.executable, "-c", code], env=env,
                        capture_output=True, text=True, timeout=120)
     assert p.returncode == 0, (p.returncode, p.stderr[-2000:])
@@ -116,6 +167,29 @@ def test_an_open_borrowed_handle_is_freed_with_its_python_object(frees):
     assert frees.count("ws_wind_free") == 1
     del s                              # refcount: the sum and its parts
     assert frees.count("ws_wind_free") == 4
+
+
+def test_close_during_a_call_frees_at_its_end(frees):
+    """A handle closed while a call on it runs is freed when the call
+    returns, not under it (the callback closes the sim mid-run)."""
+    seen = []
+
+    def fn(t, p):
+        if t > 0.1 and sim is not None and not sim.closed:
+            sim.close()
+            seen.append(list(frees))   # nothing freed yet: run() pins it
+        return [0.0, 0.0, 0.0]
+
+    sim = None
+    sim = ws.Sim(ws.Aircraft.generic(), ws.Wind.callback(fn), None,
+                 ws.make_state(vel=(70, 0, 4), euler=(0, .05, 0),
+                               pos=(0, 0, -300), thrust=6e4))
+    tr = sim.run(10, 0.05, ws.Controls(thrust_cmd=6e4))
+    assert len(tr) == 11               # the run finished
+    assert seen == [[]]
+    assert frees == ["ws_sim_free"]    # (its wind is open: not freed)
+    with pytest.raises(ValueError, match="Sim is closed"):
+        sim.step(0.05)
 
 
 def test_set_wind_releases_a_closed_wind(frees):
