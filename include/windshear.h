@@ -97,13 +97,18 @@ extern "C" {
  * autopilot struct is checked on every update; readers need no ftell
  * (pipes, > 2 GiB); writers never touch an existing <path>.tmp; truncated
  * classic NetCDF files are refused.
+ * 0.2.3 (same ABI): ws_aircraft_check also refuses an infinite 1/m or
+ * inverse inertia and names a non-finite coefficient; ws_scenario_create
+ * refuses more than WS_SCENARIO_MAX_STEPS frames per flight (new macro);
+ * the built-in model is inlined into the equations (about 15 % faster RK4
+ * step, results unchanged bit for bit).
  * ---------------------------------------------------------------------- */
 #define WS_VERSION_MAJOR 0
 #define WS_VERSION_MINOR 2
-#define WS_VERSION_PATCH 2
+#define WS_VERSION_PATCH 3
 #define WS_VERSION_NUMBER \
     (WS_VERSION_MAJOR * 10000 + WS_VERSION_MINOR * 100 + WS_VERSION_PATCH)
-#define WS_VERSION_STRING "0.2.2"
+#define WS_VERSION_STRING "0.2.3"
 
 WS_API int32_t ws_version_number(void);       /* == WS_VERSION_NUMBER */
 WS_API const char *ws_version_string(void);   /* static, never NULL */
