@@ -1651,7 +1651,9 @@ WS_API void ws_gear_init(ws_gear *g, double mass_kg);
 
 /* At most this many host frames per flight (time limit / dt_s): every
  * frame adds a trajectory row of WS_TRAJ_NCOLS doubles, so this is about
- * 1 GB.  ws_scenario_create refuses more with WS_E_RANGE. */
+ * 1 GB per flight, and a classifying approach keeps up to three flights
+ * (the primary and the two go-arounds).  ws_scenario_create refuses more
+ * with WS_E_RANGE. */
 #define WS_SCENARIO_MAX_STEPS 4000000
 
 typedef struct ws_scenario_spec {

@@ -93,11 +93,12 @@ static const struct {
     F(Cnp), F(Cnr), F(Cnbdot), F(Cnda), F(Cndr)
 };
 #undef F
-/* a coefficient added to ws_aero_coeffs but not above fails to compile */
+/* a coefficient added to ws_aero_coeffs (anywhere before moment_axes, the
+ * first member that is no coefficient) but not above fails to compile */
 typedef char ws__aero_fields_complete[
     sizeof AERO_FIELDS / sizeof AERO_FIELDS[0]
-    == (offsetof(ws_aero_coeffs, Cndr) - offsetof(ws_aero_coeffs, CL0))
-       / sizeof(double) + 1 ? 1 : -1];
+    == (offsetof(ws_aero_coeffs, moment_axes) - offsetof(ws_aero_coeffs, CL0))
+       / sizeof(double) ? 1 : -1];
 
 ws_status ws_aircraft_check(const ws_aircraft *ac, ws_error *err)
 {

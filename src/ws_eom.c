@@ -223,9 +223,17 @@ ws_status ws__eom_eval_trig(const ws__eom *e, double t, const ws_state *x,
     int i;
 
     /* The air data are locals (a ws_air_data is only built for a host
-     * force model or an air_out).  The library calls (atan, asin, the
-     * density, the wind) come first, while few values are live: x86-64
-     * keeps no floating-point register across a call. */
+     * force model or an air_out).  The wind is sampled first, as it
+     * always was: which error a call reports when several checks fail
+     * (a grid's WS_E_OUTSIDE against an altitude outside the density
+     * table) is part of the contract the scenarios rely on.  The library
+     * calls (the wind, atan, asin, the density) then come before the
+     * equations proper, while few values are live: x86-64 keeps no
+     * floating-point register across a call. */
+    rc = ws__wind_effective(e->wind, cfg, t, x->pos_ned_m, &wsmp, err);
+    if (rc != WS_OK)
+        return rc;
+
     /* Eq. 2.12 */
     uw2 = V[0] * V[0] + V[2] * V[2];
     V2 = uw2 + V[1] * V[1];
@@ -242,10 +250,6 @@ ws_status ws__eom_eval_trig(const ws__eom *e, double t, const ws_state *x,
         return ws__error(err, rc, "altitude %.1f m MSL outside the standard "
                          "atmosphere table", cfg->field_elevation_m + height);
     qbar = 0.5 * rho * V2;
-
-    rc = ws__wind_effective(e->wind, cfg, t, x->pos_ned_m, &wsmp, err);
-    if (rc != WS_OK)
-        return rc;
 
     ws__dcm_from_trig(tr, L);
     shear_kinematics(L, &wsmp, V, om, cfg->wind_rotation, &sk);

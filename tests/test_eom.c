@@ -1212,6 +1212,45 @@ static void rotation_option_values(void **st)
     ws_wind_free(wind);
 }
 
+/* A wind callback that counts its calls and fails. */
+static int failing_wind(void *ud, double t, const double X[3],
+                        ws_wind_sample *o)
+{
+    (void)t;
+    (void)X;
+    (void)o;
+    ++*(int *)ud;
+    return 1;
+}
+
+/* When several checks fail, the wind's error wins, as it always did: the
+ * wind is sampled before the airspeed and density checks (the scenarios
+ * map a grid's WS_E_OUTSIDE to an outcome).  Session 12 briefly had the
+ * density first: 20 km up with a failing wind gave WS_E_RANGE, and the
+ * wind was never called. */
+static void wind_error_comes_first(void **st)
+{
+    ws_sim_config cfg;
+    ws_aircraft ac;
+    ws_wind *wind;
+    ws_sim *sim;
+    ws_state x, xd;
+    ws_controls u;
+    int calls = 0;
+    (void)st;
+    ws_sim_config_init(&cfg);
+    ws_aircraft_generic(&ac);
+    ws_assert_ok(ws_wind_create_callback(failing_wind, &calls, &wind, NULL));
+    ws_assert_ok(ws_sim_create(&cfg, &ac, wind, &sim, NULL));
+    initial_state(&x);
+    default_controls(&u);
+    x.pos_ned_m[2] = -20000.0;            /* above the ISA table */
+    assert_int_equal(ws_derivatives(sim, &x, &u, &xd, NULL), WS_E_CALLBACK);
+    assert_int_equal(calls, 1);
+    ws_sim_free(sim);
+    ws_wind_free(wind);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -1230,6 +1269,7 @@ int main(void)
         cmocka_unit_test(crosswind_vertical_shear_is_no_spanwise_roll),
         cmocka_unit_test(spanwise_gradient_of_vertical_wind),
         cmocka_unit_test(rotation_option_values),
+        cmocka_unit_test(wind_error_comes_first),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

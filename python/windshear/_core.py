@@ -531,12 +531,18 @@ class _pin:
     call in flight counts as one more borrower, so close() defers the free
     to the block's end, as it does for a borrowing handle; a handle
     already closed raises ValueError before anything is pinned.  Every
-    call that passes a handle's pointer to the library runs inside one."""
+    call that passes a handle's pointer to the library runs inside one.
 
-    __slots__ = ("_all",)
+    borrowed=(...): handles the call reaches through the pinned ones (a
+    sim's wind), pinned too but allowed to be closed from Python already:
+    a sim flies on after its Wind was closed, and set_wind plus close()
+    from a callback inside the call must not free the wind under it."""
 
-    def __init__(self, *handles):
+    __slots__ = ("_all", "_borrowed")
+
+    def __init__(self, *handles, borrowed=()):
         self._all = handles
+        self._borrowed = borrowed
 
     # Written for speed (a Sim.step is about 2 us of Python in all): no
     # generators, one lock round trip each way.
@@ -549,6 +555,9 @@ class _pin:
             for h in hs:
                 if h is not None:
                     h._users += 1
+            for h in self._borrowed:   # alive while the pinned ones are
+                if h is not None:
+                    h._users += 1
         if len(hs) == 1:
             h = hs[0]
             return None if h is None else h._ptr
@@ -556,7 +565,7 @@ class _pin:
 
     def __exit__(self, et, ev, tb):
         with _HANDLES:
-            for h in self._all:
+            for h in self._all + tuple(self._borrowed):
                 if h is not None:
                     h._users -= 1
                     if h._users == 0 and not h._open:

@@ -1,6 +1,7 @@
 """Control laws, paths, approach/takeoff scenarios and the library's
 parallel scenario sweeps."""
 import ctypes
+import time
 
 import numpy as np
 
@@ -146,6 +147,12 @@ def traj_column_names():
             for i in range(_lib.WS_TRAJ_NCOLS)]
 
 
+def _errmsg_of(h):
+    """ws_scenario_errmsg through a pinned pointer."""
+    m = _L().ws_scenario_errmsg(h)
+    return m.decode("utf-8", "replace") if m else ""
+
+
 class Scenario(_Handle):
     """An approach or takeoff (ws_scenario) flown by the library's control
     laws: Scenario(spec, aircraft=None, wind=None); run(); results (dict);
@@ -173,12 +180,14 @@ class Scenario(_Handle):
     @property
     def errmsg(self):
         with _pin(self) as h:
-            m = _L().ws_scenario_errmsg(h)
-            return m.decode("utf-8", "replace") if m else ""
+            return _errmsg_of(h)
 
-    def _check(self, rc, func):
+    def _check(self, rc, func, h=None):
+        """Raise for rc < 0, with the message read through h, the call's
+        pinned pointer (the scenario may have been closed meanwhile)."""
         if rc < 0:
-            _raise_status(rc, self.errmsg or None, func)
+            _raise_status(rc, (_errmsg_of(h) if h is not None
+                               else self.errmsg) or None, func)
         return rc
 
     def run(self):
@@ -186,7 +195,7 @@ class Scenario(_Handle):
         Returns the results dict."""
         _cb_clear()
         with _pin(self) as h:
-            self._check(_L().ws_scenario_run(h), "ws_scenario_run")
+            self._check(_L().ws_scenario_run(h), "ws_scenario_run", h)
             return self.results
 
     @property
@@ -195,7 +204,7 @@ class Scenario(_Handle):
         r.struct_size = ctypes.sizeof(r)
         with _pin(self) as h:
             self._check(_L().ws_scenario_get_results(h, r),
-                        "ws_scenario_get_results")
+                        "ws_scenario_get_results", h)
         d = struct_to_dict(r)
         d.pop("struct_size", None)
         d["outcome_name"] = outcome_name(r.outcome)
@@ -325,9 +334,13 @@ def _sweep_pinned(jobs, n, threads, on_done):
                 return 1
             finally:
                 # the library frees sc after this returns: a reference
-                # kept by on_done must raise, not read freed memory
+                # kept by on_done must raise, not read freed memory, and
+                # a call another thread has in flight on it must end
+                # first (a pin cannot defer a free the library makes)
                 if borrowed is not None:
                     borrowed.close()
+                    while borrowed._users:
+                        time.sleep(1e-4)
         hook = _lib.ws_sweep_done_fn(trampoline)
     _cb_clear()
     rc = _L().ws_sweep_run(arr, n, int(threads), hook, out, status,

@@ -51,6 +51,12 @@ class Trajectory:
             STATUS_NAME.get(self.status, self.status))
 
 
+def _errmsg_of(h):
+    """ws_sim_errmsg through a pinned pointer."""
+    m = _L().ws_sim_errmsg(h)
+    return m.decode("utf-8", "replace") if m else ""
+
+
 class Sim(_Handle):
     """A simulation handle (ws_sim).
 
@@ -95,19 +101,22 @@ class Sim(_Handle):
     @property
     def errmsg(self):
         with _pin(self) as h:
-            m = _L().ws_sim_errmsg(h)
-            return m.decode("utf-8", "replace") if m else ""
+            return _errmsg_of(h)
 
-    def _check(self, rc, func):
+    def _check(self, rc, func, h=None):
+        """Raise for rc < 0.  h: the pinned pointer of the call, whose
+        message is read through it (the sim may have been closed during
+        the call, and the error must not turn into "Sim is closed")."""
         if rc < 0:
-            _raise_status(rc, self.errmsg or None, func)
+            _raise_status(rc, (_errmsg_of(h) if h is not None
+                               else self.errmsg) or None, func)
         return rc
 
     def _call(self, func, *args):
         """func(handle, *args) checked; callbacks may run in it."""
         _cb_clear()
-        with _pin(self) as h:
-            return self._check(getattr(_L(), func)(h, *args), func)
+        with _pin(self, borrowed=(self._wind,)) as h:
+            return self._check(getattr(_L(), func)(h, *args), func, h)
 
     # -- wind and force model
     @property
@@ -207,8 +216,10 @@ class Sim(_Handle):
             else:
                 u0 = _to_ccontrols(controls)
                 get_u = lambda k, t, x: u0  # noqa
-        # pinned for the whole run: another thread's close() waits for it
-        with _pin(self) as h:
+        # pinned for the whole run, with its wind: another thread's close()
+        # waits for it
+        wind = self._wind
+        with _pin(self, borrowed=(wind,)) as h:
             L = _L()
             xs = np.empty((n + 1, NSTATE_ALL))
             xds = np.full((n + 1, NSTATE_ALL), np.nan) if air else None
@@ -216,9 +227,9 @@ class Sim(_Handle):
             airs = np.zeros(n + 1, dtype=adt) if air else None
             sdt = _dtype(ws_shear_terms)
             shs = np.zeros(n + 1, dtype=sdt) if shear else None
-            # _cptr: the sim may use its wind after the Wind was closed (the
-            # pinned sim keeps borrowing it)
-            whandle = self._wind._cptr if self._wind is not None else None
+            # the wind pinned with the sim: valid even if it was closed
+            # from Python, or replaced and closed by a callback in the run
+            whandle = wind._cptr if wind is not None else None
             # The library writes straight into the numpy rows (same layout as
             # the mirrors: ws_state is 15 doubles, the structured arrays have
             # the mirrors' dtypes).
@@ -244,7 +255,7 @@ class Sim(_Handle):
                         if arr is not None:
                             arr[k:k + 1].view(np.float64)[:] = np.nan
                 try:
-                    self._check(rc, func)
+                    self._check(rc, func, h)
                 except WindshearError as e:
                     e.trajectory = Trajectory(
                         xs[:k + 1, 0].copy(), xs[:k + 1],
@@ -275,7 +286,7 @@ class Sim(_Handle):
                         fail(rc, "ws_shear_terms_at", True)
 
             self._check(get_state(h, ws_state.from_address(xbase)),
-                        "ws_sim_get_state")
+                        "ws_sim_get_state", h)
             while k < n:
                 u = get_u(k, xs[k, 0], xs[k])
                 evaluate(k, u)
@@ -319,9 +330,10 @@ class Sim(_Handle):
         """ws_shear_terms_at with this sim's wind and config at state x
         (default: the current state)."""
         x = self.get_state() if x is None else np.asarray(x, dtype=float)
-        with _pin(self):             # refuse a closed sim; keep its wind
+        wind = self._wind
+        with _pin(self, borrowed=(wind,)):   # refuse a closed sim
             return _shear_terms_at(
-                self._wind._cptr if self._wind is not None else None, x[0],
+                wind._cptr if wind is not None else None, x[0],
                 x[10:13], x[1:4], x[7:10], x[4:7], self._config)
 
 

@@ -100,6 +100,64 @@ CRASHERS = {
         th.join()
         print("(closed)", len(runs) > 0)
         """ % (X0, X0),
+    # The sim's wind is pinned with the sim (review of session 12): a
+    # callback that replaces the wind and closes the old one used to free
+    # it under ws_shear_terms_at, or under its own sum_sample.
+    "wind_replaced_and_closed_inside_a_run_with_shear": """
+        w1 = ws.Wind.callback(lambda t, p: [2.0, 0.0, 0.0])
+        w2 = ws.Wind.constant([1.0, 0.0, 0.0])
+        sim = ws.Sim(ws.Aircraft.generic(), w1, None, %s)
+        done = []
+        def ctl(t, x):
+            if t > 0.1 and not done:
+                done.append(1)
+                sim.set_wind(w2)
+                w1.close()
+            return ws.Controls(thrust_cmd=6e4)
+        tr = sim.run(10, 0.05, ctl, shear=True)
+        print(repr(w1), len(tr))
+        """ % X0,
+    "sum_replaced_and_closed_by_its_own_part": """
+        box = []
+        def fn(t, p):
+            if t > 0.1 and box:
+                sim, S, w2 = box.pop()
+                sim.set_wind(w2)
+                S.close()
+            return [2.0, 0.0, 0.0]
+        S = ws.Wind.sum(ws.Wind.callback(fn), ws.Wind.constant([0, 1, 0]))
+        w2 = ws.Wind.constant([1.0, 0.0, 0.0])
+        sim = ws.Sim(ws.Aircraft.generic(), S, None, %s)
+        box.append((sim, S, w2))
+        tr = sim.run(10, 0.05, ws.Controls(thrust_cmd=6e4))
+        print(repr(S), len(tr))
+        """ % X0,
+    # a sweep's borrowed scenario read from another thread while on_done
+    # returns: the library frees it then, so the trampoline waits for the
+    # call in flight
+    "borrowed_scenario_read_by_another_thread": """
+        import sys, threading
+        sys.setswitchinterval(1e-6)
+        pa = ws.Aircraft.builtin("PA")
+        jobs = [(ws.ScenarioSpec(path="AB", time_limit_s=20.0), pa, None)] * 4
+        readers = []
+        def reader(sc):
+            try:
+                while True:
+                    sc.trajectory(0)
+            except ValueError:
+                pass
+        def hook(i, sc, res):
+            th = threading.Thread(target=reader, args=(sc,))
+            readers.append(th)
+            th.start()
+            sc.trajectory(0)
+        for k in range(10):
+            ws.sweep(jobs, 1, on_done=hook)
+        for th in readers:
+            th.join()
+        print("(closed)", len(readers))
+        """,
 }
 
 
@@ -190,6 +248,30 @@ def test_close_during_a_call_frees_at_its_end(frees):
     assert frees == ["ws_sim_free"]    # (its wind is open: not freed)
     with pytest.raises(ValueError, match="Sim is closed"):
         sim.step(0.05)
+
+
+def test_an_error_in_a_call_that_closed_its_sim_is_the_error():
+    """A wind callback that closes the sim and then fails: run() raises the
+    callback's error with the trajectory so far, not "Sim is closed" (the
+    message is read through the call's pinned pointer)."""
+    box = []
+
+    def fn(t, p):
+        if t > 0.1:
+            if box:
+                box.pop().close()
+            raise RuntimeError("field failed")
+        return [2.0, 0.0, 0.0]
+
+    sim = ws.Sim(ws.Aircraft.generic(), ws.Wind.callback(fn), None,
+                 ws.make_state(vel=(70, 0, 4), euler=(0, .05, 0),
+                               pos=(0, 0, -300), thrust=6e4))
+    box.append(sim)
+    with pytest.raises(ws.WindshearError) as ei:
+        sim.run(10, 0.05, ws.Controls(thrust_cmd=6e4))
+    assert "field failed" in str(ei.value)
+    assert len(ei.value.trajectory) >= 2
+    assert sim.closed
 
 
 def test_set_wind_releases_a_closed_wind(frees):
