@@ -7,7 +7,7 @@ from . import _lib
 from ._lib import ws_error
 from ._core import (_L, WindshearError, _raise_err, strerror, _dvec,
                     struct_to_dict, _safe_init, _Handle, GRID_VARS, INTERP,
-                    OUTSIDE, STORAGE, _enum, NETCDF_LOCK, _pin)
+                    OUTSIDE, STORAGE, _enum, NETCDF_LOCK, _pin, _HANDLES)
 from .wind import Wind
 
 
@@ -20,7 +20,8 @@ class Grid(_Handle):
 
     def __init__(self, ptr):
         super().__init__(ptr)
-        self._has_wind = False   # set_var refused once True (see wind())
+        self._winds = 0          # winds made or being made: set_var is
+                                 # refused once > 0 (see wind())
 
     @staticmethod
     def _load(func, *args):
@@ -165,16 +166,20 @@ class Grid(_Handle):
         """Replace variable var of snapshot it.  Refused (ValueError) once
         a Wind has been made from this grid: the header forbids changing a
         grid a wind uses, which other threads may be reading."""
-        if self._has_wind:
-            raise ValueError("set_var: this Grid is read-only because a Wind "
-                             "was created from it (a ws_grid must not change "
-                             "once a wind uses it); build a new Grid, e.g. "
-                             "Grid.from_arrays, and make the wind from that")
         a = np.ascontiguousarray(values, dtype=np.float32)
         if a.shape != self.shape:
             raise ValueError("values must have shape %s (nz, ny, nx), got %s"
                              % (self.shape, a.shape))
-        with _pin(self) as h:
+        # The check and the write under the handle lock, which wind() takes
+        # to set _has_wind: a wind made in another thread cannot start
+        # reading the grid half written (the copy calls no Python).
+        with _HANDLES, _pin(self) as h:
+            if self._winds:
+                raise ValueError("set_var: this Grid is read-only because a "
+                                 "Wind was created from it (a ws_grid must "
+                                 "not change once a wind uses it); build a "
+                                 "new Grid, e.g. Grid.from_arrays, and make "
+                                 "the wind from that")
             rc = _L().ws_grid_set_var(
                 h, _enum(GRID_VARS, var, "grid variable"), int(it),
                 a.ctypes.data_as(ctypes.POINTER(ctypes.c_float)))
@@ -250,12 +255,19 @@ class Grid(_Handle):
             o.blend_m = float(blend_m)
         if time_offset_s is not None:
             o.time_offset_s = float(time_offset_s)
-        with _pin(self) as h:
-            w = Wind._create("ws_wind_create_grid", h, ctypes.byref(o),
-                             keep=(self,))
-        # Permanently, not just while w lives: when a wind is freed
-        # depends on the garbage collector.
-        self._has_wind = True
+        # Permanently, not just while w lives (when a wind is freed depends
+        # on the garbage collector), and before the wind exists, under the
+        # lock set_var writes under; undone only if the wind is not made.
+        with _HANDLES:
+            self._winds += 1
+        try:
+            with _pin(self) as h:
+                w = Wind._create("ws_wind_create_grid", h, ctypes.byref(o),
+                                 keep=(self,))
+        except BaseException:
+            with _HANDLES:
+                self._winds -= 1
+            raise
         return w
 
     def __repr__(self):

@@ -232,6 +232,19 @@ def test_set_var_is_refused_once_a_wind_uses_the_grid():
     g.save_buffer()                                # reading is fine
 
 
+def test_a_failed_wind_leaves_the_grid_writable():
+    # wind() marks the grid before the wind exists (so that set_var in
+    # another thread cannot write under a new wind) and unmarks it when
+    # the library refuses the wind
+    g = linear_grid()
+    with pytest.raises(ws.WindshearError):
+        g.wind(blend_m=-1.0)
+    g.set_var("u", 0, g.get_var("u", 0))          # still writable
+    g.wind()
+    with pytest.raises(ValueError, match="wind"):
+        g.set_var("u", 0, g.get_var("u", 0))
+
+
 def test_from_arrays_refuses_mismatched_input():
     z = np.zeros((2, 3, 4))
     # times for snapshots that are not there used to become zero snapshots
