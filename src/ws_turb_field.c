@@ -315,9 +315,11 @@ static ws_status turb_field_sample(const void *impl, double t,
     const turb_field *f = impl;
     double dt = t - f->t0, x[3];
     int i;
-    memset(out, 0, sizeof *out);
-    if (f->zero)
+    if (f->zero) {
+        memset(out, 0, sizeof *out);
         return WS_OK;
+    }
+    /* every field of out is written below: the sums, then dW/dt */
     for (i = 0; i < 3; i++)
         x[i] = pos[i] - f->advect[i] * dt;
 #ifdef WS_FIELD_AVX2

@@ -170,12 +170,12 @@ static void add_sample(ws_wind_sample *restrict acc,
                        const ws_wind_sample *restrict part)
 {
     int i;
-    for (i = 0; i < 3; i++) {
+    for (i = 0; i < 3; i++)
         acc->wind_ned_mps[i] += part->wind_ned_mps[i];
-        acc->dwdt_ned_mps2[i] += part->dwdt_ned_mps2[i];
-    }
     for (i = 0; i < 9; i++)
         acc->grad_ned_ps[i] += part->grad_ned_ps[i];
+    for (i = 0; i < 3; i++)
+        acc->dwdt_ned_mps2[i] += part->dwdt_ned_mps2[i];
 }
 
 static ws_status sum_sample(const void *impl, double t_s, const double pos[3],
