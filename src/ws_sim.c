@@ -355,9 +355,9 @@ static ws_status backward_prepare(ws_sim *s, ws__eom *e, double *wb,
 
 #define WS_RK4_MAX_SUBSTEPS 1000000
 
-/* F_T back on a limit it passed; a rate state (y[13]) that still points
- * outward is zeroed with it, since F_T cannot move that way (the
- * equations hold it there, ws_eom.c).  Level mode keeps y[13] = 0. */
+/* F_T back on a limit it passed; a rate state (thrust_rate_Nps) that still
+ * points outward is zeroed with it, since F_T cannot move that way (the
+ * equations hold it there, ws_eom.c).  Level mode keeps the rate 0. */
 static void clamp_thrust(const ws_aircraft *ac, ws_state *y)
 {
     if (y->thrust_N >= ac->thrust_max_N) {
