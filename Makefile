@@ -237,11 +237,11 @@ test-fortran: $(FTEST) $(FEXAMPLE) $(BUILD)/examples/legacy_host
 	f=$$($(TEST_WRAP) $(abspath $(FEXAMPLE))) && \
 	c=$$($(abspath $(BUILD))/examples/legacy_host) && echo "$$f" && \
 	{ echo "$$f"; echo "$$c"; } | grep -o -- '= *-*[0-9][0-9]*' | tr -d '= ' | \
-	awk '{ v[NR] = $$1 } END { if (NR != 8) { \
-	    print "test-fortran: expected 4 numbers from each example, got " NR; exit 1 } \
-	  for (i = 1; i <= 4; i++) { d = v[i] - v[i + 4]; if (d > 1 || d < -1) { \
+	awk '{ v[NR] = $$1 } END { if (NR != 12) { \
+	    print "test-fortran: expected 6 numbers from each example, got " NR; exit 1 } \
+	  for (i = 1; i <= 6; i++) { d = v[i] - v[i + 6]; if (d > 1 || d < -1) { \
 	    print "test-fortran: legacy_host.f90 differs from legacy_host.c: " \
-	      v[i] " vs " v[i + 4]; exit 1 } } \
+	      v[i] " vs " v[i + 6]; exit 1 } } \
 	  print "legacy_host.f90 prints the numbers of legacy_host.c (to 1 m)" }'
 else
 fortran test-fortran:

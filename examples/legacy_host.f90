@@ -96,7 +96,11 @@ contains
   end function host_wind
 
   ! ---- BEFORE: the old constant-wind loop (longitudinal, Euler method) --
-  subroutine old_loop(final_x, final_h)
+  ! shear = .false.: its one constant wind.  shear = .true.: for the
+  ! comparison only, the along-track wind of host_wind at the aircraft,
+  ! which a loop of this kind can only add to its track.
+  subroutine old_loop(shear, final_x, final_h)
+    logical, intent(in) :: shear
     real(dp), intent(out) :: final_x, final_h
     real(dp) :: u, w, q, theta, x, h, dt, t, Wx, V, alpha, X_, Z_, M_, ud, &
         wd, qd
@@ -117,6 +121,7 @@ contains
       ud = X_ / host_ac%mass - 9.80665_dp * sin(theta) - q * w
       wd = Z_ / host_ac%mass + 9.80665_dp * cos(theta) + q * u
       qd = M_ / host_ac%Iyy
+      if (shear) Wx = 10.0_dp * tanh((x - 2000.0_dp) / 1500.0_dp)  ! host_wind
       u = u + ud * dt
       w = w + wd * dt
       q = q + qd * dt
@@ -131,59 +136,59 @@ contains
 
   ! ---- AFTER: the same loop on libwindshear ---------------------------
   subroutine new_loop(final_x, final_h, status)
-    use windshear                                                  ! [WS]
-    real(dp), intent(out) :: final_x, final_h
-    integer, intent(out) :: status
-    type(ws_sim_config) :: cfg
-    type(ws_aircraft) :: ac
-    type(c_ptr) :: wind, sim
-    type(ws_state) :: x
-    type(ws_controls) :: u
-    type(ws_error) :: err
+    use windshear                                  ! [WS]
+    real(dp), intent(out) :: final_x, final_h      ! [WS]
+    integer, intent(out) :: status                 ! [WS]
+    type(ws_sim_config) :: cfg                     ! [WS]
+    type(ws_aircraft) :: ac                        ! [WS]
+    type(c_ptr) :: wind, sim                       ! [WS]
+    type(ws_state) :: x                            ! [WS]
+    type(ws_controls) :: u                         ! [WS]
+    type(ws_error) :: err                          ! [WS]
     real(dp) :: t
-    integer(c_int32_t) :: rc, rc2
+    integer(c_int32_t) :: rc, rc2                  ! [WS]
 
     call ws_sim_config_init(cfg)                   ! [WS] RK4, Case A
     cfg%density_mode = WS_DENSITY_CONSTANT         ! [WS] as the old host
-    cfg%density_kgpm3 = 1.10_dp
+    cfg%density_kgpm3 = 1.10_dp                    ! [WS]
     call ws_aircraft_generic(ac)                   ! [WS] mass, inertia
-    ac%mass_kg = host_ac%mass
-    ac%Iyy_kgm2 = host_ac%Iyy
-    sim = c_null_ptr
+    ac%mass_kg = host_ac%mass                      ! [WS]
+    ac%Iyy_kgm2 = host_ac%Iyy                      ! [WS]
+    sim = c_null_ptr                               ! [WS]
     rc = ws_wind_create_callback_f(host_wind, c_null_ptr, wind, err) ! [WS]
     if (rc == WS_OK) rc = ws_sim_create(cfg, ac, wind, sim, err)   ! [WS]
-    if (rc /= WS_OK) then
-      write(0, '(a,a)') "libwindshear: ", ws_error_message(err)
-      call ws_wind_free(wind)
-      status = 1
-      return
+    if (rc /= WS_OK) then                          ! [WS]
+      write(0, '(a,a)') "libwindshear: ", ws_error_message(err) ! [WS]
+      call ws_wind_free(wind)                      ! [WS]
+      status = 1                                   ! [WS]
+      return                                       ! [WS]
     end if
     rc = ws_sim_set_force_model_f(sim, host_force, c_loc(host_ac)) ! [WS]
 
     x%time_s = 0                                   ! [WS] SI state
-    x%vel_air_body_mps = [72.0_dp, 0.0_dp, 72.0_dp * tan(4.0_dp * deg)]
-    x%omega_body_radps = 0
-    x%euler_rad = [0.0_dp, 4.0_dp * deg, 0.0_dp]
-    x%pos_ned_m = [0.0_dp, 0.0_dp, -600.0_dp]      ! NED: up is -Z
-    x%thrust_N = host_ac%thrust
-    x%thrust_rate_Nps = 0
-    u = ws_controls(-1.0_dp * deg, 0.0_dp, 0.0_dp, 0.0_dp, host_ac%thrust)
-    rc = ws_sim_set_state(sim, x)
+    x%vel_air_body_mps = [72.0_dp, 0.0_dp, 72.0_dp * tan(4.0_dp * deg)] ! [WS]
+    x%omega_body_radps = 0                         ! [WS]
+    x%euler_rad = [0.0_dp, 4.0_dp * deg, 0.0_dp]   ! [WS]
+    x%pos_ned_m = [0.0_dp, 0.0_dp, -600.0_dp]      ! [WS] NED: up is -Z
+    x%thrust_N = host_ac%thrust                    ! [WS]
+    x%thrust_rate_Nps = 0                          ! [WS]
+    u = ws_controls(-1.0_dp * deg, 0.0_dp, 0.0_dp, 0.0_dp, host_ac%thrust) ! [WS]
+    rc = ws_sim_set_state(sim, x)                  ! [WS]
     t = 0
-    do while (t < 60.0_dp - 1e-9_dp)
+    do while (t < 60.0_dp - 1e-9_dp)               ! [WS]
       rc = ws_step(sim, 0.02_dp, u)                ! [WS] replaces the EOM
-      if (rc /= WS_OK) then
-        write(0, '(a,f0.2,a,a)') "step at t=", t, ": ", ws_sim_errmsg_f(sim)
+      if (rc /= WS_OK) then                        ! [WS]
+        write(0, '(a,f0.2,a,a)') "step at t=", t, ": ", ws_sim_errmsg_f(sim) ! [WS]
         exit
       end if
       t = t + 0.02_dp
     end do
     rc2 = ws_sim_get_state(sim, x)                 ! [WS]
-    final_x = x%pos_ned_m(1)
-    final_h = -x%pos_ned_m(3)
+    final_x = x%pos_ned_m(1)                       ! [WS]
+    final_h = -x%pos_ned_m(3)                      ! [WS]
     call ws_sim_free(sim)                          ! [WS]
-    call ws_wind_free(wind)
-    status = merge(1, 0, rc < 0)
+    call ws_wind_free(wind)                        ! [WS]
+    status = merge(1, 0, rc < 0)                   ! [WS]
   end subroutine new_loop
 
 end module host_model
@@ -192,14 +197,18 @@ end module host_model
 program legacy_host
   use host_model
   implicit none
-  real(dp) :: xo, ho, xn, hn
+  real(dp) :: xo, ho, xs, hs, xn, hn
   integer :: status
-  call old_loop(xo, ho)
+  call old_loop(.false., xo, ho)
+  call old_loop(.true., xs, hs)
   call new_loop(xn, hn, status)
   if (status /= 0) stop 1
   write(*, '(a,i7,a,i5,a)') "old constant-wind loop (10 m/s headwind): x = ", &
       nint(xo), " m, h = ", nint(ho), " m"
+  write(*, '(a,i7,a,i5,a)') "old loop, the shear only in its track:     x = ", &
+      nint(xs), " m, h = ", nint(hs), " m"
   write(*, '(a,i7,a,i5,a)') "libwindshear, headwind -> tailwind shear:  x = ", &
       nint(xn), " m, h = ", nint(hn), " m"
-  write(*, '(a)') "(the shear costs height: the old loop cannot show it)"
+  write(*, '(a)') "(the same shear costs height only in the library's equations: the"
+  write(*, '(a)') " old loop has no term for the wind's change, so it cannot show it)"
 end program legacy_host
