@@ -23,6 +23,7 @@ LIBDIR       ?= $(PREFIX)/lib
 INCLUDEDIR   ?= $(PREFIX)/include
 BINDIR       ?= $(PREFIX)/bin
 PKGCONFIGDIR ?= $(LIBDIR)/pkgconfig
+DATADIR      ?= $(PREFIX)/share/windshear
 PKG_CONFIG   ?= pkg-config
 WITH_CVODE   ?= auto
 WITH_NETCDF  ?= auto
@@ -347,6 +348,7 @@ $(BUILD)/windshear.pc: windshear.pc.in include/windshear.h FORCE
 	@mkdir -p $(dir $@)
 	sed -e 's|@PREFIX@|$(PREFIX)|' -e 's|@LIBDIR@|$(LIBDIR)|' \
 	    -e 's|@INCLUDEDIR@|$(INCLUDEDIR)|' -e 's|@VERSION@|$(VERSION)|' \
+	    -e 's|@DATADIR@|$(DATADIR)|' \
 	    -e 's|@LIBS_PRIVATE@|$(LIBS)|' $< > $@
 
 install: lib tools $(BUILD)/windshear.pc
@@ -359,12 +361,18 @@ install: lib tools $(BUILD)/windshear.pc
 	ln -sf libwindshear.so.$(VERSION) $(DESTDIR)$(LIBDIR)/libwindshear.so
 	install -m 644 $(BUILD)/windshear.pc $(DESTDIR)$(PKGCONFIGDIR)/
 	$(if $(TOOLS),install -m 755 $(TOOLS) $(DESTDIR)$(BINDIR)/)
+	# the bundled SYNTHETIC grids and aircraft files, for the tools' -d and
+	# --aircraft-file (pkg-config --variable=datadir windshear)
+	install -d $(DESTDIR)$(DATADIR)/aircraft
+	install -m 644 data/README.md $(wildcard data/*.wsg) $(DESTDIR)$(DATADIR)/
+	install -m 644 $(wildcard data/aircraft/*.txt) $(DESTDIR)$(DATADIR)/aircraft/
 
 uninstall:
 	rm -f $(DESTDIR)$(INCLUDEDIR)/windshear.h $(DESTDIR)$(INCLUDEDIR)/windshear.f90 \
 	      $(DESTDIR)$(LIBDIR)/libwindshear.* \
 	      $(DESTDIR)$(PKGCONFIGDIR)/windshear.pc \
 	      $(addprefix $(DESTDIR)$(BINDIR)/,$(notdir $(TOOLS)))
+	rm -rf $(DESTDIR)$(DATADIR)
 
 # The link line for a program against build/libwindshear.a:
 #   cc -std=c99 -Iinclude ex.c build/libwindshear.a $(make -s print-libs)

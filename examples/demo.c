@@ -84,8 +84,11 @@ int main(void)
     if (r.left_cone)
         printf("go-around            cone left at %.0f ft; 15 deg: %s, "
                "20 deg: %s\n",
-               r.ga_height_m / FT, ws_outcome_name(r.ga15_outcome),
-               ws_outcome_name(r.ga20_outcome));
+               r.ga_height_m / FT,
+               r.ga15_outcome == WS_OUTCOME_NONE
+                   ? "not flown" : ws_outcome_name(r.ga15_outcome),
+               r.ga20_outcome == WS_OUTCOME_NONE
+                   ? "not flown" : ws_outcome_name(r.ga20_outcome));
     printf("severity             %s (dissertation, measured JAWS data: "
            "severe)\n",
            ws_severity_name(r.severity));

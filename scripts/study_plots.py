@@ -396,7 +396,9 @@ def main():
             fn(a.inp, a.out)
             done += 1
         else:
-            print("skip (no %s; run ws-study)" % f, file=sys.stderr)
+            print("skip (no %s; run ws-study %s)" %
+                  (f, "turb (or full)" if f == "turb.csv" else "all"),
+                  file=sys.stderr)
     if not done:
         print("study_plots.py: nothing plotted: no ws-study CSV in %s "
               "(run build/bin/ws-study all, or pass --in DIR)" % a.inp,

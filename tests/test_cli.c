@@ -786,7 +786,9 @@ static void test_study_outdir_checked_first(void **state)
     snprintf(args, sizeof args, "-d data -o '%s/linear.wsg' time", g_dir);
     expect_tool("ws-study", args, 1, "Not a directory");
     expect_lacks("flights");
-    snprintf(args, sizeof args, "-d data -o '%s/a/b/c' time", g_dir);
+    /* parents are made for -o, but not through a file */
+    snprintf(args, sizeof args, "-d data -o '%s/linear.wsg/b/c' time",
+             g_dir);
     expect_tool("ws-study", args, 1, "cannot create");
     expect_lacks("flights");
     /* the default build/study from a directory without build/: say -o */

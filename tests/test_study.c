@@ -227,6 +227,23 @@ static void tool_rotation_option(void **state)
     assert_int_equal(run_tool("table51 --rotation"), 2);
 }
 
+/* -o DIR is created with its parents (the default build/study is not) */
+static void tool_creates_nested_outdir(void **state)
+{
+    char d[96], args[512], p[160];
+    FILE *f;
+    (void)state;
+    snprintf(d, sizeof d, "/tmp/ws_test_study_nest_%ld", (long)getpid());
+    snprintf(args, sizeof args, "-j 1 --dt 0.1 -o %s/a/b table51", d);
+    assert_int_equal(run_tool(args), 0);
+    snprintf(p, sizeof p, "%s/a/b/table51.csv", d);
+    f = fopen(p, "r");
+    assert_non_null(f);
+    fclose(f);
+    snprintf(args, sizeof args, "rm -rf '%s'", d);
+    assert_int_equal(system(args), 0);
+}
+
 static void tool_usage_errors(void **state)
 {
     (void)state;
@@ -245,6 +262,7 @@ int main(int argc, char **argv)
         cmocka_unit_test(twice_the_gradients_ordering),
         cmocka_unit_test(tool_csv_deterministic_and_complete),
         cmocka_unit_test(tool_rotation_option),
+        cmocka_unit_test(tool_creates_nested_outdir),
         cmocka_unit_test(tool_usage_errors),
     };
     /* $(BUILD)/tests/test_study -> $(BUILD)/bin/ws-study */

@@ -9,7 +9,8 @@
  *          full (all + turb)
  *   -j N         threads, 1..256 (default: all online processors)
  *   -o DIR       CSV output directory (default build/study, relative to
- *                the working directory; created if missing)
+ *                the working directory; created if missing, with its
+ *                parents when given)
  *   -d DIR       data directory (default data)
  *   --seeds N    turbulence seeds per set, 1..1000 (default 4)
  *   --dt S       host frame of every flight, (0, 1] s (default 0.05 s)
@@ -1240,6 +1241,28 @@ static int parse_num(const char *s, double lo, double hi, int lo_open,
     return 0;
 }
 
+/* mkdir -p for a directory given with -o (the default build/study is not
+ * created outside a tree: its parent must exist).  0 or -1 (errno). */
+static int mkdir_parents(const char *dir)
+{
+    char p[1000];
+    size_t i, n = strlen(dir);
+    if (n == 0 || n >= sizeof p) {
+        errno = n ? ENAMETOOLONG : ENOENT;
+        return -1;
+    }
+    memcpy(p, dir, n + 1);
+    for (i = 1; i < n; i++) {
+        if (p[i] != '/')
+            continue;
+        p[i] = '\0';
+        if (mkdir(p, 0777) != 0 && errno != EEXIST)
+            return -1;
+        p[i] = '/';
+    }
+    return 0;
+}
+
 /* The output directory exists (or is made), is a directory and takes a
  * file: checked before anything is flown. */
 static int check_outdir(const char *dir, int given)
@@ -1247,6 +1270,11 @@ static int check_outdir(const char *dir, int given)
     char p[1100], base[1000];
     struct stat sb;
     FILE *fp;
+    if (given && mkdir_parents(dir) != 0) {
+        fprintf(stderr, "ws-study: cannot create %s: %s\n", dir,
+                strerror(errno));
+        return -1;
+    }
     if (mkdir(dir, 0777) != 0 && errno != EEXIST) {
         fprintf(stderr, "ws-study: cannot create %s: %s%s\n", dir,
                 strerror(errno),
