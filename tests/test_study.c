@@ -188,6 +188,41 @@ static void tool_csv_deterministic_and_complete(void **state)
     assert_int_equal(rows, 4);
     free(a);
     free(b);
+    /* run.txt: the same bytes at 1 and 2 threads; names the options, the
+     * files and the synthetic field */
+    snprintf(p1, sizeof p1, "%s/run.txt", d1);
+    snprintf(p2, sizeof p2, "%s/run.txt", d2);
+    a = ws_test_slurp(p1, &n1);
+    b = ws_test_slurp(p2, &n2);
+    assert_non_null(a);
+    assert_non_null(b);
+    assert_int_equal(n1, n2);
+    assert_memory_equal(a, b, n1);
+    assert_non_null(strstr(a, "THE WIND FIELD IS SYNTHETIC"));
+    assert_non_null(strstr(a, "\nstudies: table51\n"));
+    assert_non_null(strstr(a, "\ndt_s: 0.1\n"));
+    assert_non_null(strstr(a, "5AU1847.wsg "));
+    {   /* the hash is of the file's bytes (recomputed here) */
+        size_t nb = 0, k;
+        unsigned long long h = 14695981039346656037ULL;
+        char want[80];
+        unsigned char *g = (unsigned char *)ws_test_slurp("data/5AU1847.wsg",
+                                                          &nb);
+        assert_non_null(g);
+        for (k = 0; k < nb; k++) {
+            h ^= g[k];
+            h *= 1099511628211ULL;
+        }
+        free(g);
+        snprintf(want, sizeof want, "%lu bytes  fnv1a64 %016llx\n",
+                 (unsigned long)nb, h);
+        assert_non_null(strstr(a, want));
+    }
+    assert_non_null(strstr(a, "\nflights: 4 flown, 0 failed\n"));
+    assert_non_null(strstr(a, "\nfiles: table51.csv table51_traj.csv\n"));
+    assert_null(strstr(a, "DIAGNOSTIC"));
+    free(a);
+    free(b);
     snprintf(args, sizeof args, "rm -rf '%s' '%s'", d1, d2);
     assert_int_equal(system(args), 0);
 }

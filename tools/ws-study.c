@@ -33,7 +33,10 @@
  * names say: _ft, _kt, _fpm, _deg; the end-of-flight time and position in
  * s and m; no duplicate SI columns; the list is in doc/scenarios.md) and,
  * where a figure shows time histories, <study>_traj.csv (every 5th frame,
- * 0.25 s; SI columns named by ws_traj_column_name).
+ * 0.25 s; SI columns named by ws_traj_column_name).  run.txt records
+ * what made them: version, studies, dt, seeds, rotation, diagnostic
+ * scales, the data files' sizes and FNV-1a hashes (or --synth), the
+ * files written, and that the field is synthetic.
  * Each file is written to <name>.tmp (or <name>.1.tmp ... if a file of
  * that name exists: never touched) and renamed when complete.  The plots
  * are drawn by scripts/study_plots.py from those files.  Definitions and
@@ -92,6 +95,8 @@ typedef struct ctx {
     long n_failed;             /* flights with an error status or outcome
                                   "failed" (exit status 1) */
     long n_out_failed;         /* output files not written (exit 1) */
+    char written[48][40];      /* files written (for run.txt) */
+    int n_written;
 } ctx;
 
 typedef struct flight {
@@ -304,7 +309,121 @@ static void out_close(ctx *c, outf *o)
                 strerror(e));
         remove(o->tmp);
         c->n_out_failed++;
+    } else if (c->n_written < (int)(sizeof c->written / sizeof c->written[0])) {
+        const char *b = strrchr(o->path, '/');
+        size_t len;
+        b = b ? b + 1 : o->path;
+        len = strlen(b);   /* our own names: always short */
+        if (len < sizeof c->written[0])
+            memcpy(c->written[c->n_written++], b, len + 1);
     }
+}
+
+/* FNV-1a (64 bit) of a file's bytes: names the exact data a run read.
+ * 0 and errno set when the file cannot be read. */
+static uint64_t file_fnv1a(const char *path, long *nbytes)
+{
+    uint64_t h = 14695981039346656037ULL;
+    unsigned char buf[65536];
+    size_t n, i;
+    long total = 0;
+    FILE *fp = fopen(path, "rb");
+    if (!fp)
+        return 0;
+    while ((n = fread(buf, 1, sizeof buf, fp)) > 0) {
+        for (i = 0; i < n; i++) {
+            h ^= buf[i];
+            h *= 1099511628211ULL;
+        }
+        total += (long)n;
+    }
+    if (ferror(fp))
+        h = 0;
+    fclose(fp);
+    *nbytes = total;
+    return h;
+}
+
+/* The shortest %g form of x that reads back as x. */
+static void fmt_exact(char *buf, size_t n, double x)
+{
+    int prec;
+    for (prec = 6; prec < 17; prec++) {
+        snprintf(buf, n, "%.*g", prec, x);
+        if (strtod(buf, NULL) == x)
+            return;
+    }
+    snprintf(buf, n, "%.17g", x);
+}
+
+/* run.txt: what produced the CSVs next to it (the options that change
+ * the numbers, the library version, the data files' sizes and hashes),
+ * and the caveat that the field is synthetic.  Nothing that varies
+ * between identical runs (no thread count, time or host), so -j 1 and
+ * -j 2 give the same directory, byte for byte. */
+static void write_run_txt(ctx *c, const char *const *studies, int nstudy,
+                          const char *const *files)
+{
+    outf o;
+    char num[3][32];
+    int i;
+    errno = 0;
+    if (out_open(c, &o, "run.txt") != 0)
+        return;
+    fprintf(o.fp,
+            "ws-study run, libwindshear %s\n"
+            "THE WIND FIELD IS SYNTHETIC: analytic cells sampled on the "
+            "JAWS grid\n(doc/theory-wind-models.md), not the JAWS "
+            "measurements. Compare with\nChang (1985) in kind only.\n\n",
+            ws_version_string());
+    fprintf(o.fp, "studies:");
+    for (i = 0; i < nstudy; i++)
+        fprintf(o.fp, " %s", studies[i]);
+    fmt_exact(num[0], sizeof num[0], c->dt);
+    fprintf(o.fp, "\ndt_s: %s\nturbulence seeds per set: %d\n", num[0],
+            c->seeds);
+    fprintf(o.fp, "rotation: %s\n",
+            c->rotation == WS_ROTATION_SPANWISE ? "spanwise (every case "
+                                                  "with rotation on)"
+            : c->rotation == WS_ROTATION_NONE   ? "none (every flight)"
+            : c->rotation == WS_ROTATION_HALF_CURL
+                ? "half-curl (every case with rotation on)"
+                : "each study's case (half-curl where on)");
+    if (c->field_scale != 1.0 || c->w_scale != 1.0
+        || c->thrust_scale != 1.0) {
+        fmt_exact(num[0], sizeof num[0], c->field_scale);
+        fmt_exact(num[1], sizeof num[1], c->w_scale);
+        fmt_exact(num[2], sizeof num[2], c->thrust_scale);
+        fprintf(o.fp, "DIAGNOSTIC RUN, not study results: field scale "
+                "%s, w scale %s, PA thrust scale %s\n", num[0], num[1],
+                num[2]);
+    }
+    if (c->synth) {
+        fprintf(o.fp, "grids: --synth (ws_jaws_synth, Q16 round trip)\n");
+    } else {
+        fprintf(o.fp, "grids: -d %s\n", c->datadir);
+        for (i = 0; i < 5; i++) {
+            char p[1024];
+            long nb = 0;
+            uint64_t h;
+            snprintf(p, sizeof p, "%s/%s", c->datadir, files[i]);
+            errno = 0;
+            h = file_fnv1a(p, &nb);
+            if (h)
+                fprintf(o.fp, "  %-26s %9ld bytes  fnv1a64 %016llx\n",
+                        files[i], nb, (unsigned long long)h);
+            else
+                fprintf(o.fp, "  %-26s (not readable now: %s)\n", files[i],
+                        strerror(errno ? errno : EIO));
+        }
+    }
+    fprintf(o.fp, "flights: %ld flown, %ld failed\nfiles:", c->n_flown,
+            c->n_failed);
+    for (i = 0; i < c->n_written; i++)
+        fprintf(o.fp, " %s", c->written[i]);
+    fprintf(o.fp, "%s\n", c->n_out_failed ? " (and some not written: see "
+                                            "stderr)" : "");
+    out_close(c, &o);
 }
 
 static void csv_header(FILE *fp)
@@ -1116,11 +1235,13 @@ static ws_status synth_grid(const char *snap, ws_grid **out, ws_error *e)
     return st;
 }
 
+static const char *const FIELD_FILES[5] = {
+    "5AU1845.wsg", "5AU1847.wsg", "5AU1850.wsg", "5AU1852.wsg",
+    "jaws_synthetic_4snap.wsg"};
+
 static void load_fields(ctx *c)
 {
-    static const char *files[5] = {"5AU1845.wsg", "5AU1847.wsg",
-                                   "5AU1850.wsg", "5AU1852.wsg",
-                                   "jaws_synthetic_4snap.wsg"};
+    const char *const *files = FIELD_FILES;
     ws_grid_wind_opts o;
     ws_error e;
     int i;
@@ -1425,6 +1546,7 @@ int main(int argc, char **argv)
         if (full || !strcmp(s, "turb"))
             study_turb(&c);
     }
+    write_run_txt(&c, studies, nstudy, FIELD_FILES);
     printf("\nws-study: %ld flights in %.2f s of sweeps, %.2f s wall in "
            "total\n", c.n_flown, c.wall_s, now_s() - t0);
     for (i = 0; i < 5; i++) {
