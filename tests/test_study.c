@@ -148,12 +148,30 @@ static int run_tool(const char *args)
     return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
 }
 
+/* NAME in directories D1 and D2: present and the same bytes; returns
+ * D1's copy (NUL-terminated, caller frees). */
+static char *same_file_in_both(const char *d1, const char *d2,
+                               const char *name)
+{
+    char p1[128], p2[128];
+    size_t n1 = 0, n2 = 0;
+    char *a, *b;
+    snprintf(p1, sizeof p1, "%s/%s", d1, name);
+    snprintf(p2, sizeof p2, "%s/%s", d2, name);
+    a = ws_test_slurp(p1, &n1);
+    b = ws_test_slurp(p2, &n2);
+    assert_non_null(a);
+    assert_non_null(b);
+    assert_int_equal(n1, n2);
+    assert_memory_equal(a, b, n1);
+    free(b);
+    return a;
+}
 
 static void tool_csv_deterministic_and_complete(void **state)
 {
-    char d1[64], d2[64], args[512], p1[128], p2[128];
-    size_t n1 = 0, n2 = 0;
-    char *a, *b, *line;
+    char d1[64], d2[64], args[512];
+    char *a, *line;
     int rows = 0;
     static const char *paths[4] = {"AB", "YZ", "CD", "GH"};
     (void)state;
@@ -163,14 +181,7 @@ static void tool_csv_deterministic_and_complete(void **state)
     assert_int_equal(run_tool(args), 0);
     snprintf(args, sizeof args, "-j 2 --dt 0.1 -o %s table51", d2);
     assert_int_equal(run_tool(args), 0);
-    snprintf(p1, sizeof p1, "%s/table51.csv", d1);
-    snprintf(p2, sizeof p2, "%s/table51.csv", d2);
-    a = ws_test_slurp(p1, &n1);
-    b = ws_test_slurp(p2, &n2);
-    assert_non_null(a);
-    assert_non_null(b);
-    assert_int_equal(n1, n2);
-    assert_memory_equal(a, b, n1);
+    a = same_file_in_both(d1, d2, "table51.csv");
     /* header + one row per Table 5.1 path, in order, with a defined class */
     line = strtok(a, "\n");
     assert_non_null(line);
@@ -187,17 +198,9 @@ static void tool_csv_deterministic_and_complete(void **state)
     }
     assert_int_equal(rows, 4);
     free(a);
-    free(b);
     /* run.txt: the same bytes at 1 and 2 threads; names the options, the
      * files and the synthetic field */
-    snprintf(p1, sizeof p1, "%s/run.txt", d1);
-    snprintf(p2, sizeof p2, "%s/run.txt", d2);
-    a = ws_test_slurp(p1, &n1);
-    b = ws_test_slurp(p2, &n2);
-    assert_non_null(a);
-    assert_non_null(b);
-    assert_int_equal(n1, n2);
-    assert_memory_equal(a, b, n1);
+    a = same_file_in_both(d1, d2, "run.txt");
     assert_non_null(strstr(a, "THE WIND FIELD IS SYNTHETIC"));
     assert_non_null(strstr(a, "\nstudies: table51\n"));
     assert_non_null(strstr(a, "\ndt_s: 0.1\n"));
@@ -222,7 +225,6 @@ static void tool_csv_deterministic_and_complete(void **state)
     assert_non_null(strstr(a, "\nfiles: table51.csv table51_traj.csv\n"));
     assert_null(strstr(a, "DIAGNOSTIC"));
     free(a);
-    free(b);
     snprintf(args, sizeof args, "rm -rf '%s' '%s'", d1, d2);
     assert_int_equal(system(args), 0);
 }
