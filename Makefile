@@ -304,11 +304,14 @@ test-python: $(SHARED)
 
 # test-fortran too (skipped without gfortran): a Fortran mirror smaller than
 # the C struct would show up as a stack-buffer overflow here.
-ASAN_FLAGS := -O1 -g -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer
+# float-cast-overflow is not in GCC's "undefined": a NaN or huge double
+# converted to an integer (a grid or table index) is UB all the same.
+ASAN_SAN := address,undefined,float-cast-overflow
+ASAN_FLAGS := -O1 -g -fsanitize=$(ASAN_SAN) -fno-sanitize-recover=all -fno-omit-frame-pointer
 asan:
 	@$(MAKE) --no-print-directory BUILD=build-asan \
 	  CFLAGS="$(ASAN_FLAGS)" FFLAGS="$(ASAN_FLAGS)" \
-	  LDFLAGS="-fsanitize=address,undefined" test-c test-fortran
+	  LDFLAGS="-fsanitize=$(ASAN_SAN)" test-c test-fortran
 
 # ThreadSanitizer over the programs that run sims on several threads (the
 # sweep's pool, ws-study -j 2): one handle per thread and read-only

@@ -102,13 +102,19 @@ extern "C" {
  * refuses more than WS_SCENARIO_MAX_STEPS frames per flight (new macro);
  * the built-in model is inlined into the equations (about 15 % faster RK4
  * step, results unchanged bit for bit).
+ * 0.2.4 (same ABI): input that used to slip through is refused:
+ * ws_grid_create no longer wraps its node count (a SIGFPE); ws_turb_gusts_at
+ * and a MIL turbulence sample whose track coordinate overflows are
+ * WS_E_NONFINITE (were WS_OK with NaN); ws_shear_terms_at checks its sample
+ * and terms (WS_E_NONFINITE); ws_autopilot_update refuses a negative
+ * thrust_min_N; a takeoff spec needs initial_speed_mps >= 0.01 m/s.
  * ---------------------------------------------------------------------- */
 #define WS_VERSION_MAJOR 0
 #define WS_VERSION_MINOR 2
-#define WS_VERSION_PATCH 3
+#define WS_VERSION_PATCH 4
 #define WS_VERSION_NUMBER \
     (WS_VERSION_MAJOR * 10000 + WS_VERSION_MINOR * 100 + WS_VERSION_PATCH)
-#define WS_VERSION_STRING "0.2.3"
+#define WS_VERSION_STRING "0.2.4"
 
 WS_API int32_t ws_version_number(void);       /* == WS_VERSION_NUMBER */
 WS_API const char *ws_version_string(void);   /* static, never NULL */
@@ -993,6 +999,9 @@ WS_API ws_status ws_shear_terms_at(const ws_wind *wind,
                                    const double euler_rad[3],
                                    const double omega_body_radps[3],
                                    ws_shear_terms *out);
+/* ws_shear_terms_at: WS_E_NULL, a cfg error, WS_E_NONFINITE for a
+ * non-finite input or any non-finite term (a field overflowing at extreme
+ * input), or the wind's own error; *out untouched on any error. */
 
 /* Direction cosine matrix L_BE (Eq. 2.4, corrected), row-major: a vector's
  * body components are L_BE times its earth components.  NULL: no-op. */
@@ -1118,7 +1127,8 @@ typedef struct ws_turb_params {
                                    field (TRACK; e.g. the mean wind).
                                    Only its along-track part is used:
                                    the field varies along x_P alone     */
-    double airspeed_mps;        /* > 0; the xi rate in the TIME clock   */
+    double airspeed_mps;        /* > 0; the xi rate in the TIME clock
+                                   (checked, and used, only there)      */
     double t0_s;                /* time origin                          */
     double period_m;            /* realisation period along xi (65536) */
     double spacing_m;           /* node spacing; 0 = automatic
@@ -1164,7 +1174,9 @@ WS_API ws_status ws_turb_get_info(const ws_wind *wind, ws_turb_info *out);
 
 /* The six gusts in PATH axes at (t, pos): out[0..2] = u_g, v_g, w_g (m/s),
  * out[3..5] = p_g, q_g, r_g (rad/s, MIL-F-8785C signs as above).
- * WS_E_INVALID if wind is not a MIL turbulence wind. */
+ * WS_E_INVALID if wind is not a MIL turbulence wind; WS_E_NONFINITE for a
+ * non-finite t or position, or one whose track coordinate overflows (out
+ * untouched). */
 WS_API ws_status ws_turb_gusts_at(const ws_wind *wind, double t_s,
                                   const double pos_ned_m[3],
                                   double out_gusts[6]);
@@ -1526,7 +1538,8 @@ WS_API void ws_autopilot_reset(ws_autopilot *ap);
  * bounded so that the lagged engine (Eq. 4.10-4.11) approaches, but does
  * not overshoot, thrust_min_N/thrust_max_N.  Updates the internal state.
  * Errors (ap and *out unchanged): WS_E_NULL; WS_E_VERSION (struct_size);
- * WS_E_RANGE (dt_s not > 0; crossed or negative limits, engine_tau_s not
+ * WS_E_RANGE (dt_s not > 0; crossed limits, a negative aileron or rudder
+ * limit or thrust_min_N (as ws_aircraft_check), engine_tau_s not
  * > 0, theta_cmd_rate < 0, a sense not +-1); WS_E_NONFINITE (a NaN or Inf
  * input or autopilot field, or a control or internal value that overflows
  * with finite but extreme numbers); WS_E_OPTION (an unknown mode). */
@@ -1715,8 +1728,9 @@ typedef struct ws_scenario_spec {
                                  struct_size == 0 at create time         */
     double ref_ground_run_m;  /* 5000 ft (Fig. 5.4 reference)             */
     double ref_climb_rad;     /* 10 deg (Fig. 5.4 reference)              */
-    double initial_speed_mps; /* ground speed at brake release (> 0: the
-                                 equations need V > 0) (1 m/s)            */
+    double initial_speed_mps; /* ground speed at brake release, >= 0.01
+                                 m/s: the equations need an air speed
+                                 (1 m/s); see ws_scenario_run        */
     double thrust_law_speed_mps; /* thrust law to this airspeed, then held
                                     (65 kt); if the engines are not yet
                                     within 1 % of the roll's limit then
@@ -1834,8 +1848,10 @@ WS_API void ws_scenario_free(ws_scenario *sc);   /* NULL is a no-op */
 /* Fly: the primary flight and, for an approach with classify = 1 that
  * left the cone, the 15 deg and (if that ends on the ground) 20 deg
  * go-around re-runs.  WS_OK when the flights ran to an outcome (whatever
- * it is); errors only for misuse or memory.  May be called again (runs
- * afresh). */
+ * it is); errors for misuse or memory, and one for a flight that cannot
+ * start: WS_E_RANGE for a takeoff whose air speed at brake release is
+ * under 1 mm/s (a tailwind equal to initial_speed_mps), with the reason
+ * in ws_scenario_errmsg.  May be called again (runs afresh). */
 WS_API ws_status ws_scenario_run(ws_scenario *sc);
 WS_API ws_status ws_scenario_get_results(const ws_scenario *sc,
                                          ws_scenario_results *out);

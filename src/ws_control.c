@@ -227,6 +227,7 @@ static ws_status check_autopilot(const ws_autopilot *ap)
         return WS_E_NONFINITE;
     if (!(ap->elevator_min_rad <= ap->elevator_max_rad)
         || !(ap->aileron_max_rad >= 0.0) || !(ap->rudder_max_rad >= 0.0)
+        || !(ap->thrust_min_N >= 0.0) /* as ws_aircraft_check */
         || !(ap->thrust_min_N <= ap->thrust_max_N)
         || !(ap->engine_tau_s > 0.0) || !(ap->theta_cmd_rate_radps >= 0.0)
         || fabs(ap->sense_elevator) != 1.0 || fabs(ap->sense_aileron) != 1.0

@@ -39,11 +39,13 @@ ws_status ws__grid_check_desc(const ws_grid_desc *d, size_t *nnode,
                              "n%c = %ld: a grid needs at least 2 nodes per "
                              "axis",
                              axis[k], (long)n[k]);
-        nodes *= (uint64_t)n[k]; /* < 2^93 cannot happen: checked below */
-        if (nodes > ((uint64_t)1 << 40))
+        /* checked before the product: 2^40 nodes times an axis of up
+         * to 2^31 would wrap a uint64_t (to 0 for 2^20 x 2^20 x 2^24) */
+        if ((uint64_t)n[k] > (((uint64_t)1 << 40) / nodes))
             return ws__error(err, WS_E_RANGE,
                              "grid node count overflows (more than 2^40 "
                              "nodes)");
+        nodes *= (uint64_t)n[k];
     }
     if (d->nt < 1)
         return ws__error(err, WS_E_RANGE, "nt = %ld: need at least one "

@@ -461,7 +461,7 @@ static ws_status check_spec(const ws_scenario_spec *s, ws_error *err)
                              "go-around pitch outside (0, 45 deg)");
     } else {
         if (!(s->ref_climb_rad > 0.0 && s->ref_climb_rad < 30.0 * DEG) ||
-            !(s->ref_ground_run_m > 0.0) || !(s->initial_speed_mps > 0.0) ||
+            !(s->ref_ground_run_m > 0.0) || !(s->initial_speed_mps >= 0.01) ||
             !(s->thrust_law_speed_mps > 0.0) ||
             !(s->rotate_speed_mps > s->initial_speed_mps) ||
             !(s->rotate_pitch_rad > 0.0 && s->rotate_pitch_rad < 30.0 * DEG) ||

@@ -621,6 +621,20 @@ ws_status ws_shear_terms_at(const ws_wind *wind, const ws_sim_config *cfg,
         r.omega_wind_ned_radps[i] = rot ? sk.omega_wind_ned[i] : 0.0;
         r.omega_wind_body_radps[i] = rot ? sk.omega_wind_body[i] : 0.0;
     }
+    /* The internal sample skips the public calls' finiteness check (the
+     * equations check their derivatives instead), so check here: a field
+     * that overflows at extreme but finite input, or a finite gradient
+     * too large for the products, is an error, not WS_OK full of NaN. */
+    if (!ws__all_finite(r.wind.wind_ned_mps, 3) ||
+        !ws__all_finite(r.wind.grad_ned_ps, 9) ||
+        !ws__all_finite(r.wind.dwdt_ned_mps2, 3) ||
+        !ws__all_finite(r.wind_body_mps, 3) ||
+        !ws__all_finite(r.wind_dot_body_mps2, 3) ||
+        !ws__all_finite(r.wind_dot_ned_mps2, 3) ||
+        !ws__all_finite(r.omega_wind_ned_radps, 3) ||
+        !ws__all_finite(r.omega_wind_body_radps, 3) ||
+        !ws__all_finite(r.vel_inertial_ned_mps, 3))
+        return WS_E_NONFINITE;
     *out = r;
     return WS_OK;
 }

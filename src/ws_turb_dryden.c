@@ -272,11 +272,15 @@ static double turb_xi(const turb_mil *m, double t, const double pos[3])
     }
 }
 
-/* Gusts (path axes) and along-track derivatives d[3] at xi. */
-static void turb_eval(const turb_mil *m, double xi, double g[6], double d[3])
+/* Gusts (path axes) and along-track derivatives d[3] at xi.  0, or -1
+ * when xi is not finite (t or the position far enough out that the
+ * track coordinate overflows): nothing written then. */
+static int turb_eval(const turb_mil *m, double xi, double g[6], double d[3])
 {
     double s = xi * m->inv_dx;
     int64_t is;
+    if (!isfinite(s))
+        return -1; /* fmod would give NaN, and NaN has no int64_t */
     if (!(fabs(s) < 4.0e18)) /* keep the integer conversion defined */
         s = fmod(s, (double)m->n);
     is = (int64_t)s; /* floor without a libm call */
@@ -309,6 +313,7 @@ static void turb_eval(const turb_mil *m, double xi, double g[6], double d[3])
                m->dx * (h10 * a[N_CH + c] + h11 * b[N_CH + c]);
     for (c = 0; c < 3; c++)
         d[c] = e00 * (a[c] - b[c]) + e10 * a[N_CH + c] + e11 * b[N_CH + c];
+    return 0;
 }
 
 static ws_status turb_mil_sample(const void *impl, double t,
@@ -322,7 +327,8 @@ static ws_status turb_mil_sample(const void *impl, double t,
     memset(out, 0, sizeof *out);
     if (m->zero)
         return WS_OK;
-    turb_eval(m, turb_xi(m, t, pos), g, d);
+    if (turb_eval(m, turb_xi(m, t, pos), g, d) != 0)
+        return WS_E_NONFINITE;
     /* path-axis gradient: half curl = (p_g, -q_g, -r_g), column x = d,
      * trace 0 (doc/theory-turbulence.md, "gradient") */
     G[0] = d[0];
@@ -724,7 +730,9 @@ ws_status ws_turb_gusts_at(const ws_wind *wind, double t_s,
         memset(out_gusts, 0, 6 * sizeof *out_gusts);
         return WS_OK;
     }
-    turb_eval(m, turb_xi(m, t_s, pos_ned_m), g, d);
+    if (turb_eval(m, turb_xi(m, t_s, pos_ned_m), g, d) != 0 ||
+        !ws__all_finite(g, 6))
+        return WS_E_NONFINITE;
     memcpy(out_gusts, g, sizeof g);
     return WS_OK;
 }

@@ -438,7 +438,7 @@ static void test_autopilot_fields_checked(void **state)
     {
         /* each ordering or sign rule on its own */
         int k;
-        for (k = 0; k < 9; k++) {
+        for (k = 0; k < 10; k++) {
             ap = base;
             switch (k) {
             case 0: ap.elevator_min_rad = ap.elevator_max_rad + 0.01; break;
@@ -449,6 +449,7 @@ static void test_autopilot_fields_checked(void **state)
             case 5: ap.theta_cmd_rate_radps = -0.05; break;
             case 6: ap.sense_elevator = 0.5; break;
             case 7: ap.sense_aileron = 0.0; break;
+            case 8: ap.thrust_min_N = -1e6; break;
             default: ap.sense_rudder = 2.0; break;
             }
             keep = ap;

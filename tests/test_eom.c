@@ -1251,6 +1251,38 @@ static void wind_error_comes_first(void **st)
     ws_wind_free(wind);
 }
 
+/* A finite wind whose gradient is too large for the products: the
+ * shear terms overflow.  ws_shear_terms_at says so instead of WS_OK with
+ * Inf; ws_derivatives already refuses it (its derivative check). */
+static int huge_gradient(void *ud, double t, const double X[3],
+                         ws_wind_sample *o)
+{
+    (void)ud;
+    (void)t;
+    (void)X;
+    memset(o, 0, sizeof *o);
+    o->grad_ned_ps[0] = 1e307; /* dWx/dX, times u = 70 m/s: Inf */
+    return 0;
+}
+
+static void shear_terms_refuse_overflow(void **st)
+{
+    ws_wind *wind;
+    ws_state x;
+    ws_shear_terms sh, sh0;
+    (void)st;
+    ws_assert_ok(ws_wind_create_callback(huge_gradient, NULL, &wind, NULL));
+    initial_state(&x);
+    memset(&sh, 0x5a, sizeof sh);
+    sh0 = sh;
+    assert_int_equal(ws_shear_terms_at(wind, NULL, 0.0, x.pos_ned_m,
+                                       x.vel_air_body_mps, x.euler_rad,
+                                       x.omega_body_radps, &sh),
+                     WS_E_NONFINITE);
+    assert_memory_equal(&sh, &sh0, sizeof sh);
+    ws_wind_free(wind);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -1270,6 +1302,7 @@ int main(void)
         cmocka_unit_test(spanwise_gradient_of_vertical_wind),
         cmocka_unit_test(rotation_option_values),
         cmocka_unit_test(wind_error_comes_first),
+        cmocka_unit_test(shear_terms_refuse_overflow),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -160,6 +160,15 @@ static void test_create_errors(void **state)
     d.nx = d.ny = d.nz = 1 << 20; /* 2^60 nodes */
     expect_create(&d, T2, WS_E_RANGE);
     small_desc(&d);
+    d.nx = d.ny = 1 << 20;
+    d.nz = 1 << 24; /* exactly 2^64: a product taken first wraps to 0 */
+    d.nt = 1;
+    expect_create(&d, T2, WS_E_RANGE);
+    small_desc(&d);
+    d.nx = d.ny = 1 << 20;
+    d.nz = 2; /* 2^41 nodes: one past the limit, after two axes at it */
+    expect_create(&d, T2, WS_E_RANGE);
+    small_desc(&d);
     d.nx = d.ny = 1 << 15;
     d.nz = 1 << 9; /* 2^39 nodes, then x 2^31 snapshots overflows */
     d.nt = INT32_MAX;

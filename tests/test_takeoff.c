@@ -375,6 +375,36 @@ static void test_errors(void **state)
     s.takeoff_thrust_max_ratio = 1.5;
     assert_int_equal(ws_scenario_create(&s, &ac, NULL, &sc, &err),
                      WS_E_RANGE);
+    /* the equations need an air speed at brake release */
+    ws_scenario_spec_init(&s, WS_PHASE_TAKEOFF);
+    s.initial_speed_mps = 1e-300;
+    assert_int_equal(ws_scenario_create(&s, &ac, NULL, &sc, &err),
+                     WS_E_RANGE);
+    ws_scenario_spec_init(&s, WS_PHASE_TAKEOFF);
+    s.initial_speed_mps = 0.005;
+    assert_int_equal(ws_scenario_create(&s, &ac, NULL, &sc, &err),
+                     WS_E_RANGE);
+    /* ... which a tailwind equal to the ground speed takes away: run
+     * says so (the header's one non-misuse error) */
+    {
+        ws_wind *w;
+        double e[3];
+        ws_scenario_spec_init(&s, WS_PHASE_TAKEOFF);
+        /* along the runway, as in test_tailwind_start below */
+        e[0] = s.initial_speed_mps *
+               cos(0.5 * 3.14159265358979 + s.path.heading_rad);
+        e[1] = s.initial_speed_mps *
+               sin(0.5 * 3.14159265358979 + s.path.heading_rad);
+        e[2] = 0.0;
+        ws_assert_ok(ws_wind_create_constant(e, &w, NULL));
+        if (ws_scenario_create(&s, &ac, w, &sc, &err) != WS_OK)
+            fail_msg("create: %s", err.message);
+        assert_int_equal(ws_scenario_run(sc), WS_E_RANGE);
+        assert_non_null(strstr(ws_scenario_errmsg(sc), "airspeed"));
+        ws_scenario_free(sc);
+        sc = NULL;
+        ws_wind_free(w);
+    }
     /* the EJ has no Table 4.2 takeoff column */
     ws_scenario_spec_init(&s, WS_PHASE_TAKEOFF);
     ws_assert_ok(ws_aircraft_builtin("EJ", &ac, &err));

@@ -278,6 +278,37 @@ static void test_errors(void **st)
     assert_int_equal(ws_turb_gusts_at(c, 0, pos, g), WS_E_INVALID);
     assert_int_equal(ws_turb_get_info(c, &info), WS_E_INVALID);
     ws_wind_free(c);
+    /* finite t and speed whose track coordinate overflows (1e300 m/s x
+     * 1e10 s): an error from every entry point, out untouched, and no NaN
+     * reaching the integer index (UBSan's float-cast-overflow) */
+    {
+        ws_wind *w2;
+        ws_wind_sample ws, ws0;
+        ws_shear_terms sh, sh0;
+        double g0[6], far[3] = {0.0, 0.0, -300.0};
+        const double v[3] = {70.0, 0.0, 0.0}, z3[3] = {0.0, 0.0, 0.0};
+        ws_turb_params_init(&p);
+        p.clock = WS_TURB_CLOCK_TIME;
+        p.airspeed_mps = 1e300;
+        ws_assert_ok(ws_wind_create_turb_mil(&p, &w2, NULL));
+        memset(g, 0x5a, sizeof g);
+        memcpy(g0, g, sizeof g);
+        memset(&ws, 0x5a, sizeof ws);
+        ws0 = ws;
+        memset(&sh, 0x5a, sizeof sh);
+        sh0 = sh;
+        assert_int_equal(ws_turb_gusts_at(w2, 1e10, far, g), WS_E_NONFINITE);
+        assert_memory_equal(g, g0, sizeof g);
+        assert_int_equal(ws_wind_sample_at(w2, 1e10, far, &ws),
+                         WS_E_NONFINITE);
+        assert_memory_equal(&ws, &ws0, sizeof ws);
+        assert_int_equal(ws_shear_terms_at(w2, NULL, 1e10, far, v, z3, z3,
+                                           &sh), WS_E_NONFINITE);
+        assert_memory_equal(&sh, &sh0, sizeof sh);
+        /* and at a sane time the same wind samples */
+        ws_assert_ok(ws_turb_gusts_at(w2, 0.0, far, g));
+        ws_wind_free(w2);
+    }
 }
 
 /* ---- exactness: zero intensity, seeds, frame rates ------------------- */
