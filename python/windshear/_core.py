@@ -2,13 +2,14 @@
 ctypes helpers, the state vector, controls, aircraft and configuration,
 and the handle base class."""
 import ctypes
+import os
 import threading
 
 import numpy as np
 
 from . import _lib
 from ._lib import (STATUS, STATUS_NAME, STATE_NAMES, WS_NSTATE, UNITS,
-                   ws_state, ws_controls, ws_error)
+                   ws_state, ws_controls, ws_error, check_int)
 
 
 __version__ = "0.2.4"   # = WS_VERSION_STRING of the header it binds
@@ -37,6 +38,59 @@ class WindshearError(Exception):
         where = "%s: " % func if func else ""
         super().__init__("%s%s (%s, %d)" % (where, self.message, self.name,
                                             self.code))
+
+    def __reduce__(self):
+        # pickled with its own arguments (a ProcessPoolExecutor worker's
+        # error reaches the parent as itself, not as BrokenProcessPool)
+        return (type(self), (self.code, self.message, self.func))
+
+
+def _i32(v, what):
+    """An int32_t argument: integral and in range, else TypeError or
+    ValueError (ctypes would wrap 2**32 + 1 to 1, int() cut 1.9 to 1)."""
+    return check_int(v, what=what)
+
+
+def _want(obj, cls, what, none_ok=True):
+    """obj if it is a cls (or None when none_ok), else TypeError: a Grid
+    passed where a Wind is wanted would reach the library as the wrong
+    kind of object."""
+    if obj is None and none_ok:
+        return obj
+    if not isinstance(obj, cls):
+        raise TypeError("%s must be a %s%s, not %s" % (
+            what, cls.__name__, " or None" if none_ok else "",
+            type(obj).__name__))
+    return obj
+
+
+def _cstr(s, what):
+    """A name for the library (str or bytes) as NUL-free bytes."""
+    if isinstance(s, str):
+        b = s.encode()
+    elif isinstance(s, (bytes, bytearray)):
+        b = bytes(s)
+    else:
+        raise TypeError("%s must be str or bytes, not %s" %
+                        (what, type(s).__name__))
+    if b"\0" in b:
+        raise ValueError("%s contains a NUL character: %r" % (what, s))
+    return b
+
+
+def _cpath(p, what="path"):
+    """A file path (str, bytes or os.PathLike) as NUL-free bytes in the
+    file system's encoding (os.fsencode: any name the OS can hold)."""
+    if p is None:
+        raise TypeError("%s must be a path, not None" % what)
+    try:
+        b = os.fsencode(os.fspath(p))
+    except TypeError:
+        raise TypeError("%s must be str, bytes or os.PathLike, not %s" %
+                        (what, type(p).__name__)) from None
+    if b"\0" in b:
+        raise ValueError("%s contains a NUL character: %r" % (what, p))
+    return b
 
 
 def _msg_from_err(err):
@@ -70,6 +124,11 @@ def _raise_status(rc, message, func):
     _callback.error = None
     if rc == STATUS["WS_E_CALLBACK"] and stored is not None:
         what, e = stored
+        if not isinstance(e, Exception):
+            # Ctrl-C or sys.exit() in a callback: the library has unwound
+            # cleanly; raise it as itself, not as a library error a study
+            # loop's `except WindshearError` would swallow
+            raise e
         raise WindshearError(rc, "%s (%s raised %s: %s)" % (
             message or strerror(rc), what, type(e).__name__, e), func) from e
     raise WindshearError(rc, message, func)
@@ -88,7 +147,7 @@ NETCDF_LOCK = threading.Lock()
 
 def strerror(code):
     """Static English text of a status code."""
-    return _L().ws_strerror(int(code)).decode()
+    return _L().ws_strerror(_i32(code, "status code")).decode()
 
 
 def version():
@@ -104,7 +163,8 @@ _FEATURES = {"cvode": _lib.WS_FEATURE_CVODE, "netcdf": _lib.WS_FEATURE_NETCDF}
 
 def has_feature(name):
     """True if the build has 'cvode' or 'netcdf' (or an int feature id)."""
-    f = _FEATURES[name.lower()] if isinstance(name, str) else int(name)
+    f = _FEATURES[name.lower()] if isinstance(name, str) \
+        else _i32(name, "feature")
     return bool(_L().ws_has_feature(f))
 
 
@@ -115,7 +175,7 @@ def _unit(unit):
         except KeyError:
             raise ValueError("unknown unit %r (known: %s)" %
                              (unit, ", ".join(UNITS))) from None
-    return int(unit)
+    return _i32(unit, "unit")
 
 
 def to_si(value, unit):
@@ -284,6 +344,7 @@ class Controls(ws_controls):
     """ws_controls with keyword construction:
     Controls(elevator_rad=0, aileron_rad=0, rudder_rad=0,
              stabilizer_rad=0, thrust_cmd=0)."""
+    __slots__ = ()
 
     def __init__(self, elevator_rad=0.0, aileron_rad=0.0, rudder_rad=0.0,
                  stabilizer_rad=0.0, thrust_cmd=0.0):
@@ -312,6 +373,7 @@ def _to_ccontrols(u):
 class Aircraft(_lib.ws_aircraft):
     """ws_aircraft (SI) with helpers.  Fields as in the header:
     ac.mass_kg, ac.aero.CLa, ..."""
+    __slots__ = ()
 
     @classmethod
     def generic(cls):
@@ -332,12 +394,12 @@ class Aircraft(_lib.ws_aircraft):
     @classmethod
     def builtin(cls, name):
         """A bundled aircraft: "PA", "PA-TO", "EJ", "STOL"."""
-        return cls._filled("ws_aircraft_builtin", name.encode())
+        return cls._filled("ws_aircraft_builtin", _cstr(name, "aircraft name"))
 
     @classmethod
     def load(cls, path):
         """An aircraft file (doc/aircraft-format.md)."""
-        return cls._filled("ws_aircraft_load", str(path).encode())
+        return cls._filled("ws_aircraft_load", _cpath(path))
 
     @classmethod
     def parse(cls, text):
@@ -378,7 +440,7 @@ class Aircraft(_lib.ws_aircraft):
     def save(self, path):
         """Write an aircraft file atomically (ws_aircraft_save)."""
         err = ws_error()
-        rc = _L().ws_aircraft_save(self, str(path).encode(), ctypes.byref(err))
+        rc = _L().ws_aircraft_save(self, _cpath(path), ctypes.byref(err))
         if rc < 0:
             _raise_err(rc, err, "ws_aircraft_save")
         return self
@@ -393,8 +455,8 @@ class Aircraft(_lib.ws_aircraft):
         return struct_to_dict(self)
 
     def __repr__(self):
-        return "Aircraft(%r, mass_kg=%g)" % (self.name.decode(),
-                                             self.mass_kg)
+        return "Aircraft(%r, mass_kg=%g)" % (
+            self.name.decode("utf-8", "replace"), self.mass_kg)
 
 
 class Config(_lib.ws_sim_config):
@@ -402,6 +464,7 @@ class Config(_lib.ws_sim_config):
 
     Config(case='B', max_substep_s=0.01, ...): the case preset (Table 5.3)
     is applied first, then the keyword fields."""
+    __slots__ = ()
 
     def __init__(self, case=None, **fields):
         super().__init__()
@@ -523,6 +586,21 @@ class _Handle:
     def __exit__(self, *exc):
         self.close()
 
+    # A copy would be a second owner of the same library object (a double
+    # free, or a use after free once one copy is closed): refused.  Share
+    # the object itself, or build another.
+    def __copy__(self):
+        raise TypeError("%s cannot be copied: share it, or create another"
+                        % type(self).__name__)
+
+    def __deepcopy__(self, memo):
+        self.__copy__()
+
+    def __reduce_ex__(self, protocol):
+        raise TypeError("%s cannot be pickled: it owns a library object; "
+                        "rebuild it in the other process" %
+                        type(self).__name__)
+
 
 class _pin:
     """with _pin(h) as p, or with _pin(a, b, ...) as (pa, pb, ...): the
@@ -595,7 +673,7 @@ def _enum(table, v, what):
         except KeyError:
             raise ValueError("unknown %s %r (known: %s)" %
                              (what, v, ", ".join(table))) from None
-    return int(v)
+    return _i32(v, what)
 
 
 def _struct_init(obj, init_name, *args):

@@ -24,6 +24,90 @@ from ctypes import (POINTER, CFUNCTYPE, Structure, c_char, c_char_p,
 _d3 = c_double * 3
 _d9 = c_double * 9
 
+
+# ------------------------------------------------------- integer checks
+# ctypes converts a Python int to a C integer modulo 2^bits, silently
+# (2**32 + 1 becomes 1), and the wrappers' int() cut 1.9 to 1.  Every
+# integer that reaches the library goes through check_int instead: an
+# int (numpy's too; bool counts as 0/1) or an integral float, in range.
+def check_int(v, lo=-(1 << 31), hi=(1 << 31) - 1, what="integer"):
+    """int(v) if v is integral and lo <= v <= hi, else TypeError or
+    ValueError naming `what`."""
+    try:
+        i = v.__index__()          # int, bool, numpy integers
+    except (AttributeError, TypeError):
+        try:
+            f = float(v)
+        except (TypeError, ValueError):
+            raise TypeError("%s must be an integer, not %s" %
+                            (what, type(v).__name__)) from None
+        if f != f or f in (float("inf"), float("-inf")) or \
+                not f.is_integer():
+            raise ValueError("%s must be an integer, got %r" % (what, v)) \
+                from None
+        i = int(f)
+    if not lo <= i <= hi:
+        raise ValueError("%s = %d is out of range [%d, %d]" %
+                         (what, i, lo, hi))
+    return i
+
+
+def _int_range(ctype):
+    bits = 8 * ctypes.sizeof(ctype)
+    if ctype(-1).value < 0:
+        return -(1 << (bits - 1)), (1 << (bits - 1)) - 1
+    return 0, (1 << bits) - 1
+
+
+_INT_TYPES = frozenset(t for t in (ctypes.c_int8, ctypes.c_uint8,
+                                   ctypes.c_int16, ctypes.c_uint16,
+                                   ctypes.c_int32, ctypes.c_uint32,
+                                   ctypes.c_int64, ctypes.c_uint64,
+                                   ctypes.c_int, ctypes.c_size_t))
+
+
+def _checked_arg(ctype):
+    """An argtypes entry for an integer parameter: check_int, then ctype."""
+    lo, hi = _int_range(ctype)
+
+    class Checked(ctype):
+        @classmethod
+        def from_param(cls, v):
+            if isinstance(v, ctype):
+                return v
+            return ctype(check_int(v, lo, hi, "a %s argument" %
+                                   ctype.__name__))
+    Checked.__name__ = Checked.__qualname__ = ctype.__name__ + "_checked"
+    return Checked
+
+
+class _Struct(Structure):
+    """Base of every mirror.  No __dict__ (each subclass declares
+    __slots__ = ()), so a misspelt field (cfg.max_substeps_s) is an
+    AttributeError instead of a new attribute the library never sees.
+    Mirrors with integer fields get _int_setattr (below, after STRUCTS),
+    the others keep ctypes' own, faster attribute setting."""
+    __slots__ = ()
+
+
+def _int_setattr(self, name, value):
+    """__setattr__ of the mirrors with integer fields: check_int first."""
+    rng = _INT_FIELDS[_mirror_base(type(self))].get(name)
+    if rng is not None:
+        value = check_int(value, rng[0], rng[1], "%s.%s" %
+                          (type(self).__name__, name))
+    Structure.__setattr__(self, name, value)
+
+
+def _mirror_base(cls):
+    for c in cls.__mro__:
+        if c in _INT_FIELDS:
+            return c
+    raise TypeError(cls)
+
+
+_INT_FIELDS = {}   # mirror class -> {integer field: (lo, hi)}
+
 WS_ERRMSG_CAP = 256
 WS_NSTATE = 14
 
@@ -153,16 +237,19 @@ WS_ROTATION_NONE, WS_ROTATION_HALF_CURL, WS_ROTATION_SPANWISE = 0, 1, 2
 
 
 # ------------------------------------------------------------ structures
-class ws_error(Structure):
+class ws_error(_Struct):
+    __slots__ = ()
     _fields_ = [("code", c_int32), ("message", c_char * WS_ERRMSG_CAP)]
 
 
-class ws_wind_sample(Structure):
+class ws_wind_sample(_Struct):
+    __slots__ = ()
     _fields_ = [("wind_ned_mps", _d3), ("grad_ned_ps", _d9),
                 ("dwdt_ned_mps2", _d3)]
 
 
-class ws_grid_desc(Structure):
+class ws_grid_desc(_Struct):
+    __slots__ = ()
     _fields_ = [("struct_size", c_uint32),
                 ("nx", c_int32), ("ny", c_int32), ("nz", c_int32),
                 ("nt", c_int32),
@@ -171,7 +258,8 @@ class ws_grid_desc(Structure):
                 ("name", c_char * 64)]
 
 
-class ws_grid_wind_opts(Structure):
+class ws_grid_wind_opts(_Struct):
+    __slots__ = ()
     _fields_ = [("struct_size", c_uint32), ("interp", c_int32),
                 ("outside", c_int32), ("time_clamp", c_int32),
                 ("ambient_ned_mps", _d3), ("blend_m", c_double),
@@ -188,12 +276,14 @@ AERO_FIELDS = [
 ]
 
 
-class ws_aero_coeffs(Structure):
+class ws_aero_coeffs(_Struct):
+    __slots__ = ()
     _fields_ = [(n, c_double) for n in AERO_FIELDS] + [
         ("moment_axes", c_int32), ("reserved_", c_int32)]
 
 
-class ws_aircraft(Structure):
+class ws_aircraft(_Struct):
+    __slots__ = ()
     _fields_ = [("name", c_char * 32), ("mass_kg", c_double),
                 ("Ixx_kgm2", c_double), ("Iyy_kgm2", c_double),
                 ("Izz_kgm2", c_double), ("Izx_kgm2", c_double),
@@ -205,7 +295,8 @@ class ws_aircraft(Structure):
                 ("reserved_", c_int32), ("aero", ws_aero_coeffs)]
 
 
-class ws_state(Structure):
+class ws_state(_Struct):
+    __slots__ = ()
     _fields_ = [("time_s", c_double), ("vel_air_body_mps", _d3),
                 ("omega_body_radps", _d3), ("euler_rad", _d3),
                 ("pos_ned_m", _d3), ("thrust_N", c_double),
@@ -217,13 +308,15 @@ STATE_NAMES = ["t", "u", "v", "w", "p", "q", "r", "phi", "theta", "psi",
                "x", "y", "z", "thrust", "thrust_rate"]
 
 
-class ws_controls(Structure):
+class ws_controls(_Struct):
+    __slots__ = ()
     _fields_ = [("elevator_rad", c_double), ("aileron_rad", c_double),
                 ("rudder_rad", c_double), ("stabilizer_rad", c_double),
                 ("thrust_cmd", c_double)]
 
 
-class ws_air_data(Structure):
+class ws_air_data(_Struct):
+    __slots__ = ()
     _fields_ = [("airspeed_mps", c_double), ("alpha_rad", c_double),
                 ("beta_rad", c_double), ("alpha_dot_radps", c_double),
                 ("beta_dot_radps", c_double),
@@ -234,20 +327,23 @@ class ws_air_data(Structure):
                 ("wind_dot_body_mps2", _d3), ("wind", ws_wind_sample)]
 
 
-class ws_force_in(Structure):
+class ws_force_in(_Struct):
+    __slots__ = ()
     _fields_ = [("t_s", c_double), ("state", POINTER(ws_state)),
                 ("controls", POINTER(ws_controls)),
                 ("air", POINTER(ws_air_data)),
                 ("aircraft", POINTER(ws_aircraft))]
 
 
-class ws_force_out(Structure):
+class ws_force_out(_Struct):
+    __slots__ = ()
     _fields_ = [("force_body_N", _d3), ("moment_body_Nm", _d3),
                 ("dforce_dalphadot", _d3), ("dmoment_dalphadot", _d3),
                 ("dforce_dbetadot", _d3), ("dmoment_dbetadot", _d3)]
 
 
-class ws_sim_config(Structure):
+class ws_sim_config(_Struct):
+    __slots__ = ()
     _fields_ = [("struct_size", c_uint32), ("integrator", c_int32),
                 ("max_substep_s", c_double), ("cvode_rtol", c_double),
                 ("cvode_atol", c_double), ("deriv_mode", c_int32),
@@ -259,7 +355,8 @@ class ws_sim_config(Structure):
                 ("density_kgpm3", c_double), ("gravity_mps2", c_double)]
 
 
-class ws_shear_terms(Structure):
+class ws_shear_terms(_Struct):
+    __slots__ = ()
     _fields_ = [("wind_body_mps", _d3), ("wind_dot_body_mps2", _d3),
                 ("wind_dot_ned_mps2", _d3), ("omega_wind_ned_radps", _d3),
                 ("omega_wind_body_radps", _d3),
@@ -267,7 +364,8 @@ class ws_shear_terms(Structure):
 
 
 # ---- ANALYTIC section
-class ws_microburst_cell(Structure):
+class ws_microburst_cell(_Struct):
+    __slots__ = ()
     _fields_ = [("struct_size", c_uint32), ("model", c_int32),
                 ("center_ned_m", _d3), ("peak_outflow_mps", c_double),
                 ("radius_m", c_double), ("ob_zstar_m", c_double),
@@ -281,13 +379,15 @@ class ws_microburst_cell(Structure):
                 ("t_end_s", c_double)]
 
 
-class ws_jaws_path(Structure):
+class ws_jaws_path(_Struct):
+    __slots__ = ()
     _fields_ = [("name", c_char * 4), ("ref_ned_m", c_double * 2),
                 ("theta_rad", c_double), ("azimuth_rad", c_double),
                 ("z0_approach_m", c_double), ("z0_takeoff_m", c_double)]
 
 
-class ws_path_point(Structure):
+class ws_path_point(_Struct):
+    __slots__ = ()
     _fields_ = [("s_m", c_double), ("t_s", c_double), ("pos_ned_m", _d3),
                 ("wind", ws_wind_sample), ("tailwind_mps", c_double),
                 ("crosswind_mps", c_double), ("updraft_mps", c_double),
@@ -299,12 +399,14 @@ class ws_path_point(Structure):
 
 
 # ---- TURBULENCE section
-class ws_turb_mil_scales(Structure):
+class ws_turb_mil_scales(_Struct):
+    __slots__ = ()
     _fields_ = [("sigma_mps", _d3),
                 ("scale_m", _d3)]
 
 
-class ws_turb_params(Structure):
+class ws_turb_params(_Struct):
+    __slots__ = ()
     _fields_ = [("struct_size", c_uint32),
                 ("form", c_int32),
                 ("clock", c_int32),
@@ -325,7 +427,8 @@ class ws_turb_params(Structure):
                 ("spacing_m", c_double)]
 
 
-class ws_turb_info(Structure):
+class ws_turb_info(_Struct):
+    __slots__ = ()
     _fields_ = [("sigma_mps", _d3),
                 ("scale_m", _d3),
                 ("sigma_p_radps", c_double),
@@ -338,7 +441,8 @@ class ws_turb_info(Structure):
                 ("band_gain", c_double * 4)]
 
 
-class ws_turb_field_params(Structure):
+class ws_turb_field_params(_Struct):
+    __slots__ = ()
     _fields_ = [("struct_size", c_uint32),
                 ("n_modes", c_int32),
                 ("seed", c_uint64),
@@ -350,7 +454,8 @@ class ws_turb_field_params(Structure):
                 ("t0_s", c_double)]
 
 
-class ws_turb_field_info(Structure):
+class ws_turb_field_info(_Struct):
+    __slots__ = ()
     _fields_ = [("sigma_mps", c_double),
                 ("scale_m", c_double),
                 ("k_min_radpm", c_double),
@@ -362,7 +467,8 @@ class ws_turb_field_info(Structure):
 
 
 # ---- AIRCRAFT-DATA section
-class ws_trim_spec(Structure):
+class ws_trim_spec(_Struct):
+    __slots__ = ()
     _fields_ = [("struct_size", c_uint32),
                 ("airspeed_mps", c_double),
                 ("gamma_rad", c_double),
@@ -375,7 +481,8 @@ class ws_trim_spec(Structure):
                 ("tol", c_double)]
 
 
-class ws_trim_result(Structure):
+class ws_trim_result(_Struct):
+    __slots__ = ()
     _fields_ = [("state", ws_state),
                 ("controls", ws_controls),
                 ("alpha_rad", c_double),
@@ -395,7 +502,8 @@ class ws_trim_result(Structure):
                 ("wind_ned_mps", _d3)]
 
 
-class ws_mode(Structure):
+class ws_mode(_Struct):
+    __slots__ = ()
     _fields_ = [("name", c_char * 24),
                 ("re", c_double),
                 ("im", c_double),
@@ -405,7 +513,8 @@ class ws_mode(Structure):
 
 
 # ---- SCENARIO section
-class ws_control_gains(Structure):
+class ws_control_gains(_Struct):
+    __slots__ = ()
     _fields_ = [("struct_size", c_uint32),
                 ("reserved_", c_int32),
                 ("kE_zdot", c_double),
@@ -417,7 +526,8 @@ class ws_control_gains(Structure):
                 ("kT_xdot", c_double)]
 
 
-class ws_autopilot(Structure):
+class ws_autopilot(_Struct):
+    __slots__ = ()
     _fields_ = [("struct_size", c_uint32),
                 ("pitch_mode", c_int32),
                 ("thrust_mode", c_int32),
@@ -446,7 +556,8 @@ class ws_autopilot(Structure):
                 ("target_mode", c_int32)]
 
 
-class ws_control_input(Structure):
+class ws_control_input(_Struct):
+    __slots__ = ()
     _fields_ = [("struct_size", c_uint32),
                 ("reserved_", c_int32),
                 ("sink_rate_mps", c_double),
@@ -460,7 +571,8 @@ class ws_control_input(Structure):
                 ("thrust_rate_Nps", c_double)]
 
 
-class ws_path(Structure):
+class ws_path(_Struct):
+    __slots__ = ()
     _fields_ = [("struct_size", c_uint32),
                 ("reserved_", c_int32),
                 ("x0_m", c_double),
@@ -469,7 +581,8 @@ class ws_path(Structure):
                 ("heading_rad", c_double)]
 
 
-class ws_gear(Structure):
+class ws_gear(_Struct):
+    __slots__ = ()
     _fields_ = [("struct_size", c_uint32),
                 ("reserved_", c_int32),
                 ("nose_x_m", c_double),
@@ -483,7 +596,8 @@ class ws_gear(Structure):
                 ("side_speed_ref_mps", c_double)]
 
 
-class ws_scenario_spec(Structure):
+class ws_scenario_spec(_Struct):
+    __slots__ = ()
     _fields_ = [("struct_size", c_uint32),
                 ("phase", c_int32),
                 ("path", ws_path),
@@ -532,7 +646,8 @@ class ws_scenario_spec(Structure):
                 ("takeoff_runway_m", c_double)]
 
 
-class ws_cell_sd(Structure):
+class ws_cell_sd(_Struct):
+    __slots__ = ()
     _fields_ = [("n_frames", c_int32),
                 ("reserved_", c_int32),
                 ("theta_rad", c_double),
@@ -548,7 +663,8 @@ class ws_cell_sd(Structure):
                 ("dWz_dz_ps", c_double)]
 
 
-class ws_scenario_results(Structure):
+class ws_scenario_results(_Struct):
+    __slots__ = ()
     _fields_ = [("struct_size", c_uint32),
                 ("phase", c_int32),
                 ("outcome", c_int32),
@@ -598,7 +714,8 @@ class ws_scenario_results(Structure):
 
 
 # ---- STUDY section
-class ws_sweep_job(Structure):
+class ws_sweep_job(_Struct):
+    __slots__ = ()
     _fields_ = [("struct_size", c_uint32),
                 ("reserved_", c_int32),
                 ("spec", ws_scenario_spec),
@@ -618,6 +735,14 @@ STRUCTS = {cls.__name__: cls for cls in (
     ws_turb_mil_scales, ws_turb_params, ws_turb_info, ws_turb_field_params,
     ws_turb_field_info, ws_trim_spec, ws_trim_result, ws_mode,
     ws_sweep_job)}
+
+for _c in STRUCTS.values():
+    _f = {fld[0]: _int_range(fld[1]) for fld in _c._fields_
+          if fld[1] in _INT_TYPES}
+    if _f:
+        _INT_FIELDS[_c] = _f
+        _c.__setattr__ = _int_setattr
+del _c, _f
 
 # ------------------------------------------------------------- callbacks
 # typedef int (*ws_wind_fn)(void *, double, const double[3], ws_wind_sample *)
@@ -805,6 +930,9 @@ FUNCTIONS = {
 }
 
 
+_CHECKED = {t: _checked_arg(t) for t in (c_int32, c_int, c_size_t)}
+
+
 # ------------------------------------------------------------ loading
 def library_path():
     """Path of the shared library that load() opens (None: system search)."""
@@ -842,7 +970,8 @@ class Library:
                 self.missing.append(name)
                 continue
             fn.restype = restype
-            fn.argtypes = argtypes
+            # integer parameters range-checked (ctypes would wrap them)
+            fn.argtypes = [_CHECKED.get(a, a) for a in argtypes]
             setattr(self, name, fn)
 
     def __getattr__(self, name):

@@ -7,7 +7,8 @@ from . import _lib
 from ._lib import ws_error
 from ._core import (_L, WindshearError, _raise_err, strerror, _dvec,
                     struct_to_dict, _safe_init, _Handle, GRID_VARS, INTERP,
-                    OUTSIDE, STORAGE, _enum, NETCDF_LOCK, _pin, _HANDLES)
+                    OUTSIDE, STORAGE, _enum, NETCDF_LOCK, _pin, _HANDLES,
+                    _i32, _cstr, _cpath)
 from .wind import Wind
 
 
@@ -18,10 +19,19 @@ class Grid(_Handle):
 
     _free_name = "ws_grid_free"
 
-    def __init__(self, ptr):
-        super().__init__(ptr)
-        self._winds = 0          # winds made or being made: set_var is
+    def __init__(self, *args, **kwargs):
+        raise TypeError("build a Grid with Grid.load, Grid.load_buffer, "
+                        "Grid.create, Grid.join_time, "
+                        "Grid.import_netcdf or Grid.jaws_synth")
+
+    @classmethod
+    def _from_ptr(cls, ptr):
+        # the only way in: a pointer the library just returned
+        g = cls.__new__(cls)
+        _Handle.__init__(g, ptr)
+        g._winds = 0             # winds made or being made: set_var is
                                  # refused once > 0 (see wind())
+        return g
 
     @staticmethod
     def _load(func, *args):
@@ -30,11 +40,11 @@ class Grid(_Handle):
         rc = getattr(_L(), func)(*args, ctypes.byref(out), ctypes.byref(err))
         if rc < 0:
             _raise_err(rc, err, func)
-        return Grid(out.value)
+        return Grid._from_ptr(out.value)
 
     @classmethod
     def load(cls, path):
-        return cls._load("ws_grid_load", str(path).encode())
+        return cls._load("ws_grid_load", _cpath(path))
 
     @classmethod
     def load_buffer(cls, data):
@@ -48,6 +58,10 @@ class Grid(_Handle):
         times), e.g. the four 5AU18xx files for time interpolation."""
         if len(parts) == 1 and isinstance(parts[0], (list, tuple)):
             parts = tuple(parts[0])
+        for p in parts:
+            if not isinstance(p, Grid):
+                raise TypeError("join_time takes Grid objects, not %s" %
+                                type(p).__name__)
         with _pin(*parts):
             arr = (ctypes.c_void_p * len(parts))(*[p._ptr for p in parts])
             return cls._load("ws_grid_join_time", arr, len(parts))
@@ -55,7 +69,7 @@ class Grid(_Handle):
     @classmethod
     def import_netcdf(cls, path):
         with NETCDF_LOCK:      # NetCDF-C is not thread-safe
-            return cls._load("ws_grid_import_netcdf", str(path).encode())
+            return cls._load("ws_grid_import_netcdf", _cpath(path))
 
     @classmethod
     def create(cls, shape, times_s, origin_m=(0, 0, 0),
@@ -63,14 +77,18 @@ class Grid(_Handle):
                name=""):
         """A zero grid.  shape = (nx, ny, nz) node counts; times_s (nt,)."""
         d = _safe_init(_lib.ws_grid_desc(), "ws_grid_desc_init")
-        d.nx, d.ny, d.nz = (int(n) for n in shape)
+        shape = tuple(shape)
+        if len(shape) != 3:
+            raise ValueError("shape is (nx, ny, nz), got %d numbers" %
+                             len(shape))
+        d.nx, d.ny, d.nz = (_i32(n, "grid shape") for n in shape)
         times = np.atleast_1d(np.asarray(times_s, dtype=float))
         d.nt = times.size
         d.origin_m[:] = [float(v) for v in origin_m]
         d.spacing_m[:] = [float(v) for v in spacing_m]
         d.has_reflectivity = 1 if has_reflectivity else 0
         d.storage = _enum(STORAGE, storage, "storage")
-        bname = name.encode()
+        bname = _cstr(name, "grid name")
         if len(bname) > 63:  # the C field is char[64]: never cut silently
             raise ValueError("grid name is %d bytes in UTF-8, at most 63"
                              % len(bname))
@@ -155,7 +173,8 @@ class Grid(_Handle):
         out = np.empty(self.shape, dtype=np.float32)
         with _pin(self) as h:
             rc = _L().ws_grid_get_var(
-                h, _enum(GRID_VARS, var, "grid variable"), int(it),
+                h, _enum(GRID_VARS, var, "grid variable"),
+                _i32(it, "snapshot index"),
                 out.ctypes.data_as(ctypes.POINTER(ctypes.c_float)))
         if rc < 0:
             raise WindshearError(rc, "get_var(%r, %d): %s" %
@@ -181,7 +200,8 @@ class Grid(_Handle):
                                  "new Grid, e.g. Grid.from_arrays, and make "
                                  "the wind from that")
             rc = _L().ws_grid_set_var(
-                h, _enum(GRID_VARS, var, "grid variable"), int(it),
+                h, _enum(GRID_VARS, var, "grid variable"),
+                _i32(it, "snapshot index"),
                 a.ctypes.data_as(ctypes.POINTER(ctypes.c_float)))
         if rc < 0:
             raise WindshearError(rc, "set_var(%r, %d): %s" %
@@ -218,19 +238,19 @@ class Grid(_Handle):
     def jaws_synth(cls, snapshot="5AU1847"):
         """The SYNTHETIC JAWS-like grid ("5AU1845", "5AU1847", "5AU1850",
         "5AU1852", or "ALL" for the four-snapshot time series)."""
-        return cls._load("ws_jaws_synth", snapshot.encode())
+        return cls._load("ws_jaws_synth", _cstr(snapshot, "snapshot"))
 
     def save(self, path):
         err = ws_error()
         with _pin(self) as h:
-            rc = _L().ws_grid_save(h, str(path).encode(), ctypes.byref(err))
+            rc = _L().ws_grid_save(h, _cpath(path), ctypes.byref(err))
         if rc < 0:
             _raise_err(rc, err, "ws_grid_save")
 
     def export_netcdf(self, path):
         err = ws_error()
         with NETCDF_LOCK, _pin(self) as h:
-            rc = _L().ws_grid_export_netcdf(h, str(path).encode(),
+            rc = _L().ws_grid_export_netcdf(h, _cpath(path),
                                             ctypes.byref(err))
         if rc < 0:
             _raise_err(rc, err, "ws_grid_export_netcdf")

@@ -10,7 +10,8 @@ from ._lib import (STATUS, ws_error)
 from ._core import (_L, WindshearError, _raise_err, _raise_status,
                     _cb_clear, struct_to_dict, _scratch_call, _safe_init,
                     Controls, Aircraft, _Handle, _enum, _set_fields,
-                    NETCDF_LOCK, _pin)
+                    NETCDF_LOCK, _pin, _want, _i32, _cstr, _cpath)
+from .wind import Wind
 
 
 PHASES = {"approach": _lib.WS_PHASE_APPROACH, "takeoff": _lib.WS_PHASE_TAKEOFF}
@@ -24,7 +25,8 @@ def approach_table41(aircraft_name):
     """Table 4.1 approach trim of an aircraft ("PA", "EJ", "STOL"; prefix
     match): (airspeed m/s, glide slope rad)."""
     v, g = ctypes.c_double(), ctypes.c_double()
-    rc = _L().ws_approach_table41(aircraft_name.encode(), ctypes.byref(v),
+    rc = _L().ws_approach_table41(_cstr(aircraft_name, "aircraft name"),
+                                  ctypes.byref(v),
                                   ctypes.byref(g))
     if rc < 0:
         raise WindshearError(rc, "no Table 4.1 row for %r" % aircraft_name,
@@ -39,7 +41,7 @@ def control_gains(aircraft_name=None, phase="approach"):
     g = _safe_init(_lib.ws_control_gains(), "ws_control_gains_init")
     if aircraft_name is None:
         return g
-    rc = _L().ws_control_gains_table42(aircraft_name.encode(),
+    rc = _L().ws_control_gains_table42(_cstr(aircraft_name, "aircraft name"),
                                        _enum(PHASES, phase, "phase"), g)
     if rc < 0:
         raise WindshearError(rc, "no Table 4.2 column for %r (%s)" %
@@ -50,6 +52,7 @@ def control_gains(aircraft_name=None, phase="approach"):
 
 class ControlInput(_lib.ws_control_input):
     """ws_control_input (ws_control_input_init) with keyword fields."""
+    __slots__ = ()
 
     def __init__(self, **fields):
         super().__init__()
@@ -63,6 +66,7 @@ class Autopilot(_lib.ws_autopilot):
     Autopilot(aircraft=None, gains=None, **fields): gains None takes the
     Table 4.2 column for the aircraft's name; fields (trim, theta_ref_rad,
     airspeed_ref_mps, ...) are set after ws_autopilot_init."""
+    __slots__ = ()
 
     def __init__(self, aircraft=None, gains=None, **fields):
         super().__init__()
@@ -105,22 +109,24 @@ def outside_cone(height_m, lateral_m, dist_to_go_m, gamma_rad, cone_rad,
 
 
 def outcome_name(outcome):
-    return _L().ws_outcome_name(int(outcome)).decode()
+    return _L().ws_outcome_name(_i32(outcome, "outcome")).decode()
 
 
 def severity_name(severity):
-    return _L().ws_severity_name(int(severity)).decode()
+    return _L().ws_severity_name(_i32(severity, "severity")).decode()
 
 
 def severity_classify(left_cone, ga15_outcome, ga20_outcome):
-    return int(_L().ws_severity_classify(int(left_cone), int(ga15_outcome),
-                                         int(ga20_outcome)))
+    return int(_L().ws_severity_classify(_i32(left_cone, "left_cone"),
+                                         _i32(ga15_outcome, "ga15_outcome"),
+                                         _i32(ga20_outcome, "ga20_outcome")))
 
 
 def path_preset(name, phase="approach"):
     """ws_path of a Table 5.1-5.2 path ("AB", "CD", ...)."""
     p = _safe_init(_lib.ws_path(), "ws_path_init")
-    rc = _L().ws_path_preset(name.encode(), _enum(PHASES, phase, "phase"), p)
+    rc = _L().ws_path_preset(_cstr(name, "path name"),
+                             _enum(PHASES, phase, "phase"), p)
     if rc < 0:
         raise WindshearError(rc, "no path preset %r" % name,
                              "ws_path_preset")
@@ -131,6 +137,7 @@ class ScenarioSpec(_lib.ws_scenario_spec):
     """ws_scenario_spec from ws_scenario_spec_init(phase), then fields:
     ScenarioSpec('approach', path='CD', dt_s=0.05, classify=1).
     path may be a preset name or a ws_path; sim a Config."""
+    __slots__ = ()
 
     def __init__(self, phase="approach", path=None, **fields):
         super().__init__()
@@ -163,6 +170,9 @@ class Scenario(_Handle):
 
     def __init__(self, spec=None, aircraft=None, wind=None):
         super().__init__(None)
+        _want(spec, _lib.ws_scenario_spec, "spec")
+        _want(aircraft, _lib.ws_aircraft, "aircraft")
+        _want(wind, Wind, "wind")
         self.spec = spec if spec is not None else ScenarioSpec()
         self.aircraft = aircraft if aircraft is not None \
             else Aircraft.generic()
@@ -216,7 +226,8 @@ class Scenario(_Handle):
         of the (n, WS_TRAJ_NCOLS) table, or None if not flown."""
         n = ctypes.c_int32()
         with _pin(self) as h:        # the table is the scenario's memory
-            p = _L().ws_scenario_trajectory(h, int(flight), ctypes.byref(n))
+            p = _L().ws_scenario_trajectory(h, _i32(flight, "flight"),
+                                            ctypes.byref(n))
             if not p:
                 return None
             return np.ctypeslib.as_array(
@@ -232,8 +243,8 @@ class Scenario(_Handle):
     def write_csv(self, path, flight=0):
         err = ws_error()
         with _pin(self) as h:
-            rc = _L().ws_scenario_write_csv(h, int(flight),
-                                            str(path).encode(),
+            rc = _L().ws_scenario_write_csv(h, _i32(flight, "flight"),
+                                            _cpath(path),
                                             ctypes.byref(err))
         if rc < 0:
             _raise_err(rc, err, "ws_scenario_write_csv")
@@ -241,8 +252,8 @@ class Scenario(_Handle):
     def write_netcdf(self, path, flight=0):
         err = ws_error()
         with NETCDF_LOCK, _pin(self) as h:
-            rc = _L().ws_scenario_write_netcdf(h, int(flight),
-                                               str(path).encode(),
+            rc = _L().ws_scenario_write_netcdf(h, _i32(flight, "flight"),
+                                               _cpath(path),
                                                ctypes.byref(err))
         if rc < 0:
             _raise_err(rc, err, "ws_scenario_write_netcdf")
@@ -284,6 +295,21 @@ def sweep(jobs, threads=0, on_done=None):
     plus 'status' and 'error' (the job's message, "" if it ran)."""
     jobs = list(jobs)
     n = len(jobs)
+    checked = []
+    for i, job in enumerate(jobs):
+        # the library reads these through raw pointers: the wrong kind of
+        # struct or handle would be read past its end
+        try:
+            spec, ac, wind = job
+        except (TypeError, ValueError):
+            raise TypeError("job %d: a (spec, aircraft, wind) tuple, not %r"
+                            % (i, job)) from None
+        _want(spec, _lib.ws_scenario_spec, "job %d's spec" % i, False)
+        _want(ac, _lib.ws_aircraft, "job %d's aircraft" % i)
+        _want(wind, Wind, "job %d's wind" % i)
+        checked.append((spec, ac if ac is not None else Aircraft.generic(),
+                        wind))
+    jobs = checked
     # The winds stay pinned from before their pointers are read until the
     # library's threads are done with them, even if another thread closes
     # one meanwhile.
@@ -343,7 +369,7 @@ def _sweep_pinned(jobs, n, threads, on_done):
                         time.sleep(1e-4)
         hook = _lib.ws_sweep_done_fn(trampoline)
     _cb_clear()
-    rc = _L().ws_sweep_run(arr, n, int(threads), hook, out, status,
+    rc = _L().ws_sweep_run(arr, n, _i32(threads, "threads"), hook, out, status,
                            job_err, ctypes.byref(err))
     if rc < 0:
         _raise_err(rc, err, "ws_sweep_run")

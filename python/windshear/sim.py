@@ -10,8 +10,9 @@ from ._lib import (STATUS_NAME, ws_state, ws_controls, ws_air_data,
 from ._core import (_L, STATE_INDEX, NSTATE_ALL, WindshearError, _raise_err,
                     _raise_status, _cb_clear, _cb_store, struct_to_dict,
                     _dtype, _safe_init, _to_cstate, _from_cstate, Controls,
-                    _to_ccontrols, Aircraft, Config, _Handle, _enum, _pin)
-from .wind import _shear_terms_at
+                    _to_ccontrols, Aircraft, Config, _Handle, _enum, _pin,
+                    _want, _i32, _HANDLES)
+from .wind import Wind, _shear_terms_at
 
 
 class Trajectory:
@@ -71,6 +72,9 @@ class Sim(_Handle):
 
     def __init__(self, aircraft=None, wind=None, config=None, state=None):
         super().__init__(None)
+        _want(aircraft, _lib.ws_aircraft, "aircraft")
+        _want(wind, Wind, "wind")
+        _want(config, _lib.ws_sim_config, "config")
         self.aircraft = aircraft if aircraft is not None \
             else Aircraft.generic()
         # Our own copy, as ws_sim_create takes one: run(shear=True) and
@@ -80,6 +84,7 @@ class Sim(_Handle):
             config if config is not None else Config())
         self._wind = wind
         self._force = None
+        self._retired = []   # replaced force thunks still maybe in use
         out = ctypes.c_void_p()
         err = ws_error()
         with _pin(wind) as wh:       # until the sim borrows it
@@ -124,6 +129,7 @@ class Sim(_Handle):
         return self._wind
 
     def set_wind(self, wind):
+        _want(wind, Wind, "wind")
         with _pin(wind) as wh:       # until the sim borrows it
             self._call("ws_sim_set_wind", wh)
             old, self._wind = self._wind, wind
@@ -136,24 +142,63 @@ class Sim(_Handle):
         fin.state[0], fin.controls[0], fin.aircraft[0]) and fout a
         ws_force_out to fill (body axes, N and N m, gravity excluded);
         return None or 0 for success.  builtin_force(fin, fout) calls the
-        library's model.  fn=None restores the built-in model."""
+        library's model.  fn=None restores the built-in model.
+
+        fin and fout are copies owned by Python (fout is copied back when
+        fn returns): a model may keep them, they are simply no longer
+        connected to the sim.  The model may be replaced while another
+        thread steps the sim: the old one stays callable until no call is
+        in flight."""
         if fn is None:
             self._call("ws_sim_set_force_model",
                        ctypes.cast(None, _lib.ws_force_fn), None)
-            self._force = None
+            self._retire(None)
             return
+        if not callable(fn):
+            raise TypeError("a force model is callable fn(fin, fout) or "
+                            "None, not %s" % type(fn).__name__)
+        ac_box = []   # the sim's aircraft never changes: copied once
 
-        def trampoline(user, fin, fout):
+        def copy_of(ptr, ctype):
+            return ctypes.pointer(ctype.from_buffer_copy(ptr[0])) \
+                if ptr else None
+
+        def trampoline(user, pin, pout):
             try:
-                r = fn(fin[0], fout[0])
-                return 0 if r is None else int(r)
+                src = pin[0]
+                if not ac_box:
+                    ac_box.append(copy_of(src.aircraft, _lib.ws_aircraft))
+                # copies, not views of the library's stack: a model that
+                # keeps fin or fout must not read freed memory later
+                fin = _lib.ws_force_in(
+                    src.t_s, copy_of(src.state, ws_state),
+                    copy_of(src.controls, ws_controls),
+                    copy_of(src.air, ws_air_data), ac_box[0])
+                fout = _lib.ws_force_out.from_buffer_copy(pout[0])
+                r = fn(fin, fout)
+                rc = 0 if r is None else _i32(r, "the force model's result")
+                ctypes.memmove(pout, ctypes.addressof(fout),
+                               ctypes.sizeof(fout))
+                return rc
             except BaseException as e:  # never unwind through C
                 _cb_store("Python force model", e)
                 return 1
 
         cfn = _lib.ws_force_fn(trampoline)
         self._call("ws_sim_set_force_model", cfn, None)
-        self._force = (cfn, fn)
+        self._retire((cfn, fn))
+
+    def _retire(self, new):
+        """Install new as self._force; the old thunk is kept while any
+        call on the sim is in flight (another thread's step may be inside
+        it), and dropped at a later swap made when none is."""
+        with _HANDLES:
+            old, self._force = self._force, new
+            if self._users > 0:
+                if old is not None:
+                    self._retired.append(old)
+            else:
+                self._retired = []
 
     # -- state
     def set_state(self, x):
@@ -227,9 +272,6 @@ class Sim(_Handle):
             airs = np.zeros(n + 1, dtype=adt) if air else None
             sdt = _dtype(ws_shear_terms)
             shs = np.zeros(n + 1, dtype=sdt) if shear else None
-            # the wind pinned with the sim: valid even if it was closed
-            # from Python, or replaced and closed by a callback in the run
-            whandle = wind._cptr if wind is not None else None
             # The library writes straight into the numpy rows (same layout as
             # the mirrors: ws_state is 15 doubles, the structured arrays have
             # the mirrors' dtypes).
@@ -276,12 +318,18 @@ class Sim(_Handle):
                 if shear:
                     x = xs[k]
                     _cb_clear()
-                    rc = shear_at(whandle, self._config, x[0],
-                                  ctypes.cast(xa + 10 * dsz, PD),
-                                  ctypes.cast(xa + 1 * dsz, PD),
-                                  ctypes.cast(xa + 7 * dsz, PD),
-                                  ctypes.cast(xa + 4 * dsz, PD),
-                                  ws_shear_terms.from_address(sbase + k * ssz))
+                    # the wind the sim flies now (a controls function may
+                    # have called set_wind), pinned for the call
+                    w = self._wind
+                    with _pin(borrowed=(w,)):
+                        rc = shear_at(w._cptr if w is not None else None,
+                                      self._config, x[0],
+                                      ctypes.cast(xa + 10 * dsz, PD),
+                                      ctypes.cast(xa + 1 * dsz, PD),
+                                      ctypes.cast(xa + 7 * dsz, PD),
+                                      ctypes.cast(xa + 4 * dsz, PD),
+                                      ws_shear_terms.from_address(
+                                          sbase + k * ssz))
                     if rc < 0:
                         fail(rc, "ws_shear_terms_at", True)
 
@@ -329,7 +377,9 @@ class Sim(_Handle):
     def shear_terms(self, x=None):
         """ws_shear_terms_at with this sim's wind and config at state x
         (default: the current state)."""
-        x = self.get_state() if x is None else np.asarray(x, dtype=float)
+        # a whole state (15 numbers, checked): a slice of one would be
+        # read at the wrong offsets
+        x = self.get_state() if x is None else _from_cstate(_to_cstate(x))
         wind = self._wind
         with _pin(self, borrowed=(wind,)):   # refuse a closed sim
             return _shear_terms_at(
@@ -350,6 +400,7 @@ TRIM_SURFACES = {"stabilizer": _lib.WS_TRIM_STABILIZER,
 class TrimResult(_lib.ws_trim_result):
     """ws_trim_result; .x is the trimmed state as a 15-vector and .u the
     trimmed Controls."""
+    __slots__ = ()
 
     @property
     def x(self):

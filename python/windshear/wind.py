@@ -9,7 +9,8 @@ from . import _lib
 from ._lib import ws_wind_sample, ws_shear_terms, ws_error
 from ._core import (WindshearError, _Handle, _L, _arr, _dtype, _dvec, _enum,
                     _pin, _raise_err, _raise_status, _cb_clear, _cb_store,
-                    _safe_init, _set_fields, strerror, struct_to_dict)
+                    _safe_init, _set_fields, strerror, struct_to_dict,
+                    _i32, _cstr, _want)
 
 
 WindSample = namedtuple("WindSample", "wind grad dwdt")
@@ -32,9 +33,17 @@ class Wind(_Handle):
 
     _free_name = "ws_wind_free"
 
-    def __init__(self, ptr, keep=()):
-        super().__init__(ptr, [k for k in keep if isinstance(k, _Handle)])
-        self._keep = list(keep)
+    def __init__(self, *args, **kwargs):
+        raise TypeError("build a Wind with Wind.constant, Wind.callback, "
+                        "Wind.sum, Grid.wind or an analytic constructor")
+
+    @classmethod
+    def _from_ptr(cls, ptr, keep=()):
+        # the only way in: a pointer the library just returned
+        w = cls.__new__(cls)
+        _Handle.__init__(w, ptr, [k for k in keep if isinstance(k, _Handle)])
+        w._keep = list(keep)
+        return w
 
     @staticmethod
     def _create(func_name, *args, keep=()):
@@ -44,7 +53,7 @@ class Wind(_Handle):
                                       ctypes.byref(err))
         if rc < 0:
             _raise_err(rc, err, func_name)
-        return Wind(out.value, keep)
+        return Wind._from_ptr(out.value, keep)
 
     @classmethod
     def constant(cls, wind_ned_mps):
@@ -94,6 +103,8 @@ class Wind(_Handle):
         """Superposition of fields (gradients and dW/dt add)."""
         if len(parts) == 1 and isinstance(parts[0], (list, tuple)):
             parts = tuple(parts[0])
+        for p in parts:
+            _want(p, Wind, "a part of Wind.sum", none_ok=False)
         with _pin(*parts):
             arr = (ctypes.c_void_p * len(parts))(*[p._ptr for p in parts])
             return cls._create("ws_wind_create_sum", arr, len(parts),
@@ -124,7 +135,10 @@ class Wind(_Handle):
         pos = np.asarray(pos_ned_m, dtype=float)
         if pos.ndim == 1:
             return self._sample1(float(t_s), pos, fname)
-        pos = np.ascontiguousarray(pos, dtype=np.float64).reshape(-1, 3)
+        if pos.ndim != 2 or pos.shape[1] != 3:
+            raise ValueError("pos_ned_m must be (3,) or (n, 3), got shape "
+                             "%s" % (pos.shape,))
+        pos = np.ascontiguousarray(pos, dtype=np.float64)
         n = pos.shape[0]
         ts = np.broadcast_to(np.asarray(t_s, dtype=float), (n,))
         out = np.empty(n, dtype=_dtype(ws_wind_sample))
@@ -168,6 +182,7 @@ def shear_terms(wind, t_s, pos_ned_m, vel_air_body_mps, euler_rad,
     """ws_shear_terms_at: the wind-shear terms for a host with its own
     equations.  Returns a dict of numpy arrays (field names of
     ws_shear_terms; 'wind' is a dict of the sample after the options)."""
+    _want(wind, Wind, "wind")
     with _pin(wind) as wh:
         return _shear_terms_at(wh, t_s, pos_ned_m, vel_air_body_mps,
                                euler_rad, omega_body_radps, config)
@@ -200,6 +215,7 @@ class MicroburstCell(_lib.ws_microburst_cell):
     """ws_microburst_cell from ws_microburst_cell_init(model), then the
     keyword fields: MicroburstCell('vicroy', radius_m=800,
     peak_outflow_mps=15, center_ned_m=(0, 2000, 0))."""
+    __slots__ = ()
 
     def __init__(self, model="oseguera_bowles", **fields):
         super().__init__()
@@ -262,8 +278,12 @@ Wind.jaws_analytic = classmethod(_jaws_analytic)
 
 
 def jaws_snapshot_time(k):
-    """Seconds after midnight MDT of snapshot k = 0..3."""
-    return _L().ws_jaws_snapshot_time(int(k))
+    """Seconds after midnight MDT of snapshot k = 0..3 (ValueError for
+    another k; the C call returns NaN)."""
+    t = _L().ws_jaws_snapshot_time(_i32(k, "snapshot index"))
+    if t != t:
+        raise ValueError("no JAWS snapshot %r (0..3)" % (k,))
+    return t
 
 
 def jaws_ned_from_dissertation(x_m, y_m):
@@ -280,7 +300,7 @@ def jaws_azimuth_from_theta(theta_rad):
 def jaws_path(name):
     """Intended path of Tables 5.1-5.2 ("AB", "CD", ...) as a dict."""
     p = _lib.ws_jaws_path()
-    rc = _L().ws_jaws_path_get(name.encode(), p)
+    rc = _L().ws_jaws_path_get(_cstr(name, "path name"), p)
     if rc < 0:
         raise WindshearError(rc, "no JAWS path named %r" % name,
                              "ws_jaws_path_get")
@@ -292,7 +312,10 @@ def path_diagnostics(wind, t_s, start_ned_m, heading_rad, gamma_rad,
     """ws_path_diagnostics: n points along a straight path, as a numpy
     structured array with ws_path_point's fields (out['f_factor'],
     out['wind']['wind_ned_mps'] (n, 3), out['status'], ...)."""
-    n = int(n)
+    # checked here, before the array is sized: ctypes would wrap an n
+    # beyond int32 to another number than the array holds
+    n = _i32(n, "n")
+    _want(wind, Wind, "wind", none_ok=False)
     pts = (_lib.ws_path_point * max(n, 1))()
     err = ws_error()
     _cb_clear()
@@ -321,8 +344,12 @@ TURB_CLOCKS = {"track": _lib.WS_TURB_CLOCK_TRACK,
 
 
 def turb_w20(severity):
-    """W20 (m/s) of a MIL-F-8785C severity ('light', 'moderate', ...)."""
-    return _L().ws_turb_w20_mps(_enum(TURB_SEVERITY, severity, "severity"))
+    """W20 (m/s) of a MIL-F-8785C severity ('light', 'moderate', ...;
+    ValueError for an unknown one, for which the C call returns NaN)."""
+    w = _L().ws_turb_w20_mps(_enum(TURB_SEVERITY, severity, "severity"))
+    if w != w:
+        raise ValueError("no MIL-F-8785C severity %r" % (severity,))
+    return w
 
 
 def turb_mil_low_altitude(height_m, w20_mps):
@@ -353,6 +380,7 @@ def turb_mil_scales_at(height_m, severity, form="dryden"):
 class TurbParams(_lib.ws_turb_params):
     """ws_turb_params (ws_turb_params_init) + keyword fields; form and
     clock also accept 'dryden'/'von_karman' and 'track'/'time'."""
+    __slots__ = ()
 
     def __init__(self, **fields):
         super().__init__()
@@ -367,6 +395,7 @@ class TurbParams(_lib.ws_turb_params):
 class TurbFieldParams(_lib.ws_turb_field_params):
     """ws_turb_field_params; severity+height_m apply ws_turb_field_preset
     before the keyword fields."""
+    __slots__ = ()
 
     def __init__(self, severity=None, height_m=300.0, **fields):
         super().__init__()

@@ -138,7 +138,8 @@ def test_jaws_frame_helpers():
 def test_jaws_times_and_paths():
     assert ws.jaws_snapshot_time(0) == 18 * 3600 + 45 * 60
     assert ws.jaws_snapshot_time(3) == 18 * 3600 + 52 * 60
-    assert math.isnan(ws.jaws_snapshot_time(4))
+    with pytest.raises(ValueError):      # the C call's NaN
+        ws.jaws_snapshot_time(4)
     p = ws.jaws_path("AB")
     assert p["name"] == "AB"
     assert p["azimuth_rad"] == pytest.approx(math.pi / 2 + p["theta_rad"])
