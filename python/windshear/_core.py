@@ -40,9 +40,11 @@ class WindshearError(Exception):
                                             self.code))
 
     def __reduce__(self):
-        # pickled with its own arguments (a ProcessPoolExecutor worker's
-        # error reaches the parent as itself, not as BrokenProcessPool)
-        return (type(self), (self.code, self.message, self.func))
+        # pickled with its own arguments and attributes (a
+        # ProcessPoolExecutor worker's error reaches the parent as itself,
+        # .trajectory included, not as BrokenProcessPool)
+        return (type(self), (self.code, self.message, self.func),
+                self.__dict__)
 
 
 def _i32(v, what):
@@ -116,19 +118,29 @@ def _cb_store(what, exc):
     _callback.error = (what, exc)
 
 
+def _cb_check_interrupt():
+    """After a call that may absorb a callback's failure (a scenario
+    that ends "failed", a per-point status of path_diagnostics): a Ctrl-C
+    or sys.exit() a callback of this thread raised is raised now, as
+    itself, whatever the call returned."""
+    stored = getattr(_callback, "error", None)
+    if stored is not None and not isinstance(stored[1], Exception):
+        _callback.error = None
+        raise stored[1]
+
+
 def _raise_status(rc, message, func):
     """Raise WindshearError(rc, message, func); for WS_E_CALLBACK with the
     exception a Python callback of this thread left (its __cause__, its
-    text after the library's message)."""
+    text after the library's message).  A KeyboardInterrupt or SystemExit
+    a callback raised is raised as itself, whatever rc: the library has
+    unwound cleanly, and a study loop's `except WindshearError` must not
+    swallow Ctrl-C."""
+    _cb_check_interrupt()
     stored = getattr(_callback, "error", None)
     _callback.error = None
     if rc == STATUS["WS_E_CALLBACK"] and stored is not None:
         what, e = stored
-        if not isinstance(e, Exception):
-            # Ctrl-C or sys.exit() in a callback: the library has unwound
-            # cleanly; raise it as itself, not as a library error a study
-            # loop's `except WindshearError` would swallow
-            raise e
         raise WindshearError(rc, "%s (%s raised %s: %s)" % (
             message or strerror(rc), what, type(e).__name__, e), func) from e
     raise WindshearError(rc, message, func)
@@ -477,7 +489,12 @@ class Config(_lib.ws_sim_config):
             setattr(self, k, v)
 
     def set_case(self, case):
-        c = case.encode() if isinstance(case, str) else bytes([case])
+        if isinstance(case, str):
+            c = case.encode()
+        elif isinstance(case, (bytes, bytearray)):
+            c = bytes(case)
+        else:
+            c = bytes([check_int(case, 0, 255, "model case")])
         if len(c) != 1:
             raise ValueError("model case is one letter 'A'..'E'")
         rc = _L().ws_sim_config_case(self, c)
@@ -618,7 +635,13 @@ class _pin:
 
     __slots__ = ("_all", "_borrowed")
 
-    def __init__(self, *handles, borrowed=()):
+    def __init__(self, *handles, borrowed=(), kind=None):
+        # kind: the class the first handle must be (a method's self: an
+        # unbound call such as Wind.time_shift(grid, 5.0) would hand the
+        # library a grid as a wind)
+        if kind is not None and not isinstance(handles[0], kind):
+            raise TypeError("%s method called on a %s" %
+                            (kind.__name__, type(handles[0]).__name__))
         self._all = handles
         self._borrowed = borrowed
 

@@ -29,23 +29,32 @@ _d9 = c_double * 9
 # ctypes converts a Python int to a C integer modulo 2^bits, silently
 # (2**32 + 1 becomes 1), and the wrappers' int() cut 1.9 to 1.  Every
 # integer that reaches the library goes through check_int instead: an
-# int (numpy's too; bool counts as 0/1) or an integral float, in range.
+# int (numpy's too; bool counts as 0/1) or an integral float (Python's or
+# numpy's), in range.  Strings are not numbers here (ctypes refused them
+# too), nor are other types float() would accept (Decimal, Fraction: they
+# could round).
 def check_int(v, lo=-(1 << 31), hi=(1 << 31) - 1, what="integer"):
     """int(v) if v is integral and lo <= v <= hi, else TypeError or
     ValueError naming `what`."""
-    try:
-        i = v.__index__()          # int, bool, numpy integers
-    except (AttributeError, TypeError):
+    if type(v) is int:             # the common case, first
+        i = v
+    elif isinstance(v, (str, bytes, bytearray)):
+        raise TypeError("%s must be an integer, not %s" %
+                        (what, type(v).__name__))
+    else:
         try:
+            i = v.__index__()      # bool, numpy integers, int subclasses
+        except (AttributeError, TypeError):
+            if not (isinstance(v, float) or
+                    getattr(getattr(v, "dtype", None), "kind", "") == "f"):
+                raise TypeError("%s must be an integer, not %s" %
+                                (what, type(v).__name__)) from None
             f = float(v)
-        except (TypeError, ValueError):
-            raise TypeError("%s must be an integer, not %s" %
-                            (what, type(v).__name__)) from None
-        if f != f or f in (float("inf"), float("-inf")) or \
-                not f.is_integer():
-            raise ValueError("%s must be an integer, got %r" % (what, v)) \
-                from None
-        i = int(f)
+            if f != f or f in (float("inf"), float("-inf")) or \
+                    not f.is_integer():
+                raise ValueError("%s must be an integer, got %r" %
+                                 (what, v)) from None
+            i = int(f)
     if not lo <= i <= hi:
         raise ValueError("%s = %d is out of range [%d, %d]" %
                          (what, i, lo, hi))
@@ -89,21 +98,53 @@ class _Struct(Structure):
     the others keep ctypes' own, faster attribute setting."""
     __slots__ = ()
 
+    def __reduce__(self):
+        # ctypes' own __reduce__ needs the __dict__ the mirrors no longer
+        # have: copy and pickle by value instead, refusing pointers (their
+        # targets would not come along) as ctypes does
+        if _has_pointers(type(self)):
+            raise ValueError("ctypes objects containing pointers cannot be "
+                             "pickled")
+        return (_rebuild, (type(self), bytes(self)))
+
+
+def _rebuild(cls, data):
+    return cls.from_buffer_copy(data)
+
+
+def _has_pointers(ctype):
+    f = _HAS_POINTERS.get(ctype)
+    if f is None:
+        if issubclass(ctype, (ctypes._Pointer, ctypes._CFuncPtr,
+                              c_void_p, c_char_p)):
+            f = True
+        elif issubclass(ctype, ctypes.Array):
+            f = _has_pointers(ctype._type_)
+        elif issubclass(ctype, Structure):
+            f = any(_has_pointers(fld[1]) for c in ctype.__mro__
+                    for fld in c.__dict__.get("_fields_", ()))
+        else:
+            f = False
+        _HAS_POINTERS[ctype] = f
+    return f
+
+
+_HAS_POINTERS = {}
+
 
 def _int_setattr(self, name, value):
     """__setattr__ of the mirrors with integer fields: check_int first."""
-    rng = _INT_FIELDS[_mirror_base(type(self))].get(name)
-    if rng is not None:
+    t = type(self)
+    fields = _INT_FIELDS.get(t)
+    if fields is None:             # a subclass: its mirror's table
+        fields = next(_INT_FIELDS[c] for c in t.__mro__ if c in _INT_FIELDS)
+        _INT_FIELDS[t] = fields
+    rng = fields.get(name)
+    if rng is not None and not (type(value) is int and
+                                rng[0] <= value <= rng[1]):
         value = check_int(value, rng[0], rng[1], "%s.%s" %
-                          (type(self).__name__, name))
+                          (t.__name__, name))
     Structure.__setattr__(self, name, value)
-
-
-def _mirror_base(cls):
-    for c in cls.__mro__:
-        if c in _INT_FIELDS:
-            return c
-    raise TypeError(cls)
 
 
 _INT_FIELDS = {}   # mirror class -> {integer field: (lo, hi)}

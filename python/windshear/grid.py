@@ -134,7 +134,7 @@ class Grid(_Handle):
     def desc(self):
         """Descriptor as a dict (nx, ny, nz, nt, origin_m, spacing_m, ...)."""
         d = _safe_init(_lib.ws_grid_desc(), "ws_grid_desc_init")
-        with _pin(self) as h:
+        with _pin(self, kind=Grid) as h:
             rc = _L().ws_grid_get_desc(h, d)
         if rc < 0:
             raise WindshearError(rc, None, "ws_grid_get_desc")
@@ -153,7 +153,7 @@ class Grid(_Handle):
         nt = self.desc["nt"]
         out = np.empty(nt)
         t = ctypes.c_double()
-        with _pin(self) as h:
+        with _pin(self, kind=Grid) as h:
             for it in range(nt):
                 rc = _L().ws_grid_get_time(h, it, ctypes.byref(t))
                 if rc < 0:
@@ -171,7 +171,7 @@ class Grid(_Handle):
         """Variable 'u', 'v', 'w' or 'dbz' of snapshot it: float32
         (nz, ny, nx); m/s, ENU (w up) or dBZ."""
         out = np.empty(self.shape, dtype=np.float32)
-        with _pin(self) as h:
+        with _pin(self, kind=Grid) as h:
             rc = _L().ws_grid_get_var(
                 h, _enum(GRID_VARS, var, "grid variable"),
                 _i32(it, "snapshot index"),
@@ -192,7 +192,7 @@ class Grid(_Handle):
         # The check and the write under the handle lock, which wind() takes
         # to set _has_wind: a wind made in another thread cannot start
         # reading the grid half written (the copy calls no Python).
-        with _HANDLES, _pin(self) as h:
+        with _HANDLES, _pin(self, kind=Grid) as h:
             if self._winds:
                 raise ValueError("set_var: this Grid is read-only because a "
                                  "Wind was created from it (a ws_grid must "
@@ -209,7 +209,7 @@ class Grid(_Handle):
 
     def set_storage(self, storage):
         """'f32' or 'q16': how save/save_buffer write the values."""
-        with _pin(self) as h:
+        with _pin(self, kind=Grid) as h:
             rc = _L().ws_grid_set_storage(h, _enum(STORAGE, storage,
                                                    "storage"))
         if rc < 0:
@@ -221,7 +221,7 @@ class Grid(_Handle):
         """The file image (bytes) that save() would write."""
         size = ctypes.c_size_t()
         err = ws_error()
-        with _pin(self) as h:
+        with _pin(self, kind=Grid) as h:
             rc = _L().ws_grid_save_buffer(h, None, 0, ctypes.byref(size),
                                           ctypes.byref(err))
             if rc < 0:
@@ -242,14 +242,14 @@ class Grid(_Handle):
 
     def save(self, path):
         err = ws_error()
-        with _pin(self) as h:
+        with _pin(self, kind=Grid) as h:
             rc = _L().ws_grid_save(h, _cpath(path), ctypes.byref(err))
         if rc < 0:
             _raise_err(rc, err, "ws_grid_save")
 
     def export_netcdf(self, path):
         err = ws_error()
-        with NETCDF_LOCK, _pin(self) as h:
+        with NETCDF_LOCK, _pin(self, kind=Grid) as h:
             rc = _L().ws_grid_export_netcdf(h, _cpath(path),
                                             ctypes.byref(err))
         if rc < 0:
@@ -281,7 +281,7 @@ class Grid(_Handle):
         with _HANDLES:
             self._winds += 1
         try:
-            with _pin(self) as h:
+            with _pin(self, kind=Grid) as h:
                 w = Wind._create("ws_wind_create_grid", h, ctypes.byref(o),
                                  keep=(self,))
         except BaseException:

@@ -1,6 +1,7 @@
 """Control laws, paths, approach/takeoff scenarios and the library's
 parallel scenario sweeps."""
 import ctypes
+import threading
 import time
 
 import numpy as np
@@ -8,7 +9,8 @@ import numpy as np
 from . import _lib
 from ._lib import (STATUS, ws_error)
 from ._core import (_L, WindshearError, _raise_err, _raise_status,
-                    _cb_clear, struct_to_dict, _scratch_call, _safe_init,
+                    _cb_clear, _cb_check_interrupt, struct_to_dict,
+                    _scratch_call, _safe_init,
                     Controls, Aircraft, _Handle, _enum, _set_fields,
                     NETCDF_LOCK, _pin, _want, _i32, _cstr, _cpath)
 from .wind import Wind
@@ -170,6 +172,9 @@ class Scenario(_Handle):
 
     def __init__(self, spec=None, aircraft=None, wind=None):
         super().__init__(None)
+        # one thread at a time in the library on a scenario (its run
+        # writes the tables the accessors read): reentrant, for callbacks
+        self._lock = threading.RLock()
         _want(spec, _lib.ws_scenario_spec, "spec")
         _want(aircraft, _lib.ws_aircraft, "aircraft")
         _want(wind, Wind, "wind")
@@ -186,10 +191,11 @@ class Scenario(_Handle):
             if rc < 0:
                 _raise_err(rc, err, "ws_scenario_create")
             self._own(out.value, [wind] if wind is not None else [])
+        _cb_check_interrupt()
 
     @property
     def errmsg(self):
-        with _pin(self) as h:
+        with self._lock, _pin(self, kind=Scenario) as h:
             return _errmsg_of(h)
 
     def _check(self, rc, func, h=None):
@@ -204,15 +210,18 @@ class Scenario(_Handle):
         """Fly (primary flight, and go-around re-runs when classifying).
         Returns the results dict."""
         _cb_clear()
-        with _pin(self) as h:
+        with self._lock, _pin(self, kind=Scenario) as h:
             self._check(_L().ws_scenario_run(h), "ws_scenario_run", h)
-            return self.results
+        # a flight whose wind callback raised ends "failed" (WS_OK): a
+        # Ctrl-C there must still stop the caller
+        _cb_check_interrupt()
+        return self.results
 
     @property
     def results(self):
         r = _lib.ws_scenario_results()
         r.struct_size = ctypes.sizeof(r)
-        with _pin(self) as h:
+        with self._lock, _pin(self, kind=Scenario) as h:
             self._check(_L().ws_scenario_get_results(h, r),
                         "ws_scenario_get_results", h)
         d = struct_to_dict(r)
@@ -225,7 +234,8 @@ class Scenario(_Handle):
         """Flight 0 (primary), 1 (15 deg go-around) or 2 (20 deg): a copy
         of the (n, WS_TRAJ_NCOLS) table, or None if not flown."""
         n = ctypes.c_int32()
-        with _pin(self) as h:        # the table is the scenario's memory
+        # the table is the scenario's memory
+        with self._lock, _pin(self, kind=Scenario) as h:
             p = _L().ws_scenario_trajectory(h, _i32(flight, "flight"),
                                             ctypes.byref(n))
             if not p:
@@ -242,7 +252,7 @@ class Scenario(_Handle):
 
     def write_csv(self, path, flight=0):
         err = ws_error()
-        with _pin(self) as h:
+        with self._lock, _pin(self, kind=Scenario) as h:
             rc = _L().ws_scenario_write_csv(h, _i32(flight, "flight"),
                                             _cpath(path),
                                             ctypes.byref(err))
@@ -251,7 +261,7 @@ class Scenario(_Handle):
 
     def write_netcdf(self, path, flight=0):
         err = ws_error()
-        with NETCDF_LOCK, _pin(self) as h:
+        with self._lock, NETCDF_LOCK, _pin(self, kind=Scenario) as h:
             rc = _L().ws_scenario_write_netcdf(h, _i32(flight, "flight"),
                                                _cpath(path),
                                                ctypes.byref(err))
@@ -269,6 +279,7 @@ class _BorrowedScenario(Scenario):
     def __init__(self, ptr):   # noqa: skip Scenario.__init__
         _Handle.__init__(self, ptr)
         self._wind = None
+        self._lock = threading.RLock()
 
     def _closed_message(self):
         return ("the scenario passed to a sweep's on_done is valid only "

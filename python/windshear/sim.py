@@ -1,6 +1,7 @@
 """The simulation handle, trajectories, trim and linear modes, and a
 thread-pool map for sweeps."""
 import ctypes
+import threading
 
 import numpy as np
 
@@ -58,6 +59,32 @@ def _errmsg_of(h):
     return m.decode("utf-8", "replace") if m else ""
 
 
+class _ForceBlock(ctypes.Structure):
+    """A force model's fin with its own copies of what fin points to."""
+    _fields_ = [("fin", _lib.ws_force_in), ("state", ws_state),
+                ("controls", ws_controls), ("air", ws_air_data)]
+
+
+class _FinRaw(ctypes.Structure):
+    """ws_force_in with its pointers as plain addresses (ints)."""
+    _fields_ = [("t_s", ctypes.c_double), ("state", ctypes.c_void_p),
+                ("controls", ctypes.c_void_p), ("air", ctypes.c_void_p),
+                ("aircraft", ctypes.c_void_p)]
+
+
+assert [f[0] for f in _FinRaw._fields_] == \
+    [f[0] for f in _lib.ws_force_in._fields_]
+assert _ForceBlock.fin.offset == 0
+# the force callback with raw addresses: no ctypes pointer objects to
+# build on each of the four calls a step
+_force_fn_raw = ctypes.CFUNCTYPE(ctypes.c_int, ctypes.c_void_p,
+                                 ctypes.c_void_p, ctypes.c_void_p)
+_OFF = (_ForceBlock.state.offset, _ForceBlock.controls.offset,
+        _ForceBlock.air.offset)
+_SIZE = (ctypes.sizeof(ws_state), ctypes.sizeof(ws_controls),
+         ctypes.sizeof(ws_air_data))
+
+
 class Sim(_Handle):
     """A simulation handle (ws_sim).
 
@@ -84,7 +111,15 @@ class Sim(_Handle):
             config if config is not None else Config())
         self._wind = wind
         self._force = None
-        self._retired = []   # replaced force thunks still maybe in use
+        # One thread at a time in the library on this sim (the header's
+        # contract; the C sim is not thread-safe): every call holds the
+        # lock, reentrant for callbacks that call the sim.  _depth counts
+        # the calls in progress on this thread (the lock's holder), so a
+        # force model replaced from inside a call can be kept until the
+        # outermost call ends.
+        self._lock = threading.RLock()
+        self._depth = 0
+        self._retired = []   # replaced force thunks, possibly still running
         out = ctypes.c_void_p()
         err = ws_error()
         with _pin(wind) as wh:       # until the sim borrows it
@@ -105,7 +140,7 @@ class Sim(_Handle):
     # -- errors
     @property
     def errmsg(self):
-        with _pin(self) as h:
+        with self._lock, _pin(self, kind=Sim) as h:
             return _errmsg_of(h)
 
     def _check(self, rc, func, h=None):
@@ -120,8 +155,18 @@ class Sim(_Handle):
     def _call(self, func, *args):
         """func(handle, *args) checked; callbacks may run in it."""
         _cb_clear()
-        with _pin(self, borrowed=(self._wind,)) as h:
-            return self._check(getattr(_L(), func)(h, *args), func, h)
+        lock = self._lock
+        lock.acquire()
+        self._depth += 1
+        try:
+            with _pin(self, borrowed=(self._wind,), kind=Sim) as h:
+                rc = getattr(_L(), func)(h, *args)
+                return rc if rc >= 0 else self._check(rc, func, h)
+        finally:
+            self._depth -= 1
+            if self._retired and not self._depth:
+                self._retired = []    # no call left that could be in one
+            lock.release()
 
     # -- wind and force model
     @property
@@ -157,48 +202,69 @@ class Sim(_Handle):
         if not callable(fn):
             raise TypeError("a force model is callable fn(fin, fout) or "
                             "None, not %s" % type(fn).__name__)
-        ac_box = []   # the sim's aircraft never changes: copied once
+        # fin and fout are Python-owned copies, not views of the library's
+        # stack: a model that keeps them must not read freed memory later.
+        # One block per call holds fin and the structs it points to (fin
+        # keeps the block alive); the aircraft never changes in a sim, so
+        # it is copied once.
+        # fin and fout live in Python-owned blocks, one per nesting level
+        # (a model that calls the sim re-enters), made once and refilled on
+        # each call: a model that keeps them reads the latest call's values
+        # later, never the library's freed stack.
+        memmove, addressof = ctypes.memmove, ctypes.addressof
+        out_size = ctypes.sizeof(_lib.ws_force_out)
+        (o_st, o_ct, o_air), (s_st, s_ct, s_air) = _OFF, _SIZE
+        blocks, level = [], [0]
 
-        def copy_of(ptr, ctype):
-            return ctypes.pointer(ctype.from_buffer_copy(ptr[0])) \
-                if ptr else None
+        def new_block(src):
+            blk = _ForceBlock()
+            a = addressof(blk)
+            dst = _FinRaw.from_address(a)
+            dst.state, dst.controls, dst.air = a + o_st, a + o_ct, a + o_air
+            blk.ac = _lib.ws_aircraft()    # the sim's: it never changes
+            memmove(addressof(blk.ac), src.aircraft, ctypes.sizeof(blk.ac))
+            dst.aircraft = addressof(blk.ac)
+            blk.out = _lib.ws_force_out()
+            blk.views = (dst, blk.fin, blk.out, a, addressof(blk.out))
+            return blk
 
         def trampoline(user, pin, pout):
+            lv = level[0]
+            level[0] = lv + 1
             try:
-                src = pin[0]
-                if not ac_box:
-                    ac_box.append(copy_of(src.aircraft, _lib.ws_aircraft))
-                # copies, not views of the library's stack: a model that
-                # keeps fin or fout must not read freed memory later
-                fin = _lib.ws_force_in(
-                    src.t_s, copy_of(src.state, ws_state),
-                    copy_of(src.controls, ws_controls),
-                    copy_of(src.air, ws_air_data), ac_box[0])
-                fout = _lib.ws_force_out.from_buffer_copy(pout[0])
+                src = _FinRaw.from_address(pin)
+                if lv == len(blocks):
+                    blocks.append(new_block(src))
+                dst, fin, fout, a, ao = blocks[lv].views
+                dst.t_s = src.t_s
+                memmove(a + o_st, src.state, s_st)
+                memmove(a + o_ct, src.controls, s_ct)
+                memmove(a + o_air, src.air, s_air)
+                memmove(ao, pout, out_size)
                 r = fn(fin, fout)
                 rc = 0 if r is None else _i32(r, "the force model's result")
-                ctypes.memmove(pout, ctypes.addressof(fout),
-                               ctypes.sizeof(fout))
+                memmove(pout, ao, out_size)
                 return rc
             except BaseException as e:  # never unwind through C
                 _cb_store("Python force model", e)
                 return 1
+            finally:
+                level[0] = lv
 
-        cfn = _lib.ws_force_fn(trampoline)
+        raw = _force_fn_raw(trampoline)
+        cfn = ctypes.cast(raw, _lib.ws_force_fn)
         self._call("ws_sim_set_force_model", cfn, None)
-        self._retire((cfn, fn))
+        self._retire((raw, cfn, fn))
 
     def _retire(self, new):
-        """Install new as self._force; the old thunk is kept while any
-        call on the sim is in flight (another thread's step may be inside
-        it), and dropped at a later swap made when none is."""
-        with _HANDLES:
+        """Install new as self._force.  The caller holds the lock, so no
+        other thread is in a call; only a call of this thread can be inside
+        the old model (it replaced itself, or a callback replaced it):
+        then the old thunk is kept until the outermost call ends."""
+        with self._lock:
             old, self._force = self._force, new
-            if self._users > 0:
-                if old is not None:
-                    self._retired.append(old)
-            else:
-                self._retired = []
+            if self._depth > 0 and old is not None:
+                self._retired.append(old)
 
     # -- state
     def set_state(self, x):
@@ -261,10 +327,22 @@ class Sim(_Handle):
             else:
                 u0 = _to_ccontrols(controls)
                 get_u = lambda k, t, x: u0  # noqa
-        # pinned for the whole run, with its wind: another thread's close()
-        # waits for it
+        # the whole run holds the sim's lock (another thread's calls on it
+        # wait) and is pinned with its wind (another thread's close()
+        # defers the free to its end)
+        with self._lock:
+            self._depth += 1
+            try:
+                return self._run_pinned(n, dt_s, get_u, air, stop_on_event,
+                                        shear)
+            finally:
+                self._depth -= 1
+                if not self._depth and self._retired:
+                    self._retired = []
+
+    def _run_pinned(self, n, dt_s, get_u, air, stop_on_event, shear):
         wind = self._wind
-        with _pin(self, borrowed=(wind,)) as h:
+        with _pin(self, borrowed=(wind,), kind=Sim) as h:
             L = _L()
             xs = np.empty((n + 1, NSTATE_ALL))
             xds = np.full((n + 1, NSTATE_ALL), np.nan) if air else None
@@ -318,10 +396,11 @@ class Sim(_Handle):
                 if shear:
                     x = xs[k]
                     _cb_clear()
-                    # the wind the sim flies now (a controls function may
-                    # have called set_wind), pinned for the call
+                    # the wind the sim flies now: a controls function may
+                    # have called set_wind (the run's own wind is pinned
+                    # already; another one is pinned for the call)
                     w = self._wind
-                    with _pin(borrowed=(w,)):
+                    with _pin(borrowed=(w,) if w is not wind else ()):
                         rc = shear_at(w._cptr if w is not None else None,
                                       self._config, x[0],
                                       ctypes.cast(xa + 10 * dsz, PD),
@@ -351,7 +430,8 @@ class Sim(_Handle):
                 # next (the schedule's last row, or f(t, x))
                 evaluate(k, get_u(k, xs[k, 0], xs[k]))
             xs = xs[:k + 1]
-            return Trajectory(xs[:, 0].copy(), xs, airs[:k + 1] if air else None,
+            return Trajectory(xs[:, 0].copy(), xs,
+                              airs[:k + 1] if air else None,
                               status, xds[:k + 1] if air else None,
                               shs[:k + 1] if shear else None)
 
@@ -381,7 +461,7 @@ class Sim(_Handle):
         # read at the wrong offsets
         x = self.get_state() if x is None else _from_cstate(_to_cstate(x))
         wind = self._wind
-        with _pin(self, borrowed=(wind,)):   # refuse a closed sim
+        with _pin(self, borrowed=(wind,), kind=Sim):   # refuse a closed sim
             return _shear_terms_at(
                 wind._cptr if wind is not None else None, x[0],
                 x[10:13], x[1:4], x[7:10], x[4:7], self._config)

@@ -9,6 +9,7 @@ from . import _lib
 from ._lib import ws_wind_sample, ws_shear_terms, ws_error
 from ._core import (WindshearError, _Handle, _L, _arr, _dtype, _dvec, _enum,
                     _pin, _raise_err, _raise_status, _cb_clear, _cb_store,
+                    _cb_check_interrupt,
                     _safe_init, _set_fields, strerror, struct_to_dict,
                     _i32, _cstr, _want)
 
@@ -114,13 +115,13 @@ class Wind(_Handle):
         """This field on a shifted clock: sampled at t, it gives self at
         t + dt_s (e.g. Wind.jaws_analytic(), whose clock is seconds after
         midnight MDT, flown from t = 0 at 18:47: time_shift(67620))."""
-        with _pin(self) as h:
+        with _pin(self, kind=Wind) as h:
             return Wind._create("ws_wind_create_time_shift", h,
                                 float(dt_s), keep=(self,))
 
     @property
     def kind(self):
-        with _pin(self) as h:
+        with _pin(self, kind=Wind) as h:
             return _L().ws_wind_kind(h).decode()
 
     def sample(self, t_s, pos_ned_m, mean=False):
@@ -146,7 +147,7 @@ class Wind(_Handle):
         PD = ctypes.POINTER(ctypes.c_double)
         pbase, obase = pos.ctypes.data, out.ctypes.data
         osz = ctypes.sizeof(ws_wind_sample)
-        with _pin(self) as h:
+        with _pin(self, kind=Wind) as h:
             for k in range(n):
                 # the library writes each sample straight into its row
                 _cb_clear()
@@ -165,7 +166,7 @@ class Wind(_Handle):
     def _sample1(self, t, p, fname):
         s = ws_wind_sample()
         _cb_clear()
-        with _pin(self) as h:
+        with _pin(self, kind=Wind) as h:
             rc = getattr(_L(), fname)(h, t, _dvec(p, 3, "pos_ned_m"),
                                       ctypes.byref(s))
         if rc < 0:
@@ -326,6 +327,7 @@ def path_diagnostics(wind, t_s, start_ned_m, heading_rad, gamma_rad,
             float(ds_m), n, pts, ctypes.byref(err))
     if rc < 0:
         _raise_err(rc, err, "ws_path_diagnostics")
+    _cb_check_interrupt()   # a point's callback failure is its status
     return np.frombuffer(bytes(pts), dtype=_dtype(_lib.ws_path_point))[:n] \
         .copy()
 
@@ -435,7 +437,7 @@ def _turb_info(self):
         out, fn = _lib.ws_turb_field_info(), "ws_turb_field_get_info"
     else:
         out, fn = _lib.ws_turb_info(), "ws_turb_get_info"
-    with _pin(self) as h:
+    with _pin(self, kind=Wind) as h:
         rc = getattr(_L(), fn)(h, out)
     if rc < 0:
         raise WindshearError(rc, "%s wind has no turbulence info" %
@@ -446,7 +448,7 @@ def _turb_info(self):
 def _gusts_at(self, t_s, pos_ned_m):
     """MIL turbulence gusts in path axes: (u_g, v_g, w_g, p_g, q_g, r_g)."""
     out = (ctypes.c_double * 6)()
-    with _pin(self) as h:
+    with _pin(self, kind=Wind) as h:
         rc = _L().ws_turb_gusts_at(h, float(t_s),
                                    _dvec(pos_ned_m, 3, "pos_ned_m"), out)
     if rc < 0:

@@ -3,6 +3,7 @@ memory or silently did something else (an adversarial audit, session 13).
 Each must now raise a clear Python exception and leave objects usable, or
 behave as documented."""
 import copy
+import ctypes
 import pickle
 import threading
 
@@ -167,21 +168,45 @@ def test_wrong_shapes_raise():
 
 # ---- force models -----------------------------------------------------
 def test_force_model_may_keep_its_arguments():
+    # fin/fout are Python-owned and refilled on each call: kept, they are
+    # still readable after the run (they used to be views of the library's
+    # stack: a crash or garbage), and show the latest call's values
     kept = []
 
     def model(fin, fout):
-        kept.append((fin, fout, fin.air[0].alpha_rad))
+        kept.append((fin, fout, fin.t_s, fin.air[0].alpha_rad))
         return ws.builtin_force(fin, fout)
 
     sim = ws.Sim(state=state())
     sim.set_force_model(model)
     sim.run(5, 0.02)
     assert len(kept) >= 5 * 4        # RK4: four evaluations a step
-    # after the run: copies, still readable, as they were in the call
-    for fin, fout, alpha in kept:
-        assert fin.air[0].alpha_rad == alpha
+    last_t, last_alpha = kept[-1][2], kept[-1][3]
+    for fin, fout, t, alpha in kept:
+        assert fin.t_s == last_t and fin.air[0].alpha_rad == last_alpha
         assert fin.aircraft[0].mass_kg == sim.aircraft.mass_kg
         assert np.isfinite(fout.force_body_N[0])
+    sim.set_force_model(None)
+    del model
+    assert kept[0][0].state[0].vel_air_body_mps[0] > 0   # still alive
+
+
+def test_force_model_that_reenters_the_sim():
+    # a model that evaluates the sim inside its own call gets a second
+    # block: the outer call's inputs are not overwritten under it
+    sim = ws.Sim(state=state())
+    seen = []
+
+    def model(fin, fout):
+        t, alpha = fin.t_s, fin.air[0].alpha_rad
+        if len(seen) < 1:
+            seen.append(None)
+            sim.derivatives()        # re-enters this model
+        assert (fin.t_s, fin.air[0].alpha_rad) == (t, alpha)
+        return ws.builtin_force(fin, fout)
+
+    sim.set_force_model(model)
+    sim.step(0.02)
 
 
 def test_force_model_result_and_type_checked():
@@ -197,6 +222,9 @@ def test_force_model_result_and_type_checked():
 
 
 def test_force_model_replaced_while_a_step_is_inside_it():
+    # Another thread's set_force_model waits for the step (one thread at
+    # a time in the library on a sim); the step's model is never freed
+    # under it.
     inside, release = threading.Event(), threading.Event()
     errors = []
 
@@ -208,25 +236,47 @@ def test_force_model_replaced_while_a_step_is_inside_it():
     sim = ws.Sim(state=state())
     sim.set_force_model(slow)
 
-    def stepper():
+    def run(f):
         try:
-            sim.step(0.02)
+            f()
         except Exception as e:       # pragma: no cover - reported below
             errors.append(e)
 
-    t = threading.Thread(target=stepper)
-    t.start()
+    a = threading.Thread(target=run, args=(lambda: sim.step(0.02),))
+    a.start()
     assert inside.wait(10)
-    # the old thunk must outlive this swap: the stepping thread is in it
-    sim.set_force_model(lambda fin, fout: ws.builtin_force(fin, fout))
-    assert len(sim._retired) == 1
+    b = threading.Thread(target=run, args=(lambda: sim.set_force_model(
+        lambda fin, fout: ws.builtin_force(fin, fout)),))
+    b.start()
+    b.join(0.3)
+    assert b.is_alive()              # waiting for the step
     del slow
     release.set()
-    t.join(10)
-    assert not errors
-    sim.set_force_model(None)        # no call in flight: dropped now
-    assert sim._retired == []
+    a.join(10)
+    b.join(10)
+    assert not a.is_alive() and not b.is_alive() and not errors
+    sim.step(0.02)                   # the new model
+
+
+def test_force_model_replacing_itself_inside_its_call():
+    calls = []
+    sim = ws.Sim(state=state())
+
+    def second(fin, fout):
+        calls.append(2)
+        return ws.builtin_force(fin, fout)
+
+    def first(fin, fout):
+        calls.append(1)
+        sim.set_force_model(second)  # inside its own call: kept alive
+        return ws.builtin_force(fin, fout)
+
+    sim.set_force_model(first)
+    del first
     sim.step(0.02)
+    sim.step(0.02)
+    assert calls[0] == 1 and set(calls[1:]) == {2}
+    assert sim._retired == []        # dropped when the step ended
 
 
 # ---- run(shear=True) follows set_wind ---------------------------------
@@ -267,5 +317,77 @@ def test_lookups_raise_instead_of_nan():
     with pytest.raises(ValueError):
         ws.jaws_snapshot_time(7)
     assert ws.turb_w20("moderate") > ws.turb_w20("light")
+
+
+def test_raw_library_calls_check_their_integers():
+    # the low layer too (ctypes reports from_param's error as
+    # ArgumentError; the wrappers check first and raise ValueError)
+    L = _lib.lib()
+    with pytest.raises(ctypes.ArgumentError, match="out of range"):
+        L.ws_strerror(2 ** 32 - 3)   # ctypes alone would pass -3
+    assert L.ws_strerror(-3) == L.ws_strerror(np.int64(-3))
+    with pytest.raises(ctypes.ArgumentError, match="must be an integer"):
+        L.ws_strerror("-3")
     with pytest.raises(ValueError):
         ws.turb_w20(9)
+
+
+def test_keyboard_interrupt_where_the_library_absorbs_the_failure():
+    # a scenario whose wind fails ends "failed" (WS_OK), a path point
+    # gets a status: Ctrl-C in the callback must still stop the caller
+    def field(t, p):
+        if t > 1.0:
+            raise KeyboardInterrupt
+        return np.zeros(3)
+    w = ws.Wind.callback(field)
+    sc = ws.Scenario(ws.ScenarioSpec("approach", path="AB", dt_s=0.1),
+                     ws.Aircraft.builtin("PA"), w)
+    with pytest.raises(KeyboardInterrupt):
+        sc.run()
+    with pytest.raises(KeyboardInterrupt):
+        ws.path_diagnostics(w, 2.0, (0, 0, -300), 0, -0.05, 70, 10, 5)
+    assert ws.path_diagnostics(w, 0.0, (0, 0, -300), 0, 0, 70, 10, 3) \
+        .shape == (3,)
+
+
+def test_unbound_methods_check_their_handle():
+    g = ws.Grid.jaws_synth()
+    with pytest.raises(TypeError):
+        ws.Wind.time_shift(g, 5.0)   # segfaulted
+    with pytest.raises((TypeError, AttributeError)):
+        ws.Wind.sample(g, 0.0, [0, 0, -100])
+    with pytest.raises((TypeError, AttributeError)):
+        ws.Sim.step(g, 0.02)
+    with pytest.raises((TypeError, AttributeError)):
+        ws.Sim.errmsg.fget(g)
+
+
+def test_mirror_structs_copy_and_pickle_by_value():
+    for o in (ws.Config(case="B"), ws.Controls(0.1, 0, 0, 0, 5e4),
+              ws.Aircraft.builtin("PA"), ws.ScenarioSpec("takeoff"),
+              ws.TurbParams()):
+        for c in (copy.copy(o), copy.deepcopy(o),
+                  pickle.loads(pickle.dumps(o))):
+            assert type(c) is type(o) and bytes(c) == bytes(o)
+            assert c is not o
+    with pytest.raises(ValueError):
+        pickle.dumps(_lib.ws_force_in())   # pointers: refused, as ctypes
+
+
+def test_error_pickles_with_its_trajectory():
+    sim = ws.Sim(wind=ws.Grid.jaws_synth().wind(outside="error"),
+                 state=ws.make_state(vel=(70, 0, 0), pos=(-1e5, 0, -300)))
+    with pytest.raises(ws.WindshearError) as ei:
+        sim.run(3, 0.05)
+    e = pickle.loads(pickle.dumps(ei.value))
+    assert np.array_equal(e.trajectory.x, ei.value.trajectory.x)
+
+
+def test_strings_are_not_integers():
+    cfg = ws.Config()
+    for bad in ("1", b"1"):
+        with pytest.raises(TypeError):
+            cfg.deriv_mode = bad
+    with pytest.raises(TypeError):
+        ws.strerror(" -3 ")
+    assert ws.Config(case=b"B").deriv_mode == ws.Config(case="B").deriv_mode

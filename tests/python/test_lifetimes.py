@@ -5,6 +5,7 @@ frees the library object only when the last borrower is freed.  Before,
 the library object was freed at once and the borrower crashed the
 process; those reproducers run in a subprocess so that a regression
 fails one test instead of killing the runner."""
+import gc
 import os
 import subprocess
 import sys
@@ -175,6 +176,9 @@ def test_closing_a_borrowed_handle_does_not_crash(name):
 @pytest.fixture
 def frees(monkeypatch):
     """Record every ws_*_free call (name) and still free."""
+    # objects of earlier tests in reference cycles (a callback that refers
+    # to its sim) are collected first, not in the middle of this test
+    gc.collect()
     L = _lib.lib()
     log = []
     for name in ("ws_grid_free", "ws_wind_free", "ws_sim_free",
