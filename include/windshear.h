@@ -107,7 +107,12 @@ extern "C" {
  * and a MIL turbulence sample whose track coordinate overflows are
  * WS_E_NONFINITE (were WS_OK with NaN); ws_shear_terms_at checks its sample
  * and terms (WS_E_NONFINITE); ws_autopilot_update refuses a negative
- * thrust_min_N; a takeoff spec needs initial_speed_mps >= 0.01 m/s.
+ * thrust_min_N; a takeoff spec needs initial_speed_mps >= 0.01 m/s; a
+ * path heading of 1e15 rad no longer hangs ws_scenario_create; writers
+ * refuse a device, FIFO or socket at the target path (WS_E_IO: they used
+ * to replace it); NetCDF import checks a classic header before NetCDF-C
+ * parses it (a hostile count crashed nc_open), and a NetCDF export that
+ * fails on a full disk no longer crashes.
  * ---------------------------------------------------------------------- */
 #define WS_VERSION_MAJOR 0
 #define WS_VERSION_MINOR 2

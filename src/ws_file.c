@@ -69,6 +69,22 @@ ws_status ws__tmp_create(const char *path, ws__tmp_create_fn create,
 {
     int k;
     *tmp = NULL;
+#ifdef WS_HAVE_LSTAT
+    {
+        /* The rename would replace whatever is at path: a device node,
+         * a FIFO or a socket there is refused before anything is written
+         * (as root, a --csv /dev/null used to replace the system's
+         * /dev/null with a regular file).  A symlink is replaced, not
+         * followed (documented); a directory fails at the rename. */
+        struct stat sb;
+        if (lstat(path, &sb) == 0 && !S_ISREG(sb.st_mode) &&
+            !S_ISLNK(sb.st_mode) && !S_ISDIR(sb.st_mode))
+            return ws__error(err, WS_E_IO,
+                             "'%s' is a device, FIFO or socket, not a "
+                             "regular file: not replaced (write to a file "
+                             "path)", path);
+    }
+#endif
     for (k = 0; k < WS__TMP_TRIES; k++) {
         char *name = ws__tmp_name(path, k);
         int r;

@@ -149,9 +149,14 @@ WS_HIDDEN ws_status ws__read_stream(FILE *f, const void *lead, size_t nlead,
  * calls setlocale.  Returns the length, or -1 if it does not fit. */
 WS_HIDDEN int ws__fmt_double(char *buf, size_t cap, int digits, double v);
 
-/* An angle brought into [-pi, pi] (headings, heading errors). */
+/* An angle brought into [-pi, pi] (headings, heading errors).  The
+ * loops are for the usual case (a step or two, bit-identical to before);
+ * a large angle goes through remainder() first, since subtracting 2 pi
+ * from 1e15 changes nothing and the loop would never end. */
 static inline double ws__wrap_pi(double a)
 {
+    if (!(fabs(a) < 64.0 * WS_PI))
+        a = remainder(a, 2.0 * WS_PI); /* NaN for Inf: the loops end */
     while (a > WS_PI)
         a -= 2.0 * WS_PI;
     while (a < -WS_PI)

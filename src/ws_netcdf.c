@@ -1277,6 +1277,21 @@ static ws_status classic_check(const char *path, ws_error *err, int opened)
     }
 }
 
+/* 1 if path opens as a local file that starts with a classic-format
+ * signature ("CDF" and 1, 2 or 5); 0 otherwise (NetCDF-4, a URL, ...). */
+static int has_classic_signature(const char *path)
+{
+    unsigned char m[4];
+    int yes;
+    FILE *f = fopen(path, "rb");
+    if (!f)
+        return 0;
+    yes = fread(m, 1, 4, f) == 4 && memcmp(m, "CDF", 3) == 0 &&
+          (m[3] == 1 || m[3] == 2 || m[3] == 5);
+    fclose(f);
+    return yes;
+}
+
 /* 1 if ncid is a classic-format file (CDF-1, CDF-2, CDF-5) read from
  * disk by NetCDF-C's own layer (not a DAP server's answer). */
 static int is_classic_file(int ncid)
@@ -1300,12 +1315,20 @@ ws_status ws_grid_import_netcdf(const char *path, ws_grid **out,
     nc_source s;
     ws_grid *g = NULL;
     ws_status rc;
-    int nc;
+    int nc, pre;
     if (!out)
         return ws__error(err, WS_E_NULL, "output pointer is NULL");
     *out = NULL;   /* on every failure (doc/api.md, conventions) */
     if (!path)
         return ws__error(err, WS_E_NULL, "path is NULL");
+    /* A classic file's header is checked before NetCDF-C parses it:
+     * libnetcdf 4.9 trusts the counts in it, and a dimension count of
+     * 0x7f000004 in an otherwise valid file crashed nc_open (found by
+     * mutating exported files).  The check reads the header the way the
+     * format specification says, bounded by the file's real length. */
+    pre = has_classic_signature(path);
+    if (pre && (rc = classic_check(path, err, 1)) != WS_OK)
+        return rc;
     nc = nc_open(path, NC_NOWRITE, &s.ncid);
     if (nc != NC_NOERR) {
         /* A classic header cut short is "truncated", not "not NetCDF". */
@@ -1320,7 +1343,8 @@ ws_status ws_grid_import_netcdf(const char *path, ws_grid **out,
     s.err = err;
     /* NetCDF-C reads zeros past the end of a classic file: check the
      * length first (above). */
-    rc = is_classic_file(s.ncid) ? classic_check(path, err, 1) : WS_OK;
+    rc = !pre && is_classic_file(s.ncid) ? classic_check(path, err, 1)
+                                         : WS_OK;
     if (rc == WS_OK)
         rc = import_open(&s, &g);
     nc_close(s.ncid);
@@ -1420,8 +1444,12 @@ static ws_status create_tmp(const char *path, int *ncid, char **tmp,
  * this call (create_tmp) and not yet renamed or removed (commit_file). */
 static void discard_tmp(int ncid, const char *tmp, int ours)
 {
-    if (ncid >= 0 && nc_close(ncid) != NC_NOERR)
-        nc_abort(ncid);  /* release the handle whatever it does */
+    /* No nc_abort after a failed nc_close: NetCDF-C 4.9 has released the
+     * handle by then (a full disk failing the close's header write), and
+     * nc_abort on it dereferences freed state (a segfault, found with a
+     * 200 KB tmpfs).  The file is removed by name below either way. */
+    if (ncid >= 0)
+        (void)nc_close(ncid);
     if (ours && tmp)
         remove(tmp);
 }

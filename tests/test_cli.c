@@ -632,11 +632,43 @@ static void test_fly_failed_flight_exit(void **state)
     expect_lacks("outcome    failed");
 }
 
-/* The CSV / NetCDF output is checked before the flight. */
+/* A takeoff that never lifts off (time limit, too little thrust) has
+ * no liftoff, climb or 1 km F-factor: "none", not NaN printed as a
+ * result. */
+static void test_fly_no_nan_in_results(void **state)
+{
+    (void)state;
+    expect_tool("ws-fly", "takeoff --time-limit 1", 0,
+                "liftoff    none (outcome time limit)");
+    expect_lacks("nan");
+    assert_non_null(strstr(g_out.text, "climb-out  none"));
+    assert_non_null(strstr(g_out.text, "1 km mean peak none"));
+    expect_tool("ws-fly", "takeoff --roll-thrust 0.3", 0,
+                "liftoff    none (outcome no liftoff)");
+    expect_lacks("nan");
+    expect_tool("ws-fly", "takeoff", 0, "liftoff    5");   /* ~5400 ft */
+    expect_lacks("none");
+}
+
+/* The CSV / NetCDF output is checked before the flight; a device node or
+ * FIFO there is refused, not replaced. */
 static void test_fly_output_checked_first(void **state)
 {
     char args[600];
     (void)state;
+    snprintf(args, sizeof args, "%s/fifo.csv", g_dir);
+    remove(args);
+    assert_int_equal(mkfifo(args, 0644), 0);
+    snprintf(args, sizeof args, "approach --time-limit 2 --csv "
+             "'%s/fifo.csv'", g_dir);
+    expect_tool("ws-fly", args, 1, "FIFO");
+    snprintf(args, sizeof args, "%s/fifo.csv", g_dir);
+    {
+        struct stat sb;
+        assert_int_equal(lstat(args, &sb), 0);
+        assert_true(S_ISFIFO(sb.st_mode));
+    }
+    remove(args);
     snprintf(args, sizeof args, "approach --wind data/5AU1847.wsg --csv "
              "'%s/no/such/dir/ab.csv'", g_dir);
     expect_tool("ws-fly", args, 1, "cannot write");
@@ -847,6 +879,7 @@ int main(int argc, char **argv)
         cmocka_unit_test(test_fly_strict_numbers),
         cmocka_unit_test(test_fly_help_anywhere),
         cmocka_unit_test(test_fly_conflicts),
+        cmocka_unit_test(test_fly_no_nan_in_results),
         cmocka_unit_test(test_fly_turbulence),
         cmocka_unit_test(test_fly_failed_flight_exit),
         cmocka_unit_test(test_fly_output_checked_first),

@@ -366,6 +366,23 @@ static void check_writer(ws_status (*w)(const char *, ws_error *),
     assert_dir_is(dir, "out|out.tmp");
     assert_dir_is(path, "");
 
+    /* path a FIFO (a device node alike): refused before any temporary
+     * is made, the FIFO still there (the rename used to replace it; as
+     * root that replaced /dev/null) */
+    assert_int_equal(rmdir(path), 0);
+    assert_int_equal(mkfifo(path, 0644), 0);
+    e.message[0] = '\0';
+    assert_int_equal(w(path, &e), WS_E_IO);
+    assert_non_null(strstr(e.message, "FIFO"));
+    {
+        struct stat sb;
+        assert_int_equal(lstat(path, &sb), 0);
+        assert_true(S_ISFIFO(sb.st_mode));
+    }
+    assert_true(ws_test_has_text(tmp, USER_TEXT));
+    assert_dir_is(dir, "out|out.tmp");
+    assert_int_equal(remove(path), 0);
+
     free(want);
     remove_dir(dir);
     remove_dir(clean);

@@ -188,12 +188,43 @@ static void trig_advance_matches_libm(void **st)
     }
 }
 
+/* ws__wrap_pi: [-pi, pi] for any input, in bounded time.  It used to
+ * subtract 2 pi in a loop, which never ends once 2 pi is below the
+ * angle's precision (ws-fly --heading 1e15rad hung in
+ * ws_scenario_create); small angles keep the loop's exact result. */
+static double loop_wrap(double a)
+{
+    while (a > WS_PI)
+        a -= 2.0 * WS_PI;
+    while (a < -WS_PI)
+        a += 2.0 * WS_PI;
+    return a;
+}
+
+static void wrap_pi_any_angle(void **state)
+{
+    static const double big[] = {1e15, -1e15, 1e300, -1.7e308, 4e18,
+                                 64.0 * WS_PI, -64.0 * WS_PI};
+    double a;
+    size_t k;
+    (void)state;
+    for (a = -60.0 * WS_PI; a <= 60.0 * WS_PI; a += 0.37)
+        assert_true(ws__wrap_pi(a) == loop_wrap(a));
+    for (k = 0; k < sizeof big / sizeof big[0]; k++) {
+        double w = ws__wrap_pi(big[k]);
+        assert_true(w >= -WS_PI && w <= WS_PI);
+    }
+    assert_true(isnan(ws__wrap_pi(INFINITY)));
+    assert_true(isnan(ws__wrap_pi(NAN)));
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(dcm_orthonormal_and_composed),
         cmocka_unit_test(dcm_kinematics),
         cmocka_unit_test(trig_advance_matches_libm),
+        cmocka_unit_test(wrap_pi_any_angle),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -14,8 +14,11 @@
 #include "test_util.h"
 #include "ws_internal.h" /* ws__netcdf_write_table */
 
+#include <signal.h>
 #include <stdlib.h>
+#include <sys/resource.h>
 #include <sys/stat.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #define FIXTURE "tests/data/pydda_like.cdl"
@@ -647,6 +650,19 @@ static void expect_same_grid(const ws_grid *a, const char *path)
     ws_grid_free(b);
 }
 
+/* The fixture imported (*a, the caller frees it) and exported again to
+ * q = <dir>/<tag>_out.nc, the library's own classic file. */
+static void exported_fixture(const char *tag, ws_grid **a, char *q,
+                             size_t cap)
+{
+    char p[256], in[32];
+    snprintf(in, sizeof in, "%s_in", tag);
+    make_nc(p, sizeof p, in, NULL);
+    ws_assert_ok(ws_grid_import_netcdf(p, a, NULL));
+    snprintf(q, cap, "%s/%s_out.nc", g_dir, tag);
+    ws_assert_ok(ws_grid_export_netcdf(*a, q, NULL));
+}
+
 /* The exporter's 64-bit-offset file, and classic and CDF-5 copies of it
  * (nccopy -k): every cut refused, the full file and one with trailing
  * bytes imported unchanged. */
@@ -654,15 +670,12 @@ static void test_import_truncated_exported(void **state)
 {
     static const struct { const char *kind; int version; } kinds[] = {
         {NULL, 2}, {"classic", 1}, {"cdf5", 5}};
-    char p[256], q[256], r[256], cmd[700];
+    char q[256], r[256], cmd[700];
     ws_grid *a = NULL;
     size_t k;
     (void)state;
     NEED_NCGEN();
-    make_nc(p, sizeof p, "tr_in", NULL);
-    ws_assert_ok(ws_grid_import_netcdf(p, &a, NULL));
-    snprintf(q, sizeof q, "%s/tr_out.nc", g_dir);
-    ws_assert_ok(ws_grid_export_netcdf(a, q, NULL));
+    exported_fixture("tr", &a, q, sizeof q);
     for (k = 0; k < sizeof kinds / sizeof kinds[0]; k++) {
         size_t len;
         unsigned char *b;
@@ -688,6 +701,88 @@ static void test_import_truncated_exported(void **state)
         write_bytes(cmd, b, len + 1000);
         free(b);
         expect_same_grid(a, cmd);
+    }
+    ws_grid_free(a);
+}
+
+/* A huge count in a classic header (the dimension count of an exported
+ * file set to 0x7f000004, the mutation that crashed nc_open in libnetcdf
+ * 4.9) is refused by the library's own header check, which runs before
+ * NetCDF-C parses the file. */
+static void test_import_hostile_counts(void **state)
+{
+    static const size_t at[] = {12, 13};   /* ndims: tag at 8, count 12 */
+    char q[256], r[256];
+    ws_grid *a = NULL, *g = NULL;
+    ws_error e;
+    size_t len, k;
+    unsigned char *b;
+    (void)state;
+    NEED_NCGEN();
+    exported_fixture("hc", &a, q, sizeof q);
+    ws_grid_free(a);
+    b = read_bytes(q, &len);
+    assert_true(len > 16 && b[0] == 'C' && b[1] == 'D' && b[2] == 'F');
+    for (k = 0; k < sizeof at / sizeof at[0]; k++) {
+        unsigned char keep = b[at[k]];
+        b[at[k]] = 0x7f;
+        snprintf(r, sizeof r, "%s/hc_%u.nc", g_dir, (unsigned)at[k]);
+        write_bytes(r, b, len);
+        b[at[k]] = keep;
+        e.message[0] = '\0';
+        assert_int_equal(ws_grid_import_netcdf(r, &g, &e), WS_E_FORMAT);
+        assert_null(g);
+        assert_non_null(strstr(e.message, r));
+    }
+    free(b);
+}
+
+/* An export that runs out of room (a file-size limit of half its size)
+ * is an error with nothing left behind.  In a child process, since the
+ * limit is per process.  (A full 200 KB tmpfs also made nc_close fail,
+ * after which discard_tmp's nc_abort on the released handle segfaulted;
+ * this limit fails the data writes first and does not reach that path,
+ * which needs a mount to reproduce: see the comment in discard_tmp.) */
+static void test_export_out_of_room(void **state)
+{
+    char q[256];
+    ws_grid *a = NULL;
+    pid_t pid;
+    int st;
+    long limit;
+    (void)state;
+    NEED_NCGEN();
+    exported_fixture("oor", &a, q, sizeof q);
+    {   /* the limit: half of what the export needs */
+        struct stat sb;
+        assert_int_equal(stat(q, &sb), 0);
+        limit = (long)sb.st_size / 2;
+        assert_int_equal(remove(q), 0);
+    }
+    fflush(NULL);
+    pid = fork();
+    assert_true(pid >= 0);
+    if (pid == 0) {
+        struct rlimit rl;
+        ws_error e;
+        ws_status rc;
+        signal(SIGXFSZ, SIG_IGN);   /* EFBIG instead of the signal */
+        rl.rlim_cur = rl.rlim_max = (rlim_t)limit;
+        if (setrlimit(RLIMIT_FSIZE, &rl) != 0)
+            _exit(3);
+        rc = ws_grid_export_netcdf(a, q, &e);
+        _exit(rc == WS_E_IO || rc == WS_E_FORMAT ? 0 : 10 - (int)rc);
+    }
+    assert_int_equal(waitpid(pid, &st, 0), pid);
+    if (!WIFEXITED(st))
+        fail_msg("the export died of signal %d", WTERMSIG(st));
+    assert_int_equal(WEXITSTATUS(st), 0);
+    {
+        char t[300];
+        struct stat sb;
+        snprintf(t, sizeof t, "%s.tmp", q);
+        assert_true(stat(q, &sb) != 0);   /* no file, no temporary */
+        assert_true(stat(t, &sb) != 0);
     }
     ws_grid_free(a);
 }
@@ -1041,6 +1136,8 @@ int main(void)
         cmocka_unit_test(test_import_too_large),
         cmocka_unit_test(test_import_truncated_exported),
         cmocka_unit_test(test_import_truncated_records),
+        cmocka_unit_test(test_import_hostile_counts),
+        cmocka_unit_test(test_export_out_of_room),
         cmocka_unit_test(test_import_truncated_packed_records),
         cmocka_unit_test(test_export_spacing_exact),
         cmocka_unit_test(test_export_round_trip),

@@ -331,6 +331,17 @@ static void suffixed(const char *path, const char *suffix, char *out,
 /* turbulent: the instantaneous F and N_S peaks are set by how finely the
  * gusts are resolved (the Dryden gust slope has no finite variance), not
  * by the shear; the 1 km mean F is the hazard index then */
+/* v printed with fmt, or "none" when it is not finite: a takeoff that
+ * never lifted off has no liftoff distance, a flight under 1 km no 1 km
+ * F-factor mean, and NaN must not be printed as if it were a result. */
+static const char *num(char *buf, size_t cap, const char *fmt, double v)
+{
+    if (!isfinite(v))
+        return "none";
+    snprintf(buf, cap, fmt, v);
+    return buf;
+}
+
 static void print_results(const ws_scenario_results *r,
                           const ws_scenario_spec *sp, const char *acname,
                           const char *windname, int turbulent)
@@ -378,25 +389,50 @@ static void print_results(const ws_scenario_results *r,
                "max %.2e s^-2\n",
                r->ns_time_ratio1, r->ns_time_ratio2, r->ns_max_abs_ps2);
     } else {
-        printf("liftoff    %.0f ft from brake release at %.1f kt (t = "
-               "%.1f s); thrust held at %.0f %% of max\n",
-               r->liftoff_distance_m / FT, r->liftoff_airspeed_mps / KT,
-               r->liftoff_time_s, 100.0 * r->thrust_ratio_hold);
-        printf("climb-out  %.2f deg, %.0f fpm, %.1f kt, pitch %.2f deg "
-               "(last 20 s)\n",
-               r->climb_angle_rad / DEG, r->climb_rate_mps / FT * 60.0,
-               r->climb_airspeed_mps / KT, r->climb_theta_rad / DEG);
-        printf("min height %.0f ft after first passing 50 ft\n",
-               r->min_height_m / FT);
+        char b1[48], b2[32], b3[32], b4[32];
+        const char *held = isfinite(r->thrust_ratio_hold)
+            ? num(b1, sizeof b1, "thrust held at %.0f %% of max",
+                  100.0 * r->thrust_ratio_hold)
+            : "thrust not yet held";
+        if (isfinite(r->liftoff_distance_m))
+            printf("liftoff    %.0f ft from brake release at %.1f kt (t = "
+                   "%.1f s); %s\n",
+                   r->liftoff_distance_m / FT, r->liftoff_airspeed_mps / KT,
+                   r->liftoff_time_s, held);
+        else
+            printf("liftoff    none (outcome %s); %s\n",
+                   ws_outcome_name(r->outcome), held);
+        if (isfinite(r->climb_angle_rad))
+            printf("climb-out  %s deg, %s fpm, %s kt, pitch %s deg "
+                   "(last 20 s)\n",
+                   num(b1, sizeof b1, "%.2f", r->climb_angle_rad / DEG),
+                   num(b2, sizeof b2, "%.0f",
+                       r->climb_rate_mps / FT * 60.0),
+                   num(b3, sizeof b3, "%.1f", r->climb_airspeed_mps / KT),
+                   num(b4, sizeof b4, "%.2f", r->climb_theta_rad / DEG));
+        else
+            printf("climb-out  none\n");
+        printf("min height %s\n",
+               isfinite(r->min_height_m)
+                   ? num(b1, sizeof b1, "%.0f ft after first passing 50 ft",
+                         r->min_height_m / FT)
+                   : "none (never above 50 ft)");
         printf("roll       main wheels up to %.0f ft from the centreline "
                "(runway half-width %.0f ft)%s\n",
                r->roll_max_offset_m / FT, sp->runway_half_width_m / FT,
                r->roll_max_offset_m > sp->runway_half_width_m
                    ? ": OFF THE SIDE OF THE RUNWAY" : "");
     }
-    printf("F-factor   peak %.3f, 1 km mean peak %.3f%s\n", r->ffactor_peak,
-           r->ffactor_1km_peak, turbulent ? " (with turbulence the peak and "
-           "N_S depend on the gust resolution: read the 1 km mean)" : "");
+    {
+        char b1[32], b2[48];
+        printf("F-factor   peak %s, 1 km mean peak %s%s\n",
+               num(b1, sizeof b1, "%.3f", r->ffactor_peak),
+               isfinite(r->ffactor_1km_peak)
+                   ? num(b2, sizeof b2, "%.3f", r->ffactor_1km_peak)
+                   : "none (under 1 km flown)",
+               turbulent ? " (with turbulence the peak and N_S depend on "
+               "the gust resolution: read the 1 km mean)" : "");
+    }
     if (r->cell.n_frames > 0)
         printf("cell SD    (%d frames) theta %.2f, phi %.2f, psi %.2f, beta "
                "%.2f, alpha %.2f deg; thrust ratio %.3f; sink %.1f ft/s; "

@@ -1391,6 +1391,11 @@ static int check_outdir(const char *dir, int given)
     char p[1100], base[1000];
     struct stat sb;
     FILE *fp;
+    if (strlen(dir) > 900) {   /* before anything is created */
+        fprintf(stderr, "ws-study: output directory %s: path too long "
+                "(more than 900 bytes)\n", dir);
+        return -1;
+    }
     if (given && mkdir_parents(dir) != 0) {
         fprintf(stderr, "ws-study: cannot create %s: %s\n", dir,
                 strerror(errno));
@@ -1410,10 +1415,9 @@ static int check_outdir(const char *dir, int given)
         return -1;
     }
     snprintf(base, sizeof base, "%s/.ws-study-probe", dir);
-    if (strlen(dir) > 900 || !(fp = create_excl(base, p, sizeof p))) {
+    if (!(fp = create_excl(base, p, sizeof p))) {
         fprintf(stderr, "ws-study: cannot write in %s: %s%s\n", dir,
-                strlen(dir) > 900 ? "path too long" : strerror(errno),
-                given ? "" : " (give -o DIR)");
+                strerror(errno), given ? "" : " (give -o DIR)");
         return -1;
     }
     fclose(fp);

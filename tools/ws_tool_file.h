@@ -1,7 +1,8 @@
 /*
  * ws_tool_file.h -- shared by the command-line tools (not the library):
  * the temporary-file naming of the library's writers, for the tools' own
- * outputs.  Included once per tool; needs <errno.h> and <stdio.h>.
+ * outputs.  Included once per tool; needs <errno.h>, <stdio.h> and
+ * <sys/stat.h> (POSIX).
  */
 #ifndef WS_TOOL_FILE_H
 #define WS_TOOL_FILE_H
@@ -13,6 +14,17 @@
 static FILE *create_excl(const char *base, char *name, size_t cap)
 {
     int k;
+    struct stat sb;
+    /* the rename at the end would replace a device node, FIFO or socket
+     * at base with a regular file (the library's writers refuse too) */
+    if (lstat(base, &sb) == 0 && !S_ISREG(sb.st_mode) &&
+        !S_ISLNK(sb.st_mode) && !S_ISDIR(sb.st_mode)) {
+        fprintf(stderr, "%s is a device, FIFO or socket, not a regular "
+                "file: not replaced\n", base);
+        snprintf(name, cap, "%s", base);
+        errno = EPERM;
+        return NULL;
+    }
     for (k = 0; k < 100; k++) {
         FILE *fp;
         if (k == 0)
