@@ -518,6 +518,8 @@ static void test_fly_strict_numbers(void **state)
         {"approach --const 1,2", "'1,2' for --const"},
         {"approach --step-gust 10,0,0junk", "'10,0,0junk' for --step-gust"},
         {"approach --step-gust nan,0,0", "'nan,0,0' for --step-gust"},
+        /* hung in ws_scenario_create before (the library now copes) */
+        {"approach --heading 1e15rad", "'1e15rad' for --heading"},
         {"approach --analytic-time 4294968146",
          "'4294968146' for --analytic-time"},
         {"approach --analytic-time 1860", "'1860' for --analytic-time"},

@@ -107,7 +107,8 @@ static void usage(FILE *f)
         "default AB)\n"
         "  --x0 L --y0 L        path centre point (dissertation frame: x "
         "east, y south)\n"
-        "  --heading A          path heading theta (from +x toward +y)\n"
+        "  --heading A          path heading theta (from +x toward +y),\n"
+        "                       at most 720 deg either way\n"
         "  --z0 L               height of the reference path at the "
         "centre\n"
         "  --airspeed V         (approach) trim airspeed (default: Table 4.1, "
@@ -615,6 +616,9 @@ int main(int argc, char **argv)
             have_y0 = 1;
         } else if (!strcmp(o, "--heading")) {
             VAL('A', heading);
+            if (!(fabs(heading) <= 4.0 * 3.14159265358979323846))
+                return bad_value(o, a, "an angle of at most 720 deg "
+                                 "either way");
             have_heading = 1;
         } else if (!strcmp(o, "--z0")) {
             VAL('L', z0);

@@ -12,7 +12,7 @@ from ._core import (_L, STATE_INDEX, NSTATE_ALL, WindshearError, _raise_err,
                     _raise_status, _cb_clear, _cb_store, struct_to_dict,
                     _dtype, _safe_init, _to_cstate, _from_cstate, Controls,
                     _to_ccontrols, Aircraft, Config, _Handle, _enum, _pin,
-                    _want, _i32, _HANDLES)
+                    _want, _i32)
 from .wind import Wind, _shear_terms_at
 
 
@@ -189,11 +189,12 @@ class Sim(_Handle):
         return None or 0 for success.  builtin_force(fin, fout) calls the
         library's model.  fn=None restores the built-in model.
 
-        fin and fout are copies owned by Python (fout is copied back when
-        fn returns): a model may keep them, they are simply no longer
-        connected to the sim.  The model may be replaced while another
-        thread steps the sim: the old one stays callable until no call is
-        in flight."""
+        fin and fout live in memory owned by Python, refilled from the
+        library before each call (fout is copied back when fn returns): a
+        model that keeps them reads the latest call's values, never freed
+        memory.  Another thread's set_force_model waits for the sim's call
+        in progress (the sim's lock); a model replaced from inside a call
+        stays alive until that call ends."""
         if fn is None:
             self._call("ws_sim_set_force_model",
                        ctypes.cast(None, _lib.ws_force_fn), None)
