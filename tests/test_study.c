@@ -284,6 +284,10 @@ static void tool_creates_nested_outdir(void **state)
 static void tool_usage_errors(void **state)
 {
     (void)state;
+    /* a month of CPU (--seeds 1000 --dt 1e-4 turb) is refused before
+     * anything is loaded or flown, unless --long */
+    assert_int_equal(run_tool("--seeds 1000 --dt 1e-4 turb"), 2);
+    assert_int_equal(run_tool("--dt 1e-4 full"), 2);
     assert_int_equal(run_tool(""), 2);
     assert_int_equal(run_tool("-o /tmp nosuchstudy"), 2);
     assert_int_equal(run_tool("--seeds 0 turb"), 2);

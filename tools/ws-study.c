@@ -22,6 +22,8 @@
  *   --field-scale K, --w-scale K   diagnostic experiments only: multiply
  *                the loaded winds (all, or w alone) by K
  *   --thrust-scale K   diagnostic only: PA thrust_max times K (> 0)
+ *   --long       run even if the estimate (flights x frames, turbulence
+ *                flights x 4) is above 200 times the default full set
  *   --rotation M  the air-mass rotation model wherever a study's case has
  *                rotation on: half-curl (Eq. 2.17, the default) or
  *                spanwise (Etkin's gust rates); none turns it off in
@@ -1296,6 +1298,8 @@ static const char USAGE[] =
     "  --thrust-scale K  diagnostic: PA thrust_max times K (> 0)\n"
     "  --rotation M      half-curl (default), spanwise, or none: the air-mass\n"
     "                    rotation where a case has it on (none: everywhere off)\n"
+    "  --long            allow a run estimated at more than 200 times the\n"
+    "                    default full set (more --seeds, a smaller --dt)\n"
     "  -h, --help        this text\n"
     "Exit status: 0 all flown and written, 1 a flight failed or an output "
     "was not\n"
@@ -1305,6 +1309,35 @@ static const char *const STUDIES[] = {
     "table51", "table52", "sweep-cd", "sweep-ab", "cases", "ns",
     "wagon", "aircraft", "time", "turb", "all", "full"};
 #define MAX_STUDIES 32
+
+/* The cost of a run before it starts, in "default flights": each study's
+ * flights, a turbulence flight counted as 4 (128 modes: about 4 times the
+ * CPU of a flight without, measured), all scaled by 0.05 s / dt (frames
+ * per flight).  A default `full` is 301 + 4 x 192 = 1069; a run above
+ * LONG_RUN_FACTOR times that (hours of CPU, with --seeds 1000 --dt 1e-4
+ * about a month) needs --long: a mistyped option must not start one. */
+#define LONG_RUN_FACTOR 200.0
+static double study_cost(const char *s, int seeds)
+{
+    static const struct { const char *name; double flights; } n[] = {
+        {"table51", 4}, {"table52", 8}, {"sweep-cd", 11}, {"sweep-ab", 11},
+        {"cases", 220}, {"ns", 44}, {"wagon", 36}, {"aircraft", 6},
+        {"time", 5}};
+    double turb = 4.0 * 4.0 * 12.0 * seeds;   /* 4 sets x seeds x 12 */
+    double all = 0.0;
+    size_t k;
+    for (k = 0; k < sizeof n / sizeof n[0]; k++) {
+        if (!strcmp(s, n[k].name))
+            return n[k].flights;
+        if (strcmp(n[k].name, "ns"))  /* "all" flies ns within cases */
+            all += n[k].flights;
+    }
+    if (!strcmp(s, "turb"))
+        return turb;
+    if (!strcmp(s, "all"))
+        return all;
+    return all + turb;                        /* "full" */
+}
 
 /* stdout was written in full (a full disk, a closed pipe, /dev/full). */
 static int stdout_ok(void)
@@ -1428,7 +1461,7 @@ static int check_outdir(const char *dir, int given)
 int main(int argc, char **argv)
 {
     ctx c;
-    int i, nstudy = 0, outdir_given = 0, ret = 0;
+    int i, nstudy = 0, outdir_given = 0, ret = 0, long_ok = 0;
     const char *studies[MAX_STUDIES];
     double t0;
     memset(&c, 0, sizeof c);
@@ -1478,6 +1511,8 @@ int main(int argc, char **argv)
                                    "(0, 1]", a, o);
         } else if (!strcmp(o, "--synth")) {
             c.synth = 1;
+        } else if (!strcmp(o, "--long")) {
+            long_ok = 1;
         } else if (!strcmp(o, "--field-scale") || !strcmp(o, "--w-scale")) {
             if (parse_num(a, -HUGE_VAL, HUGE_VAL, 0,
                           o[2] == 'f' ? &c.field_scale : &c.w_scale) != 0)
@@ -1513,6 +1548,20 @@ int main(int argc, char **argv)
     }
     if (nstudy == 0)
         return usage_error("no STUDY given%s%s", "", "");
+    {
+        double cost = 0.0, full = study_cost("full", 4);
+        for (i = 0; i < nstudy; i++)
+            cost += study_cost(studies[i], c.seeds);
+        cost *= 0.05 / c.dt;
+        if (cost > LONG_RUN_FACTOR * full && !long_ok) {
+            char ratio[32];
+            snprintf(ratio, sizeof ratio, "%.0f", cost / full);
+            return usage_error("this run would cost about %s times the "
+                               "default full set (%s); give --long to "
+                               "run it anyway", ratio,
+                               "ws-study full: about 8 CPU seconds here");
+        }
+    }
     if (check_outdir(c.outdir, outdir_given) != 0)
         return 1;
     t0 = now_s();
