@@ -20,6 +20,8 @@
  */
 #include "ws_internal.h"
 
+#include <errno.h>
+
 #include <netcdf.h>
 
 #include <ctype.h>
@@ -1413,10 +1415,15 @@ static int create_nc(const char *name, void *vctx, ws_error *err)
     if (s == NC_NOERR)
         return WS_OK;
     c->ncid = -1;
-    /* NC_NOCLOBBER fails on an existing name (EEXIST, NC_EEXIST): if the
-     * name is there now, somebody made it since the check */
-    if (s == NC_EEXIST || ws__file_exists(name))
+    /* NC_NOCLOBBER fails on an existing name (EEXIST, NC_EEXIST):
+     * somebody made it since the check, try the next name.  Any other
+     * failure came after our exclusive create made the file (a full disk
+     * failing its first write) or before it (no permission): remove what
+     * is ours and stop, rather than leave a file at each of the names. */
+    if (s == NC_EEXIST || s == EEXIST)
         return WS__TMP_TAKEN;
+    if (ws__file_exists(name))
+        remove(name);
     return nc_status(err, s, s > 0 ? WS_E_IO : WS_E_FORMAT, "create",
                      c->path);
 }
@@ -1442,15 +1449,19 @@ static ws_status create_tmp(const char *path, int *ncid, char **tmp,
  * name.  Closed (header written, possibly incomplete), the file is still
  * ours, so it is removed by name.  ours: tmp exists and was created by
  * this call (create_tmp) and not yet renamed or removed (commit_file). */
-static void discard_tmp(int ncid, const char *tmp, int ours)
+static void discard_tmp(int ncid, const char *tmp, int ours, int defined)
 {
-    /* No nc_abort after a failed nc_close: NetCDF-C 4.9 has released the
-     * handle by then (a full disk failing the close's header write), and
-     * nc_abort on it dereferences freed state (a segfault, found with a
-     * 200 KB tmpfs).  The file is removed by name below either way. */
+    /* nc_abort alone releases the handle in every state a failure leaves
+     * (nc_close then nc_abort, as before, crashed: after a failed
+     * nc_enddef on a large grid, nc_close frees the handle's state and
+     * nc_abort used it; nc_close alone leaked the descriptor when it
+     * failed on a small one).  Before the first nc_enddef succeeded
+     * (defined = 0) nc_abort deletes the new file itself; a remove() after
+     * that could hit a file someone else has just made under the name, so
+     * it runs then only if the file is still there. */
     if (ncid >= 0)
-        (void)nc_close(ncid);
-    if (ours && tmp)
+        (void)nc_abort(ncid);
+    if (ours && tmp && (defined || ws__file_exists(tmp)))
         remove(tmp);
 }
 
@@ -1473,7 +1484,8 @@ ws_status ws_grid_export_netcdf(const ws_grid *g, const char *path,
 {
     ws_grid_desc d;
     char *tmp = NULL;
-    int ncid = -1, dim[4], vx, vy, vz, vt, vf[4], k, it, nfields, ours = 0;
+    int ncid = -1, dim[4], vx, vy, vz, vt, vf[4], k, it, nfields, ours = 0,
+        defined = 0;
     double *coord = NULL;
     float *vals = NULL;
     size_t npts, nmax, i;
@@ -1559,6 +1571,7 @@ ws_status ws_grid_export_netcdf(const ws_grid *g, const char *path,
                  "ground, w positive up (libwindshear doc/netcdf.md)."),
         "comment");
     NCX(nc_enddef(ncid), "end definitions");
+    defined = 1;
 
     for (it = 0; it < d.nt; it++) {
         rc = ws_grid_get_time(g, it, &coord[it]);
@@ -1595,7 +1608,7 @@ ws_status ws_grid_export_netcdf(const ws_grid *g, const char *path,
     rc = commit_file(&ncid, tmp, path, &ours, err);
 fail:
     if (rc != WS_OK)   /* nothing left behind: no temporary, path as it was */
-        discard_tmp(ncid, tmp, ours);
+        discard_tmp(ncid, tmp, ours, defined);
     free(tmp);
     free(coord);
     free(vals);
@@ -1611,7 +1624,7 @@ ws_status ws__netcdf_write_table(const char *path, int32_t ncols,
                                  const char *title, ws_error *err)
 {
     char *tmp = NULL, source[128];
-    int ncid = -1, dim, *varids = NULL, ours = 0;
+    int ncid = -1, dim, *varids = NULL, ours = 0, defined = 0;
     double *col = NULL;
     int32_t c, r;
     ws_status rc = WS_OK;
@@ -1656,6 +1669,7 @@ ws_status ws__netcdf_write_table(const char *path, int32_t ncols,
         NCX(put_text(ncid, NC_GLOBAL, "title", title), "title");
     NCX(put_text(ncid, NC_GLOBAL, "source", source), "source");
     NCX(nc_enddef(ncid), "end definitions");
+    defined = 1;
     for (c = 0; c < ncols && nrows > 0; c++) {
         size_t start = 0, count = (size_t)nrows;
         for (r = 0; r < nrows; r++)
@@ -1666,7 +1680,7 @@ ws_status ws__netcdf_write_table(const char *path, int32_t ncols,
     rc = commit_file(&ncid, tmp, path, &ours, err);
 fail:
     if (rc != WS_OK)   /* nothing left behind: no temporary, path as it was */
-        discard_tmp(ncid, tmp, ours);
+        discard_tmp(ncid, tmp, ours, defined);
     free(tmp);
     free(varids);
     free(col);

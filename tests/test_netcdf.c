@@ -14,6 +14,7 @@
 #include "test_util.h"
 #include "ws_internal.h" /* ws__netcdf_write_table */
 
+#include <dirent.h>
 #include <signal.h>
 #include <stdlib.h>
 #include <sys/resource.h>
@@ -737,54 +738,81 @@ static void test_import_hostile_counts(void **state)
     free(b);
 }
 
-/* An export that runs out of room (a file-size limit of half its size)
- * is an error with nothing left behind.  In a child process, since the
- * limit is per process.  (A full 200 KB tmpfs also made nc_close fail,
- * after which discard_tmp's nc_abort on the released handle segfaulted;
- * this limit fails the data writes first and does not reach that path,
- * which needs a mount to reproduce: see the comment in discard_tmp.) */
+/* Open file descriptors of this process (-1 where /proc is missing). */
+static int count_fds(void)
+{
+    DIR *d = opendir("/proc/self/fd");
+    struct dirent *de;
+    int n = 0;
+    if (!d)
+        return -1;
+    while ((de = readdir(d)) != NULL)
+        n++;
+    closedir(d);
+    return n;
+}
+
+/* An export that runs out of room (a file-size limit of half what it
+ * needs, as a full disk) is an error with nothing left behind and no
+ * descriptor kept.  With a grid of this size (the bundled 5AU1847, 355 KB
+ * as .wsg) nc_enddef fails and the old nc_close-then-nc_abort crashed;
+ * with the small fixture, nc_close alone (a first fix) leaked the
+ * descriptor.  In a child process, since the limit is per process. */
 static void test_export_out_of_room(void **state)
 {
-    char q[256];
-    ws_grid *a = NULL;
-    pid_t pid;
-    int st;
-    long limit;
+    static const char *const src[] = {"data/5AU1847.wsg", NULL};
+    size_t k;
     (void)state;
     NEED_NCGEN();
-    exported_fixture("oor", &a, q, sizeof q);
-    {   /* the limit: half of what the export needs */
+    for (k = 0; k < 2; k++) {
+        char q[256], p[300];
+        ws_grid *a = NULL;
+        pid_t pid;
+        int st;
+        long limit;
         struct stat sb;
+        if (src[k]) {
+            ws_assert_ok(ws_grid_load(src[k], &a, NULL));
+            snprintf(q, sizeof q, "%s/oor_big.nc", g_dir);
+            ws_assert_ok(ws_grid_export_netcdf(a, q, NULL));
+        } else {
+            exported_fixture("oor", &a, q, sizeof q);
+        }
         assert_int_equal(stat(q, &sb), 0);
         limit = (long)sb.st_size / 2;
         assert_int_equal(remove(q), 0);
-    }
-    fflush(NULL);
-    pid = fork();
-    assert_true(pid >= 0);
-    if (pid == 0) {
-        struct rlimit rl;
-        ws_error e;
-        ws_status rc;
-        signal(SIGXFSZ, SIG_IGN);   /* EFBIG instead of the signal */
-        rl.rlim_cur = rl.rlim_max = (rlim_t)limit;
-        if (setrlimit(RLIMIT_FSIZE, &rl) != 0)
-            _exit(3);
-        rc = ws_grid_export_netcdf(a, q, &e);
-        _exit(rc == WS_E_IO || rc == WS_E_FORMAT ? 0 : 10 - (int)rc);
-    }
-    assert_int_equal(waitpid(pid, &st, 0), pid);
-    if (!WIFEXITED(st))
-        fail_msg("the export died of signal %d", WTERMSIG(st));
-    assert_int_equal(WEXITSTATUS(st), 0);
-    {
-        char t[300];
-        struct stat sb;
-        snprintf(t, sizeof t, "%s.tmp", q);
+        fflush(NULL);
+        pid = fork();
+        assert_true(pid >= 0);
+        if (pid == 0) {
+            struct rlimit rl;
+            int i, fd0;
+            signal(SIGXFSZ, SIG_IGN);   /* EFBIG instead of the signal */
+            rl.rlim_cur = rl.rlim_max = (rlim_t)limit;
+            if (setrlimit(RLIMIT_FSIZE, &rl) != 0)
+                _exit(3);
+            fd0 = count_fds();
+            for (i = 0; i < 5; i++) {
+                ws_status rc = ws_grid_export_netcdf(a, q, NULL);
+                if (rc != WS_E_IO && rc != WS_E_FORMAT)
+                    _exit(10 - (int)rc);
+            }
+            _exit(count_fds() == fd0 ? 0 : 5);
+        }
+        assert_int_equal(waitpid(pid, &st, 0), pid);
+        if (!WIFEXITED(st))
+            fail_msg("the export of %s died of signal %d",
+                     src[k] ? src[k] : "the fixture", WTERMSIG(st));
+        if (WEXITSTATUS(st) == 5)
+            fail_msg("failed exports leaked file descriptors");
+        assert_int_equal(WEXITSTATUS(st), 0);
         assert_true(stat(q, &sb) != 0);   /* no file, no temporary */
-        assert_true(stat(t, &sb) != 0);
+        snprintf(p, sizeof p, "%s.tmp", q);
+        assert_true(stat(p, &sb) != 0);
+        snprintf(p, sizeof p, "%s.1.tmp", q);
+        assert_true(stat(p, &sb) != 0);
+        ws_grid_free(a);
     }
-    ws_grid_free(a);
 }
 
 /* Record variables (an UNLIMITED time, classic format from ncgen): the

@@ -29,6 +29,7 @@
 #include <sys/stat.h>
 
 #include "windshear.h"
+#define WS_TOOL_NAME "ws-fly"
 #include "ws_tool_file.h"
 
 #define FT 0.3048
@@ -329,9 +330,6 @@ static void suffixed(const char *path, const char *suffix, char *out,
         snprintf(out, cap, "%s%s", path, suffix);
 }
 
-/* turbulent: the instantaneous F and N_S peaks are set by how finely the
- * gusts are resolved (the Dryden gust slope has no finite variance), not
- * by the shear; the 1 km mean F is the hazard index then */
 /* v printed with fmt, or "none" when it is not finite: a takeoff that
  * never lifted off has no liftoff distance, a flight under 1 km no 1 km
  * F-factor mean, and NaN must not be printed as if it were a result. */
@@ -343,6 +341,9 @@ static const char *num(char *buf, size_t cap, const char *fmt, double v)
     return buf;
 }
 
+/* turbulent: the instantaneous F and N_S peaks are set by how finely the
+ * gusts are resolved (the Dryden gust slope has no finite variance), not
+ * by the shear; the 1 km mean F is the hazard index then */
 static void print_results(const ws_scenario_results *r,
                           const ws_scenario_spec *sp, const char *acname,
                           const char *windname, int turbulent)

@@ -66,6 +66,7 @@
 #include <sys/stat.h>
 #include <time.h>
 
+#define WS_TOOL_NAME "ws-study"
 #include "ws_tool_file.h"
 
 #define FT 0.3048

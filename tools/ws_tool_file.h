@@ -1,8 +1,9 @@
 /*
  * ws_tool_file.h -- shared by the command-line tools (not the library):
  * the temporary-file naming of the library's writers, for the tools' own
- * outputs.  Included once per tool; needs <errno.h>, <stdio.h> and
- * <sys/stat.h> (POSIX).
+ * outputs.  Included once per tool, after WS_TOOL_NAME (the message
+ * prefix) is defined; needs <errno.h>, <stdio.h> and <sys/stat.h>
+ * (POSIX).
  */
 #ifndef WS_TOOL_FILE_H
 #define WS_TOOL_FILE_H
@@ -19,8 +20,8 @@ static FILE *create_excl(const char *base, char *name, size_t cap)
      * at base with a regular file (the library's writers refuse too) */
     if (lstat(base, &sb) == 0 && !S_ISREG(sb.st_mode) &&
         !S_ISLNK(sb.st_mode) && !S_ISDIR(sb.st_mode)) {
-        fprintf(stderr, "%s is a device, FIFO or socket, not a regular "
-                "file: not replaced\n", base);
+        fprintf(stderr, "%s: %s is a device, FIFO or socket, not a "
+                "regular file: not replaced\n", WS_TOOL_NAME, base);
         snprintf(name, cap, "%s", base);
         errno = EPERM;
         return NULL;
