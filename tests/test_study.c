@@ -288,6 +288,16 @@ static void tool_usage_errors(void **state)
      * anything is loaded or flown, unless --long */
     assert_int_equal(run_tool("--seeds 1000 --dt 1e-4 turb"), 2);
     assert_int_equal(run_tool("--dt 1e-4 full"), 2);
+    {   /* --long is an option like the others (a run under the budget is
+         * not changed by it) */
+        char args[200];
+        snprintf(args, sizeof args, "--long -j 1 --dt 0.1 -o "
+                 "/tmp/ws_test_study_long_%ld table51", (long)getpid());
+        assert_int_equal(run_tool(args), 0);
+        snprintf(args, sizeof args, "rm -rf /tmp/ws_test_study_long_%ld",
+                 (long)getpid());
+        assert_int_equal(system(args), 0);
+    }
     assert_int_equal(run_tool(""), 2);
     assert_int_equal(run_tool("-o /tmp nosuchstudy"), 2);
     assert_int_equal(run_tool("--seeds 0 turb"), 2);
