@@ -37,7 +37,7 @@
 module windshear
   use, intrinsic :: iso_c_binding
   implicit none
-  private :: c_strlen
+  private :: c_strlen, no_nul_inside, set_error
 
   ! ---- version of the header this module mirrors ----------------------
   ! The header's WS_VERSION_NUMBER / WS_VERSION_STRING under other names:
@@ -819,6 +819,100 @@ contains
       text(i:i) = buf(i)
     end do
   end function ws_aircraft_format_f
+
+  ! ---- checked forms ----------------------------------------------------
+  ! The raw interfaces are the C prototypes: a path must end in
+  ! c_null_char, an array must have the C size.  These take a Fortran
+  ! character(*) (trailing blanks dropped, as ws_c_string does) and
+  ! assumed-shape arrays, and refuse what the C call would misread: a
+  ! name with a NUL inside (C would stop there: another name) or an
+  ! array of the wrong size, with WS_E_INVALID / WS_E_RANGE and a message
+  ! in err.  (A blank-padded character(len=300) path passed to the raw
+  ! ws_grid_load has no NUL: C reads past its end.)
+  function ws_grid_load_f(path, grid, err) result(rc)
+    character(len=*), intent(in) :: path
+    type(c_ptr), intent(out) :: grid
+    type(ws_error), intent(inout) :: err
+    integer(c_int32_t) :: rc
+    grid = c_null_ptr
+    rc = no_nul_inside(path, "path", err)
+    if (rc == WS_OK) rc = ws_grid_load(ws_c_string(path), grid, err)
+  end function ws_grid_load_f
+
+  function ws_aircraft_builtin_f(name, ac, err) result(rc)
+    character(len=*), intent(in) :: name
+    type(ws_aircraft), intent(inout) :: ac
+    type(ws_error), intent(inout) :: err
+    integer(c_int32_t) :: rc
+    rc = no_nul_inside(name, "aircraft name", err)
+    if (rc == WS_OK) rc = ws_aircraft_builtin(ws_c_string(name), ac, err)
+  end function ws_aircraft_builtin_f
+
+  function ws_aircraft_load_f(path, ac, err) result(rc)
+    character(len=*), intent(in) :: path
+    type(ws_aircraft), intent(inout) :: ac
+    type(ws_error), intent(inout) :: err
+    integer(c_int32_t) :: rc
+    rc = no_nul_inside(path, "path", err)
+    if (rc == WS_OK) rc = ws_aircraft_load(ws_c_string(path), ac, err)
+  end function ws_aircraft_load_f
+
+  function ws_aircraft_save_f(ac, path, err) result(rc)
+    type(ws_aircraft), intent(in) :: ac
+    character(len=*), intent(in) :: path
+    type(ws_error), intent(inout) :: err
+    integer(c_int32_t) :: rc
+    rc = no_nul_inside(path, "path", err)
+    if (rc == WS_OK) rc = ws_aircraft_save(ac, ws_c_string(path), err)
+  end function ws_aircraft_save_f
+
+  ! The whole of text, by its Fortran length (no NUL needed).
+  function ws_aircraft_parse_f(text, ac, err) result(rc)
+    character(len=*), intent(in) :: text
+    type(ws_aircraft), intent(inout) :: ac
+    type(ws_error), intent(inout) :: err
+    integer(c_int32_t) :: rc
+    rc = ws_aircraft_parse(text, int(len(text), c_size_t), ac, err)
+  end function ws_aircraft_parse_f
+
+  function ws_wind_create_constant_f(wind_ned_mps, wind, err) result(rc)
+    real(c_double), intent(in) :: wind_ned_mps(:)    ! F_E, m/s, size 3
+    type(c_ptr), intent(out) :: wind
+    type(ws_error), intent(inout) :: err
+    integer(c_int32_t) :: rc
+    real(c_double) :: w(3)
+    wind = c_null_ptr
+    if (size(wind_ned_mps) /= 3) then
+      rc = set_error(err, WS_E_RANGE, "wind_ned_mps needs 3 numbers")
+      return
+    end if
+    w = wind_ned_mps
+    rc = ws_wind_create_constant(w, wind, err)
+  end function ws_wind_create_constant_f
+
+  function no_nul_inside(s, what, err) result(rc)
+    character(len=*), intent(in) :: s, what
+    type(ws_error), intent(inout) :: err
+    integer(c_int32_t) :: rc
+    rc = WS_OK
+    if (index(s, c_null_char) > 0) &
+      rc = set_error(err, WS_E_INVALID, what // " contains a NUL character")
+  end function no_nul_inside
+
+  function set_error(err, code, msg) result(rc)
+    type(ws_error), intent(inout) :: err
+    integer(c_int32_t), intent(in) :: code
+    character(len=*), intent(in) :: msg
+    integer(c_int32_t) :: rc
+    integer :: i, n
+    n = min(len(msg), WS_ERRMSG_CAP - 1)
+    err%code = code
+    do i = 1, n
+      err%message(i) = msg(i:i)
+    end do
+    err%message(n + 1) = c_null_char
+    rc = code
+  end function set_error
 
   ! ws_wind_create_callback with the callback's interface checked.
   function ws_wind_create_callback_f(fn, user_data, out, err) result(rc)

@@ -287,6 +287,10 @@ program test_fortran
   integer(c_size_t) :: nlen
   character(kind=c_char), target :: small(4096)
   logical :: same, differs
+  ! the checked forms
+  character(len=300) :: padded
+  type(c_ptr) :: gchk, wchk
+  real(c_double), allocatable :: w2(:)
 
   call get_command_argument(1, datadir)
   if (len_trim(datadir) == 0) datadir = "data"
@@ -1028,6 +1032,55 @@ program test_fortran
   call check(rc == WS_E_IO .and. len(ws_error_message(err)) > 0, &
       "ws_aircraft_save(missing directory): WS_E_IO, " // &
       ws_error_message(err))
+
+  ! ---- (f) the checked forms: Fortran strings and assumed-shape arrays
+  ! a blank-padded path, the natural Fortran idiom (the raw ws_grid_load
+  ! would read past its end: no NUL)
+  padded = trim(datadir) // "/5AU1847.wsg"
+  rc = ws_grid_load_f(padded, gchk, err)
+  call check(rc == WS_OK .and. c_associated(gchk), &
+      "ws_grid_load_f(blank-padded path): " // ws_error_message(err))
+  call ws_grid_free(gchk)
+  rc = ws_grid_load_f(trim(datadir) // "/5AU1847.wsg" // c_null_char // &
+      ".bak", gchk, err)
+  call check(rc == WS_E_INVALID .and. .not. c_associated(gchk) .and. &
+      index(ws_error_message(err), "NUL") > 0, &
+      "ws_grid_load_f(NUL inside): WS_E_INVALID, " // ws_error_message(err))
+  rc = ws_aircraft_builtin_f("PA" // c_null_char // "junk", ac2, err)
+  call check(rc == WS_E_INVALID, "ws_aircraft_builtin_f(NUL inside): " // &
+      "WS_E_INVALID, not PA")
+  rc = ws_aircraft_builtin_f("PA   ", ac2, err)
+  call check(rc == WS_OK .and. ac2%mass_kg > 0, &
+      "ws_aircraft_builtin_f('PA   '): " // ws_error_message(err))
+  rc = ws_aircraft_format_f(ac2, text, err)
+  call ws_aircraft_generic(ac)
+  rc = ws_aircraft_parse_f(text, ac, err)
+  call check(rc == WS_OK .and. all(transfer(ac, 0_c_int64_t, &
+      c_sizeof(ac) / 8) == transfer(ac2, 0_c_int64_t, c_sizeof(ac) / 8)), &
+      "ws_aircraft_parse_f: PA back bit for bit: " // ws_error_message(err))
+  padded = trim(outdir) // "/f90_checked.txt"
+  rc = ws_aircraft_save_f(ac2, padded, err)
+  call check(rc == WS_OK, "ws_aircraft_save_f: " // ws_error_message(err))
+  call ws_aircraft_generic(ac)
+  rc = ws_aircraft_load_f(padded, ac, err)
+  call check(rc == WS_OK .and. all(transfer(ac, 0_c_int64_t, &
+      c_sizeof(ac) / 8) == transfer(ac2, 0_c_int64_t, c_sizeof(ac) / 8)), &
+      "ws_aircraft_load_f: the saved PA, bit for bit: " // &
+      ws_error_message(err))
+  allocate(w2(2))
+  w2 = 1.0_c_double
+  rc = ws_wind_create_constant_f(w2, wchk, err)
+  call check(rc == WS_E_RANGE .and. .not. c_associated(wchk), &
+      "ws_wind_create_constant_f(2 numbers): WS_E_RANGE (the raw call " // &
+      "reads a third)")
+  deallocate(w2)
+  allocate(w2(3))
+  w2 = [3.0_c_double, 0.0_c_double, 0.0_c_double]
+  rc = ws_wind_create_constant_f(w2, wchk, err)
+  call check(rc == WS_OK .and. c_associated(wchk), &
+      "ws_wind_create_constant_f(3 numbers): " // ws_error_message(err))
+  call ws_wind_free(wchk)
+  deallocate(w2)          ! (the main program's variables are never freed)
 
   call ws_wind_free(wcb)
   call ws_wind_free(wconst)
