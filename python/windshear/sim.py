@@ -196,9 +196,10 @@ class Sim(_Handle):
         in progress (the sim's lock); a model replaced from inside a call
         stays alive until that call ends."""
         if fn is None:
-            self._call("ws_sim_set_force_model",
-                       ctypes.cast(None, _lib.ws_force_fn), None)
-            self._retire(None)
+            with self._lock:   # the C swap and the Python one together
+                self._call("ws_sim_set_force_model",
+                           ctypes.cast(None, _lib.ws_force_fn), None)
+                self._retire(None)
             return
         if not callable(fn):
             raise TypeError("a force model is callable fn(fin, fout) or "
@@ -254,18 +255,21 @@ class Sim(_Handle):
 
         raw = _force_fn_raw(trampoline)
         cfn = ctypes.cast(raw, _lib.ws_force_fn)
-        self._call("ws_sim_set_force_model", cfn, None)
-        self._retire((raw, cfn, fn))
+        # the C swap and the Python one under one hold of the lock: two
+        # threads swapping must not leave C with a thunk Python dropped
+        with self._lock:
+            self._call("ws_sim_set_force_model", cfn, None)
+            self._retire((raw, cfn, fn))
 
     def _retire(self, new):
-        """Install new as self._force.  The caller holds the lock, so no
-        other thread is in a call; only a call of this thread can be inside
-        the old model (it replaced itself, or a callback replaced it):
-        then the old thunk is kept until the outermost call ends."""
-        with self._lock:
-            old, self._force = self._force, new
-            if self._depth > 0 and old is not None:
-                self._retired.append(old)
+        """Install new as self._force, with the lock held by the caller
+        (set_force_model, around the C swap too): no other thread is in a
+        call, so only a call of this thread can be inside the old model
+        (it replaced itself, or a callback replaced it); then the old thunk
+        is kept until the outermost call ends (_call, run)."""
+        old, self._force = self._force, new
+        if self._depth > 0 and old is not None:
+            self._retired.append(old)
 
     # -- state
     def set_state(self, x):
