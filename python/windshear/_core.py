@@ -489,12 +489,9 @@ class Config(_lib.ws_sim_config):
             setattr(self, k, v)
 
     def set_case(self, case):
-        if isinstance(case, str):
-            c = case.encode()
-        elif isinstance(case, (bytes, bytearray)):
-            c = bytes(case)
-        else:
-            c = bytes([check_int(case, 0, 255, "model case")])
+        c = _cstr(case, "model case") \
+            if isinstance(case, (str, bytes, bytearray)) \
+            else bytes([check_int(case, 0, 255, "model case")])
         if len(c) != 1:
             raise ValueError("model case is one letter 'A'..'E'")
         rc = _L().ws_sim_config_case(self, c)
