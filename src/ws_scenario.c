@@ -392,6 +392,83 @@ static const struct spec_field {
 };
 #undef SPEC_D
 
+/* The range of each spec double the scenarios read, by phase (-1: both),
+ * with the unit its message shows it in (angles in degrees): a bad value
+ * is refused by name, so a host (or ws-fly) can tell which of its inputs
+ * it was.  lo < v (lo_open) or lo <= v; v < hi (hi_open) or v <= hi. */
+#define SPEC_R(f, ph, lo, lo_open, hi, hi_open, unit)                        \
+    {offsetof(ws_scenario_spec, f), #f, ph, lo, hi, lo_open, hi_open, unit}
+#define A_ WS_PHASE_APPROACH
+#define T_ WS_PHASE_TAKEOFF
+static const struct spec_range {
+    size_t off;
+    const char *name;
+    int phase;
+    double lo, hi;
+    unsigned char lo_open, hi_open;
+    const char *unit;   /* "deg": the field is in rad, shown in deg */
+} spec_ranges[] = {
+    SPEC_R(dt_s, -1, 0.0, 1, 1.0, 0, "s"),
+    SPEC_R(time_limit_s, -1, 0.0, 0, HUGE_VAL, 1, "s"),
+    SPEC_R(glide_slope_rad, A_, 0.0, 1, 10.0, 1, "deg"),
+    SPEC_R(airspeed_mps, A_, 0.0, 1, HUGE_VAL, 1, "m/s"),
+    SPEC_R(cone_rad, A_, 0.0, 1, HUGE_VAL, 1, "deg"),
+    SPEC_R(ga_success_height_m, A_, 0.0, 1, HUGE_VAL, 1, "m"),
+    SPEC_R(ref_dmin_m, A_, 0.0, 1, HUGE_VAL, 1, "m"),
+    SPEC_R(cell_radius_m, A_, 0.0, 0, HUGE_VAL, 1, "m"),
+    SPEC_R(window_half_height_m, A_, 0.0, 1, HUGE_VAL, 1, "m"),
+    SPEC_R(window_half_width_m, A_, 0.0, 1, HUGE_VAL, 1, "m"),
+    SPEC_R(runway_length_m, A_, 0.0, 1, HUGE_VAL, 1, "m"),
+    SPEC_R(runway_half_width_m, A_, 0.0, 1, HUGE_VAL, 1, "m"),
+    SPEC_R(max_touchdown_sink_mps, A_, 0.0, 1, HUGE_VAL, 1, "m/s"),
+    SPEC_R(touchdown_short_m, A_, 0.0, 0, HUGE_VAL, 1, "m"),
+    SPEC_R(cone_min_height_m, A_, 0.0, 0, HUGE_VAL, 1, "m"),
+    SPEC_R(ga_pitch_rate_radps, A_, 0.0, 1, HUGE_VAL, 1, "rad/s"),
+    SPEC_R(ns_threshold1_ps2, A_, 0.0, 0, HUGE_VAL, 1, "s^-2"),
+    SPEC_R(ns_threshold2_ps2, A_, 0.0, 0, HUGE_VAL, 1, "s^-2"),
+    SPEC_R(ga_pitch1_rad, A_, 0.0, 1, 45.0, 1, "deg"),
+    SPEC_R(ga_pitch2_rad, A_, 0.0, 1, 45.0, 1, "deg"),
+    SPEC_R(ref_climb_rad, T_, 0.0, 1, 30.0, 1, "deg"),
+    SPEC_R(ref_ground_run_m, T_, 0.0, 1, HUGE_VAL, 1, "m"),
+    SPEC_R(initial_speed_mps, T_, 0.01, 0, HUGE_VAL, 1, "m/s"),
+    SPEC_R(thrust_law_speed_mps, T_, 0.0, 1, HUGE_VAL, 1, "m/s"),
+    SPEC_R(rotate_pitch_rad, T_, 0.0, 1, 30.0, 1, "deg"),
+    SPEC_R(rotate_rate_radps, T_, 0.0, 1, HUGE_VAL, 1, "rad/s"),
+    SPEC_R(end_height_m, T_, 0.0, 1, HUGE_VAL, 1, "m"),
+    SPEC_R(climb_speed_ref_mps, T_, 0.0, 1, HUGE_VAL, 1, "m/s"),
+    SPEC_R(rotate_pitch_gain, T_, 0.0, 0, HUGE_VAL, 1, "rad/rad"),
+    SPEC_R(takeoff_thrust_max_ratio, T_, 0.0, 1, 1.0, 0, ""),
+    SPEC_R(takeoff_runway_m, T_, 0.0, 1, HUGE_VAL, 1, "m"),
+};
+#undef A_
+#undef T_
+#undef SPEC_R
+
+/* in radians for an angle, as the limits were always compared (30 deg
+ * converted and back is not 30) */
+static int in_range(const struct spec_range *r, double v)
+{
+    double f = strcmp(r->unit, "deg") ? 1.0 : DEG;
+    double lo = r->lo * f, hi = r->hi == HUGE_VAL ? HUGE_VAL : r->hi * f;
+    return (r->lo_open ? v > lo : v >= lo) && (r->hi_open ? v < hi : v <= hi);
+}
+
+/* "spec.glide_slope_rad = 12 deg, outside (0, 10) deg" */
+static ws_status range_error(ws_error *err, const struct spec_range *r,
+                             double v)
+{
+    int deg = !strcmp(r->unit, "deg");
+    double x = deg ? v / DEG : v;
+    if (r->hi == HUGE_VAL)
+        return ws__error(err, WS_E_RANGE, "spec.%s = %g%s%s must be %s %g",
+                         r->name, x, r->unit[0] ? " " : "", r->unit,
+                         r->lo_open ? ">" : ">=", r->lo);
+    return ws__error(err, WS_E_RANGE, "spec.%s = %g%s%s, outside %c%g, %g%c%s%s",
+                     r->name, x, r->unit[0] ? " " : "", r->unit,
+                     r->lo_open ? '(' : '[', r->lo, r->hi,
+                     r->hi_open ? ')' : ']', r->unit[0] ? " " : "", r->unit);
+}
+
 static ws_status check_spec(const ws_scenario_spec *s, ws_error *err)
 {
     size_t k;
@@ -423,56 +500,34 @@ static ws_status check_spec(const ws_scenario_spec *s, ws_error *err)
     if (!isfinite(s->path.x0_m) || !isfinite(s->path.y0_m) ||
         !isfinite(s->path.z0_m) || !isfinite(s->path.heading_rad))
         return ws__error(err, WS_E_NONFINITE, "non-finite path");
-    if (!(s->dt_s > 0.0 && s->dt_s <= 1.0))
-        return ws__error(err, WS_E_RANGE, "dt_s = %g outside (0, 1] s",
-                         s->dt_s);
     if (!isfinite(s->rudder_ydot_scale))
         return ws__error(err, WS_E_NONFINITE, "rudder_ydot_scale");
-    if (!(s->time_limit_s >= 0.0) || !isfinite(s->time_limit_s))
-        return ws__error(err, WS_E_RANGE, "time_limit_s must be >= 0");
+    for (k = 0; k < sizeof spec_ranges / sizeof spec_ranges[0]; k++) {
+        const struct spec_range *r = &spec_ranges[k];
+        double v;
+        if (r->phase >= 0 && r->phase != (int)s->phase)
+            continue;
+        if (r->off == offsetof(ws_scenario_spec, ga_pitch_rate_radps) &&
+            !s->classify && !s->go_around)
+            continue;   /* only the go-around flights use it */
+        memcpy(&v, (const char *)s + r->off, sizeof v);
+        if (!in_range(r, v))
+            return range_error(err, r, v);
+    }
     if (s->phase == WS_PHASE_APPROACH) {
-        if (!(s->glide_slope_rad > 0.0 && s->glide_slope_rad < 10.0 * DEG))
-            return ws__error(err, WS_E_RANGE,
-                             "glide_slope_rad outside (0, 10 deg)");
-        if (!(s->airspeed_mps > 0.0) || !isfinite(s->airspeed_mps))
-            return ws__error(err, WS_E_RANGE, "airspeed_mps must be > 0");
         if (!(s->start_height_m > s->window_height_m) ||
-            !(s->window_height_m > s->touchdown_height_m) ||
-            !isfinite(s->start_height_m))
+            !(s->window_height_m > s->touchdown_height_m))
             return ws__error(err, WS_E_RANGE,
-                             "need start_height > window_height > "
-                             "touchdown_height");
-        if (!(s->cone_rad > 0.0) || !(s->dt_s > 0.0) ||
-            !(s->ga_success_height_m > 0.0) || !(s->ref_dmin_m > 0.0) ||
-            !(s->cell_radius_m >= 0.0) ||
-            !(s->window_half_height_m > 0.0) ||
-            !(s->window_half_width_m > 0.0) ||
-            !(s->runway_length_m > 0.0) || !(s->runway_half_width_m > 0.0) ||
-            !(s->max_touchdown_sink_mps > 0.0) ||
-            !(s->touchdown_short_m >= 0.0) ||
-            !(s->cone_min_height_m >= 0.0) ||
-            ((s->classify || s->go_around) && !(s->ga_pitch_rate_radps > 0.0)) ||
-            !(s->ns_threshold1_ps2 >= 0.0) || !(s->ns_threshold2_ps2 >= 0.0))
-            return ws__error(err, WS_E_RANGE,
-                             "approach limits must be positive");
-        if (!(s->ga_pitch1_rad > 0.0 && s->ga_pitch1_rad < 45.0 * DEG) ||
-            !(s->ga_pitch2_rad > 0.0 && s->ga_pitch2_rad < 45.0 * DEG))
-            return ws__error(err, WS_E_RANGE,
-                             "go-around pitch outside (0, 45 deg)");
+                             "need spec.start_height_m > window_height_m > "
+                             "touchdown_height_m (%g, %g, %g m)",
+                             s->start_height_m, s->window_height_m,
+                             s->touchdown_height_m);
     } else {
-        if (!(s->ref_climb_rad > 0.0 && s->ref_climb_rad < 30.0 * DEG) ||
-            !(s->ref_ground_run_m > 0.0) || !(s->initial_speed_mps >= 0.01) ||
-            !(s->thrust_law_speed_mps > 0.0) ||
-            !(s->rotate_speed_mps > s->initial_speed_mps) ||
-            !(s->rotate_pitch_rad > 0.0 && s->rotate_pitch_rad < 30.0 * DEG) ||
-            !(s->rotate_rate_radps > 0.0) || !(s->end_height_m > 0.0) ||
-            !(s->climb_speed_ref_mps > 0.0) ||
-            !(s->rotate_pitch_gain >= 0.0) ||
-            !(s->takeoff_thrust_max_ratio > 0.0 &&
-              s->takeoff_thrust_max_ratio <= 1.0) ||
-            !(s->takeoff_runway_m > 0.0))
+        if (!(s->rotate_speed_mps > s->initial_speed_mps))
             return ws__error(err, WS_E_RANGE,
-                             "takeoff parameters out of range");
+                             "need spec.rotate_speed_mps > "
+                             "initial_speed_mps (%g, %g m/s)",
+                             s->rotate_speed_mps, s->initial_speed_mps);
         if (s->gear.struct_size != 0 && s->gear.struct_size != sizeof s->gear)
             return ws__error(err, WS_E_VERSION,
                              "ws_gear.struct_size mismatch (ws_gear_init)");

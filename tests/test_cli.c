@@ -248,7 +248,34 @@ static void test_usage(void **state)
     expect_run("frobnicate", 2, "unknown command 'frobnicate'");
     expect_run("--help", 0, "slice FILE");
     expect_run("info", 2, "usage:");
+    /* help anywhere, but an option's value is not a request for help */
+    expect_run("info --help", 0, "slice FILE");
+    expect_run("slice nofile.wsg --z 300 -h", 0, "slice FILE");
+    expect_run("slice nofile.wsg --var -h --z 300", 2, "(got '-h')");
     expect_run("convert onlyone.wsg", 2, "convert needs IN and OUT");
+}
+
+/* A grid's name is the file's bytes: info prints control characters and
+ * backslashes escaped, never raw to the terminal. */
+static void test_info_name_escaped(void **state)
+{
+    ws_grid_desc d;
+    ws_grid *g = NULL;
+    const double t0 = 0.0;
+    char path[300], args[400];
+    (void)state;
+    ws_grid_desc_init(&d);
+    d.nx = d.ny = d.nz = 2;
+    d.nt = 1;
+    d.spacing_m[0] = d.spacing_m[1] = d.spacing_m[2] = 100.0;
+    strcpy(d.name, "evil\033[2J\\name\t");
+    ws_assert_ok(ws_grid_create(&d, &t0, &g, NULL));
+    snprintf(path, sizeof path, "%s/evil.wsg", g_dir);
+    ws_assert_ok(ws_grid_save(g, path, NULL));
+    ws_grid_free(g);
+    snprintf(args, sizeof args, "info '%s'", path);
+    expect_run(args, 0, "name       evil\\x1b[2J\\x5cname\\x09\n");
+    assert_null(strchr(g_out.text, '\033'));
 }
 
 static void test_info(void **state)
@@ -449,8 +476,12 @@ static void test_synth(void **state)
     snprintf(args, sizeof args, "info '%s/s32.wsg'", g_dir);
     expect_run(args, 0, NULL);
     assert_string_equal(info_field("storage"), "f32");
+    /* an unknown snapshot is a usage error (it was 1): nothing written */
     snprintf(args, sizeof args, "synth 5AU9999 '%s/bad.wsg'", g_dir);
-    expect_run(args, 1, "5AU9999");
+    expect_run(args, 2, "unknown snapshot '5AU9999'");
+    assert_non_null(strstr(g_out.text, "usage: ws-grid"));
+    snprintf(args, sizeof args, "%s/bad.wsg", g_dir);
+    assert_false(exists(args));
     expect_run("synth 5AU1845", 2, "synth needs SNAPSHOT and OUT.wsg");
 }
 
@@ -518,6 +549,10 @@ static void test_fly_strict_numbers(void **state)
         {"approach --const 1,2", "'1,2' for --const"},
         {"approach --step-gust 10,0,0junk", "'10,0,0junk' for --step-gust"},
         {"approach --step-gust nan,0,0", "'nan,0,0' for --step-gust"},
+        /* winds beyond any measured (1e300 used to fly) */
+        {"approach --step-gust 0,389,0", "'0,389,0' for --step-gust"},
+        {"approach --const 0,0,-200.5", "'0,0,-200.5' for --const"},
+        {"approach --const 1e300,0,0", "each of size at most 200"},
         /* hung in ws_scenario_create before (the library now copes) */
         {"approach --heading 1e15rad", "'1e15rad' for --heading"},
         {"approach --analytic-time 4294968146",
@@ -535,7 +570,12 @@ static void test_fly_strict_numbers(void **state)
         assert_non_null(strstr(g_out.text, "ws-fly: bad value"));
         expect_lacks("scenario   "); /* nothing was flown */
     }
-    /* good values still fly */
+    /* good values still fly, the wind limits included */
+    /* 200 m/s is parsed (the library then finds no trim in it: 1) */
+    expect_tool("ws-fly", "approach --time-limit 1 --const 0,-200,0", 1,
+                "too strong to fly the path");
+    expect_tool("ws-fly", "approach --time-limit 1 --step-gust "
+                "-388.7,0,388.7", 0, "outcome    time limit");
     expect_tool("ws-fly", "approach --dt 0.1 --time-limit 2 "
                 "--gradient-scale 2 --const 1,2,0", 0, "outcome    time limit");
     expect_tool("ws-fly", "approach --analytic-time 1850 --time-limit 1", 0,
@@ -572,13 +612,36 @@ static void test_fly_conflicts(void **state)
         {"approach --rotate-gain 1", "--rotate-gain applies to takeoff"},
         {"approach --outside ambient", "--outside applies to a --wind grid"},
         {"approach --outside error --const 1,0,0",
-         "--outside applies to a --wind grid"}};
+         "--outside applies to a --wind grid"},
+        /* an output name found bad before flying, not after */
+        {"approach --csv ''", "--csv needs a file name"},
+        {"approach --netcdf ''", "--netcdf needs a file name"},
+        /* a misspelt name is a usage error, like an unknown --path */
+        {"approach --aircraft B747", "no built-in aircraft 'B747'"},
+        /* values the library refuses are reported as the option's */
+        {"approach --airspeed -5", "bad value for --airspeed: "
+         "spec.airspeed_mps = -5 m/s must be > 0"},
+        {"approach --glide 12deg", "bad value for --glide: "
+         "spec.glide_slope_rad = 12 deg, outside (0, 10) deg"},
+        {"takeoff --rotate-speed 0.5mps", "bad value for --rotate-speed: "
+         "need spec.rotate_speed_mps > initial_speed_mps"}};
     size_t k;
     (void)state;
     for (k = 0; k < sizeof bad / sizeof bad[0]; k++) {
         expect_tool("ws-fly", bad[k][0], 2, bad[k][1]);
         expect_lacks("scenario   ");
     }
+    {
+        char args[700], out[300];
+        snprintf(out, sizeof out, "%s/same.out", g_dir);
+        snprintf(args, sizeof args, "approach --csv '%s' --netcdf '%s'", out,
+                 out);
+        expect_tool("ws-fly", args, 2, "name the same file");
+        assert_false(exists(out));
+    }
+    /* a file that fails to load is not a usage error */
+    expect_tool("ws-fly", "approach --aircraft-file /nonexistent/ac.txt", 1,
+                "ws-fly: aircraft: ");
     expect_tool("ws-fly", "approach --outside ambient --wind data/5AU1847.wsg "
                 "--time-limit 1", 0, "outcome");
 }
@@ -617,17 +680,18 @@ static void test_fly_turbulence(void **state)
                 2, "0 .. 80000 ft");
 }
 
-/* A flight that ends "failed" (here a 10^300 kt step gust overflows the
- * state) is an error for scripts: exit 1, with the results still printed
- * and the reason on stderr.  An ordinary outcome (ground contact) is 0. */
+/* A flight that ends "failed" (here gradient terms scaled by 10^300
+ * overflow once the analytic field's cell is reached) is an error for
+ * scripts: exit 1, with the results still printed and the reason on
+ * stderr.  An ordinary outcome (ground contact) is 0. */
 static void test_fly_failed_flight_exit(void **state)
 {
     (void)state;
-    expect_tool("ws-fly", "approach --step-gust 1e300,0,0 --time-limit 25 "
+    expect_tool("ws-fly", "approach --analytic --gradient-scale 1e300 "
                 "--no-classify", 1, "outcome    failed");
     assert_non_null(strstr(g_out.text, "ws-fly: a flight failed: "));
     assert_non_null(strstr(g_out.text, "non-finite"));
-    expect_tool("ws-fly", "approach --step-gust 1e300,0,0 --time-limit 25 "
+    expect_tool("ws-fly", "approach --analytic --gradient-scale 1e300 "
                 "--no-classify", 1, "F-factor");   /* results printed */
     expect_tool("ws-fly", "approach --step-gust 20,0,0 --no-classify", 0,
                 "outcome    ");
@@ -754,6 +818,13 @@ static void test_study_strict_numbers(void **state)
         assert_non_null(strstr(g_out.text, "ws-study: bad value"));
         expect_lacks("flights");
     }
+    /* a finite scale whose winds overflow the grid's floats: named, not
+     * the empty "grid set: " it was */
+    snprintf(args, sizeof args, "-d data -o '%s/sn' --field-scale 1e308 "
+             "time", g_dir);
+    expect_tool("ws-study", args, 2, "--field-scale 1e+308");
+    assert_non_null(strstr(g_out.text, "beyond a float's range"));
+    expect_lacks("flights");
 }
 
 /* Failed flights and failed writes make the status 1. */
@@ -871,6 +942,7 @@ int main(int argc, char **argv)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_usage),
         cmocka_unit_test(test_info),
+        cmocka_unit_test(test_info_name_escaped),
         cmocka_unit_test(test_slice),
         cmocka_unit_test(test_convert_storage),
         cmocka_unit_test(test_convert_netcdf),

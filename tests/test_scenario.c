@@ -764,6 +764,86 @@ static void test_errors(void **state)
     ws_scenario_free(NULL);
 }
 
+/* Each out-of-range spec value is refused with WS_E_RANGE and a message
+ * naming the field and the value it was given (the takeoff's used to be
+ * one "takeoff parameters out of range" for any of eleven fields); the
+ * values at the edge of each range are accepted. */
+static void test_range_names_field(void **state)
+{
+    static const struct {
+        int phase;
+        size_t off;
+        double bad;
+        const char *want;   /* in the message */
+    } cases[] = {
+#define F(f) offsetof(ws_scenario_spec, f)
+        {WS_PHASE_APPROACH, F(glide_slope_rad), 0.0,
+         "spec.glide_slope_rad = 0 deg, outside (0, 10) deg"},
+        {WS_PHASE_APPROACH, F(glide_slope_rad), 10.0 * WS_PI / 180.0,
+         "glide_slope_rad = 10 deg"},
+        {WS_PHASE_APPROACH, F(airspeed_mps), -5.0,
+         "spec.airspeed_mps = -5 m/s must be > 0"},
+        {WS_PHASE_APPROACH, F(cone_rad), 0.0, "spec.cone_rad"},
+        {WS_PHASE_APPROACH, F(window_half_width_m), 0.0,
+         "spec.window_half_width_m = 0 m"},
+        {WS_PHASE_APPROACH, F(touchdown_short_m), -1.0,
+         "spec.touchdown_short_m = -1 m must be >= 0"},
+        {WS_PHASE_APPROACH, F(ga_pitch2_rad), 45.0 * WS_PI / 180.0,
+         "spec.ga_pitch2_rad = 45 deg, outside (0, 45) deg"},
+        {WS_PHASE_APPROACH, F(dt_s), 1.5, "spec.dt_s = 1.5 s, outside (0, 1] s"},
+        {WS_PHASE_APPROACH, F(start_height_m), 10.0,
+         "need spec.start_height_m > window_height_m"},
+        {WS_PHASE_TAKEOFF, F(ref_climb_rad), 30.0 * WS_PI / 180.0,
+         "spec.ref_climb_rad = 30 deg"},
+        {WS_PHASE_TAKEOFF, F(initial_speed_mps), 0.005,
+         "spec.initial_speed_mps = 0.005 m/s must be >= 0.01"},
+        {WS_PHASE_TAKEOFF, F(rotate_pitch_gain), -1.0,
+         "spec.rotate_pitch_gain = -1 rad/rad"},
+        {WS_PHASE_TAKEOFF, F(takeoff_thrust_max_ratio), 1.5,
+         "spec.takeoff_thrust_max_ratio = 1.5, outside (0, 1]"},
+        {WS_PHASE_TAKEOFF, F(takeoff_runway_m), 0.0,
+         "spec.takeoff_runway_m = 0 m must be > 0"},
+        {WS_PHASE_TAKEOFF, F(rotate_speed_mps), 1.0,
+         "need spec.rotate_speed_mps > initial_speed_mps"},
+        {WS_PHASE_TAKEOFF, F(time_limit_s), -1.0, "spec.time_limit_s"},
+#undef F
+    };
+    ws_aircraft ac = pa();
+    ws_scenario_spec s;
+    ws_scenario *sc = NULL;
+    ws_error err;
+    size_t k;
+    (void)state;
+    for (k = 0; k < sizeof cases / sizeof cases[0]; k++) {
+        spec_east(&s, 0.0);
+        s.phase = cases[k].phase;
+        if (s.phase == WS_PHASE_TAKEOFF)
+            ws_scenario_spec_init(&s, WS_PHASE_TAKEOFF);
+        memcpy((char *)&s + cases[k].off, &cases[k].bad, sizeof(double));
+        if (ws_scenario_create(&s, &ac, NULL, &sc, &err) != WS_E_RANGE)
+            fail_msg("case %u: not WS_E_RANGE", (unsigned)k);
+        assert_null(sc);
+        if (!strstr(err.message, cases[k].want))
+            fail_msg("case %u: '%s' lacks '%s'", (unsigned)k, err.message,
+                     cases[k].want);
+    }
+    /* the closed edges are inside */
+    spec_east(&s, 0.0);
+    s.dt_s = 1.0;
+    s.touchdown_short_m = 0.0;
+    s.time_limit_s = 2.0;
+    if (ws_scenario_create(&s, &ac, NULL, &sc, &err) != WS_OK)
+        fail_msg("%s", err.message);
+    ws_scenario_free(sc);
+    sc = NULL;
+    /* a field of the other phase is not read */
+    spec_east(&s, 0.0);
+    s.takeoff_thrust_max_ratio = -3.0;
+    s.rotate_speed_mps = 0.0;
+    ws_assert_ok(ws_scenario_create(&s, &ac, NULL, &sc, &err));
+    ws_scenario_free(sc);
+}
+
 /* A grid with the ERROR outside policy ends the flight where the track
  * leaves the box: start inside (x = 2 km), threshold outside (13.45 km). */
 static void test_left_field(void **state)
@@ -985,6 +1065,7 @@ int main(int argc, char **argv)
         cmocka_unit_test(test_csv_locale),
         cmocka_unit_test(test_csv_failed_write),
         cmocka_unit_test(test_errors),
+        cmocka_unit_test(test_range_names_field),
         cmocka_unit_test(test_frame_diagnostics),
         cmocka_unit_test(test_ffactor_1km),
         cmocka_unit_test(test_left_field),

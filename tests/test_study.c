@@ -229,6 +229,37 @@ static void tool_csv_deterministic_and_complete(void **state)
     assert_int_equal(system(args), 0);
 }
 
+/* A study named twice, or implied twice ("ns" within "cases"), flies
+ * once: the flight count is the set's, and run.txt lists each file once
+ * (it listed time.csv twice, and flew the flights twice). */
+static void tool_study_set_once(void **state)
+{
+    char d[64], args[512], p[128];
+    char *a;
+    size_t n = 0;
+    (void)state;
+    snprintf(d, sizeof d, "/tmp/ws_test_study_set_%ld", (long)getpid());
+    snprintf(args, sizeof args, "-j 1 --dt 0.1 -o %s time table51 time", d);
+    assert_int_equal(run_tool(args), 0);
+    snprintf(p, sizeof p, "%s/run.txt", d);
+    a = ws_test_slurp(p, &n);
+    assert_non_null(a);
+    assert_non_null(strstr(a, "\nstudies: time table51 time\n"));
+    assert_non_null(strstr(a, "\nflights: 9 flown, 0 failed\n"));  /* 5 + 4 */
+    assert_non_null(strstr(a, "\nfiles: table51.csv table51_traj.csv "
+                               "time.csv time_traj.csv\n"));
+    free(a);
+    snprintf(args, sizeof args, "-j 1 --dt 0.1 -o %s ns cases ns", d);
+    assert_int_equal(run_tool(args), 0);
+    a = ws_test_slurp(p, &n);
+    assert_non_null(a);
+    assert_non_null(strstr(a, "\nflights: 220 flown, 0 failed\n"));
+    assert_non_null(strstr(a, "\nfiles: ns.csv cases.csv\n"));
+    free(a);
+    snprintf(args, sizeof args, "rm -rf '%s'", d);
+    assert_int_equal(system(args), 0);
+}
+
 /* --rotation: half-curl is the default bit for bit; spanwise and none
  * fly differently (table51's SYNTHETIC paths have lateral shear). */
 static void tool_rotation_option(void **state)
@@ -313,6 +344,7 @@ int main(int argc, char **argv)
         cmocka_unit_test(twice_the_gradients_ordering),
         cmocka_unit_test(tool_csv_deterministic_and_complete),
         cmocka_unit_test(tool_rotation_option),
+        cmocka_unit_test(tool_study_set_once),
         cmocka_unit_test(tool_creates_nested_outdir),
         cmocka_unit_test(tool_usage_errors),
     };

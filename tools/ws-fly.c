@@ -17,7 +17,8 @@
  * that ended "failed" (the integrator or the wind field gave up: the
  * results and trajectories are still printed and written) and a failed
  * write to stdout or to an output file; 2 on usage errors (bad values,
- * unknown, conflicting or phase-foreign options).
+ * unknown, conflicting or phase-foreign options, an unknown built-in
+ * aircraft, a value the library's scenario check refuses for an option).
  */
 #define _POSIX_C_SOURCE 200809L
 
@@ -90,10 +91,13 @@ static void usage(FILE *f)
         "  --analytic-time HHMM start time in that field (e.g. 1850; its "
         "cells live\n"
         "                       around the 18:45-18:52 snapshots)\n"
-        "  --const N,E,D        constant wind, m/s, F_E (down +)\n"
+        "  --const N,E,D        constant wind, m/s, F_E (down +), each "
+        "at most 200\n"
         "  --step-gust X,Y,Z    kt, path frame (tailwind +, toward the "
         "right +, down +):\n"
-        "                       a wind step at t = 20 s (Fig. 4.10-4.11)\n"
+        "                       a wind step at t = 20 s (Fig. 4.10-4.11), "
+        "each at most\n"
+        "                       388.8 kt (200 m/s)\n"
         "  --turbulence SEV     add MIL-F-8785C Dryden turbulence (light, "
         "moderate,\n"
         "                       severe) along the path to the wind\n"
@@ -265,21 +269,51 @@ static int number_opt(const char *opt, const char *s, double lo, double hi,
     return 0;
 }
 
-/* N,E,D: three whole finite numbers separated by commas. */
-static int parse_triple(const char *s, double v[3])
+/* A wind component's size limit, m/s: above the strongest surface wind
+ * measured (113 m/s) and the aircraft's own speeds, so a bigger one is a
+ * typing slip, not a study (1e300 used to fly, to nonsense). */
+#define WIND_MAX_MPS 200.0
+
+/* N,E,D: three whole finite numbers separated by commas, each of size at
+ * most lim. */
+static int parse_triple(const char *s, double lim, double v[3])
 {
     const char *p = s;
     char *end;
     int k;
     for (k = 0; k < 3; k++) {
         v[k] = strtod(p, &end);
-        if (end == p || !isfinite(v[k]))
+        if (end == p || !(fabs(v[k]) <= lim))
             return -1;
         if (*end != (k < 2 ? ',' : '\0'))
             return -1;
         p = end + 1;
     }
     return 0;
+}
+
+/* The option that sets a spec field, for the library's range messages
+ * ("spec.airspeed_mps = -5 m/s must be > 0"): a value the library
+ * refuses is the user's usage error, reported as the option's. */
+static const char *option_of_message(const char *msg)
+{
+    static const char *const map[][2] = {
+        {"spec.airspeed_mps", "--airspeed"},
+        {"spec.glide_slope_rad", "--glide"},
+        {"spec.rotate_speed_mps", "--rotate-speed"},
+        {"spec.dt_s", "--dt"},
+        {"spec.time_limit_s", "--time-limit"},
+        {"spec.rotate_pitch_gain", "--rotate-gain"},
+        {"spec.takeoff_thrust_max_ratio", "--roll-thrust"}};
+    size_t k;
+    for (k = 0; k < sizeof map / sizeof map[0]; k++) {
+        const char *p = strstr(msg, map[k][0]);
+        size_t n = strlen(map[k][0]);
+        /* the whole name: spec.dt_s is not a prefix of another field */
+        if (p && (p[n] == ' ' || p[n] == '\0'))
+            return map[k][1];
+    }
+    return NULL;
 }
 
 /* Can the output be written?  The library writes a temporary next to
@@ -563,15 +597,15 @@ int main(int argc, char **argv)
             gains_from = a;
         } else if (!strcmp(o, "--const")) {
             NEED();
-            if (parse_triple(a, cw) != 0)
-                return bad_value(o, a, "want N,E,D, three finite numbers "
-                                 "(m/s)");
+            if (parse_triple(a, WIND_MAX_MPS, cw) != 0)
+                return bad_value(o, a, "want N,E,D, three numbers (m/s), "
+                                 "each of size at most 200");
             have_const = 1;
         } else if (!strcmp(o, "--step-gust")) {
             NEED();
-            if (parse_triple(a, gust.w) != 0)
-                return bad_value(o, a, "want X,Y,Z, three finite numbers "
-                                 "(kt)");
+            if (parse_triple(a, WIND_MAX_MPS / KT, gust.w) != 0)
+                return bad_value(o, a, "want X,Y,Z, three numbers (kt), "
+                                 "each of size at most 388.8 (200 m/s)");
             gust.w[0] *= KT;
             gust.w[1] *= KT;
             gust.w[2] *= KT;
@@ -715,6 +749,16 @@ int main(int argc, char **argv)
                 "--turbulence\n");
         return 2;
     }
+    if ((csv && !csv[0]) || (nc && !nc[0])) {
+        fprintf(stderr, "ws-fly: %s needs a file name, not an empty "
+                "string\n", csv && !csv[0] ? "--csv" : "--netcdf");
+        return 2;
+    }
+    if (csv && nc && !strcmp(csv, nc)) {
+        fprintf(stderr, "ws-fly: --csv and --netcdf name the same file "
+                "'%s' (one would replace the other)\n", csv);
+        return 2;
+    }
     /* outputs: found unwritable now, not after the flights */
     if (nc && !ws_has_feature(WS_FEATURE_NETCDF)) {
         fprintf(stderr, "ws-fly: --netcdf: this build has no NetCDF "
@@ -729,7 +773,8 @@ int main(int argc, char **argv)
                 : ws_aircraft_builtin(acname, &ac, &err);
     if (rc != WS_OK) {
         fprintf(stderr, "ws-fly: aircraft: %s\n", err.message);
-        return 1;
+        /* a misspelt --aircraft is a usage error; a bad file is not */
+        return acfile ? 1 : 2;
     }
     if (phase == WS_PHASE_APPROACH) {
         /* Table 4.1 trim of this aircraft (or of the gains' aircraft) */
@@ -856,6 +901,14 @@ int main(int argc, char **argv)
         windname = tname;
     }
     if ((rc = ws_scenario_create(&sp, &ac, wind, &sc, &err)) != WS_OK) {
+        const char *opt = rc == WS_E_RANGE ? option_of_message(err.message)
+                                           : NULL;
+        if (opt) {
+            fprintf(stderr, "ws-fly: bad value for %s: %s\n", opt,
+                    err.message);
+            ret = 2;
+            goto done;
+        }
         fprintf(stderr, "ws-fly: %s\n", err.message);
         if (rc == WS_E_OPTION && !gains_from && strstr(err.message, "4.2"))
             fprintf(stderr, "ws-fly: fly it with another aircraft's Table "

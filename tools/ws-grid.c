@@ -12,7 +12,8 @@
  * (doc/file-format.md), .nc NetCDF (doc/netcdf.md).  Exit status: 0 on
  * success, 1 when the library reports an error (its message is printed)
  * or stdout could not be written, 2 for a usage error (including an OUT
- * of synth or convert that is neither .wsg nor .nc).
+ * of synth or convert that is neither .wsg nor .nc, and an unknown
+ * snapshot name).  -h or --help anywhere prints the usage.
  */
 #define _POSIX_C_SOURCE 200809L
 
@@ -141,6 +142,20 @@ static int parse_index(const char *s, int32_t *out)
 
 /* ---- info ---------------------------------------------------------------- */
 
+/* The grid's name as printable ASCII: a name is the file's own bytes, and
+ * a control character or escape sequence in it must not reach the
+ * terminal (each such byte, and a backslash, is written as \xNN). */
+static void print_name(const char *name)
+{
+    const unsigned char *p = (const unsigned char *)name;
+    for (; *p; p++) {
+        if (*p >= 0x20 && *p < 0x7f && *p != '\\')
+            putchar(*p);
+        else
+            printf("\\x%02x", (unsigned)*p);
+    }
+}
+
 static int cmd_info(int argc, char **argv)
 {
     static const char *const var_names[4] = {"u", "v", "w", "dbz"};
@@ -165,7 +180,9 @@ static int cmd_info(int argc, char **argv)
         printf("format     wsg, checksum ok (CRC-32 verified on load)\n");
     else
         printf("format     NetCDF (no checksum; CF layout, doc/netcdf.md)\n");
-    printf("name       %s\n", d.name);
+    fputs("name       ", stdout);
+    print_name(d.name);
+    putchar('\n');
     printf("storage    %s\n", d.storage == WS_STORE_Q16 ? "q16" : "f32");
     printf("dims       nx %d  ny %d  nz %d  nt %d  (%zu nodes)\n", (int)d.nx,
            (int)d.ny, (int)d.nz, (int)d.nt, n);
@@ -251,6 +268,8 @@ static int cmd_synth(int argc, char **argv)
         ws_status st;
         memset(&e, 0, sizeof e);
         st = ws_jaws_synth(snap, &g, &e);
+        if (st == WS_E_OPTION)   /* a misspelt name: the user's, not ours */
+            return usage_error("%s", e.message);
         if (st != WS_OK)
             return lib_error(snap, st, &e);
         if (storage >= 0)
@@ -435,14 +454,37 @@ done:
     return rc;
 }
 
+static int is_help(const char *a)
+{
+    return !strcmp(a, "-h") || !strcmp(a, "--help");
+}
+
+/* An option that takes the next argument as its value (so that a value is
+ * never taken for -h). */
+static int takes_value(const char *a)
+{
+    static const char *const v[] = {"--storage", "--z", "--y", "--x",
+                                    "--time", "--var"};
+    size_t k;
+    for (k = 0; k < sizeof v / sizeof v[0]; k++)
+        if (!strcmp(a, v[k]))
+            return 1;
+    return 0;
+}
+
 static int run_command(int argc, char **argv)
 {
+    int k;
     if (argc < 2)
         return usage_error("missing COMMAND%s", "");
-    if (!strcmp(argv[1], "-h") || !strcmp(argv[1], "--help") ||
-        !strcmp(argv[1], "help")) {
-        fputs(USAGE, stdout);
-        return 0;
+    /* -h/--help anywhere (ws-grid info --help), as in ws-fly */
+    for (k = 1; k < argc; k++) {
+        if (is_help(argv[k]) || (k == 1 && !strcmp(argv[k], "help"))) {
+            fputs(USAGE, stdout);
+            return 0;
+        }
+        if (takes_value(argv[k]))
+            k++;
     }
     if (!strcmp(argv[1], "info"))
         return cmd_info(argc - 2, argv + 2);

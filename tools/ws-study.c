@@ -59,6 +59,7 @@
 #include <windshear.h>
 
 #include <errno.h>
+#include <float.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -98,8 +99,11 @@ typedef struct ctx {
     long n_failed;             /* flights with an error status or outcome
                                   "failed" (exit status 1) */
     long n_out_failed;         /* output files not written (exit 1) */
-    char written[48][40];      /* files written (for run.txt) */
+    char written[48][40];      /* files written (for run.txt): the full
+                                  set writes 19, each name once */
     int n_written;
+    int n_unlisted;            /* written beyond those 48 (or a name too
+                                  long to list): counted in run.txt */
 } ctx;
 
 typedef struct flight {
@@ -133,7 +137,10 @@ static double now_s(void)
 
 static void die(const char *what, const ws_error *e)
 {
-    fprintf(stderr, "ws-study: %s: %s\n", what, e ? e->message : "");
+    if (e && e->message[0])
+        fprintf(stderr, "ws-study: %s: %s\n", what, e->message);
+    else
+        fprintf(stderr, "ws-study: %s\n", what);
     exit(1);
 }
 
@@ -312,13 +319,16 @@ static void out_close(ctx *c, outf *o)
                 strerror(e));
         remove(o->tmp);
         c->n_out_failed++;
-    } else if (c->n_written < (int)(sizeof c->written / sizeof c->written[0])) {
+    } else {
         const char *b = strrchr(o->path, '/');
         size_t len;
         b = b ? b + 1 : o->path;
         len = strlen(b);   /* our own names: always short */
-        if (len < sizeof c->written[0])
+        if (c->n_written < (int)(sizeof c->written / sizeof c->written[0]) &&
+            len < sizeof c->written[0])
             memcpy(c->written[c->n_written++], b, len + 1);
+        else
+            c->n_unlisted++;
     }
 }
 
@@ -424,6 +434,8 @@ static void write_run_txt(ctx *c, const char *const *studies, int nstudy,
             c->n_failed);
     for (i = 0; i < c->n_written; i++)
         fprintf(o.fp, " %s", c->written[i]);
+    if (c->n_unlisted)
+        fprintf(o.fp, " (and %d more)", c->n_unlisted);
     fprintf(o.fp, "%s\n", c->n_out_failed ? " (and some not written: see "
                                             "stderr)" : "");
     out_close(c, &o);
@@ -1205,8 +1217,16 @@ static void scale_grid(ws_grid *g, double k, double kw)
             double f = k * (v == WS_VAR_W ? kw : 1.0);
             if (ws_grid_get_var(g, v, it, buf) != WS_OK)
                 die("grid get", NULL);
-            for (j = 0; j < n; j++)
-                buf[j] = (float)(f * buf[j]);
+            for (j = 0; j < n; j++) {
+                double x = f * buf[j];
+                if (!(fabs(x) <= FLT_MAX)) {  /* the grid stores floats */
+                    fprintf(stderr, "ws-study: --field-scale %g, --w-scale "
+                            "%g: a wind of %g m/s scaled is beyond a "
+                            "float's range\n", k, kw, (double)buf[j]);
+                    exit(2);
+                }
+                buf[j] = (float)x;
+            }
             if (ws_grid_set_var(g, v, it, buf) != WS_OK)
                 die("grid set", NULL);
         }
@@ -1310,6 +1330,9 @@ static const char *const STUDIES[] = {
     "table51", "table52", "sweep-cd", "sweep-ab", "cases", "ns",
     "wagon", "aircraft", "time", "turb", "all", "full"};
 #define MAX_STUDIES 32
+/* STUDIES' indices: the first N_SINGLE are single studies */
+enum { S_TABLE51, S_TABLE52, S_SWEEP_CD, S_SWEEP_AB, S_CASES, S_NS, S_WAGON,
+       S_AIRCRAFT, S_TIME, S_TURB, S_ALL, S_FULL, N_SINGLE = S_ALL };
 
 /* The cost of a run before it starts, in "default flights": each study's
  * flights, a turbulence flight counted as 4 (128 modes: about 4 times the
@@ -1464,6 +1487,7 @@ int main(int argc, char **argv)
     ctx c;
     int i, nstudy = 0, outdir_given = 0, ret = 0, long_ok = 0;
     const char *studies[MAX_STUDIES];
+    unsigned run_set = 0;      /* bit k: fly STUDIES[k] */
     double t0;
     memset(&c, 0, sizeof c);
     c.threads = 0;
@@ -1549,10 +1573,31 @@ int main(int argc, char **argv)
     }
     if (nstudy == 0)
         return usage_error("no STUDY given%s%s", "", "");
+    /* The set of studies to fly (bit k: STUDIES[k], k < 10): each runs
+     * once, in the order of STUDIES, however often it is named or
+     * implied ("all table51" flies table51 once, so its files are
+     * written, and listed in run.txt, once). */
+    for (i = 0; i < nstudy; i++) {
+        size_t k;
+        for (k = 0; k < sizeof STUDIES / sizeof STUDIES[0]; k++)
+            if (!strcmp(studies[i], STUDIES[k]))
+                break;
+        if (k < N_SINGLE) {
+            run_set |= 1u << k;
+        } else { /* all: the Chapter V set (ns within cases); full: + turb */
+            run_set |= ((1u << S_TURB) - 1u) & ~(1u << S_NS);
+            if (k == S_FULL)
+                run_set |= 1u << S_TURB;
+        }
+    }
+    if (run_set & (1u << S_CASES))   /* "cases" prints the N_S table too */
+        run_set &= ~(1u << S_NS);
     {
         double cost = 0.0, full = study_cost("full", 4);
-        for (i = 0; i < nstudy; i++)
-            cost += study_cost(studies[i], c.seeds);
+        size_t k;
+        for (k = 0; k < N_SINGLE; k++)
+            if (run_set & (1u << k))
+                cost += study_cost(STUDIES[k], c.seeds);
         cost *= 0.05 / c.dt;
         if (cost > LONG_RUN_FACTOR * full && !long_ok) {
             char ratio[32];
@@ -1575,31 +1620,28 @@ int main(int argc, char **argv)
            : c.rotation == WS_ROTATION_NONE   ? ", rotation none"
            : c.rotation == WS_ROTATION_HALF_CURL ? ", rotation half-curl"
                                                  : "");
-    for (i = 0; i < nstudy; i++) {
-        const char *s = studies[i];
-        int full = !strcmp(s, "full");
-        int all = full || !strcmp(s, "all");
-        if (all || !strcmp(s, "table51"))
-            study_table51(&c);
-        if (all || !strcmp(s, "table52"))
-            study_table52(&c);
-        if (all || !strcmp(s, "sweep-cd"))
-            study_sweep(&c, "CD");
-        if (all || !strcmp(s, "sweep-ab"))
-            study_sweep(&c, "AB");
-        if (all || !strcmp(s, "cases"))
-            study_cases(&c, 0);
-        if (!all && !strcmp(s, "ns")) /* "cases" prints it too */
-            study_cases(&c, 1);
-        if (all || !strcmp(s, "wagon"))
-            study_wagon(&c);
-        if (all || !strcmp(s, "aircraft"))
-            study_aircraft(&c);
-        if (all || !strcmp(s, "time"))
-            study_time(&c);
-        if (full || !strcmp(s, "turb"))
-            study_turb(&c);
-    }
+#define RUNS(k) (run_set & (1u << (k)))
+    if (RUNS(S_TABLE51))
+        study_table51(&c);
+    if (RUNS(S_TABLE52))
+        study_table52(&c);
+    if (RUNS(S_SWEEP_CD))
+        study_sweep(&c, "CD");
+    if (RUNS(S_SWEEP_AB))
+        study_sweep(&c, "AB");
+    if (RUNS(S_CASES))
+        study_cases(&c, 0);
+    if (RUNS(S_NS))
+        study_cases(&c, 1);
+    if (RUNS(S_WAGON))
+        study_wagon(&c);
+    if (RUNS(S_AIRCRAFT))
+        study_aircraft(&c);
+    if (RUNS(S_TIME))
+        study_time(&c);
+    if (RUNS(S_TURB))
+        study_turb(&c);
+#undef RUNS
     write_run_txt(&c, studies, nstudy, FIELD_FILES);
     printf("\nws-study: %ld flights in %.2f s of sweeps, %.2f s wall in "
            "total\n", c.n_flown, c.wall_s, now_s() - t0);
