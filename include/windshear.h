@@ -113,13 +113,17 @@ extern "C" {
  * to replace it); NetCDF import checks a classic header before NetCDF-C
  * parses it (a hostile count crashed nc_open), and a NetCDF export that
  * fails on a full disk no longer crashes.
+ * 0.2.5 (same ABI): ws_scenario_create names the spec field, its value and
+ * its range in every range refusal ("spec.airspeed_mps = -5 m/s must be
+ * > 0"; it said "takeoff parameters out of range" for any of eleven
+ * fields); the accepted ranges are unchanged.
  * ---------------------------------------------------------------------- */
 #define WS_VERSION_MAJOR 0
 #define WS_VERSION_MINOR 2
-#define WS_VERSION_PATCH 4
+#define WS_VERSION_PATCH 5
 #define WS_VERSION_NUMBER \
     (WS_VERSION_MAJOR * 10000 + WS_VERSION_MINOR * 100 + WS_VERSION_PATCH)
-#define WS_VERSION_STRING "0.2.4"
+#define WS_VERSION_STRING "0.2.5"
 
 WS_API int32_t ws_version_number(void);       /* == WS_VERSION_NUMBER */
 WS_API const char *ws_version_string(void);   /* static, never NULL */

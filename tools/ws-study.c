@@ -6,7 +6,8 @@
  *   ws-study [options] STUDY...
  *   STUDY: table51 table52 sweep-cd sweep-ab cases ns wagon aircraft time
  *          turb, or all (the Chapter V set: every study but turb), or
- *          full (all + turb)
+ *          full (all + turb); each study flies once, in this order,
+ *          however often it is named
  *   -j N         threads, 1..256 (default: all online processors)
  *   -o DIR       CSV output directory (default build/study, relative to
  *                the working directory; created if missing, with its
@@ -1307,7 +1308,8 @@ static const char USAGE[] =
     "usage: ws-study [options] STUDY...\n"
     "  STUDY: table51 table52 sweep-cd sweep-ab cases ns wagon aircraft "
     "time turb,\n"
-    "         all (the Chapter V set: all but turb), full (all + turb)\n"
+    "         all (the Chapter V set: all but turb), full (all + turb);\n"
+    "         each flies once, in this order, however often named\n"
     "  -j N              threads, 1..256 (default: all online processors)\n"
     "  -o DIR            CSV output directory (default build/study)\n"
     "  -d DATADIR        the grids (default data)\n"

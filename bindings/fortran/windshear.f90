@@ -45,9 +45,9 @@ module windshear
   ! Compare WS_BINDING_VERSION_NUMBER with ws_version_number() at run time.
   integer(c_int32_t), parameter :: WS_VERSION_MAJOR = 0
   integer(c_int32_t), parameter :: WS_VERSION_MINOR = 2
-  integer(c_int32_t), parameter :: WS_VERSION_PATCH = 4
-  integer(c_int32_t), parameter :: WS_BINDING_VERSION_NUMBER = 204
-  character(len=*), parameter :: WS_BINDING_VERSION_STRING = "0.2.4"
+  integer(c_int32_t), parameter :: WS_VERSION_PATCH = 5
+  integer(c_int32_t), parameter :: WS_BINDING_VERSION_NUMBER = 205
+  character(len=*), parameter :: WS_BINDING_VERSION_STRING = "0.2.5"
 
   ! ---- sizes -----------------------------------------------------------
   integer, parameter :: WS_ERRMSG_CAP = 256

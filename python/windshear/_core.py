@@ -12,7 +12,7 @@ from ._lib import (STATUS, STATUS_NAME, STATE_NAMES, WS_NSTATE, UNITS,
                    ws_state, ws_controls, ws_error, check_int)
 
 
-__version__ = "0.2.4"   # = WS_VERSION_STRING of the header it binds
+__version__ = "0.2.5"   # = WS_VERSION_STRING of the header it binds
 
 STATE_INDEX = {n: i for i, n in enumerate(STATE_NAMES)}
 NSTATE_ALL = WS_NSTATE + 1  # with time
