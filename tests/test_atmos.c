@@ -45,19 +45,22 @@ static void test_errors(void **st)
 static void test_density_table(void **st)
 {
     ws__isa_table *t = malloc(sizeof *t);
-    double h, rho, ref, worst = 0.0;
+    double h, rho, ref, worst = 0.0, h_worst = 0.0;
     (void)st;
     assert_non_null(t);
     ws__isa_table_init(t);
     for (h = -500.0; h <= 11000.0; h += 0.7373) {
         ws_assert_ok(ws__isa_table_rho(t, h, &rho));
         ws_assert_ok(ws_atmosphere_isa(h, &ref, NULL, NULL, NULL));
-        if (fabs(rho / ref - 1.0) > worst)
+        if (fabs(rho / ref - 1.0) > worst) {
             worst = fabs(rho / ref - 1.0);
+            h_worst = h;
+        }
     }
     assert_true(worst < 1e-12);
     assert_true(worst > 0.0);   /* it is an interpolation, not the formula */
-    print_message("density table: worst relative error %.3e\n", worst);
+    print_message("density table: worst relative error %.3e at %.0f m\n",
+                  worst, h_worst);
     ws_assert_ok(ws__isa_table_rho(t, 11000.0, &rho));
     ws_assert_ok(ws_atmosphere_isa(11000.0, &ref, NULL, NULL, NULL));
     ws_assert_near(rho, ref, 0, 1e-15);

@@ -277,6 +277,10 @@ static void check_gust(const gust *g, int lateral)
     } else {
         /* the longitudinal component of the step changes the airspeed */
         double dH = exchange_height(V0, -g->dir_ned[1] * g->amp_mps);
+        print_message("step gust, headwind %+.0f kt: peak |dz| %.1f m "
+                      "= %.2f dH (dH %.1f m)\n",
+                      -g->dir_ned[1] * g->amp_mps / KT, dz_max, dz_max / dH,
+                      dH);
         assert_true(dz_max > 0.15 * dH && dz_max < 0.6 * dH);
         /* settled: over the last 30 s above 100 ft the deviation is below
          * half its peak and changes at under a tenth of its peak rate (the

@@ -126,6 +126,7 @@ typedef struct flight {
     int seed;
     /* derived (takeoff) */
     double to_min_climb_mps, to_height_loss_m, to_climb_ratio;
+    double to_min_climb_height_m;  /* cg height of to_climb_ratio */
     char to_class[12];
 } flight;
 
@@ -454,7 +455,7 @@ static void csv_header(FILE *fp)
             "sd_dWzdx,sd_dWzdz,end_time_s,end_x_m,end_height_m,min_height_m,"
             "liftoff_distance_ft,liftoff_airspeed_kt,climb_angle_deg,"
             "climb_rate_fpm,to_min_climb_fpm,to_height_loss_ft,to_climb_ratio,"
-            "to_class,roll_max_offset_ft\n");
+            "to_class,roll_max_offset_ft,to_min_climb_height_ft\n");
 }
 
 static void csv_row(FILE *fp, const flight *f)
@@ -466,7 +467,8 @@ static void csv_row(FILE *fp, const flight *f)
             "%.3f,%.3f,%.3f,%.3f,%.2f,"
             "%.5f,%.5f,%.4e,%.4f,%.4f,"
             "%d,%.4f,%.4f,%.4f,%.4f,%.4f,%.5f,%.4f,%.5f,%.5f,%.5f,%.5f,"
-            "%.2f,%.1f,%.2f,%.2f,%.1f,%.2f,%.3f,%.1f,%.1f,%.2f,%.3f,%s,%.1f\n",
+            "%.2f,%.1f,%.2f,%.2f,%.1f,%.2f,%.3f,%.1f,%.1f,%.2f,%.3f,%s,%.1f,"
+            "%.1f\n",
             f->study, f->path, f->variant, f->aircraft, f->index, f->z0_ft,
             f->heading_deg, f->seed, (int)f->st, ws_outcome_name(r->outcome),
             ws_severity_name(r->severity), r->left_cone,
@@ -484,7 +486,7 @@ static void csv_row(FILE *fp, const flight *f)
             r->climb_angle_rad / DEG, r->climb_rate_mps / FT * 60.0,
             f->to_min_climb_mps / FT * 60.0, f->to_height_loss_m / FT,
             f->to_climb_ratio, f->to_class[0] ? f->to_class : "-",
-            r->roll_max_offset_m / FT);
+            r->roll_max_offset_m / FT, f->to_min_climb_height_m / FT);
 }
 
 static void write_csv(ctx *c, const char *name, const flight *fl, int n)
@@ -602,14 +604,16 @@ static double still_climb_at(const flight *still, double h)
  * liftoff; moderate: somewhere between 50 ft and 1500 ft the climb rate is
  * below half the still-air climb rate AT THE SAME HEIGHT (Fig. 5.7: "climbs
  * out normally to approximately 200 feet altitude and then cannot climb");
- * light otherwise.  to_climb_ratio is that smallest ratio and
- * to_min_climb_mps the climb rate where it occurs. */
+ * light otherwise.  to_climb_ratio is that smallest ratio,
+ * to_min_climb_mps the climb rate and to_min_climb_height_m the height
+ * (WS_TRAJ_HEIGHT: of the cg, 2.8 m on the ground) where it occurs. */
 static void classify_takeoff(flight *f, const flight *still)
 {
     int32_t k;
-    double hmax = 0.0, loss = 0.0, rmin = INFINITY, cmin = NAN;
+    double hmax = 0.0, loss = 0.0, rmin = INFINITY, cmin = NAN, hat = NAN;
     const double *t = f->traj[0];
     f->to_min_climb_mps = NAN;
+    f->to_min_climb_height_m = NAN;
     f->to_height_loss_m = NAN;
     if (!t) {
         snprintf(f->to_class, sizeof f->to_class, "-");
@@ -630,9 +634,11 @@ static void classify_takeoff(flight *f, const flight *still)
         if (isfinite(ref) && ref > 0.0 && c / ref < rmin) {
             rmin = c / ref;
             cmin = c;
+            hat = h;
         }
     }
     f->to_min_climb_mps = cmin;
+    f->to_min_climb_height_m = hat;
     f->to_height_loss_m = loss;
     f->to_climb_ratio = rmin;
     if (f->r.outcome != WS_OUTCOME_CLIMB_OUT || loss > 10.0 * FT)
@@ -676,24 +682,27 @@ static void study_table52(ctx *c)
     for (i = 0; i < N; i++)
         classify_takeoff(&fl[i], &fl[4]);
     printf("\nTable 5.2 (PA takeoff, SYNTHETIC 5AU1847-like field)\n");
-    printf("%-4s %-9s %6s  %-9s %-12s %9s %9s %9s %10s %8s  %s\n", "path",
-           "variant", "z0[ft]", "ours", "dissertation", "liftoff", "h-loss",
-           "climb/", "min climb", "off CL", "outcome");
-    printf("%-4s %-9s %6s  %-9s %-12s %9s %9s %9s %10s %8s\n", "", "", "", "",
-           "", "[ft]", "[ft]", "still", "[ft/min]", "[ft]");
+    printf("%-4s %-9s %6s  %-9s %-12s %9s %9s %9s %10s %6s %8s  %s\n",
+           "path", "variant", "z0[ft]", "ours", "dissertation", "liftoff",
+           "h-loss", "climb/", "min climb", "at", "off CL", "outcome");
+    printf("%-4s %-9s %6s  %-9s %-12s %9s %9s %9s %10s %6s %8s\n", "", "", "",
+           "", "", "[ft]", "[ft]", "still", "[ft/min]", "[ft]", "[ft]");
     for (i = 0; i < N; i++)
-        printf("%-4s %-9s %6.0f  %-9s %-12s %9.0f %9.1f %9.2f %10.0f %7.0f%s"
-               "  %s\n",
+        printf("%-4s %-9s %6.0f  %-9s %-12s %9.0f %9.1f %9.2f %10.0f %6.0f "
+               "%7.0f%s  %s\n",
                fl[i].path, fl[i].variant, fl[i].z0_ft, fl[i].to_class,
                i < 4 ? diss[i] : "-", fl[i].r.liftoff_distance_m / FT,
                fl[i].to_height_loss_m / FT, fl[i].to_climb_ratio,
                fl[i].to_min_climb_mps / FT * 60.0,
+               fl[i].to_min_climb_height_m / FT,
                fl[i].r.roll_max_offset_m / FT,
                fl[i].r.roll_max_offset_m >
                        fl[i].job.spec.runway_half_width_m ? "!" : " ",
                ws_outcome_name(fl[i].r.outcome));
-    printf("(off CL: largest main-wheel distance from the centreline on the "
-           "roll; ! = beyond the %.0f ft half-width, off the runway's side)\n",
+    printf("(at: the cg height of the smallest climb ratio, within "
+           "50-1500 ft;\n off CL: largest main-wheel distance from the "
+           "centreline on the roll; ! = beyond\n the %.0f ft half-width, off "
+           "the runway's side)\n",
            fl[0].job.spec.runway_half_width_m / FT);
     write_csv(c, "table52.csv", fl, N);
     write_traj(c, "table52_traj.csv", fl, N);
