@@ -460,13 +460,17 @@ static ws_status range_error(ws_error *err, const struct spec_range *r,
     int deg = !strcmp(r->unit, "deg");
     double x = deg ? v / DEG : v;
     if (r->hi == HUGE_VAL)
-        return ws__error(err, WS_E_RANGE, "spec.%s = %g%s%s must be %s %g",
-                         r->name, x, r->unit[0] ? " " : "", r->unit,
-                         r->lo_open ? ">" : ">=", r->lo);
-    return ws__error(err, WS_E_RANGE, "spec.%s = %g%s%s, outside %c%g, %g%c%s%s",
-                     r->name, x, r->unit[0] ? " " : "", r->unit,
-                     r->lo_open ? '(' : '[', r->lo, r->hi,
-                     r->hi_open ? ')' : ']', r->unit[0] ? " " : "", r->unit);
+        return ws__error(err, WS_E_RANGE,
+                         "spec.%s = %g%s%s must be %s %g%s%s", r->name, x,
+                         r->unit[0] ? " " : "", r->unit,
+                         r->lo_open ? ">" : ">=", r->lo,
+                         r->unit[0] && r->lo != 0.0 ? " " : "",
+                         r->lo != 0.0 ? r->unit : "");
+    return ws__error(err, WS_E_RANGE,
+                     "spec.%s = %g%s%s, outside %c%g, %g%c%s%s", r->name, x,
+                     r->unit[0] ? " " : "", r->unit, r->lo_open ? '(' : '[',
+                     r->lo, r->hi, r->hi_open ? ')' : ']',
+                     r->unit[0] ? " " : "", r->unit);
 }
 
 static ws_status check_spec(const ws_scenario_spec *s, ws_error *err)

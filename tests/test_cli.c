@@ -550,7 +550,7 @@ static void test_fly_strict_numbers(void **state)
         {"approach --step-gust 10,0,0junk", "'10,0,0junk' for --step-gust"},
         {"approach --step-gust nan,0,0", "'nan,0,0' for --step-gust"},
         /* winds beyond any measured (1e300 used to fly) */
-        {"approach --step-gust 0,389,0", "'0,389,0' for --step-gust"},
+        {"approach --step-gust 0,388.8,0", "'0,388.8,0' for --step-gust"},
         {"approach --const 0,0,-200.5", "'0,0,-200.5' for --const"},
         {"approach --const 1e300,0,0", "each of size at most 200"},
         /* hung in ws_scenario_create before (the library now copes) */
@@ -575,7 +575,7 @@ static void test_fly_strict_numbers(void **state)
     expect_tool("ws-fly", "approach --time-limit 1 --const 0,-200,0", 1,
                 "too strong to fly the path");
     expect_tool("ws-fly", "approach --time-limit 1 --step-gust "
-                "-388.7,0,388.7", 0, "outcome    time limit");
+                "-388.76,0,388.76", 0, "outcome    time limit");
     expect_tool("ws-fly", "approach --dt 0.1 --time-limit 2 "
                 "--gradient-scale 2 --const 1,2,0", 0, "outcome    time limit");
     expect_tool("ws-fly", "approach --analytic-time 1850 --time-limit 1", 0,
@@ -636,6 +636,11 @@ static void test_fly_conflicts(void **state)
         snprintf(out, sizeof out, "%s/same.out", g_dir);
         snprintf(args, sizeof args, "approach --csv '%s' --netcdf '%s'", out,
                  out);
+        expect_tool("ws-fly", args, 2, "name the same file");
+        assert_false(exists(out));
+        /* spelt differently: the same directory entry all the same */
+        snprintf(args, sizeof args, "approach --csv '%s' --netcdf '%s/./"
+                 "same.out'", out, g_dir);
         expect_tool("ws-fly", args, 2, "name the same file");
         assert_false(exists(out));
     }
@@ -825,6 +830,8 @@ static void test_study_strict_numbers(void **state)
     expect_tool("ws-study", args, 2, "--field-scale 1e+308");
     assert_non_null(strstr(g_out.text, "beyond a float's range"));
     expect_lacks("flights");
+    snprintf(args, sizeof args, "%s/sn", g_dir);
+    assert_false(exists(args));   /* found before -o was created */
 }
 
 /* Failed flights and failed writes make the status 1. */

@@ -794,13 +794,14 @@ static void test_range_names_field(void **state)
          "spec.touchdown_short_m = -1 m must be >= 0"},
         {WS_PHASE_APPROACH, F(ga_pitch2_rad), 45.0 * WS_PI / 180.0,
          "spec.ga_pitch2_rad = 45 deg, outside (0, 45) deg"},
-        {WS_PHASE_APPROACH, F(dt_s), 1.5, "spec.dt_s = 1.5 s, outside (0, 1] s"},
+        {WS_PHASE_APPROACH, F(dt_s), 1.5,
+         "spec.dt_s = 1.5 s, outside (0, 1] s"},
         {WS_PHASE_APPROACH, F(start_height_m), 10.0,
          "need spec.start_height_m > window_height_m"},
         {WS_PHASE_TAKEOFF, F(ref_climb_rad), 30.0 * WS_PI / 180.0,
          "spec.ref_climb_rad = 30 deg"},
         {WS_PHASE_TAKEOFF, F(initial_speed_mps), 0.005,
-         "spec.initial_speed_mps = 0.005 m/s must be >= 0.01"},
+         "spec.initial_speed_mps = 0.005 m/s must be >= 0.01 m/s"},
         {WS_PHASE_TAKEOFF, F(rotate_pitch_gain), -1.0,
          "spec.rotate_pitch_gain = -1 rad/rad"},
         {WS_PHASE_TAKEOFF, F(takeoff_thrust_max_ratio), 1.5,
@@ -835,12 +836,45 @@ static void test_range_names_field(void **state)
     spec_east(&s, 0.0);
     s.dt_s = 1.0;
     s.touchdown_short_m = 0.0;
-    s.time_limit_s = 2.0;
+    s.time_limit_s = 0.0;
     if (ws_scenario_create(&s, &ac, NULL, &sc, &err) != WS_OK)
         fail_msg("%s", err.message);
     ws_scenario_free(sc);
     sc = NULL;
-    /* a field of the other phase is not read */
+    spec_east(&s, 0.0);
+    s.cell_radius_m = 0.0;
+    s.ns_threshold1_ps2 = 0.0;
+    s.ns_threshold2_ps2 = 0.0;
+    s.cone_min_height_m = 0.0;
+    /* an open bound in degrees, compared in radians: one ulp inside */
+    s.ga_pitch1_rad = nextafter(45.0 * WS_PI / 180.0, 0.0);
+    if (ws_scenario_create(&s, &ac, NULL, &sc, &err) != WS_OK)
+        fail_msg("%s", err.message);
+    ws_scenario_free(sc);
+    sc = NULL;
+    /* a glide slope one ulp under 10 deg passes the range check (the trim
+     * then finds the descent too steep for the PA: another refusal) */
+    spec_east(&s, 0.0);
+    s.glide_slope_rad = nextafter(10.0 * WS_PI / 180.0, 0.0);
+    assert_int_not_equal(ws_scenario_create(&s, &ac, NULL, &sc, &err),
+                         WS_OK);
+    assert_non_null(strstr(err.message, "no trim"));
+    assert_null(strstr(err.message, "spec.glide_slope_rad"));
+    assert_null(sc);
+    ws_scenario_spec_init(&s, WS_PHASE_TAKEOFF);
+    s.initial_speed_mps = 0.01;
+    s.takeoff_thrust_max_ratio = 1.0;
+    s.rotate_pitch_gain = 0.0;
+    s.ref_climb_rad = nextafter(30.0 * WS_PI / 180.0, 0.0);
+    /* and the approach's fields are not read for a takeoff */
+    s.glide_slope_rad = 0.0;
+    s.airspeed_mps = -1.0;
+    s.window_half_width_m = 0.0;
+    if (ws_scenario_create(&s, &ac, NULL, &sc, &err) != WS_OK)
+        fail_msg("%s", err.message);
+    ws_scenario_free(sc);
+    sc = NULL;
+    /* nor the takeoff's for an approach */
     spec_east(&s, 0.0);
     s.takeoff_thrust_max_ratio = -3.0;
     s.rotate_speed_mps = 0.0;

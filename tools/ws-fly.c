@@ -97,7 +97,7 @@ static void usage(FILE *f)
         "right +, down +):\n"
         "                       a wind step at t = 20 s (Fig. 4.10-4.11), "
         "each at most\n"
-        "                       388.8 kt (200 m/s)\n"
+        "                       200 m/s (388.77 kt)\n"
         "  --turbulence SEV     add MIL-F-8785C Dryden turbulence (light, "
         "moderate,\n"
         "                       severe) along the path to the wind\n"
@@ -314,6 +314,29 @@ static const char *option_of_message(const char *msg)
             return map[k][1];
     }
     return NULL;
+}
+
+/* Do paths a and b name the same directory entry (out and ./out, or a
+ * symlinked directory)?  The same base name in the same directory, found
+ * by the directory's device and inode; a directory that cannot be stat-ed
+ * compares by its spelling (check_output then refuses it anyway). */
+static int same_entry(const char *a, const char *b)
+{
+    const char *sa = strrchr(a, '/'), *sb = strrchr(b, '/');
+    const char *ba = sa ? sa + 1 : a, *bb = sb ? sb + 1 : b;
+    char da[1100], db[1100];
+    struct stat x, y;
+    if (strcmp(ba, bb) != 0)
+        return 0;
+    if (strlen(a) >= sizeof da || strlen(b) >= sizeof db)
+        return !strcmp(a, b);
+    snprintf(da, sizeof da, "%.*s", sa ? (int)(sa - a) + 1 : 1,
+             sa ? a : ".");
+    snprintf(db, sizeof db, "%.*s", sb ? (int)(sb - b) + 1 : 1,
+             sb ? b : ".");
+    if (stat(da, &x) == 0 && stat(db, &y) == 0)
+        return x.st_dev == y.st_dev && x.st_ino == y.st_ino;
+    return !strcmp(a, b);
 }
 
 /* Can the output be written?  The library writes a temporary next to
@@ -603,9 +626,13 @@ int main(int argc, char **argv)
             have_const = 1;
         } else if (!strcmp(o, "--step-gust")) {
             NEED();
-            if (parse_triple(a, WIND_MAX_MPS / KT, gust.w) != 0)
+            /* the limit in m/s, as --const's (200 m/s is 388.77 kt) */
+            if (parse_triple(a, HUGE_VAL, gust.w) != 0 ||
+                !(fabs(gust.w[0] * KT) <= WIND_MAX_MPS) ||
+                !(fabs(gust.w[1] * KT) <= WIND_MAX_MPS) ||
+                !(fabs(gust.w[2] * KT) <= WIND_MAX_MPS))
                 return bad_value(o, a, "want X,Y,Z, three numbers (kt), "
-                                 "each of size at most 388.8 (200 m/s)");
+                                 "each of size at most 200 m/s (388.77 kt)");
             gust.w[0] *= KT;
             gust.w[1] *= KT;
             gust.w[2] *= KT;
@@ -754,9 +781,9 @@ int main(int argc, char **argv)
                 "string\n", csv && !csv[0] ? "--csv" : "--netcdf");
         return 2;
     }
-    if (csv && nc && !strcmp(csv, nc)) {
-        fprintf(stderr, "ws-fly: --csv and --netcdf name the same file "
-                "'%s' (one would replace the other)\n", csv);
+    if (csv && nc && same_entry(csv, nc)) {
+        fprintf(stderr, "ws-fly: --csv '%s' and --netcdf '%s' name the same "
+                "file (one would replace the other)\n", csv, nc);
         return 2;
     }
     /* outputs: found unwritable now, not after the flights */

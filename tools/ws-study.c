@@ -1619,10 +1619,17 @@ int main(int argc, char **argv)
                                "ws-study full: about 8 CPU seconds here");
         }
     }
-    if (check_outdir(c.outdir, outdir_given) != 0)
-        return 1;
     t0 = now_s();
+    /* the fields first: a data error, or a --field-scale the grids'
+     * floats cannot hold, leaves no output directory behind */
     load_fields(&c);
+    if (check_outdir(c.outdir, outdir_given) != 0) {
+        for (i = 0; i < 5; i++) {
+            ws_wind_free(c.wind[i]);
+            ws_grid_free(c.grid[i]);
+        }
+        return 1;
+    }
     printf("ws-study: %d threads, dt %.3f s, output %s/%s  (the wind field "
            "is SYNTHETIC, not JAWS data)\n",
            c.threads > 0 ? c.threads : ws_sweep_default_threads(), c.dt,
