@@ -289,8 +289,11 @@ $(BUILD)/tests/%: tests/%.c tests/test_util.h $(STATIC)
 	    -DWS_TEST_OUTDIR='"$(BUILD)"' $< -o $@ $(STATIC) \
 	    $(LDFLAGS) -lcmocka $(LIBS)
 
-test-c: $(TESTS) $(TOOLS) $(SHARED)
-	@fail=0; for t in $(TESTS); do \
+# examples that check themselves (exit 1 when their comparison fails)
+CHECKED_EXAMPLES := $(BUILD)/examples/own_equations
+
+test-c: $(TESTS) $(TOOLS) $(SHARED) $(CHECKED_EXAMPLES)
+	@fail=0; for t in $(TESTS) $(CHECKED_EXAMPLES); do \
 	  case $$t in /*) p=$$t ;; *) p=./$$t ;; esac; \
 	  echo "== $$t"; $(TEST_WRAP) $$p || fail=1; \
 	done; \
