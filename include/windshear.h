@@ -116,7 +116,8 @@ extern "C" {
  * 0.2.5 (same ABI): ws_scenario_create names the spec field, its value and
  * its range in every range refusal ("spec.airspeed_mps = -5 m/s must be
  * > 0"; it said "takeoff parameters out of range" for any of eleven
- * fields); the accepted ranges are unchanged.
+ * fields); the accepted ranges are unchanged.  New feature query
+ * WS_FEATURE_AVX2 (are the AVX2+FMA kernels in use on this machine).
  * ---------------------------------------------------------------------- */
 #define WS_VERSION_MAJOR 0
 #define WS_VERSION_MINOR 2
@@ -173,8 +174,14 @@ typedef struct ws_error {
 } ws_error;
 
 /* Build features: 1 if compiled in.  Calls into a missing feature return
- * WS_E_UNSUPPORTED; the symbol set is the same in every build. */
-enum { WS_FEATURE_CVODE = 1, WS_FEATURE_NETCDF = 2 };
+ * WS_E_UNSUPPORTED; the symbol set is the same in every build.
+ * WS_FEATURE_AVX2: 1 if the AVX2+FMA kernels (grid interpolation, the
+ * spatial turbulence field) are compiled in AND this CPU runs them; each
+ * wind picks its kernel when created.  They differ from the portable code
+ * by rounding only, so flights on machines that differ here agree to
+ * rounding, not bit for bit (x86-64 GCC/clang builds; -DWS_NO_AVX2 leaves
+ * them out). */
+enum { WS_FEATURE_CVODE = 1, WS_FEATURE_NETCDF = 2, WS_FEATURE_AVX2 = 3 };
 WS_API int32_t ws_has_feature(int32_t feature);
 
 /* ------------------------------------------------------------------------

@@ -875,6 +875,16 @@ static ws_status grid_sample(const void *impl, double t_s,
     return WS_OK;
 }
 
+int ws__grid_avx2(void)
+{
+#ifdef WS_GRID_AVX2
+    __builtin_cpu_init();
+    return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
+#else
+    return 0;
+#endif
+}
+
 ws_status ws_wind_create_grid(const ws_grid *g, const ws_grid_wind_opts *opts,
                               ws_wind **out, ws_error *err)
 {
@@ -920,13 +930,7 @@ ws_status ws_wind_create_grid(const ws_grid *g, const ws_grid_wind_opts *opts,
     if (!gw)
         return ws__error(err, WS_E_NOMEM, "out of memory");
     gw->g = g;
-#ifdef WS_GRID_AVX2
-    __builtin_cpu_init();
-    gw->use_avx2 = __builtin_cpu_supports("avx2") &&
-                   __builtin_cpu_supports("fma");
-#else
-    gw->use_avx2 = 0;
-#endif
+    gw->use_avx2 = ws__grid_avx2();
     gw->interp = o.interp;
     gw->outside = o.outside;
     gw->time_clamp = o.time_clamp;

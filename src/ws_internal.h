@@ -373,6 +373,13 @@ WS_HIDDEN const char *const *ws__aircraft_builtin_lines(const char *name,
 #define WS__EIG_NMAX 16
 WS_HIDDEN int ws__eig_real(int n, double *a, double *wr, double *wi);
 
+/* ---- AVX2+FMA kernels ------------------------------------------------ */
+/* 1 if the kernel is compiled in and this CPU runs it (asked anew on each
+ * call: no cached state); the grid wind and the spatial field choose it
+ * when they are created (ws_grid_interp.c, ws_turb_field.c). */
+WS_HIDDEN int ws__grid_avx2(void);
+WS_HIDDEN int ws__turb_field_avx2(void);
+
 /* ---- spatial turbulence (ws_turb_field.c) --------------------------- */
 /* Tests only: use the AVX2 kernel (on = 1, if the CPU has it; the default)
  * or the portable one.  Not to be called while the wind is sampled. */

@@ -38,6 +38,8 @@ int32_t ws_has_feature(int32_t feature)
 #else
         return 0;
 #endif
+    case WS_FEATURE_AVX2:
+        return ws__grid_avx2() || ws__turb_field_avx2();
     default:
         return 0;
     }

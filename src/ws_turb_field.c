@@ -337,20 +337,23 @@ static ws_status turb_field_sample(const void *impl, double t,
     return WS_OK;
 }
 
+int ws__turb_field_avx2(void)
+{
+#ifdef WS_FIELD_AVX2
+    __builtin_cpu_init();
+    return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
+#else
+    return 0;
+#endif
+}
+
 ws_status ws__turb_field_use_simd(ws_wind *wind, int on)
 {
     turb_field *f;
     if (!wind || wind->sample != turb_field_sample)
         return WS_E_INVALID;
     f = wind->impl;
-#ifdef WS_FIELD_AVX2
-    __builtin_cpu_init();
-    f->use_avx2 = on && __builtin_cpu_supports("avx2") &&
-                  __builtin_cpu_supports("fma");
-#else
-    (void)on;
-    f->use_avx2 = 0;
-#endif
+    f->use_avx2 = on && ws__turb_field_avx2();
     return WS_OK;
 }
 

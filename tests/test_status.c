@@ -54,6 +54,16 @@ static void test_features(void **st)
     assert_int_equal(ws_has_feature(WS_FEATURE_CVODE), 0);
 #endif
     assert_int_equal(ws_has_feature(999), 0);
+    /* the AVX2+FMA kernels: compiled in on x86-64 GCC/clang unless
+     * WS_NO_AVX2, and then in use exactly when the CPU has both */
+#if defined(__GNUC__) && defined(__x86_64__) && !defined(WS_NO_AVX2)
+    __builtin_cpu_init();
+    assert_int_equal(ws_has_feature(WS_FEATURE_AVX2),
+                     __builtin_cpu_supports("avx2") &&
+                             __builtin_cpu_supports("fma") ? 1 : 0);
+#else
+    assert_int_equal(ws_has_feature(WS_FEATURE_AVX2), 0);
+#endif
 }
 
 int main(void)

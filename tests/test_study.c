@@ -204,6 +204,9 @@ static void tool_csv_deterministic_and_complete(void **state)
     assert_non_null(strstr(a, "THE WIND FIELD IS SYNTHETIC"));
     assert_non_null(strstr(a, "\nstudies: table51\n"));
     assert_non_null(strstr(a, "\ndt_s: 0.1\n"));
+    assert_non_null(strstr(a, ws_has_feature(WS_FEATURE_AVX2)
+                                  ? "\nkernels: AVX2+FMA (grid"
+                                  : "\nkernels: baseline (SSE2"));
     assert_non_null(strstr(a, "5AU1847.wsg "));
     {   /* the hash is of the file's bytes (recomputed here) */
         size_t nb = 0, k;

@@ -170,11 +170,14 @@ def version_number():
     return int(_L().ws_version_number())
 
 
-_FEATURES = {"cvode": _lib.WS_FEATURE_CVODE, "netcdf": _lib.WS_FEATURE_NETCDF}
+_FEATURES = {"cvode": _lib.WS_FEATURE_CVODE, "netcdf": _lib.WS_FEATURE_NETCDF,
+             "avx2": _lib.WS_FEATURE_AVX2}
 
 
 def has_feature(name):
-    """True if the build has 'cvode' or 'netcdf' (or an int feature id)."""
+    """True if the build has 'cvode' or 'netcdf', or 'avx2' if its AVX2+FMA
+    kernels run on this CPU (results then agree with other machines' to
+    rounding, not bit for bit); or an int feature id."""
     f = _FEATURES[name.lower()] if isinstance(name, str) \
         else _i32(name, "feature")
     return bool(_L().ws_has_feature(f))
