@@ -184,6 +184,12 @@ static void start_state(host *h, double x[NS])
     x[HU] = 300.0;
 }
 
+/* the larger of a and b, NaN if either is */
+static double worse(double a, double b)
+{
+    return (a > b || a != a) ? a : b;
+}
+
 /* one frame of the three flights; a failure names the flight */
 static int frame(host *h_old, host *h_new, ws_sim *sim, const ws_controls *u,
                  double t, double x_old[NS], double x_new[NS])
@@ -291,10 +297,11 @@ int main(void)
                 t_lo[i] = t;
                 v_lo[i] = v[i];
             }
-        dpos = fmax(dpos, fmax(fabs(s.pos_ned_m[0] - x_new[XN]),
-                               fabs(h[2] - x_new[HU])));
-        dvel = fmax(dvel, fmax(fabs(s.vel_air_body_mps[0] - x_new[U]),
-                               fabs(s.vel_air_body_mps[2] - x_new[W])));
+        /* NaN-propagating maxima (fmax would drop a NaN) */
+        dpos = worse(dpos, fabs(s.pos_ned_m[0] - x_new[XN]));
+        dpos = worse(dpos, fabs(h[2] - x_new[HU]));
+        dvel = worse(dvel, fabs(s.vel_air_body_mps[0] - x_new[U]));
+        dvel = worse(dvel, fabs(s.vel_air_body_mps[2] - x_new[W]));
     }
     printf("%.0f s at 70 m/s from 300 m through a 10 m/s microburst "
            "(Oseguera-Bowles,\n%.1f km ahead); lowest point of each "
@@ -302,7 +309,7 @@ int main(void)
     for (i = 0; i < 3; i++)
         printf("  %-30s %3.0f m at t = %4.1f s, airspeed %4.1f m/s\n",
                name[i], lo[i], t_lo[i], v_lo[i]);
-    ok = dpos < 1e-6 && dvel < 1e-9;
+    ok = dpos < 1e-6 && dvel < 1e-9;   /* false for NaN too */
     printf("host with [WS] terms vs ws_step: largest difference %.1e m, "
            "%.1e m/s: %s\n", dpos, dvel, ok ? "agree" : "DISAGREE");
     ws_sim_free(sim);

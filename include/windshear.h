@@ -116,8 +116,9 @@ extern "C" {
  * 0.2.5 (same ABI): ws_scenario_create names the spec field, its value and
  * its range in every range refusal ("spec.airspeed_mps = -5 m/s must be
  * > 0"; it said "takeoff parameters out of range" for any of eleven
- * fields); the accepted ranges are unchanged.  New feature query
- * WS_FEATURE_AVX2 (are the AVX2+FMA kernels in use on this machine).
+ * fields); the accepted ranges are unchanged.  New feature queries
+ * WS_FEATURE_AVX2_GRID and _TURB (is that AVX2+FMA kernel in use on this
+ * machine); -DWS_NO_SIMD now also keeps the turbulence field portable.
  * ---------------------------------------------------------------------- */
 #define WS_VERSION_MAJOR 0
 #define WS_VERSION_MINOR 2
@@ -175,13 +176,19 @@ typedef struct ws_error {
 
 /* Build features: 1 if compiled in.  Calls into a missing feature return
  * WS_E_UNSUPPORTED; the symbol set is the same in every build.
- * WS_FEATURE_AVX2: 1 if the AVX2+FMA kernels (grid interpolation, the
- * spatial turbulence field) are compiled in AND this CPU runs them; each
- * wind picks its kernel when created.  They differ from the portable code
- * by rounding only, so flights on machines that differ here agree to
- * rounding, not bit for bit (x86-64 GCC/clang builds; -DWS_NO_AVX2 leaves
- * them out). */
-enum { WS_FEATURE_CVODE = 1, WS_FEATURE_NETCDF = 2, WS_FEATURE_AVX2 = 3 };
+ * WS_FEATURE_AVX2_GRID, _TURB: 1 if the AVX2+FMA kernel of grid
+ * interpolation, or of the spatial turbulence field, is compiled in AND
+ * this CPU runs it (each wind picks its kernel when created).  They
+ * differ from the baseline code by rounding only, so flights on machines
+ * that differ here agree to rounding, not bit for bit.  Compiled in on
+ * x86-64 GCC/clang builds unless -DWS_NO_AVX2 or -DWS_NO_SIMD; the field's
+ * also not under -ffast-math. */
+enum {
+    WS_FEATURE_CVODE = 1,
+    WS_FEATURE_NETCDF = 2,
+    WS_FEATURE_AVX2_GRID = 3,
+    WS_FEATURE_AVX2_TURB = 4
+};
 WS_API int32_t ws_has_feature(int32_t feature);
 
 /* ------------------------------------------------------------------------

@@ -38,8 +38,10 @@ int32_t ws_has_feature(int32_t feature)
 #else
         return 0;
 #endif
-    case WS_FEATURE_AVX2:
-        return ws__grid_avx2() || ws__turb_field_avx2();
+    case WS_FEATURE_AVX2_GRID:
+        return ws__grid_avx2();
+    case WS_FEATURE_AVX2_TURB:
+        return ws__turb_field_avx2();
     default:
         return 0;
     }

@@ -25,9 +25,10 @@
 #endif
 
 /* AVX2+FMA kernel chosen at run time (x86-64, GCC or clang), as the grid
- * interpolation does; -DWS_NO_AVX2 keeps the portable code only. */
+ * interpolation does; -DWS_NO_AVX2 or -DWS_NO_SIMD keeps the portable code
+ * only. */
 #if defined(__GNUC__) && defined(__x86_64__) && !defined(WS_NO_AVX2) && \
-    FAST_SINCOS
+    !defined(WS_NO_SIMD) && FAST_SINCOS
 #define WS_FIELD_AVX2 1
 #include <immintrin.h>
 #endif

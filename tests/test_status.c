@@ -1,6 +1,8 @@
 /* test_status.c -- status strings, versions, units (src/ws_status.c). */
 #include "test_util.h"
 
+#include <float.h>
+
 static void test_strerror_every_code(void **st)
 {
     (void)st;
@@ -54,16 +56,28 @@ static void test_features(void **st)
     assert_int_equal(ws_has_feature(WS_FEATURE_CVODE), 0);
 #endif
     assert_int_equal(ws_has_feature(999), 0);
-    /* the AVX2+FMA kernels: compiled in on x86-64 GCC/clang unless
-     * WS_NO_AVX2, and then in use exactly when the CPU has both */
-#if defined(__GNUC__) && defined(__x86_64__) && !defined(WS_NO_AVX2)
-    __builtin_cpu_init();
-    assert_int_equal(ws_has_feature(WS_FEATURE_AVX2),
-                     __builtin_cpu_supports("avx2") &&
-                             __builtin_cpu_supports("fma") ? 1 : 0);
-#else
-    assert_int_equal(ws_has_feature(WS_FEATURE_AVX2), 0);
+    /* each AVX2+FMA kernel: compiled in on x86-64 GCC/clang unless
+     * WS_NO_AVX2 or WS_NO_SIMD (the field's also not without IEEE double
+     * evaluation), and then in use exactly when the CPU has AVX2 and FMA.
+     * The conditions are written out here again, not taken from src/. */
+    {
+        int cpu = 0, grid = 0, turb = 0;
+#if defined(__GNUC__) && defined(__x86_64__)
+        __builtin_cpu_init();
+        cpu = __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
 #endif
+#if defined(__GNUC__) && defined(__x86_64__) && defined(__SSE2__) && \
+    !defined(WS_NO_AVX2) && !defined(WS_NO_SIMD)
+        grid = cpu;
+#endif
+#if defined(__GNUC__) && defined(__x86_64__) && !defined(WS_NO_AVX2) && \
+    !defined(WS_NO_SIMD) && !defined(__FAST_MATH__) && FLT_EVAL_METHOD == 0
+        turb = cpu;
+#endif
+        assert_int_equal(ws_has_feature(WS_FEATURE_AVX2_GRID), grid);
+        assert_int_equal(ws_has_feature(WS_FEATURE_AVX2_TURB), turb);
+        (void)cpu;
+    }
 }
 
 int main(void)

@@ -204,9 +204,14 @@ static void tool_csv_deterministic_and_complete(void **state)
     assert_non_null(strstr(a, "THE WIND FIELD IS SYNTHETIC"));
     assert_non_null(strstr(a, "\nstudies: table51\n"));
     assert_non_null(strstr(a, "\ndt_s: 0.1\n"));
-    assert_non_null(strstr(a, ws_has_feature(WS_FEATURE_AVX2)
-                                  ? "\nkernels: AVX2+FMA (grid"
-                                  : "\nkernels: baseline (SSE2"));
+    {
+        char want[96];
+        snprintf(want, sizeof want, "\nkernels: grid interpolation %s, "
+                 "spatial turbulence %s\n",
+                 ws_has_feature(WS_FEATURE_AVX2_GRID) ? "AVX2+FMA" : "baseline",
+                 ws_has_feature(WS_FEATURE_AVX2_TURB) ? "AVX2+FMA" : "baseline");
+        assert_non_null(strstr(a, want));
+    }
     assert_non_null(strstr(a, "5AU1847.wsg "));
     {   /* the hash is of the file's bytes (recomputed here) */
         size_t nb = 0, k;

@@ -407,9 +407,9 @@ static void write_run_txt(ctx *c, const char *const *studies, int nstudy,
     /* which kernels made the numbers: with AVX2+FMA the grid and the
      * spatial turbulence round differently from the portable code, so two
      * machines that differ here agree to rounding, not byte for byte */
-    fprintf(o.fp, "kernels: %s\n", ws_has_feature(WS_FEATURE_AVX2)
-            ? "AVX2+FMA (grid interpolation, spatial turbulence)"
-            : "baseline (SSE2 or portable C, no AVX2)");
+    fprintf(o.fp, "kernels: grid interpolation %s, spatial turbulence %s\n",
+            ws_has_feature(WS_FEATURE_AVX2_GRID) ? "AVX2+FMA" : "baseline",
+            ws_has_feature(WS_FEATURE_AVX2_TURB) ? "AVX2+FMA" : "baseline");
     if (c->field_scale != 1.0 || c->w_scale != 1.0
         || c->thrust_scale != 1.0) {
         fmt_exact(num[0], sizeof num[0], c->field_scale);

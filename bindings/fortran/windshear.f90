@@ -76,7 +76,8 @@ module windshear
 
   ! ---- enumerations ----------------------------------------------------
   integer(c_int32_t), parameter :: WS_FEATURE_CVODE = 1, WS_FEATURE_NETCDF = 2
-  integer(c_int32_t), parameter :: WS_FEATURE_AVX2 = 3
+  integer(c_int32_t), parameter :: WS_FEATURE_AVX2_GRID = 3, &
+                                   WS_FEATURE_AVX2_TURB = 4
   ! enum ws_unit (value in this unit -> SI)
   integer(c_int32_t), parameter :: WS_UNIT_FT = 1, WS_UNIT_FT_S = 2, &
       WS_UNIT_KT = 3, WS_UNIT_FPM = 4, WS_UNIT_LBF = 5, WS_UNIT_LB = 6, &

@@ -171,13 +171,14 @@ def version_number():
 
 
 _FEATURES = {"cvode": _lib.WS_FEATURE_CVODE, "netcdf": _lib.WS_FEATURE_NETCDF,
-             "avx2": _lib.WS_FEATURE_AVX2}
+             "avx2_grid": _lib.WS_FEATURE_AVX2_GRID,
+             "avx2_turb": _lib.WS_FEATURE_AVX2_TURB}
 
 
 def has_feature(name):
-    """True if the build has 'cvode' or 'netcdf', or 'avx2' if its AVX2+FMA
-    kernels run on this CPU (results then agree with other machines' to
-    rounding, not bit for bit); or an int feature id."""
+    """True if the build has 'cvode' or 'netcdf'; 'avx2_grid', 'avx2_turb':
+    if that AVX2+FMA kernel runs on this CPU (results then agree with other
+    machines' to rounding, not bit for bit); or an int feature id."""
     f = _FEATURES[name.lower()] if isinstance(name, str) \
         else _i32(name, "feature")
     return bool(_L().ws_has_feature(f))

@@ -21,22 +21,21 @@ def test_version_matches_header():
 
 
 def test_features_are_booleans():
-    for f in ("cvode", "netcdf", "avx2"):
+    for f in ("cvode", "netcdf", "avx2_grid", "avx2_turb"):
         assert ws.has_feature(f) in (True, False)
     assert ws.has_feature(12345) is False
 
 
-def test_avx2_feature_needs_the_cpu():
-    """'avx2' is never claimed on a CPU without AVX2 and FMA (tests/
-    test_status.c checks the equality, knowing the build's flags)."""
+def test_avx2_features_need_the_cpu():
+    """An AVX2 kernel is never claimed on a CPU without AVX2 and FMA
+    (tests/test_status.c checks each against the build's flags)."""
     import platform
-    if platform.machine() != "x86_64":
-        assert ws.has_feature("avx2") is False
-        return
-    flags = open("/proc/cpuinfo").read().split()
-    if not ("avx2" in flags and "fma" in flags):
-        assert ws.has_feature("avx2") is False
-    assert ws.has_feature("avx2") == ws.has_feature(ws._lib.WS_FEATURE_AVX2)
+    flags = []
+    if platform.machine() == "x86_64":
+        flags = open("/proc/cpuinfo").read().split()
+    for f in ("avx2_grid", "avx2_turb"):
+        if not ("avx2" in flags and "fma" in flags):
+            assert ws.has_feature(f) is False
 
 
 def test_error_carries_code_name_message():
