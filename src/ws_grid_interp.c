@@ -878,8 +878,7 @@ static ws_status grid_sample(const void *impl, double t_s,
 int ws__grid_avx2(void)
 {
 #ifdef WS_GRID_AVX2
-    __builtin_cpu_init();
-    return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
+    return ws__cpu_avx2_fma();
 #else
     return 0;
 #endif

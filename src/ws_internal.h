@@ -379,6 +379,8 @@ WS_HIDDEN int ws__eig_real(int n, double *a, double *wr, double *wi);
  * when they are created (ws_grid_interp.c, ws_turb_field.c). */
 WS_HIDDEN int ws__grid_avx2(void);
 WS_HIDDEN int ws__turb_field_avx2(void);
+/* the CPU has AVX2 and FMA (GCC/clang on x86-64; else 0), ws_math.c */
+WS_HIDDEN int ws__cpu_avx2_fma(void);
 
 /* ---- spatial turbulence (ws_turb_field.c) --------------------------- */
 /* Tests only: use the AVX2 kernel (on = 1, if the CPU has it; the default)

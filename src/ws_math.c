@@ -51,3 +51,15 @@ void ws_dcm_body_from_ned(const double euler_rad[3], double L[9])
     ws__trig_of(euler_rad, &tr);
     ws__dcm_from_trig(&tr, L);
 }
+
+int ws__cpu_avx2_fma(void)
+{
+#if defined(__GNUC__) && defined(__x86_64__)
+    /* libgcc's cpu model: set once by its constructor, and again here
+     * (idempotent) in case the library is used from another constructor */
+    __builtin_cpu_init();
+    return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
+#else
+    return 0;
+#endif
+}

@@ -341,8 +341,7 @@ static ws_status turb_field_sample(const void *impl, double t,
 int ws__turb_field_avx2(void)
 {
 #ifdef WS_FIELD_AVX2
-    __builtin_cpu_init();
-    return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
+    return ws__cpu_avx2_fma();
 #else
     return 0;
 #endif
