@@ -1862,7 +1862,9 @@ typedef struct ws_scenario ws_scenario;
  * outlive the scenario.  Trims the aircraft (approach: at the start point
  * in the wind sampled there; takeoff: the climb-out reference) and checks
  * the spec.  Errors: WS_E_NULL, WS_E_VERSION (struct_size), WS_E_RANGE,
- * WS_E_OPTION, the trim's and the wind's errors. */
+ * WS_E_OPTION, the trim's and the wind's errors.  A spec value out of its
+ * range is named in err->message as "spec.<field> = <value> ..." (the
+ * field's name in ws_scenario_spec), so a host can map it to its input. */
 WS_API ws_status ws_scenario_create(const ws_scenario_spec *spec,
                                     const ws_aircraft *aircraft,
                                     const ws_wind *wind, ws_scenario **out,

@@ -504,8 +504,6 @@ static ws_status check_spec(const ws_scenario_spec *s, ws_error *err)
     if (!isfinite(s->path.x0_m) || !isfinite(s->path.y0_m) ||
         !isfinite(s->path.z0_m) || !isfinite(s->path.heading_rad))
         return ws__error(err, WS_E_NONFINITE, "non-finite path");
-    if (!isfinite(s->rudder_ydot_scale))
-        return ws__error(err, WS_E_NONFINITE, "rudder_ydot_scale");
     for (k = 0; k < sizeof spec_ranges / sizeof spec_ranges[0]; k++) {
         const struct spec_range *r = &spec_ranges[k];
         double v;

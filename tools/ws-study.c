@@ -1319,6 +1319,16 @@ static void load_fields(ctx *c)
     c->pa.thrust_max_N *= c->thrust_scale;
 }
 
+/* the winds first: they borrow the grids */
+static void free_fields(ctx *c)
+{
+    int i;
+    for (i = 0; i < 5; i++) {
+        ws_wind_free(c->wind[i]);
+        ws_grid_free(c->grid[i]);
+    }
+}
+
 static const char USAGE[] =
     "usage: ws-study [options] STUDY...\n"
     "  STUDY: table51 table52 sweep-cd sweep-ab cases ns wagon aircraft "
@@ -1630,10 +1640,7 @@ int main(int argc, char **argv)
      * floats cannot hold, leaves no output directory behind */
     load_fields(&c);
     if (check_outdir(c.outdir, outdir_given) != 0) {
-        for (i = 0; i < 5; i++) {
-            ws_wind_free(c.wind[i]);
-            ws_grid_free(c.grid[i]);
-        }
+        free_fields(&c);
         return 1;
     }
     printf("ws-study: %d threads, dt %.3f s, output %s/%s  (the wind field "
@@ -1669,10 +1676,7 @@ int main(int argc, char **argv)
     write_run_txt(&c, studies, nstudy, FIELD_FILES);
     printf("\nws-study: %ld flights in %.2f s of sweeps, %.2f s wall in "
            "total\n", c.n_flown, c.wall_s, now_s() - t0);
-    for (i = 0; i < 5; i++) {
-        ws_wind_free(c.wind[i]);
-        ws_grid_free(c.grid[i]);
-    }
+    free_fields(&c);
     if (c.n_failed > 0 || c.n_out_failed > 0) {
         fprintf(stderr, "ws-study: %ld flight(s) failed, %ld output file(s) "
                 "not written\n", c.n_failed, c.n_out_failed);
